@@ -1,0 +1,91 @@
+cmake_minimum_required(VERSION 3.22)
+project(nspg VERSION 0.1.0 LANGUAGES CXX)
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+option(NSPG_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(NSPG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+option(NSPG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+
+# The robotics libraries come from the project's virtual environment (cmeel wheels):
+# pass its prefix as CMAKE_PREFIX_PATH (the Makefile does: `.venv/bin/cmeel cmake`).
+set(Boost_NO_WARN_NEW_VERSIONS ON)
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(pinocchio 4.1 REQUIRED)
+find_package(coal 3.0 REQUIRED)
+find_package(tinyxml2 REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 REQUIRED)
+find_package(qpOASES 3.2 REQUIRED)
+find_package(proxsuite 0.8 REQUIRED COMPONENTS proxsuite)
+find_package(eiquadprog 1.3 REQUIRED)
+add_library(nspg_qpoases INTERFACE)
+target_include_directories(nspg_qpoases SYSTEM INTERFACE ${qpOASES_INCLUDE_DIR})
+target_link_libraries(nspg_qpoases INTERFACE ${qpOASES_LIBRARY})
+
+# One copy of each library: refuse a Debian Eigen/Boost mixed with the wheels'.
+foreach(dir IN ITEMS "${Eigen3_DIR}" "${pinocchio_DIR}" "${coal_DIR}")
+  if(dir MATCHES "^/usr/")
+    message(FATAL_ERROR "nspg: ${dir} comes from the system, not from the wheels in .venv. "
+                        "Configure with -DCMAKE_PREFIX_PATH=$(.venv/bin/cmeel cmake).")
+  endif()
+endforeach()
+
+find_path(NSPG_ROBOT_DATA_DIR
+  NAMES example-robot-data/robots/centauro_description/urdf/centauro.urdf
+  PATHS ${CMAKE_PREFIX_PATH} PATH_SUFFIXES share NO_DEFAULT_PATH)
+if(NOT NSPG_ROBOT_DATA_DIR)
+  message(FATAL_ERROR "nspg: example-robot-data not found under CMAKE_PREFIX_PATH")
+endif()
+message(STATUS "nspg: example-robot-data package directory: ${NSPG_ROBOT_DATA_DIR}")
+
+set(NSPG_WARNINGS -Wall -Wextra)
+if(NSPG_SANITIZE)
+  set(NSPG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
+  add_compile_options(${NSPG_SANITIZER_FLAGS})
+  add_link_options(${NSPG_SANITIZER_FLAGS})
+endif()
+
+# One concept per file; every .cpp under src/ belongs to the library, under apps/ to the CLI.
+file(GLOB_RECURSE NSPG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
+set(NSPG_EXCLUDE_SOURCES "" CACHE STRING "developer aid: regex of sources left out of this build")
+if(NSPG_EXCLUDE_SOURCES)
+  list(FILTER NSPG_SOURCES EXCLUDE REGEX "${NSPG_EXCLUDE_SOURCES}")
+endif()
+file(GLOB NSPG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
+add_library(nspg SHARED ${NSPG_SOURCES})
+target_include_directories(nspg
+  PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
+  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp)
+target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
+target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}")
+set_target_properties(nspg PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+
+add_executable(nspg_cli ${NSPG_CLI_SOURCES})
+set_target_properties(nspg_cli PROPERTIES OUTPUT_NAME nspg INSTALL_RPATH_USE_LINK_PATH ON
+                                          INSTALL_RPATH "$ORIGIN/../lib")
+target_link_libraries(nspg_cli PRIVATE nspg nlohmann_json::nlohmann_json CLI11::CLI11)
+target_compile_options(nspg_cli PRIVATE ${NSPG_WARNINGS})
+
+include(GNUInstallDirs)
+install(TARGETS nspg nspg_cli
+  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
+  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(DIRECTORY include/nspg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+
+if(NSPG_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(NSPG_BUILD_BENCHMARKS)
+  add_subdirectory(bench)
+endif()

@@ -1,0 +1,50 @@
+# nspg: one-command set-up, build, demo and tests.
+#   make demo            install what is missing, build, run the default job
+#   make test            install what is missing, build, run the test suite
+#   make test-sanitize   the same tests under AddressSanitizer + UBSan
+#   make bench           build and run the benchmarks
+JOBS ?= $(shell nproc)
+BUILD ?= build
+BUILD_TYPE ?= Release
+VENV := .venv
+CMEEL_PREFIX = $(shell $(VENV)/bin/cmeel cmake)
+
+.PHONY: all deps venv configure build demo test test-sanitize bench format format-check clean
+
+all: build
+
+deps:
+	@scripts/install-system-deps.sh
+
+venv: deps
+	@scripts/setup-venv.sh
+
+configure: venv
+	@cmake -S . -B $(BUILD) -G Ninja -DCMAKE_BUILD_TYPE=$(BUILD_TYPE) \
+	  -DCMAKE_PREFIX_PATH="$(CMEEL_PREFIX)" $(CMAKE_ARGS) > $(BUILD).configure.log || \
+	  { cat $(BUILD).configure.log; exit 1; }
+
+build: configure
+	@cmake --build $(BUILD) -j $(JOBS)
+
+demo: build
+	$(BUILD)/nspg robot info centauro
+
+test: build
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+
+test-sanitize:
+	@$(MAKE) --no-print-directory test BUILD=build-sanitize BUILD_TYPE=RelWithDebInfo \
+	  CMAKE_ARGS="-DNSPG_SANITIZE=ON -DNSPG_BUILD_BENCHMARKS=OFF"
+
+bench: build
+	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done
+
+format:
+	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
+
+format-check:
+	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format --dry-run --Werror
+
+clean:
+	rm -rf build build-sanitize build.configure.log build-sanitize.configure.log

@@ -1,0 +1,10 @@
+#pragma once
+// The `nspg` subcommands: each file adds one to the CLI11 app.
+
+#include <CLI/CLI.hpp>
+
+namespace nspg::cli {
+
+void addRobotCommand(CLI::App& app);
+
+}  // namespace nspg::cli

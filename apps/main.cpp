@@ -1,0 +1,23 @@
+#include <exception>
+#include <iostream>
+
+#include "commands.hpp"
+#include "nspg/error.hpp"
+
+int main(int argc, char** argv) {
+  CLI::App app{"nspg: null-space posture generator for legged and humanoid robots"};
+  app.require_subcommand(1);
+  nspg::cli::addRobotCommand(app);
+  try {
+    app.parse(argc, argv);
+  } catch (const CLI::ParseError& e) {
+    return app.exit(e);
+  } catch (const nspg::Error& e) {
+    std::cerr << "nspg: error: " << e.what() << "\n";
+    return 2;
+  } catch (const std::exception& e) {
+    std::cerr << "nspg: internal error: " << e.what() << "\n";
+    return 3;
+  }
+  return 0;
+}

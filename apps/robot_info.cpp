@@ -1,0 +1,153 @@
+// `nspg robot info NAME | --urdf U [--srdf S] [--package-dir D]... [--json]`
+
+#include <cmath>
+#include <iomanip>
+#include <iostream>
+#include <limits>
+#include <nlohmann/json.hpp>
+
+#include "commands.hpp"
+#include "nspg/robot_catalog.hpp"
+#include "nspg/robot_model.hpp"
+
+namespace nspg::cli {
+namespace {
+
+struct RobotInfoOptions {
+  std::string name, urdf, srdf;
+  std::vector<std::string> package_dirs;
+  bool json = false;
+  bool no_cache = false;
+};
+
+nlohmann::ordered_json number(double x) {
+  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
+}
+
+nlohmann::ordered_json vectorJson(const Eigen::VectorXd& v) {
+  auto a = nlohmann::ordered_json::array();
+  for (int i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
+  return a;
+}
+
+nlohmann::ordered_json infoJson(const RobotModel& m) {
+  nlohmann::ordered_json j;
+  j["name"] = m.name();
+  j["urdf"] = m.urdfPath();
+  j["srdf"] = m.srdfPath();
+  j["package_dirs"] = m.packageDirs();
+  j["root_joint"] = toString(m.rootJoint());
+  j["base_link"] = m.rootLink();
+  j["nq"] = m.nq();
+  j["nv"] = m.nv();
+  j["mass"] = m.mass();
+  j["joint_names"] = m.jointNames();
+  j["lower_position_limits"] = vectorJson(m.lowerPositionLimits());
+  j["upper_position_limits"] = vectorJson(m.upperPositionLimits());
+  j["velocity_limits"] = vectorJson(m.velocityLimits());
+  j["unbounded_revolute_joints"] = m.unboundedRevoluteJoints();
+  j["chains_source"] = m.chainsFromSrdf() ? "srdf" : "tree";
+  auto chains = nlohmann::ordered_json::array();
+  for (const auto& c : m.chains())
+    chains.push_back(
+        {{"name", c.name}, {"base_link", c.base_link}, {"joints", c.joints}, {"tip", c.tip}});
+  j["chains"] = chains;
+  auto postures = nlohmann::ordered_json::array();
+  for (const auto& p : m.referencePostures())
+    postures.push_back({{"name", p.name}, {"q", vectorJson(p.q)}});
+  j["reference_postures"] = postures;
+  j["collision_links"] = m.collisionLinks();
+  auto pairs = nlohmann::ordered_json::array();
+  for (const auto& p : m.collisionPairs()) pairs.push_back({p.first, p.second});
+  j["collision_pairs"] = pairs;
+  auto disabled = nlohmann::ordered_json::array();
+  for (const auto& d : m.disabledPairs())
+    disabled.push_back({{"links", {d.links.first, d.links.second}}, {"reason", d.reason}});
+  j["disabled_pairs"] = disabled;
+  j["disabled_pairs_source"] = m.disabledPairsSource();
+  j["warnings"] = m.warnings();
+  return j;
+}
+
+void printText(const RobotModel& m) {
+  std::cout << "robot        " << m.name() << "\n"
+            << "urdf         " << m.urdfPath() << "\n"
+            << "srdf         " << (m.srdfPath().empty() ? "(none)" : m.srdfPath()) << "\n"
+            << "root joint   " << toString(m.rootJoint()) << " (base link " << m.rootLink() << ")\n"
+            << "nq / nv      " << m.nq() << " / " << m.nv() << "\n"
+            << "mass         " << std::fixed << std::setprecision(3) << m.mass() << " kg\n";
+  if (!m.unboundedRevoluteJoints().empty()) {
+    std::cout << "unbounded    revolute joints without URDF limits:";
+    for (const auto& j : m.unboundedRevoluteJoints()) std::cout << " " << j;
+    std::cout << "\n";
+  }
+  std::cout << "chains       " << m.chains().size() << " (from "
+            << (m.chainsFromSrdf() ? "the SRDF" : "the kinematic tree") << ")\n";
+  for (const auto& c : m.chains()) {
+    std::cout << "  " << std::left << std::setw(18) << c.name << " tip " << std::setw(16) << c.tip
+              << " joints";
+    for (const auto& j : c.joints) std::cout << " " << j;
+    std::cout << "\n";
+  }
+  std::cout << "postures     " << m.referencePostures().size();
+  for (const auto& p : m.referencePostures()) std::cout << " " << p.name;
+  std::cout << "\n";
+  std::size_t n_reason = 0;
+  std::map<std::string, int> by_reason;
+  for (const auto& d : m.disabledPairs()) {
+    const std::string key = d.reason.rfind("srdf", 0) == 0 ? "srdf" : d.reason;
+    ++by_reason[key];
+    ++n_reason;
+  }
+  std::cout << "collision    " << m.collisionLinks().size() << " links with geometry, "
+            << m.numCollisionGeometries() << " convex shapes\n"
+            << "  pairs checked   " << m.collisionPairs().size() << "\n"
+            << "  pairs disabled  " << n_reason << " (";
+  bool first = true;
+  for (const auto& [k, n] : by_reason) {
+    std::cout << (first ? "" : ", ") << k << " " << n;
+    first = false;
+  }
+  std::cout << "; source: " << m.disabledPairsSource() << ")\n";
+}
+
+}  // namespace
+
+void addRobotCommand(CLI::App& app) {
+  auto* robot = app.add_subcommand("robot", "Inspect robot models");
+  robot->require_subcommand(1);
+  auto opts = std::make_shared<RobotInfoOptions>();
+  auto* info = robot->add_subcommand("info", "Print a robot's model facts");
+  info->add_option("name", opts->name, "a robot by name (e.g. centauro, talos)");
+  info->add_option("--urdf", opts->urdf, "URDF file (instead of a name)");
+  info->add_option("--srdf", opts->srdf, "SRDF file");
+  info->add_option("--package-dir", opts->package_dirs, "directory resolving package:// URIs");
+  info->add_flag("--json", opts->json, "print one JSON object");
+  info->add_flag("--no-cache", opts->no_cache, "recompute the self-collision matrix");
+  info->callback([opts]() {
+    RobotSource src;
+    if (!opts->urdf.empty()) {
+      src.name = opts->name;
+      src.urdf = opts->urdf;
+      src.srdf = opts->srdf;
+      src.package_dirs = opts->package_dirs;
+    } else if (!opts->name.empty()) {
+      src = robotSource(opts->name);
+      if (!opts->srdf.empty()) src.srdf = opts->srdf;
+      for (const auto& d : opts->package_dirs) src.package_dirs.push_back(d);
+    } else {
+      throw CLI::ValidationError("robot info", "give a robot NAME or --urdf");
+    }
+    RobotModelOptions mo;
+    mo.self_collision.use_cache = !opts->no_cache;
+    const RobotModel model(src, mo);
+    if (!opts->json)
+      for (const auto& w : model.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+    if (opts->json)
+      std::cout << infoJson(model).dump(2) << "\n";
+    else
+      printText(model);
+  });
+}
+
+}  // namespace nspg::cli

@@ -1,0 +1,160 @@
+#pragma once
+/// \file robot_model.hpp
+/// A floating-base robot loaded from URDF + SRDF: kinematic tree (Pinocchio), collision
+/// geometry as convex hulls (Coal), kinematic chains, reference postures, joint limits and
+/// the self-collision pairs. The model is constant once loaded; scratch space lives in
+/// RobotData (kinematics.hpp), as Pinocchio keeps Model and Data apart.
+
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nspg {
+
+/// Where a robot comes from. `urdf` is required; `srdf` is optional (no chains, postures or
+/// disabled pairs then). `package_dirs` resolve `package://NAME/...` as DIR/NAME/....
+struct RobotSource {
+  std::string name;  ///< shown in messages and outputs; defaults to the URDF's robot name
+  std::string urdf;
+  std::string srdf;
+  std::vector<std::string> package_dirs;
+  /// SRDF names unknown to the URDF are errors; when lenient, they are skipped with a
+  /// warning instead (example-robot-data shares SRDFs between model variants, e.g. Solo 8
+  /// and Solo 12, so its robots load leniently).
+  bool lenient_srdf = false;
+};
+
+/// How the self-collision matrix is computed when the SRDF disables no pair (MoveIt's
+/// setup-assistant "default" and "always" rules; never its unsafe "never" rule).
+struct SelfCollisionMatrixOptions {
+  int samples = 1000;             ///< random configurations for the "always" rule
+  double always_fraction = 0.95;  ///< colliding in at least this fraction: "always"
+  unsigned seed = 0;              ///< sampling is deterministic
+  std::string cache_dir;          ///< empty: $NSPG_CACHE_DIR, $XDG_CACHE_HOME/nspg, ~/.cache/nspg
+  bool use_cache = true;
+};
+
+struct RobotModelOptions {
+  SelfCollisionMatrixOptions self_collision;
+  double convex_hull_tolerance = 0.0;  ///< reserved; hulls are exact (qhull "Qt")
+};
+
+enum class RootJoint { FreeFlyer, Urdf };
+
+/// A kinematic chain (SRDF `<chain base_link tip_link>`, or one branch of the tree).
+struct Chain {
+  std::string name;
+  std::string base_link;
+  std::string tip;                  ///< the tip link
+  std::vector<std::string> joints;  ///< moving joints from base to tip, Pinocchio names
+  std::vector<int> joint_ids;       ///< Pinocchio joint indices of `joints`
+  std::vector<int> v_indices;       ///< tangent-space indices of those joints
+  std::vector<std::string> links;   ///< links moved by the chain's joints (fixed children included)
+};
+
+struct ReferencePosture {
+  std::string name;
+  Eigen::VectorXd q;
+};
+
+/// A pair of links, in the order of the model's links.
+struct LinkPair {
+  std::string first;
+  std::string second;
+  bool operator==(const LinkPair& o) const { return first == o.first && second == o.second; }
+};
+
+/// A pair excluded from self-collision checking and why: "adjacent" (joined by one joint or
+/// rigidly attached), "srdf: <reason>" (the SRDF's disable_collisions), "default" (in
+/// collision at the reference posture), "always" (in collision in nearly all samples).
+struct DisabledPair {
+  LinkPair links;
+  std::string reason;
+};
+
+class RobotModel {
+ public:
+  /// Loads and validates the robot; throws nspg::Error naming the file and element at fault.
+  explicit RobotModel(const RobotSource& source, const RobotModelOptions& options = {});
+  ~RobotModel();
+  RobotModel(RobotModel&&) noexcept;
+  RobotModel& operator=(RobotModel&&) noexcept;
+  RobotModel(const RobotModel&) = delete;
+  RobotModel& operator=(const RobotModel&) = delete;
+
+  const std::string& name() const;
+  const std::string& urdfPath() const;  ///< absolute
+  const std::string& srdfPath() const;  ///< absolute, empty when none
+  const std::vector<std::string>& packageDirs() const;
+  RootJoint rootJoint() const;
+  const std::string& rootLink() const;  ///< the link the root joint moves (the base link)
+
+  int nq() const;
+  int nv() const;
+  double mass() const;
+
+  /// Pinocchio's joint names in q order, the root joint included, the universe excluded.
+  const std::vector<std::string>& jointNames() const;
+  /// First q index and number of q entries (nq) / v entries (nv) of each joint of jointNames().
+  const std::vector<int>& jointIdxQ() const;
+  const std::vector<int>& jointNq() const;
+  const std::vector<int>& jointIdxV() const;
+  const std::vector<int>& jointNv() const;
+  /// Index in jointNames() of a joint; throws nspg::Error naming the robot if unknown.
+  int jointIndex(const std::string& joint) const;
+
+  /// Position limits (size nq): ±infinity where a joint is unbounded (root joint, continuous
+  /// joints, revolute joints whose URDF gives no limits).
+  const Eigen::VectorXd& lowerPositionLimits() const;
+  const Eigen::VectorXd& upperPositionLimits() const;
+  /// Velocity limits (size nv); the root joint's entries are +infinity.
+  const Eigen::VectorXd& velocityLimits() const;
+  /// Names of revolute joints whose URDF gave no position limits, now unbounded.
+  const std::vector<std::string>& unboundedRevoluteJoints() const;
+
+  /// The neutral configuration (base at the origin, joints at zero or mid-range).
+  Eigen::VectorXd neutralConfiguration() const;
+  const std::vector<ReferencePosture>& referencePostures() const;
+  /// A reference posture by name; throws nspg::Error listing the known ones.
+  const Eigen::VectorXd& referencePosture(const std::string& name) const;
+  /// The default reference: the SRDF's first group state, or the neutral configuration.
+  Eigen::VectorXd defaultPosture() const;
+
+  const std::vector<Chain>& chains() const;
+  bool chainsFromSrdf() const;
+
+  /// Frames (Pinocchio's: links, joints, fixed frames).
+  bool hasFrame(const std::string& frame) const;
+  /// Throws nspg::Error naming the frame and the robot, with close matches.
+  int frameId(const std::string& frame) const;
+  const std::string& frameName(int frame_id) const;
+  int numFrames() const;
+  /// Name of the link a frame is attached to (the frame itself for a link frame).
+  std::string frameLink(int frame_id) const;
+  /// The link a frame hangs from: for a link, its parent link (through the joint, fixed or
+  /// moving, that attaches it); for any other frame, the link it is attached to.
+  std::string parentLink(int frame_id) const;
+
+  /// Links that carry collision geometry, and the number of geometry objects.
+  const std::vector<std::string>& collisionLinks() const;
+  int numCollisionGeometries() const;
+  /// Link pairs checked for self-collision, and the disabled ones with their reasons.
+  const std::vector<LinkPair>& collisionPairs() const;
+  const std::vector<DisabledPair>& disabledPairs() const;
+  /// Where the disabled pairs came from: "srdf", "computed", or "cache" (computed earlier).
+  const std::string& disabledPairsSource() const;
+
+  /// What loading skipped or adapted (lenient SRDF names, unbounded revolute joints).
+  const std::vector<std::string>& warnings() const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+const char* toString(RootJoint root);
+
+}  // namespace nspg

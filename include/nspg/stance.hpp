@@ -1,0 +1,30 @@
+#pragma once
+/// \file stance.hpp
+/// A stance σ = {c_1 ... c_k}: the set of active contacts (paper §3.1).
+
+#include <string>
+#include <vector>
+
+#include "nspg/contact.hpp"
+
+namespace nspg {
+
+class RobotModel;
+
+struct Stance {
+  std::vector<Contact> contacts;
+
+  int size() const { return static_cast<int>(contacts.size()); }
+  /// Sum of the contacts' wrench sizes (3 per point, 6 per surface).
+  int wrenchSize() const;
+};
+
+/// Checks a stance against a robot: every frame exists, μ > 0, unit quaternion, finite
+/// numbers, non-negative half-sizes (positive for a surface), consistent force bounds, no
+/// frame twice. Throws nspg::Error naming the contact (index and frame) and the field.
+void validateStance(const Stance& stance, const RobotModel& robot);
+
+/// The same checks without a robot (frames are not checked).
+void validateStance(const Stance& stance);
+
+}  // namespace nspg

@@ -1,0 +1,183 @@
+#include "robot/self_collision_matrix.hpp"
+
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <map>
+#include <random>
+#include <set>
+#include <sstream>
+
+#include "nspg/error.hpp"
+#include "nspg/kinematics.hpp"
+#include "robot/collision_detail.hpp"
+#include "util/hash.hpp"
+
+#include <unistd.h>
+
+namespace fs = std::filesystem;
+
+namespace nspg {
+namespace {
+
+constexpr const char* kCacheHeader = "nspg-self-collision-matrix 1";
+
+bool adjacent(const RobotModel::Impl& r, int la, int lb) {
+  const int ja = r.link_joint[la], jb = r.link_joint[lb];
+  return ja == jb || static_cast<int>(r.model.parents[ja]) == jb ||
+         static_cast<int>(r.model.parents[jb]) == ja;
+}
+
+std::string cacheKey(const std::vector<std::string>& files, const SelfCollisionMatrixOptions& o) {
+  Fnv1a h;
+  h.add(kCacheHeader);
+  for (const auto& f : files) {
+    h.add(f);
+    h.addFile(f);
+  }
+  std::ostringstream params;
+  params << o.samples << " " << o.always_fraction << " " << o.seed;
+  h.add(params.str());
+  return h.hex();
+}
+
+using PairReasons = std::map<std::pair<int, int>, std::string>;
+
+bool readCache(const std::string& path, const RobotModel::Impl& r, PairReasons& out) {
+  std::ifstream in(path);
+  if (!in) return false;
+  std::string line;
+  if (!std::getline(in, line) || line != kCacheHeader) return false;
+  std::map<std::string, int> index;
+  for (std::size_t i = 0; i < r.collision_links.size(); ++i)
+    index[r.collision_links[i]] = static_cast<int>(i);
+  PairReasons read;
+  while (std::getline(in, line)) {
+    std::istringstream ls(line);
+    std::string a, b, reason;
+    if (!std::getline(ls, a, '\t') || !std::getline(ls, b, '\t') || !std::getline(ls, reason))
+      return false;
+    if (!index.count(a) || !index.count(b)) return false;
+    read[{index[a], index[b]}] = reason;
+  }
+  out = std::move(read);
+  return true;
+}
+
+void writeCache(const std::string& path, const RobotModel::Impl& r, const PairReasons& pairs) {
+  std::error_code ec;
+  fs::create_directories(fs::path(path).parent_path(), ec);
+  if (ec) return;  // caching is an optimisation: an unwritable cache only costs time
+  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
+  {
+    std::ofstream out(tmp);
+    if (!out) return;
+    out << kCacheHeader << "\n";
+    for (const auto& [p, reason] : pairs)
+      out << r.collision_links[p.first] << "\t" << r.collision_links[p.second] << "\t" << reason
+          << "\n";
+    if (!out) return;
+  }
+  fs::rename(tmp, path, ec);
+  if (ec) fs::remove(tmp, ec);
+}
+
+/// MoveIt's "default" rule (in collision at the reference posture) and "always" rule (in
+/// collision in at least `always_fraction` of random configurations).
+PairReasons computeDisabled(const RobotModel::Impl& r, const std::vector<std::pair<int, int>>& cand,
+                            const Eigen::VectorXd& reference, const SelfCollisionMatrixOptions& o) {
+  RobotData::Impl data(r);
+  PairReasons out;
+  updateGeometryPlacements(r, data, reference);
+  std::vector<std::pair<int, int>> rest;
+  for (const auto& p : cand) {
+    if (linksCollide(r, data, p.first, p.second))
+      out[p] = "default";
+    else
+      rest.push_back(p);
+  }
+  std::mt19937_64 rng(o.seed);
+  std::uniform_real_distribution<double> u(0.0, 1.0);
+  std::vector<int> hits(rest.size(), 0);
+  const int nq = r.model.nq;
+  Eigen::VectorXd uq(nq), q(nq);
+  for (int s = 0; s < o.samples; ++s) {
+    for (int i = 0; i < nq; ++i) uq[i] = u(rng);
+    randomConfigurationFromUniform(r, uq.data(), q);
+    updateGeometryPlacements(r, data, q);
+    for (std::size_t k = 0; k < rest.size(); ++k)
+      if (linksCollide(r, data, rest[k].first, rest[k].second)) ++hits[k];
+  }
+  for (std::size_t k = 0; k < rest.size(); ++k)
+    if (o.samples > 0 && hits[k] >= o.always_fraction * o.samples) out[rest[k]] = "always";
+  return out;
+}
+
+}  // namespace
+
+std::string selfCollisionCacheDir(const SelfCollisionMatrixOptions& o) {
+  if (!o.cache_dir.empty()) return o.cache_dir;
+  if (const char* d = std::getenv("NSPG_CACHE_DIR"); d && *d) return d;
+  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return std::string(d) + "/nspg";
+  if (const char* d = std::getenv("HOME"); d && *d) return std::string(d) + "/.cache/nspg";
+  return {};
+}
+
+void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
+                             const std::vector<std::string>& model_files,
+                             const SelfCollisionMatrixOptions& o) {
+  const int nl = static_cast<int>(r.collision_links.size());
+  std::map<std::string, int> index;
+  for (int i = 0; i < nl; ++i) index[r.collision_links[i]] = i;
+
+  PairReasons disabled;
+  std::vector<std::pair<int, int>> candidates;
+  for (int a = 0; a < nl; ++a)
+    for (int b = a + 1; b < nl; ++b) {
+      if (adjacent(r, a, b))
+        disabled[{a, b}] = "adjacent";
+      else
+        candidates.emplace_back(a, b);
+    }
+
+  if (!srdf.disabled.empty()) {
+    r.disabled_source = "srdf";
+    for (const auto& d : srdf.disabled) {
+      const auto ia = index.find(d.link1), ib = index.find(d.link2);
+      if (ia == index.end() || ib == index.end()) continue;  // a link without geometry
+      const auto key = std::minmax(ia->second, ib->second);
+      if (key.first == key.second) continue;
+      if (!disabled.count(key))
+        disabled[key] = "srdf" + (d.reason.empty() ? std::string() : ": " + d.reason);
+    }
+  } else {
+    const std::string dir = selfCollisionCacheDir(o);
+    const std::string path =
+        dir.empty() ? std::string() : dir + "/self-collision-" + cacheKey(model_files, o) + ".tsv";
+    PairReasons computed;
+    if (o.use_cache && !path.empty() && readCache(path, r, computed)) {
+      r.disabled_source = "cache";
+    } else {
+      const Eigen::VectorXd reference =
+          r.postures.empty() ? Eigen::VectorXd(pinocchio::neutral(r.model)) : r.postures.front().q;
+      computed = computeDisabled(r, candidates, reference, o);
+      r.disabled_source = "computed";
+      if (o.use_cache && !path.empty()) writeCache(path, r, computed);
+    }
+    for (const auto& [p, reason] : computed) disabled[p] = reason;
+  }
+
+  for (const auto& [p, reason] : disabled)
+    r.disabled.push_back({{r.collision_links[p.first], r.collision_links[p.second]}, reason});
+  for (const auto& p : candidates) {
+    if (disabled.count(p)) continue;
+    const int pair_index = static_cast<int>(r.pairs.size());
+    r.pairs.push_back({r.collision_links[p.first], r.collision_links[p.second]});
+    for (std::size_t ga = 0; ga < r.geom_link.size(); ++ga)
+      for (std::size_t gb = 0; gb < r.geom_link.size(); ++gb)
+        if (r.geom_link[ga] == p.first && r.geom_link[gb] == p.second)
+          r.geom_pairs.push_back({static_cast<int>(ga), static_cast<int>(gb), pair_index});
+  }
+}
+
+}  // namespace nspg

@@ -1,0 +1,24 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+set(NSPG_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder beside the project")
+
+function(nspg_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE nspg GTest::gtest GTest::gtest_main pinocchio::pinocchio
+    tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
+  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(${name} PRIVATE ${NSPG_WARNINGS})
+  target_compile_definitions(${name} PRIVATE
+    NSPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
+    NSPG_SHARED_DIR="${NSPG_SHARED_DIR}"
+    NSPG_CLI="$<TARGET_FILE:nspg_cli>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+endfunction()
+
+# Each tests/test_*.cpp is one GoogleTest program.
+file(GLOB NSPG_TEST_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/test_*.cpp)
+foreach(src IN LISTS NSPG_TEST_SOURCES)
+  get_filename_component(name ${src} NAME_WE)
+  nspg_test(${name} ${src})
+endforeach()

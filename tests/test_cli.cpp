@@ -1,0 +1,100 @@
+// The `nspg robot info` command, as a user runs it.
+
+#include <array>
+#include <cstdio>
+#include <nlohmann/json.hpp>
+
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+CliRun run(const std::string& args) {
+  const std::string cmd = std::string(NSPG_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WEXITSTATUS(st), out};
+}
+
+void checkInfo(const nlohmann::json& j, const std::string& name, int nq, int nv) {
+  for (const char* key :
+       {"name", "urdf", "srdf", "package_dirs", "root_joint", "nq", "nv", "mass", "joint_names",
+        "chains", "reference_postures", "collision_pairs", "disabled_pairs"})
+    ASSERT_TRUE(j.contains(key)) << key;
+  EXPECT_EQ(j["name"], name);
+  EXPECT_TRUE(std::filesystem::path(j["urdf"].get<std::string>()).is_absolute());
+  EXPECT_TRUE(std::filesystem::exists(j["urdf"].get<std::string>()));
+  EXPECT_TRUE(std::filesystem::exists(j["srdf"].get<std::string>()));
+  EXPECT_EQ(j["root_joint"], "freeflyer");
+  EXPECT_EQ(j["nq"], nq);
+  EXPECT_EQ(j["nv"], nv);
+  EXPECT_GT(j["mass"].get<double>(), 10.0);
+  EXPECT_EQ(j["joint_names"][0], "root_joint");
+  EXPECT_NE(j["joint_names"][0], "universe");
+  for (const auto& c : j["chains"]) {
+    EXPECT_TRUE(c.contains("name") && c.contains("joints") && c.contains("tip"));
+    EXPECT_FALSE(c["joints"].empty());
+  }
+  EXPECT_FALSE(j["reference_postures"].empty());
+  EXPECT_EQ(j["reference_postures"][0]["q"].size(), static_cast<std::size_t>(nq));
+  EXPECT_FALSE(j["collision_pairs"].empty());
+  for (const auto& d : j["disabled_pairs"]) {
+    EXPECT_EQ(d["links"].size(), 2u);
+    EXPECT_FALSE(d["reason"].get<std::string>().empty());
+  }
+}
+
+TEST(Cli, RobotInfoCentauroJson) {
+  const CliRun r = run("robot info centauro --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  checkInfo(j, "centauro", 46, 45);
+  EXPECT_EQ(j["chains"].size(), 9u);
+  EXPECT_EQ(j["joint_names"].size(), 40u);
+}
+
+TEST(Cli, RobotInfoTalosJson) {
+  const CliRun r = run("robot info talos --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  checkInfo(nlohmann::json::parse(r.out), "talos", 39, 38);
+}
+
+TEST(Cli, RobotInfoText) {
+  const CliRun r = run("robot info centauro");
+  ASSERT_EQ(r.status, 0) << r.out;
+  for (const char* s : {"nq / nv      46 / 45", "front_left_leg", "wheel_1", "homing_balanced",
+                        "pairs checked", "pairs disabled"})
+    EXPECT_NE(r.out.find(s), std::string::npos) << s << "\n" << r.out;
+}
+
+TEST(Cli, RobotInfoByPaths) {
+  const auto s = test::walkerSource();
+  const CliRun r = run("robot info --urdf " + s.urdf + " --srdf " + s.srdf + " --package-dir " +
+                       s.package_dirs[0] + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["name"], "walker");
+  EXPECT_EQ(j["nq"], 7 + 4 + 2 + 1);
+}
+
+TEST(Cli, ErrorsExitNonZeroWithAMessage) {
+  CliRun r = run("robot info centaur");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("unknown robot 'centaur'"), std::string::npos) << r.out;
+  r = run("robot info --urdf /nonexistent.urdf");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("/nonexistent.urdf"), std::string::npos) << r.out;
+  r = run("robot info");
+  EXPECT_NE(r.status, 0);
+}
+
+}  // namespace
+}  // namespace nspg

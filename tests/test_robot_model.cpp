@@ -1,0 +1,200 @@
+// RobotModel on real robots (CENTAURO, Talos, COMAN+) and on the small test robot.
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cmath>
+#include <set>
+
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+using test::centauro;
+using test::talos;
+
+const Chain* findChain(const RobotModel& m, const std::string& name) {
+  for (const auto& c : m.chains())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+/// Σ of the <mass value> of every link: the URDF's own total.
+double urdfMass(const std::string& path) {
+  tinyxml2::XMLDocument doc;
+  EXPECT_EQ(doc.LoadFile(path.c_str()), tinyxml2::XML_SUCCESS);
+  double total = 0;
+  for (auto* l = doc.FirstChildElement("robot")->FirstChildElement("link"); l;
+       l = l->NextSiblingElement("link"))
+    if (auto* in = l->FirstChildElement("inertial"))
+      if (auto* m = in->FirstChildElement("mass")) total += m->DoubleAttribute("value");
+  return total;
+}
+
+TEST(Centauro, SizesRootAndJointNames) {
+  const auto& m = centauro();
+  EXPECT_EQ(m.rootJoint(), RootJoint::FreeFlyer);
+  EXPECT_EQ(m.rootLink(), "pelvis");
+  ASSERT_FALSE(m.jointNames().empty());
+  EXPECT_EQ(m.jointNames().front(), "root_joint");
+  // 39 revolute joints, the wheels included (one q entry each: nq unchanged), + free-flyer.
+  EXPECT_EQ(m.nv(), 6 + 39);
+  EXPECT_EQ(m.nq(), 7 + 39);
+  EXPECT_EQ(static_cast<int>(m.jointNames().size()), 1 + 39);
+  EXPECT_NEAR(m.mass(), urdfMass(m.urdfPath()), 1e-9);
+  EXPECT_TRUE(std::filesystem::path(m.urdfPath()).is_absolute());
+  EXPECT_TRUE(std::filesystem::exists(m.srdfPath()));
+}
+
+TEST(Centauro, WheelsAreUnboundedOthersBounded) {
+  const auto& m = centauro();
+  std::set<std::string> unbounded(m.unboundedRevoluteJoints().begin(),
+                                  m.unboundedRevoluteJoints().end());
+  EXPECT_EQ(unbounded, (std::set<std::string>{"j_wheel_1", "j_wheel_2", "j_wheel_3", "j_wheel_4"}));
+  for (std::size_t j = 1; j < m.jointNames().size(); ++j) {
+    const int iq = m.jointIdxQ()[j];
+    const bool wheel = unbounded.count(m.jointNames()[j]) > 0;
+    EXPECT_EQ(std::isinf(m.lowerPositionLimits()[iq]), wheel) << m.jointNames()[j];
+    EXPECT_EQ(std::isinf(m.upperPositionLimits()[iq]), wheel) << m.jointNames()[j];
+    if (!wheel) {
+      EXPECT_LT(m.lowerPositionLimits()[iq], m.upperPositionLimits()[iq]);
+    }
+    EXPECT_GT(m.velocityLimits()[m.jointIdxV()[j]], 0) << m.jointNames()[j];
+    EXPECT_TRUE(std::isfinite(m.velocityLimits()[m.jointIdxV()[j]]));
+  }
+  for (int i = 0; i < 7; ++i) EXPECT_TRUE(std::isinf(m.lowerPositionLimits()[i]));
+  for (int i = 0; i < 6; ++i) EXPECT_TRUE(std::isinf(m.velocityLimits()[i]));
+}
+
+TEST(Centauro, ChainsFromSrdf) {
+  const auto& m = centauro();
+  EXPECT_TRUE(m.chainsFromSrdf());
+  const std::pair<const char*, const char*> legs[] = {{"front_left_leg", "wheel_1"},
+                                                      {"front_right_leg", "wheel_2"},
+                                                      {"rear_left_leg", "wheel_3"},
+                                                      {"rear_right_leg", "wheel_4"}};
+  for (const auto& [name, tip] : legs) {
+    const Chain* c = findChain(m, name);
+    ASSERT_NE(c, nullptr) << name;
+    EXPECT_EQ(c->tip, tip);
+    EXPECT_EQ(c->joints.size(), 6u) << name;  // hip yaw/pitch, knee, ankle pitch/yaw, wheel
+    EXPECT_EQ(c->joints.back().rfind("j_wheel_", 0), 0u);
+    // contact_i hangs on ankle2_i, inside the leg chain
+    const std::string n = std::string(tip).substr(6);
+    EXPECT_NE(std::find(c->links.begin(), c->links.end(), "ankle2_" + n), c->links.end());
+    EXPECT_EQ(m.parentLink(m.frameId("contact_" + n)), "ankle2_" + n);
+    EXPECT_NE(std::find(c->links.begin(), c->links.end(), "contact_" + n), c->links.end());
+  }
+  for (const char* arm : {"left_arm", "right_arm"}) {
+    const Chain* c = findChain(m, arm);
+    ASSERT_NE(c, nullptr) << arm;
+    EXPECT_EQ(c->joints.size(), 6u);
+    EXPECT_EQ(c->base_link, "torso_2");
+  }
+  const Chain* torso = findChain(m, "torso");
+  ASSERT_NE(torso, nullptr);
+  EXPECT_EQ(torso->joints, std::vector<std::string>{"torso_yaw"});
+  for (const auto& c : m.chains()) EXPECT_EQ(c.joints.size(), c.v_indices.size());
+}
+
+TEST(Centauro, ReferencePosturesFromSrdf) {
+  const auto& m = centauro();
+  ASSERT_EQ(m.referencePostures().size(), 2u);
+  EXPECT_EQ(m.referencePostures()[0].name, "homing_nominal");
+  const auto& q = m.referencePosture("homing_balanced");
+  ASSERT_EQ(q.size(), m.nq());
+  EXPECT_DOUBLE_EQ(q[m.jointIdxQ()[m.jointIndex("hip_yaw_3")]], 1.28);
+  EXPECT_DOUBLE_EQ(q[m.jointIdxQ()[m.jointIndex("j_arm2_4")]], -2.23604);
+  EXPECT_DOUBLE_EQ(q[6], 1.0);  // identity base quaternion (w)
+  test::expectError([&] { m.referencePosture("nope"); }, {"nope", "homing_nominal"});
+}
+
+TEST(Centauro, FramesAndErrors) {
+  const auto& m = centauro();
+  EXPECT_TRUE(m.hasFrame("contact_1"));
+  EXPECT_EQ(m.frameName(m.frameId("contact_1")), "contact_1");
+  test::expectError([&] { m.frameId("contact_9"); }, {"contact_9", "centauro", "contact_1"});
+  test::expectError([&] { m.jointIndex("hip_yaw_9"); }, {"hip_yaw_9", "hip_yaw_1"});
+}
+
+TEST(Talos, HalfSittingAndChains) {
+  const auto& m = talos();
+  EXPECT_EQ(m.rootJoint(), RootJoint::FreeFlyer);
+  EXPECT_EQ(m.jointNames().front(), "root_joint");
+  const auto& q = m.referencePosture("half_sitting");
+  EXPECT_EQ(q.size(), m.nq());
+  EXPECT_NE(q[m.jointIdxQ()[m.jointIndex("leg_left_4_joint")]], 0.0);
+  const Chain* l_leg = findChain(m, "l_leg");
+  ASSERT_NE(l_leg, nullptr);
+  EXPECT_EQ(l_leg->joints.size(), 6u);
+  EXPECT_EQ(l_leg->tip, "left_sole_link");
+  EXPECT_EQ(m.disabledPairsSource(), "srdf");
+  EXPECT_NEAR(m.mass(), urdfMass(m.urdfPath()), 1e-9);
+}
+
+TEST(Cogimon, LoadsFromSharedWithUrdfFloatingRoot) {
+  const std::string dir = test::cogimonDir();
+  if (dir.empty()) GTEST_SKIP() << "skipped: ../shared/robots/cogimon is absent";
+  RobotSource s;
+  s.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";
+  s.srdf = dir + "/cogimon_srdf/srdf/cogimon.srdf";
+  s.package_dirs = {dir};
+  const RobotModel m(s);
+  EXPECT_EQ(m.rootJoint(), RootJoint::Urdf);
+  EXPECT_EQ(m.jointNames().front(), "reference");  // the URDF's floating joint, no second one
+  EXPECT_EQ(m.nv() - 6, 28);
+  EXPECT_EQ(m.nq() - 7, 28);
+  EXPECT_EQ(m.rootLink(), "base_link");
+  EXPECT_EQ(m.chains().size(), 5u);
+  EXPECT_EQ(m.referencePostures().at(0).name, "home");
+  EXPECT_NEAR(m.mass(), urdfMass(s.urdf), 1e-9);
+}
+
+TEST(Walker, ChainsFromTreePartitionTheJoints) {
+  const RobotModel m(test::walkerSource(false));
+  EXPECT_FALSE(m.chainsFromSrdf());
+  std::multiset<std::string> seen;
+  for (const auto& c : m.chains())
+    for (const auto& j : c.joints) seen.insert(j);
+  std::multiset<std::string> all(m.jointNames().begin() + 1, m.jointNames().end());
+  EXPECT_EQ(seen, all);  // every moving joint in exactly one chain
+  ASSERT_EQ(m.chains().size(), 3u);
+  std::set<std::string> tips;
+  for (const auto& c : m.chains()) tips.insert(c.tip);
+  EXPECT_EQ(tips, (std::set<std::string>{"l_foot", "r_foot", "wheel"}));
+}
+
+TEST(Walker, ContinuousAndUnboundedJointsKeepTheirTypes) {
+  const RobotModel m(test::walkerSource());
+  const int s = m.jointIndex("shoulder");
+  EXPECT_EQ(m.jointNq()[s], 2);  // continuous: cos, sin
+  EXPECT_EQ(m.jointNv()[s], 1);
+  const int w = m.jointIndex("wheel_joint");
+  EXPECT_EQ(m.jointNq()[w], 1);
+  EXPECT_EQ(m.unboundedRevoluteJoints(), std::vector<std::string>{"wheel_joint"});
+  const auto& q = m.referencePosture("stand");
+  EXPECT_NEAR(q[m.jointIdxQ()[s]], std::cos(0.5), 1e-12);
+  EXPECT_NEAR(q[m.jointIdxQ()[s] + 1], std::sin(0.5), 1e-12);
+  EXPECT_DOUBLE_EQ(q[m.jointIdxQ()[m.jointIndex("l_knee")]], 0.6);
+  EXPECT_NEAR(m.mass(), 10 + 2 * (2 + 1.5 + 0.5) + 1 + 0.3, 1e-12);
+}
+
+TEST(Catalog, KnownRobotsIncludeExampleRobotData) {
+  const auto names = knownRobots();
+  for (const char* n : {"centauro", "talos", "go2", "anymal_c_simple", "panda", "solo"})
+    EXPECT_NE(std::find(names.begin(), names.end(), n), names.end()) << n;
+  test::expectError([] { robotSource("no_such_robot"); }, {"no_such_robot", "centauro", "talos"});
+}
+
+TEST(Catalog, OtherRobotsLoadByName) {
+  for (const char* n : {"go2", "solo", "anymal_c_simple"}) {
+    const RobotModel m(robotSource(n));
+    EXPECT_GT(m.nv(), 6) << n;
+    EXPECT_FALSE(m.chains().empty()) << n;
+    EXPECT_FALSE(m.collisionPairs().empty()) << n;
+  }
+}
+
+}  // namespace
+}  // namespace nspg
