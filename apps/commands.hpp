@@ -6,5 +6,7 @@
 namespace nspg::cli {
 
 void addRobotCommand(CLI::App& app);
+void addProjectCommand(CLI::App& app);
+void addCheckCommand(CLI::App& app);
 
 }  // namespace nspg::cli

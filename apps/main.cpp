@@ -8,6 +8,8 @@ int main(int argc, char** argv) {
   CLI::App app{"nspg: null-space posture generator for legged and humanoid robots"};
   app.require_subcommand(1);
   nspg::cli::addRobotCommand(app);
+  nspg::cli::addProjectCommand(app);
+  nspg::cli::addCheckCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "commands.hpp"
+#include "json_output.hpp"
 #include "nspg/robot_catalog.hpp"
 #include "nspg/robot_model.hpp"
 
@@ -19,16 +20,6 @@ struct RobotInfoOptions {
   bool json = false;
   bool no_cache = false;
 };
-
-nlohmann::ordered_json number(double x) {
-  return std::isfinite(x) ? nlohmann::ordered_json(x) : nlohmann::ordered_json(nullptr);
-}
-
-nlohmann::ordered_json vectorJson(const Eigen::VectorXd& v) {
-  auto a = nlohmann::ordered_json::array();
-  for (int i = 0; i < v.size(); ++i) a.push_back(number(v[i]));
-  return a;
-}
 
 nlohmann::ordered_json infoJson(const RobotModel& m) {
   nlohmann::ordered_json j;

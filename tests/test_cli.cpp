@@ -98,3 +98,73 @@ TEST(Cli, ErrorsExitNonZeroWithAMessage) {
 
 }  // namespace
 }  // namespace nspg
+
+namespace nspg {
+namespace {
+
+std::string example(const std::string& name) {
+  return std::string(NSPG_TEST_DATA_DIR) + "/../../examples/" + name;
+}
+
+TEST(Cli, ProjectMeetsTheContacts) {
+  const CliRun r = run("project " + example("centauro_wheels.yaml") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["converged"].get<bool>());
+  EXPECT_LT(j["ik_residual"]["position"].get<double>(), 1e-4);
+  EXPECT_EQ(j["q"].size(), 46u);
+  EXPECT_GT(j["q"][2].get<double>(), 0.7);  // the base rose onto the wheels
+  EXPECT_GE(j["iterations"].get<int>(), 1);
+}
+
+TEST(Cli, CheckExplainsARejectedPosture) {
+  // q as it is (base at the origin): contacts 0.79 m off, statically stable on the stance.
+  CliRun r = run("check " + example("centauro_wheels.yaml") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j["contacts"].size(), 4u);
+  for (const auto& c : j["contacts"]) {
+    EXPECT_GT(c["position_error"].get<double>(), 0.7);
+    EXPECT_EQ(c["wrench"].size(), 3u);
+  }
+  EXPECT_FALSE(j["contacts_met"].get<bool>());
+  EXPECT_TRUE(j["joint_limits_ok"].get<bool>());
+  EXPECT_TRUE(j["stable"].get<bool>());
+  double fz = 0;
+  for (const auto& c : j["contacts"]) fz += c["wrench"][2].get<double>();
+  EXPECT_NEAR(fz, 117.118 * 9.81, 1.0);
+  // Talos: surface wrenches have 6 numbers.
+  r = run("check " + example("talos_feet.yaml") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j["contacts"][0]["wrench"].size(), 6u);
+  for (const char* k : {"joint_limit_margin", "statics_residual", "stable", "joint_limits_ok"})
+    EXPECT_TRUE(j.contains(k)) << k;
+}
+
+TEST(Cli, ProjectThenCheckPasses) {
+  test::TempDir tmp;
+  const CliRun p = run("project " + example("talos_feet.yaml") + " --json");
+  ASSERT_EQ(p.status, 0) << p.out;
+  const auto q = nlohmann::json::parse(p.out)["q"];
+  std::string text = test::readFile(example("talos_feet.yaml"));
+  text.replace(text.find("q: half_sitting"), 15, "q: " + q.dump());
+  const CliRun c = run("check " + tmp.write("projected.yaml", text) + " --json");
+  ASSERT_EQ(c.status, 0) << c.out;
+  const auto j = nlohmann::json::parse(c.out);
+  EXPECT_TRUE(j["contacts_met"].get<bool>());
+  EXPECT_TRUE(j["stable"].get<bool>());
+  EXPECT_TRUE(j["joint_limits_ok"].get<bool>());
+}
+
+TEST(Cli, ProblemErrorsExitTwo) {
+  test::TempDir tmp;
+  const CliRun r =
+      run("check " +
+          tmp.write("bad.yaml", "robot: centauro\nq: homing_balanced\nstance: []\nextra: 1\n"));
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find("bad.yaml:4: key 'extra': unknown key"), std::string::npos) << r.out;
+}
+
+}  // namespace
+}  // namespace nspg

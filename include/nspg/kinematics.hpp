@@ -38,6 +38,10 @@ void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
 /// frame and CoM queries below are valid.
 void computeKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
+/// Placements and all joint Jacobians at q (no CoM): enough for framePlacement and
+/// frameJacobian.
+void computeFrameJacobians(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
+
 /// ^wT_f: the frame's placement in the world (after forwardKinematics or computeKinematics).
 Eigen::Isometry3d framePlacement(const RobotModel& model, const RobotData& data, int frame_id);
 

@@ -36,6 +36,13 @@ void computeKinematics(const RobotModel& model, RobotData& data, const Eigen::Ve
   pinocchio::jacobianCenterOfMass(m, d, false);  // from the placements just computed
 }
 
+void computeFrameJacobians(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
+  const auto& m = model.impl().model;
+  auto& d = data.impl().data;
+  pinocchio::computeJointJacobians(m, d, q);
+  pinocchio::updateFramePlacements(m, d);
+}
+
 Eigen::Isometry3d framePlacement(const RobotModel&, const RobotData& data, int frame_id) {
   const auto& M = data.impl().data.oMf[static_cast<std::size_t>(frame_id)];
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();

@@ -1,0 +1,111 @@
+#pragma once
+/// \file ik/hierarchical_ik.hpp
+/// The hierarchical IK of the paper (Eq. 13): S = [(Σ_i T_c,i) / T_v] ≪ C_qj.
+///
+/// Level 1 is the sum of the stance's contact tasks, level 2 the postural task toward q_ref
+/// acting only in the null space of level 1, both under the joint position and velocity
+/// bounds. One step solves the cascade
+///   Δ1 = argmin ‖J Δ − λ_c e‖² + ε‖Δ‖²               s.t. lb ≤ Δ ≤ ub
+///   Δ  = argmin ‖Δ − Δ_d‖²     s.t. J Δ = J Δ1,          lb ≤ Δ ≤ ub
+/// and integrates q ← q ⊕ Δ. When no bound is active the cascade has the closed form
+/// Δ = Δ_d + Jᵀ(J Jᵀ + εI)⁻¹(λ_c e − J Δ_d), which is used first; if it crosses a bound,
+/// the two QPs are solved with the configured backend (warm-started, preallocated), on the
+/// coupled variables only: a tangent direction no contact task depends on (a zero column of
+/// J, e.g. an arm under foot contacts) separates, Δ_i = 0 at level 1 and clamp(Δd_i, lb_i,
+/// ub_i) at level 2. Level 1's QP is skipped when its closed form Jᵀ(JJᵀ+εI)⁻¹λ_c e is within
+/// the bounds (then it is level 1's optimum).
+
+#include <Eigen/Cholesky>
+#include <Eigen/Core>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nspg/ik/contact_task.hpp"
+#include "nspg/ik/joint_limits.hpp"
+#include "nspg/ik/postural_task.hpp"
+#include "nspg/kinematics.hpp"
+#include "nspg/qp/qp_solver.hpp"
+#include "nspg/stance.hpp"
+
+namespace nspg {
+
+struct IKOptions {
+  double contact_gain = 1.0;   ///< λ_c: fraction of the contact error corrected per step
+  double postural_gain = 1.0;  ///< λ_v: fraction of the postural error asked per step
+  double dt = 0.01;            ///< s: step duration for the velocity limits
+  bool use_velocity_limits = true;
+  double eps_position = 1e-5;     ///< ε_IK, m: every contact within it...
+  double eps_orientation = 1e-4;  ///< ...and within this, rad
+  double step_tolerance = 1e-5;   ///< postural task settled when ‖Δ‖∞ below it
+  int max_iterations = 100;
+  double regularization = 1e-10;  ///< ε of level 1 (damping of J Jᵀ)
+  QpBackend backend = QpBackend::Eiquadprog;  ///< fastest on bound-active steps (docs/benchmarks.md)
+};
+
+struct ContactResidual {
+  std::string frame;
+  double position = 0;     ///< m
+  double orientation = 0;  ///< rad (0 for a point contact)
+};
+
+struct IKResult {
+  Eigen::VectorXd q;
+  bool converged = false;  ///< contacts met and postural task settled
+  bool contacts_met = false;
+  int iterations = 0;
+  int qp_steps = 0;  ///< steps that needed the QP cascade (a bound was active)
+  std::vector<ContactResidual> residuals;
+  double worst_position = 0;
+  double worst_orientation = 0;
+  std::string message;  ///< why it did not converge, if it did not
+};
+
+class HierarchicalIK {
+ public:
+  explicit HierarchicalIK(const RobotModel& model, const IKOptions& options = {});
+  ~HierarchicalIK();
+
+  /// solveIK(σ, q_seed, q_ref): at least one step from q_seed (clamped into the joint
+  /// limits), until the contacts are met and the postural task has settled, or the iteration
+  /// cap. The stance must be valid for the robot (validateStance).
+  const IKResult& solve(const Stance& stance, const Eigen::VectorXd& q_seed,
+                        const Eigen::VectorXd& q_ref);
+
+  /// Residuals of q as it is against the stance (no step taken).
+  const IKResult& evaluate(const Stance& stance, const Eigen::VectorXd& q);
+
+  const IKOptions& options() const { return options_; }
+  IKOptions& options() { return options_; }
+
+ private:
+  void setStance(const Stance& stance);
+  void computeTasks(const Eigen::VectorXd& q);
+  void measureResiduals();
+  bool stepIsFeasible() const;
+  bool solveCascade();
+
+  const RobotModel& model_;
+  IKOptions options_;
+  RobotData data_;
+  PosturalTask postural_;
+  JointLimitsConstraint limits_;
+  std::vector<ContactTask> tasks_;
+  std::vector<std::string> task_frames_;
+  int m_ = 0;
+  Eigen::MatrixXd J_, JJt_, H_;
+  Eigen::VectorXd e_, w_, dq_, dq1_, dq_d_, g_, JDq1_, q_next_;
+  Eigen::LLT<Eigen::MatrixXd> llt_;
+  std::unique_ptr<QpSolver> qp1_, qp2_;
+  std::vector<int> coupled_;  ///< tangent indices with a nonzero column of J
+  bool coupling_known_ = false;
+  Eigen::MatrixXd Jc_, Hc_;
+  Eigen::VectorXd gc_, lbc_, ubc_, xc_, dq1c_;
+  IKResult result_;
+};
+
+/// One-shot convenience: HierarchicalIK(model, options).solve(stance, q_seed, q_ref).
+IKResult solveIK(const RobotModel& model, const Stance& stance, const Eigen::VectorXd& q_seed,
+                 const Eigen::VectorXd& q_ref, const IKOptions& options = {});
+
+}  // namespace nspg

@@ -1,0 +1,36 @@
+#pragma once
+/// \file io/problem.hpp
+/// Problem files (YAML): a robot, a configuration and a stance, the input of `nspg project`
+/// and `nspg check`. The format is in docs/problem-format.md; the `stance` part is the one
+/// scenario files reuse. Every error names the file, the line and the key at fault.
+
+#include <Eigen/Core>
+#include <string>
+
+#include "nspg/robot_model.hpp"
+#include "nspg/stance.hpp"
+
+namespace nspg {
+
+struct ProblemFile {
+  std::string path;   ///< absolute
+  RobotSource robot;  ///< by name (catalog) or by paths (relative to the file)
+  /// `q`: a reference posture's name, or nq numbers (checked once the robot is loaded).
+  std::string q_posture;
+  Eigen::VectorXd q_values;
+  int q_line = 0;
+  Stance stance;
+  std::vector<int> contact_lines;  ///< line of each contact, for messages
+};
+
+/// Reads and checks the file's syntax and types; throws nspg::Error "FILE:LINE: key '...': ...".
+ProblemFile readProblemFile(const std::string& path);
+
+/// The file's configuration for a loaded robot (a posture name or nq numbers; a unit
+/// quaternion); throws nspg::Error naming the file, the line and `q`.
+Eigen::VectorXd problemConfiguration(const ProblemFile& problem, const RobotModel& robot);
+
+/// validateStance against the robot, with errors prefixed by the file and the contact's line.
+void validateProblemStance(const ProblemFile& problem, const RobotModel& robot);
+
+}  // namespace nspg

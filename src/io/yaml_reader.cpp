@@ -1,0 +1,173 @@
+#include "io/yaml_reader.hpp"
+
+#include <cmath>
+#include <filesystem>
+#include <sstream>
+
+#include "nspg/error.hpp"
+
+namespace nspg::yaml {
+
+void Field::fail(const std::string& what) const {
+  std::ostringstream msg;
+  msg << *file;
+  if (line() > 0) msg << ":" << line();
+  msg << ": ";
+  if (!key.empty()) msg << "key '" << key << "': ";
+  msg << what;
+  throw Error(msg.str());
+}
+
+Field Field::child(const std::string& name) const {
+  return {file, node[name], key.empty() ? name : key + "." + name};
+}
+
+Field Field::at(std::size_t i) const {
+  return {file, node[i], key + "[" + std::to_string(i) + "]"};
+}
+
+bool Field::has(const std::string& name) const { return node.IsMap() && node[name]; }
+
+void Field::requireMap(std::initializer_list<const char*> allowed) const {
+  if (!node.IsDefined()) fail("missing (expected a mapping)");
+  if (!node.IsMap()) fail("expected a mapping");
+  for (const auto& kv : node) {
+    const std::string k = kv.first.as<std::string>();
+    bool ok = false;
+    for (const char* a : allowed) ok = ok || k == a;
+    if (!ok) {
+      std::ostringstream known;
+      for (const char* a : allowed) known << " " << a;
+      Field{file, kv.first, key.empty() ? k : key + "." + k}.fail(
+          "unknown key (known:" + known.str() + ")");
+    }
+  }
+}
+
+void Field::requireSequence() const {
+  if (!node.IsDefined()) fail("missing (expected a list)");
+  if (!node.IsSequence()) fail("expected a list");
+}
+
+double Field::number() const {
+  if (!node.IsDefined() || node.IsNull()) fail("missing (expected a number)");
+  if (!node.IsScalar()) fail("expected a number");
+  double v = 0;
+  try {
+    v = node.as<double>();
+  } catch (const YAML::Exception&) {
+    fail("'" + node.Scalar() + "' is not a number");
+  }
+  if (!std::isfinite(v)) fail("must be a finite number");
+  return v;
+}
+
+double Field::positiveNumber() const {
+  const double v = number();
+  if (!(v > 0)) fail("must be > 0, got " + node.Scalar());
+  return v;
+}
+
+std::string Field::string() const {
+  if (!node.IsDefined() || node.IsNull()) fail("missing (expected a string)");
+  if (!node.IsScalar()) fail("expected a string");
+  return node.Scalar();
+}
+
+bool Field::boolean() const {
+  if (!node.IsDefined() || !node.IsScalar()) fail("expected true or false");
+  try {
+    return node.as<bool>();
+  } catch (const YAML::Exception&) {
+    fail("'" + node.Scalar() + "' is not true or false");
+  }
+}
+
+int Field::integer() const {
+  if (!node.IsDefined() || !node.IsScalar()) fail("expected an integer");
+  try {
+    return node.as<int>();
+  } catch (const YAML::Exception&) {
+    fail("'" + node.Scalar() + "' is not an integer");
+  }
+}
+
+Eigen::VectorXd Field::vector(int size) const {
+  if (!node.IsDefined() || node.IsNull()) fail("missing (expected a list of numbers)");
+  if (!node.IsSequence()) fail("expected a list of numbers");
+  if (size >= 0 && static_cast<int>(node.size()) != size)
+    fail("expected " + std::to_string(size) + " numbers, got " + std::to_string(node.size()));
+  Eigen::VectorXd v(static_cast<int>(node.size()));
+  for (std::size_t i = 0; i < node.size(); ++i) v[static_cast<int>(i)] = at(i).number();
+  return v;
+}
+
+Eigen::Quaterniond Field::quaternion() const {
+  const Eigen::VectorXd v = vector(4);
+  const double n = v.norm();
+  if (std::abs(n - 1.0) > 1e-6)
+    fail("quaternion [x, y, z, w] must have norm 1, has norm " + std::to_string(n));
+  return Eigen::Quaterniond(v[3], v[0], v[1], v[2]);
+}
+
+std::vector<std::string> Field::strings() const {
+  requireSequence();
+  std::vector<std::string> out;
+  for (std::size_t i = 0; i < node.size(); ++i) out.push_back(at(i).string());
+  return out;
+}
+
+Field loadFile(const std::string& path, std::string* storage) {
+  *storage = path;
+  if (!std::filesystem::is_regular_file(path)) throw Error(path + ": file not found");
+  YAML::Node root;
+  try {
+    root = YAML::LoadFile(path);
+  } catch (const YAML::ParserException& e) {
+    throw Error(path + ":" + std::to_string(e.mark.line + 1) + ": YAML syntax error: " + e.msg);
+  } catch (const YAML::Exception& e) {
+    throw Error(path + ": cannot read: " + e.what());
+  }
+  return {storage, root, ""};
+}
+
+Contact readContact(const Field& f) {
+  f.requireMap({"frame", "type", "position", "quaternion", "friction", "half_size",
+                "min_normal_force", "max_normal_force"});
+  Contact c;
+  c.frame = f.child("frame").string();
+  const Field type = f.child("type");
+  const std::string t = type.string();
+  if (t == "point")
+    c.type = ContactType::Point;
+  else if (t == "surface")
+    c.type = ContactType::Surface;
+  else
+    type.fail("'" + t + "' is not a contact type (point or surface)");
+  c.position = f.child("position").vector(3);
+  if (f.has("quaternion")) c.orientation = f.child("quaternion").quaternion();
+  c.friction = f.child("friction").positiveNumber();
+  if (c.type == ContactType::Surface) {
+    const Field hs = f.child("half_size");
+    c.half_size = hs.vector(2);
+    if (!(c.half_size.minCoeff() > 0)) hs.fail("half-sizes of a surface contact must be > 0");
+  } else if (f.has("half_size")) {
+    f.child("half_size").fail("only a surface contact has a half_size");
+  }
+  if (f.has("min_normal_force")) c.min_normal_force = f.child("min_normal_force").number();
+  if (f.has("max_normal_force")) c.max_normal_force = f.child("max_normal_force").positiveNumber();
+  return c;
+}
+
+Stance readStance(const Field& f, std::vector<int>* lines) {
+  if (!f.node.IsDefined()) f.fail("missing (expected a list of contacts)");
+  f.requireSequence();
+  Stance s;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    s.contacts.push_back(readContact(f.at(i)));
+    if (lines) lines->push_back(f.at(i).line());
+  }
+  return s;
+}
+
+}  // namespace nspg::yaml

@@ -1,0 +1,49 @@
+#pragma once
+// Private: typed reading of YAML nodes with errors "FILE:LINE: key 'a.b[2].c': ...".
+
+#include <yaml-cpp/yaml.h>
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <string>
+#include <vector>
+
+#include "nspg/contact.hpp"
+#include "nspg/stance.hpp"
+
+namespace nspg::yaml {
+
+/// A node with the file it came from and its key path, for messages.
+struct Field {
+  const std::string* file;
+  YAML::Node node;
+  std::string key;
+
+  int line() const { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+  [[noreturn]] void fail(const std::string& what) const;
+  Field child(const std::string& name) const;  ///< map entry (may be undefined)
+  Field at(std::size_t i) const;               ///< sequence item
+  bool has(const std::string& name) const;
+  void requireMap(std::initializer_list<const char*> allowed) const;  ///< unknown keys: error
+  void requireSequence() const;
+  std::size_t size() const { return node.size(); }
+
+  double number() const;
+  double positiveNumber() const;
+  std::string string() const;
+  bool boolean() const;
+  int integer() const;
+  Eigen::VectorXd vector(int size = -1) const;  ///< a list of numbers; size -1: any
+  Eigen::Quaterniond quaternion() const;        ///< [x, y, z, w], unit within 1e-6
+  std::vector<std::string> strings() const;
+};
+
+/// Loads a YAML file; throws nspg::Error naming the file (and the line of a syntax error).
+Field loadFile(const std::string& path, std::string* storage);
+
+/// One contact of a stance (the problem and scenario format).
+Contact readContact(const Field& f);
+/// A stance: a sequence of contacts; their lines go to `lines` when given.
+Stance readStance(const Field& f, std::vector<int>* lines = nullptr);
+
+}  // namespace nspg::yaml

@@ -1,0 +1,242 @@
+// The hierarchical IK (Eq. 13): contacts reached from perturbed seeds on CENTAURO and Talos,
+// strict priority of the contacts over the postural task, joint limits never crossed.
+
+#include <Eigen/Geometry>
+#include <functional>
+
+#include "nspg/ik/hierarchical_ik.hpp"
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+Contact contactAt(const RobotModel& m, RobotData& d, const std::string& frame, ContactType type) {
+  Contact c;
+  c.frame = frame;
+  c.type = type;
+  const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(frame));
+  c.position = T.translation();
+  c.orientation = Eigen::Quaterniond(T.linear());
+  c.friction = 0.7;
+  if (type == ContactType::Surface) c.half_size = {0.1, 0.05};
+  return c;
+}
+
+/// The stance realized by q: every listed frame where q puts it.
+Stance stanceAt(const RobotModel& m, const Eigen::VectorXd& q,
+                const std::vector<std::pair<std::string, ContactType>>& frames) {
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Stance s;
+  for (const auto& [f, t] : frames) s.contacts.push_back(contactAt(m, d, f, t));
+  return s;
+}
+
+/// q with its base moved by 5 cm and turned by 0.2 rad: every contact ends up centimetres away.
+Eigen::VectorXd perturbedBase(const Eigen::VectorXd& q, const Eigen::Vector3d& axis) {
+  Eigen::VectorXd p = q;
+  p.head<3>() += 0.05 * axis.normalized();
+  const Eigen::Quaterniond r(Eigen::AngleAxisd(0.2, axis.normalized()));
+  Eigen::Quaterniond b(q[6], q[3], q[4], q[5]);
+  p.segment<4>(3) = (r * b).normalized().coeffs();
+  return p;
+}
+
+std::vector<std::pair<std::string, ContactType>> centauroWheels() {
+  return {{"contact_1", ContactType::Point},
+          {"contact_2", ContactType::Point},
+          {"contact_3", ContactType::Point},
+          {"contact_4", ContactType::Point}};
+}
+
+std::vector<std::pair<std::string, ContactType>> talosFeet(bool hands) {
+  std::vector<std::pair<std::string, ContactType>> f{{"left_sole_link", ContactType::Surface},
+                                                     {"right_sole_link", ContactType::Surface}};
+  if (hands) {
+    f.emplace_back("gripper_left_base_link", ContactType::Point);
+    f.emplace_back("gripper_right_base_link", ContactType::Point);
+  }
+  return f;
+}
+
+void expectReached(const IKResult& r, double pos = 1e-4, double rot = 1e-3) {
+  EXPECT_TRUE(r.converged) << r.message;
+  for (const auto& c : r.residuals) {
+    EXPECT_LT(c.position, pos) << c.frame;
+    EXPECT_LT(c.orientation, rot) << c.frame;
+  }
+}
+
+/// The real contact errors of q, measured afresh.
+double worstError(const RobotModel& m, const Stance& s, const Eigen::VectorXd& q) {
+  HierarchicalIK ik(m);
+  const auto& r = ik.evaluate(s, q);
+  return std::max(r.worst_position, r.worst_orientation);
+}
+
+class IKBackends : public ::testing::TestWithParam<QpBackend> {};
+
+TEST_P(IKBackends, CentauroWheelsReachedFromPerturbedSeeds) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  const Stance s = stanceAt(m, q0, centauroWheels());
+  IKOptions o;
+  o.backend = GetParam();
+  HierarchicalIK ik(m, o);
+  for (const Eigen::Vector3d& axis :
+       {Eigen::Vector3d(1, 0, 0), Eigen::Vector3d(0, 1, 1), Eigen::Vector3d(1, -1, 0.5)}) {
+    const Eigen::VectorXd seed = perturbedBase(q0, axis);
+    ASSERT_GT(worstError(m, s, seed), 0.04);  // really centimetres away
+    const auto& r = ik.solve(s, seed, seed);
+    expectReached(r);
+    EXPECT_LT(worstError(m, s, r.q), 1e-4);
+  }
+}
+
+TEST_P(IKBackends, TalosFeetWithAndWithoutHands) {
+  const auto& m = test::talos();
+  const Eigen::VectorXd q0 = m.referencePosture("half_sitting");
+  IKOptions o;
+  o.backend = GetParam();
+  for (bool hands : {false, true}) {
+    const Stance s = stanceAt(m, q0, talosFeet(hands));
+    HierarchicalIK ik(m, o);
+    for (const Eigen::Vector3d& axis : {Eigen::Vector3d(0, 0, 1), Eigen::Vector3d(1, 1, 0)}) {
+      const Eigen::VectorXd seed = perturbedBase(q0, axis);
+      ASSERT_GT(worstError(m, s, seed), 0.04);
+      const auto& r = ik.solve(s, seed, seed);
+      expectReached(r);
+      EXPECT_LT(worstError(m, s, r.q), 1e-3);
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, IKBackends,
+                         ::testing::Values(QpBackend::QpOases, QpBackend::ProxQp,
+                                           QpBackend::Eiquadprog),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
+TEST(IK, PosturalActsOnlyInTheNullSpaceOfTheContacts) {
+  const auto& m = test::talos();
+  const Eigen::VectorXd q0 = m.referencePosture("half_sitting");
+  const Stance s = stanceAt(m, q0, talosFeet(false));
+  HierarchicalIK ik(m);
+  Eigen::VectorXd ref_a = q0, ref_b = q0;
+  ref_b[m.jointIdxQ()[m.jointIndex("arm_left_2_joint")]] += 0.4;
+  ref_b[m.jointIdxQ()[m.jointIndex("torso_2_joint")]] += 0.2;
+  const Eigen::VectorXd qa = ik.solve(s, q0, ref_a).q;
+  EXPECT_LT(worstError(m, s, qa), 1e-4);
+  const auto& rb = ik.solve(s, q0, ref_b);
+  expectReached(rb);
+  EXPECT_LT(worstError(m, s, rb.q), 1e-4);
+  // The posture changed toward ref_b ...
+  Eigen::VectorXd diff;
+  difference(m, qa, rb.q, diff);
+  EXPECT_GT(diff.norm(), 0.3);
+  EXPECT_NEAR(rb.q[m.jointIdxQ()[m.jointIndex("arm_left_2_joint")]],
+              ref_b[m.jointIdxQ()[m.jointIndex("arm_left_2_joint")]], 1e-3);  // a free arm: reached
+  // ... but not the feet: they stay where they were.
+}
+
+TEST(IK, SeedMeetingTheContactsStillMovesTowardTheReference) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  const Stance s = stanceAt(m, q0, centauroWheels());
+  Eigen::VectorXd ref = q0;
+  const int arm = m.jointIdxQ()[m.jointIndex("j_arm2_1")];
+  ref[arm] += 0.3;
+  HierarchicalIK ik(m);
+  const auto& r = ik.solve(s, q0, ref);
+  expectReached(r);
+  EXPECT_GE(r.iterations, 1);
+  EXPECT_NEAR(r.q[arm], ref[arm], 1e-4);
+}
+
+class IKLimits : public ::testing::TestWithParam<QpBackend> {};
+
+/// q0 with the reference of every bounded joint whose name passes `pick` 0.5 rad beyond
+/// alternately its upper and its lower limit.
+Eigen::VectorXd referenceBeyondLimits(const RobotModel& m, const Eigen::VectorXd& q0,
+                                      const std::function<bool(const std::string&)>& pick) {
+  Eigen::VectorXd ref = q0;
+  for (std::size_t j = 1; j < m.jointNames().size(); ++j) {
+    const int iq = m.jointIdxQ()[j];
+    if (!std::isfinite(m.upperPositionLimits()[iq]) || !pick(m.jointNames()[j])) continue;
+    ref[iq] = (j % 2 ? m.upperPositionLimits()[iq] + 0.5 : m.lowerPositionLimits()[iq] - 0.5);
+  }
+  return ref;
+}
+
+TEST_P(IKLimits, JointLimitsNeverCrossedEvenWithAReferenceBeyondThem) {
+  for (const RobotModel* m : {&test::centauro(), &test::talos()}) {
+    const Eigen::VectorXd q0 = m->defaultPosture();
+    const Stance s = m == &test::centauro() ? stanceAt(*m, q0, centauroWheels())
+                                            : stanceAt(*m, q0, talosFeet(false));
+    IKOptions o;
+    o.backend = GetParam();
+    o.max_iterations = 400;  // big reference changes at the velocity limits take ~100 steps
+    HierarchicalIK ik(*m, o);
+    // Free chains (arms, torso, head) pulled beyond their limits: they stop at the limits
+    // and the contacts are still met.
+    const auto free_chain = [](const std::string& j) {
+      return j.find("arm") != std::string::npos || j.find("torso") != std::string::npos ||
+             j.find("head") != std::string::npos || j.find("velodyne") != std::string::npos ||
+             j.find("d435") != std::string::npos;
+    };
+    const auto& r = ik.solve(s, q0, referenceBeyondLimits(*m, q0, free_chain));
+    EXPECT_GE(JointLimitsConstraint::limitMargin(*m, r.q), -1e-12) << m->name();
+    EXPECT_GT(r.qp_steps, 0) << "bounds were active: the QP cascade must have run";
+    EXPECT_TRUE(r.converged) << m->name() << ": " << r.message;
+    EXPECT_LT(worstError(*m, s, r.q), 1e-4) << m->name() << ": " << r.message;
+    // Every joint, legs included, pulled beyond its limits: the limits still hold (the
+    // contacts may jam against them; then the result says so).
+    const auto& all =
+        ik.solve(s, q0, referenceBeyondLimits(*m, q0, [](const std::string&) { return true; }));
+    EXPECT_GE(JointLimitsConstraint::limitMargin(*m, all.q), -1e-12) << m->name();
+    if (!all.converged) {
+      EXPECT_FALSE(all.message.empty());
+    }
+    // A seed beyond the limits is clamped into them first.
+    Eigen::VectorXd seed = q0;
+    const int iq = m->jointIdxQ()[3];
+    seed[iq] = m->upperPositionLimits()[iq] + 0.3;
+    const auto& r2 = ik.solve(s, seed, seed);
+    EXPECT_GE(JointLimitsConstraint::limitMargin(*m, r2.q), -1e-12);
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, IKLimits,
+                         ::testing::Values(QpBackend::QpOases, QpBackend::ProxQp,
+                                           QpBackend::Eiquadprog),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
+TEST(IK, UnreachableContactFailsWithAReason) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  Stance s = stanceAt(m, q0, centauroWheels());
+  s.contacts[0].position.x() += 3.0;
+  IKOptions o;
+  o.max_iterations = 30;
+  HierarchicalIK ik(m, o);
+  const auto& r = ik.solve(s, q0, q0);
+  EXPECT_FALSE(r.converged);
+  EXPECT_FALSE(r.contacts_met);
+  EXPECT_EQ(r.iterations, 30);
+  EXPECT_GT(r.worst_position, 0.5);
+  EXPECT_NE(r.message.find("contacts not met"), std::string::npos) << r.message;
+  EXPECT_GE(JointLimitsConstraint::limitMargin(m, r.q), -1e-12);
+}
+
+TEST(IK, DeterministicBitForBit) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  const Stance s = stanceAt(m, q0, centauroWheels());
+  const Eigen::VectorXd seed = perturbedBase(q0, {1, 1, 0});
+  const IKResult a = solveIK(m, s, seed, seed);
+  const IKResult b = solveIK(m, s, seed, seed);
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_TRUE(a.q == b.q);
+}
+
+}  // namespace
+}  // namespace nspg
