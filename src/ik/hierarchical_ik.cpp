@@ -50,7 +50,8 @@ void HierarchicalIK::setStance(const Stance& stance) {
   JJt_.resize(m_, m_);
   w_.resize(m_);
   JDq1_.resize(m_);
-  llt_ = Eigen::LLT<Eigen::MatrixXd>(m_);
+  JJt_.setIdentity();
+  llt_.compute(JJt_);  // sizes its storage once
   coupling_known_ = false;
   result_.residuals.resize(tasks_.size());
   for (std::size_t i = 0; i < tasks_.size(); ++i) result_.residuals[i].frame = task_frames_[i];

@@ -269,7 +269,7 @@ const StaticsResult& CentroidalStatics::solve(const Stance& stance, const Eigen:
     const Contact& c = stance.contacts[static_cast<std::size_t>(i)];
     const int j = ws.col[static_cast<std::size_t>(i)];
     ws.G.block<3, 3>(0, j).setIdentity();
-    ws.G.block<3, 3>(3, j) = skew(com - c.position);
+    ws.G.block<3, 3>(3, j) = skew(c.position - com);
     if (c.type == ContactType::Surface) ws.G.block<3, 3>(3, j + 3).setIdentity();
   }
   // Eq. 14a as ½xᵀHx + gᵀx: H = GᵀW1G + W2, g = GᵀW1b = −(row 2 of G)ᵀ (a force row, weight 1).

@@ -35,7 +35,7 @@
 namespace nspg {
 
 struct StaticsOptions {
-  QpBackend backend = QpBackend::QpOases;
+  QpBackend backend = QpBackend::Eiquadprog;  ///< fastest here (docs/benchmarks.md)
   QpSettings qp;
   /// |g|, m/s² (gravity is −gravity along world z).
   double gravity = 9.81;

@@ -1,0 +1,60 @@
+#pragma once
+/// \file collision/environment.hpp
+/// The environment the robot must not collide with: named obstacles (boxes, half-spaces,
+/// meshes) and point clouds turned into octrees (the paper's Lidar case, §6.2).
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace nspg {
+
+enum class ObstacleType { Box, HalfSpace, Mesh, PointCloud };
+
+struct Obstacle {
+  std::string name;
+  ObstacleType type = ObstacleType::Box;
+  /// World pose of the obstacle's frame (box: its centre; half-space: a point on its plane,
+  /// z axis = outward normal, the solid is z ≤ 0 in that frame; mesh / cloud: the file's frame).
+  Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();    ///< box: full edge lengths, m
+  std::string file;                                  ///< mesh or point cloud file (absolute)
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();   ///< mesh scale
+  double resolution = 0.0;                           ///< point cloud: octree leaf size, m
+};
+
+/// Owns the obstacles and their collision geometry (Coal shapes, BVHs, octrees). Loading a
+/// file that can't be read, or is malformed, throws nspg::Error naming the file and what is
+/// wrong with it.
+class Environment {
+ public:
+  Environment();
+  ~Environment();
+  Environment(Environment&&) noexcept;
+  Environment& operator=(Environment&&) noexcept;
+
+  /// Adds an obstacle (geometry built now); names must be unique and non-empty.
+  void add(const Obstacle& obstacle);
+
+  const std::vector<Obstacle>& obstacles() const;
+  int size() const;
+  /// Number of points of a point-cloud obstacle as read from its file.
+  std::size_t numPoints(int obstacle) const;
+
+  struct Impl;
+  const Impl& impl() const { return *impl_; }
+
+ private:
+  std::unique_ptr<Impl> impl_;
+};
+
+/// Reads a point cloud: PLY (ascii, binary little/big endian; x y z float or double vertex
+/// properties), PCD (ascii and binary; x y z fields) or XYZ text (three numbers a line, '#'
+/// comments). Throws nspg::Error naming the file and the problem (line for text formats).
+std::vector<Eigen::Vector3d> readPointCloud(const std::string& path);
+
+const char* toString(ObstacleType type);
+
+}  // namespace nspg
