@@ -13,26 +13,7 @@
 #include "nspg/error.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 
-// Counts heap allocations while `g_counting` is set (see test_qp_solver.cpp).
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_realloc(p, size);
-}
+#include "alloc_counter.hpp"
 
 namespace nspg {
 namespace {
@@ -330,6 +311,7 @@ TEST_P(StaticsTest, WarmStartedSolvesMatchFreshOnes) {
 }
 
 TEST_P(StaticsTest, RepeatedSolvesOnOneLayoutDoNotAllocate) {
+  NSPG_REQUIRE_ALLOCATION_COUNTING();
   const double m = 60.0;
   CentroidalStatics cs(m, options());
   const Stance s = bipedWithHands(true);

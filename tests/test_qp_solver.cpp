@@ -12,27 +12,7 @@
 #include "nspg/error.hpp"
 #include "nspg/qp/qp_solver.hpp"
 
-// Counts heap allocations (malloc, calloc, realloc: Eigen, qpOASES and ProxSuite all end up
-// there) while `g_counting` is set, by interposing glibc's allocator for the whole program.
-extern "C" void* __libc_malloc(std::size_t);
-extern "C" void* __libc_calloc(std::size_t, std::size_t);
-extern "C" void* __libc_realloc(void*, std::size_t);
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-extern "C" void* malloc(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_malloc(size);
-}
-extern "C" void* calloc(std::size_t n, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_calloc(n, size);
-}
-extern "C" void* realloc(void* p, std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) ++g_allocations;
-  return __libc_realloc(p, size);
-}
+#include "alloc_counter.hpp"
 
 namespace nspg {
 namespace {
@@ -198,6 +178,7 @@ TEST_P(QpSolverTest, WarmStartGivesTheColdAnswer) {
 }
 
 TEST_P(QpSolverTest, RepeatedSolvesDoNotAllocate) {
+  NSPG_REQUIRE_ALLOCATION_COUNTING();
   const int n = 12, m = 20;
   auto s = makeQpSolver(GetParam(), n, m);
   Qp qp(n, m);
