@@ -50,6 +50,10 @@ set(NSPG_WARNINGS -Wall -Wextra)
 if(NSPG_SANITIZE)
   set(NSPG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_compile_options(${NSPG_SANITIZER_FLAGS})
+  # Eigen assumes malloc is not 16-byte aligned under ASan and switches to its own aligned
+  # allocator; the prebuilt Pinocchio did not, and memory allocated there would be freed here
+  # the other way. glibc's malloc is 16-byte aligned on x86-64 with or without ASan.
+  add_compile_definitions(EIGEN_MALLOC_ALREADY_ALIGNED=1)
   add_link_options(${NSPG_SANITIZER_FLAGS})
 endif()
 

@@ -33,9 +33,12 @@ demo: build
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
+# LeakSanitizer suppressions: leaks inside third-party libraries (see tests/lsan.supp).
 test-sanitize:
-	@$(MAKE) --no-print-directory test BUILD=build-sanitize BUILD_TYPE=RelWithDebInfo \
+	@$(MAKE) --no-print-directory build BUILD=build-sanitize BUILD_TYPE=RelWithDebInfo \
 	  CMAKE_ARGS="-DNSPG_SANITIZE=ON -DNSPG_BUILD_BENCHMARKS=OFF"
+	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \
+	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done
