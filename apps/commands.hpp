@@ -8,5 +8,6 @@ namespace nspg::cli {
 void addRobotCommand(CLI::App& app);
 void addProjectCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
+void addGenerateCommand(CLI::App& app);
 
 }  // namespace nspg::cli

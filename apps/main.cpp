@@ -10,6 +10,7 @@ int main(int argc, char** argv) {
   nspg::cli::addRobotCommand(app);
   nspg::cli::addProjectCommand(app);
   nspg::cli::addCheckCommand(app);
+  nspg::cli::addGenerateCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

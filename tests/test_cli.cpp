@@ -168,3 +168,35 @@ TEST(Cli, ProblemErrorsExitTwo) {
 
 }  // namespace
 }  // namespace nspg
+
+namespace nspg {
+namespace {
+
+TEST(Cli, GenerateFindsAFeasiblePostureAndRepeats) {
+  const std::string args =
+      "generate " + example("centauro_corridor.yaml") + " --json --max-iterations 3000 --timeout 0";
+  const CliRun a = run(args), b = run(args);
+  ASSERT_EQ(a.status, 0) << a.out;
+  const auto j = nlohmann::json::parse(a.out);
+  EXPECT_TRUE(j["success"].get<bool>()) << j["message"];
+  EXPECT_TRUE(j["check"]["feasible"].get<bool>());
+  EXPECT_TRUE(j["check"]["collisions"].empty());
+  EXPECT_EQ(j["wrenches"].size(), 4u);
+  EXPECT_GT(j["iterations"].get<int>(), 0);
+  EXPECT_GT(j["failures"]["collision"].get<int>(), 0);
+  EXPECT_EQ(j["q"], nlohmann::json::parse(b.out)["q"]);  // same seed and budget: same posture
+}
+
+TEST(Cli, CheckListsTheCollidingPairs) {
+  const CliRun r = run("check " + example("centauro_corridor.yaml") + " --json");
+  ASSERT_EQ(r.status, 0) << r.out;
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_FALSE(j["collision_free"].get<bool>());
+  EXPECT_FALSE(j["feasible"].get<bool>());
+  bool hand_on_wall = false;
+  for (const auto& p : j["collisions"]) hand_on_wall |= p[1] == "wall_left";
+  EXPECT_TRUE(hand_on_wall) << j["collisions"].dump();
+}
+
+}  // namespace
+}  // namespace nspg

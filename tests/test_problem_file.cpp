@@ -104,7 +104,10 @@ TEST(ProblemFile, MalformedFilesNameFileLineAndKey) {
        "friction: 0.7}\n  - {frame: contact_2",
        "friction: 0.7, half_size: [1, 1]}\n  - {frame: contact_2",
        {"stance[0].half_size", "only a surface"}},
-      {"stance not a list", "", "robot: centauro\nq: homing_balanced\nstance: 3\n", {":3", "'stance'", "expected a list"}},
+      {"stance not a list",
+       "",
+       "robot: centauro\nq: homing_balanced\nstance: 3\n",
+       {":3", "'stance'", "expected a list"}},
       {"yaml syntax", "q: homing_balanced", "q: [homing", {"YAML syntax error"}},
   };
   for (const auto& c : cases) {

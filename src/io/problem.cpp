@@ -50,7 +50,7 @@ ProblemFile readProblemFile(const std::string& path) {
   p.path = fs::absolute(path).lexically_normal().string();
   std::string file;
   const yaml::Field root = yaml::loadFile(p.path, &file);
-  root.requireMap({"robot", "q", "stance"});
+  root.requireMap({"robot", "q", "stance", "environment", "parameters"});
   p.robot = yaml::readRobot(root.child("robot"));
   const yaml::Field q = root.child("q");
   if (!q.node.IsDefined()) q.fail("missing (an SRDF posture name, or a list of nq numbers)");
@@ -60,7 +60,22 @@ ProblemFile readProblemFile(const std::string& path) {
   else
     p.q_values = q.vector();
   p.stance = yaml::readStance(root.child("stance"), &p.contact_lines);
+  const std::string dir = fs::path(p.path).parent_path().string();
+  if (root.has("environment")) p.obstacles = yaml::readEnvironment(root.child("environment"), dir);
+  if (root.has("parameters")) yaml::readParameters(root.child("parameters"), p.parameters);
   return p;
+}
+
+Environment problemEnvironment(const ProblemFile& p) {
+  Environment env;
+  for (const auto& o : p.obstacles) {
+    try {
+      env.add(o);
+    } catch (const Error& e) {
+      throw Error(p.path + ": key 'environment', obstacle '" + o.name + "': " + e.what());
+    }
+  }
+  return env;
 }
 
 Eigen::VectorXd problemConfiguration(const ProblemFile& p, const RobotModel& robot) {

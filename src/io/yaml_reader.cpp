@@ -131,6 +131,115 @@ Field loadFile(const std::string& path, std::string* storage) {
   return {storage, root, ""};
 }
 
+namespace {
+
+std::string pathFrom(const std::string& base_dir, const std::string& p) {
+  const std::filesystem::path path(p);
+  return path.is_absolute() ? p
+                            : (std::filesystem::path(base_dir) / path).lexically_normal().string();
+}
+
+Eigen::Isometry3d readPose(const Field& f) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  if (f.has("position")) T.translation() = f.child("position").vector(3);
+  if (f.has("quaternion")) T.linear() = f.child("quaternion").quaternion().toRotationMatrix();
+  return T;
+}
+
+}  // namespace
+
+Obstacle readObstacle(const Field& f, const std::string& base_dir) {
+  if (!f.node.IsDefined() || !f.node.IsMap()) f.fail("expected an obstacle mapping");
+  Obstacle o;
+  o.name = f.child("name").string();
+  const Field type = f.child("type");
+  const std::string t = type.string();
+  if (t == "box") {
+    f.requireMap({"name", "type", "position", "quaternion", "size"});
+    o.type = ObstacleType::Box;
+    const Field size = f.child("size");
+    o.size = size.vector(3);
+    if (!(o.size.minCoeff() > 0)) size.fail("a box's size (full edge lengths) must be > 0");
+  } else if (t == "halfspace") {
+    f.requireMap({"name", "type", "position", "quaternion"});
+    o.type = ObstacleType::HalfSpace;
+  } else if (t == "mesh") {
+    f.requireMap({"name", "type", "position", "quaternion", "file", "scale"});
+    o.type = ObstacleType::Mesh;
+    o.file = pathFrom(base_dir, f.child("file").string());
+    if (f.has("scale")) o.scale = f.child("scale").vector(3);
+  } else if (t == "point_cloud") {
+    f.requireMap({"name", "type", "position", "quaternion", "file", "resolution"});
+    o.type = ObstacleType::PointCloud;
+    o.file = pathFrom(base_dir, f.child("file").string());
+    o.resolution = f.child("resolution").positiveNumber();
+  } else {
+    type.fail("'" + t + "' is not an obstacle type (box, halfspace, mesh, point_cloud)");
+  }
+  o.pose = readPose(f);
+  if ((o.type == ObstacleType::Mesh || o.type == ObstacleType::PointCloud) &&
+      !std::filesystem::is_regular_file(o.file))
+    f.child("file").fail("file '" + o.file + "' not found");
+  return o;
+}
+
+std::vector<Obstacle> readEnvironment(const Field& f, const std::string& base_dir) {
+  f.requireSequence();
+  std::vector<Obstacle> out;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    out.push_back(readObstacle(f.at(i), base_dir));
+    for (std::size_t j = 0; j + 1 < out.size(); ++j)
+      if (out[j].name == out.back().name)
+        f.at(i).child("name").fail("obstacle name '" + out.back().name + "' used twice");
+  }
+  return out;
+}
+
+void readParameters(const Field& f, NSPGParameters& p) {
+  f.requireMap({"dt", "reset_every", "timeout", "max_iterations", "base_velocity_bound", "seed",
+                "ik_backend", "statics_backend", "eps_ik_position", "eps_ik_orientation",
+                "eps_cs_force", "eps_cs_moment", "touch_tolerance", "ik_max_iterations"});
+  if (f.has("dt")) p.dt = f.child("dt").positiveNumber();
+  if (f.has("reset_every")) {
+    p.reset_every = f.child("reset_every").integer();
+    if (p.reset_every < 1) f.child("reset_every").fail("must be >= 1");
+  }
+  if (f.has("timeout")) p.timeout = f.child("timeout").number();
+  if (f.has("max_iterations")) p.max_iterations = f.child("max_iterations").integer();
+  if (f.has("base_velocity_bound")) {
+    const Field b = f.child("base_velocity_bound");
+    p.base_velocity_bound = b.vector(3);
+    if (p.base_velocity_bound.minCoeff() < 0) b.fail("bounds must be >= 0");
+  }
+  if (f.has("seed")) {
+    const int s = f.child("seed").integer();
+    if (s < 0) f.child("seed").fail("must be >= 0");
+    p.seed = static_cast<std::uint64_t>(s);
+  }
+  auto backend = [&](const char* key) {
+    const Field b = f.child(key);
+    try {
+      return qpBackendFromString(b.string());
+    } catch (const Error& e) {
+      b.fail(e.what());
+    }
+  };
+  if (f.has("ik_backend")) p.ik.backend = backend("ik_backend");
+  if (f.has("statics_backend")) p.check.statics.backend = backend("statics_backend");
+  if (f.has("eps_ik_position")) p.check.eps_position = f.child("eps_ik_position").positiveNumber();
+  if (f.has("eps_ik_orientation"))
+    p.check.eps_orientation = f.child("eps_ik_orientation").positiveNumber();
+  if (f.has("eps_cs_force")) p.check.statics.eps_force = f.child("eps_cs_force").positiveNumber();
+  if (f.has("eps_cs_moment"))
+    p.check.statics.eps_moment = f.child("eps_cs_moment").positiveNumber();
+  if (f.has("touch_tolerance"))
+    p.check.collision.touch_tolerance = f.child("touch_tolerance").positiveNumber();
+  if (f.has("ik_max_iterations")) {
+    p.ik.max_iterations = f.child("ik_max_iterations").integer();
+    if (p.ik.max_iterations < 1) f.child("ik_max_iterations").fail("must be >= 1");
+  }
+}
+
 Contact readContact(const Field& f) {
   f.requireMap({"frame", "type", "position", "quaternion", "friction", "half_size",
                 "min_normal_force", "max_normal_force"});

@@ -8,7 +8,9 @@
 #include <string>
 #include <vector>
 
+#include "nspg/collision/environment.hpp"
 #include "nspg/contact.hpp"
+#include "nspg/posture_generator.hpp"
 #include "nspg/stance.hpp"
 
 namespace nspg::yaml {
@@ -40,6 +42,12 @@ struct Field {
 
 /// Loads a YAML file; throws nspg::Error naming the file (and the line of a syntax error).
 Field loadFile(const std::string& path, std::string* storage);
+
+/// One obstacle of an `environment` list; files relative to `base_dir`.
+Obstacle readObstacle(const Field& f, const std::string& base_dir);
+std::vector<Obstacle> readEnvironment(const Field& f, const std::string& base_dir);
+/// The `parameters` mapping onto `p` (keys absent keep their values).
+void readParameters(const Field& f, NSPGParameters& p);
 
 /// One contact of a stance (the problem and scenario format).
 Contact readContact(const Field& f);

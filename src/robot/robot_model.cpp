@@ -78,8 +78,10 @@ void replaceMeshesByConvexHulls(RobotModel::Impl& r) {
     if (bvh->num_vertices < 4)
       throw Error(r.urdf + ": collision mesh '" + go.meshPath + "' of link '" +
                   r.model.frames[go.parentFrame].name + "' has fewer than 4 vertices");
-    // qhull "Qt" (triangulated) first; a hull with a vertex of more than 255 neighbours
-    // (Coal's limit) is retried with "Qx" (exact pre-merges, merged facets).
+    // Exact hulls: qhull "Qt" (triangulated); a hull with a vertex of more than the 255
+    // neighbours Coal can store is retried with "Qx" (exact pre-merges, merged facets).
+    // Merged approximations ("C-0.001") were measured 4 mm inside the exact hull and broke
+    // Coal's support hill-climbing: speed comes from the checker's broad phase instead.
     std::string failure;
     for (const char* options : {"Qt", "Qx"}) {
       try {

@@ -20,7 +20,7 @@ namespace fs = std::filesystem;
 namespace nspg {
 namespace {
 
-constexpr const char* kCacheHeader = "nspg-self-collision-matrix 1";
+constexpr const char* kCacheHeader = "nspg-self-collision-matrix 2 (exact hulls)";
 
 bool adjacent(const RobotModel::Impl& r, int la, int lb) {
   const int ja = r.link_joint[la], jb = r.link_joint[lb];

@@ -45,13 +45,38 @@ struct CollisionReport {
 };
 
 struct LinkObstacleDistance {
-  int link = -1;              ///< index in RobotModel::collisionLinks()
-  int obstacle = -1;          ///< index in Environment::obstacles()
-  double distance = 0.0;      ///< m, negative when penetrating
-  Eigen::Vector3d on_link;    ///< closest points, world frame
+  int link = -1;            ///< index in RobotModel::collisionLinks()
+  int obstacle = -1;        ///< index in Environment::obstacles()
+  double distance = 0.0;    ///< m, negative when penetrating
+  Eigen::Vector3d on_link;  ///< closest points, world frame
   Eigen::Vector3d on_obstacle;
 };
 
+/// Work counters of a CollisionChecker, for benchmarks and tuning.
+struct CollisionStats {
+  std::size_t checks = 0;              ///< isFree calls
+  std::size_t self_narrow = 0;         ///< self pairs that reached the narrow phase (GJK)
+  std::size_t environment_narrow = 0;  ///< link × obstacle (or octree cell) narrow-phase tests
+  std::size_t octree_nodes = 0;        ///< octree nodes visited (point clouds)
+  std::size_t touch_tests = 0;         ///< link-touches-contact tests (exemption)
+  std::size_t stance_updates = 0;      ///< per-stance precomputations (cache misses)
+};
+
+/// Broad phase: bounding spheres, then oriented boxes (each geometry's local AABB, placed).
+/// Narrow phase: an allocation-free boolean GJK on the convex hulls, boxes, cylinders,
+/// spheres and capsules (it stops at the first separating plane), half-spaces exactly by the
+/// support point along the normal; meshes and other shapes go to Coal's narrow phase (which
+/// allocates inside Coal 3.0.3). The hulls are the exact hulls of the model's hull vertices
+/// (rebuilt once per model with qhull "Qt"), so that support points found by hill climbing
+/// are exact. Point clouds: the octree is entered from a grid of its ~0.25 m nodes under the
+/// link's box and traversed down to the occupied cells the link's box reaches; each is a box
+/// tested with GJK. Contact exemption as above: the touching tests run only for a pair that
+/// collides; for a point cloud, a cell (or a whole node) is skipped when all of its points
+/// lie within the link's bounding radius of a contact point both touch. The per-stance work
+/// (which obstacles touch which contact) is cached, keyed by the contact positions.
+///
+/// The checker keeps references to the robot and the environment: both must outlive it.
+/// Not thread-safe (one checker per thread).
 class CollisionChecker {
  public:
   CollisionChecker(const RobotModel& robot, const Environment& environment,
@@ -59,12 +84,19 @@ class CollisionChecker {
   ~CollisionChecker();
 
   /// Is q free of collisions, the stance's contact points exempt as above? Stops at the first
-  /// collision when `report` is null; otherwise fills it with every colliding pair and chain.
-  /// No allocation when `report` is null.
+  /// collision when `report` is null; otherwise fills it with every colliding pair (self
+  /// pairs once per link pair, link × obstacle pairs once each) and chain. No allocation when
+  /// `report` is null, once a stance with as many contacts has been seen (mesh obstacles
+  /// excepted: Coal allocates). Throws nspg::Error for a q of the wrong size or non-finite.
   bool isFree(const Eigen::VectorXd& q, const Stance& stance, CollisionReport* report = nullptr);
 
   /// Distances between every collision link and every obstacle closer than `max_distance`
-  /// at q (the exempt pairs left out), for collision-avoidance constraints.
+  /// at q (the exempt pairs left out), for collision-avoidance constraints. One entry per
+  /// (link, obstacle) pair: the smallest over the link's geometries. Signed (negative when
+  /// penetrating) for boxes, half-spaces and clouds; for a mesh, the distance to its
+  /// triangles. For a point cloud, the distance to the nearest occupied cell (a box of the
+  /// octree's resolution) that is not exempt, found by a best-first search of the octree
+  /// pruned at the best distance so far (at most `max_distance`).
   const std::vector<LinkObstacleDistance>& distances(const Eigen::VectorXd& q, const Stance& stance,
                                                      double max_distance);
 
@@ -72,8 +104,16 @@ class CollisionChecker {
   const RobotModel& robot() const;
   const Environment& environment() const;
 
-  /// The chain a link belongs to (index in robot.chains()), -1 for none.
+  /// The chain a link belongs to (index in robot.chains()), -1 for none. `link` indexes
+  /// RobotModel::collisionLinks(); the first chain is returned when several hold the link.
   int chainOfLink(int link) const;
+
+  /// The link's bounding radius: the radius of a sphere holding all of its collision
+  /// geometry, centred on it (the exemption radius for point clouds), m.
+  double linkBoundingRadius(int link) const;
+
+  const CollisionStats& stats() const;
+  void resetStats();
 
  private:
   struct Impl;

@@ -19,15 +19,18 @@ struct Obstacle {
   /// World pose of the obstacle's frame (box: its centre; half-space: a point on its plane,
   /// z axis = outward normal, the solid is z ≤ 0 in that frame; mesh / cloud: the file's frame).
   Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
-  Eigen::Vector3d size = Eigen::Vector3d::Zero();    ///< box: full edge lengths, m
-  std::string file;                                  ///< mesh or point cloud file (absolute)
-  Eigen::Vector3d scale = Eigen::Vector3d::Ones();   ///< mesh scale
-  double resolution = 0.0;                           ///< point cloud: octree leaf size, m
+  Eigen::Vector3d size = Eigen::Vector3d::Zero();   ///< box: full edge lengths, m
+  std::string file;                                 ///< mesh or point cloud file (absolute)
+  Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< mesh scale
+  double resolution = 0.0;                          ///< point cloud: octree leaf size, m
 };
 
 /// Owns the obstacles and their collision geometry (Coal shapes, BVHs, octrees). Loading a
 /// file that can't be read, or is malformed, throws nspg::Error naming the file and what is
-/// wrong with it.
+/// wrong with it. A point cloud becomes, in world coordinates, a coal::OcTree (an octomap
+/// tree with one occupied leaf per cell of `resolution` holding a point, never pruned), a
+/// flat copy of that tree for fast traversal, and its points grouped by cell (for the
+/// contact exemption). Meshes are kept exact (a BVH of their triangles, not a hull).
 class Environment {
  public:
   Environment();
@@ -40,7 +43,8 @@ class Environment {
 
   const std::vector<Obstacle>& obstacles() const;
   int size() const;
-  /// Number of points of a point-cloud obstacle as read from its file.
+  /// Number of points of a point-cloud obstacle as read from its file (NaN points skipped);
+  /// 0 for other obstacles. Throws nspg::Error for an index out of range.
   std::size_t numPoints(int obstacle) const;
 
   struct Impl;
@@ -50,9 +54,13 @@ class Environment {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Reads a point cloud: PLY (ascii, binary little/big endian; x y z float or double vertex
-/// properties), PCD (ascii and binary; x y z fields) or XYZ text (three numbers a line, '#'
-/// comments). Throws nspg::Error naming the file and the problem (line for text formats).
+/// Reads a point cloud, by extension: .ply (ascii, binary little / big endian; x y z float
+/// or double vertex properties, other properties and elements skipped by their types), .pcd
+/// (v0.7, DATA ascii or binary; x y z fields float32 or float64, other fields skipped;
+/// binary_compressed is refused) or .xyz / .txt / .pts (x y z text: the first three numbers
+/// of a line, separated by spaces, tabs or commas; '#' starts a comment; blank lines skipped).
+/// Points with a NaN coordinate are skipped (PCD marks invalid returns so); an infinite one
+/// is an error. Throws nspg::Error naming the file and the problem (and the line, for text).
 std::vector<Eigen::Vector3d> readPointCloud(const std::string& path);
 
 const char* toString(ObstacleType type);

@@ -40,7 +40,8 @@ struct IKOptions {
   double step_tolerance = 1e-5;   ///< postural task settled when ‖Δ‖∞ below it
   int max_iterations = 100;
   double regularization = 1e-10;  ///< ε of level 1 (damping of J Jᵀ)
-  QpBackend backend = QpBackend::Eiquadprog;  ///< fastest on bound-active steps (docs/benchmarks.md)
+  QpBackend backend =
+      QpBackend::Eiquadprog;  ///< fastest on bound-active steps (docs/benchmarks.md)
 };
 
 struct ContactResidual {

@@ -7,6 +7,8 @@
 #include <Eigen/Core>
 #include <string>
 
+#include "nspg/collision/environment.hpp"
+#include "nspg/posture_generator.hpp"
 #include "nspg/robot_model.hpp"
 #include "nspg/stance.hpp"
 
@@ -21,10 +23,17 @@ struct ProblemFile {
   int q_line = 0;
   Stance stance;
   std::vector<int> contact_lines;  ///< line of each contact, for messages
+  /// `environment`: the obstacles (files absolute); empty when the key is absent.
+  std::vector<Obstacle> obstacles;
+  /// `parameters`: NSPG parameters (defaults for the keys absent).
+  NSPGParameters parameters;
 };
 
 /// Reads and checks the file's syntax and types; throws nspg::Error "FILE:LINE: key '...': ...".
 ProblemFile readProblemFile(const std::string& path);
+
+/// The obstacles of a problem, with their geometry built (files read now).
+Environment problemEnvironment(const ProblemFile& problem);
 
 /// The file's configuration for a loaded robot (a posture name or nq numbers; a unit
 /// quaternion); throws nspg::Error naming the file, the line and `q`.

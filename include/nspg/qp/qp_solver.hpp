@@ -34,14 +34,11 @@ class QpSolver {
 
   /// Solves the QP; `x` (size n) receives the solution. H must be symmetric positive
   /// (semi-)definite; A is m x n. Returns the status; x is meaningful only when Solved.
-  virtual QpStatus solve(const Eigen::Ref<const Eigen::MatrixXd>& H,
-                         const Eigen::Ref<const Eigen::VectorXd>& g,
-                         const Eigen::Ref<const Eigen::MatrixXd>& A,
-                         const Eigen::Ref<const Eigen::VectorXd>& lbA,
-                         const Eigen::Ref<const Eigen::VectorXd>& ubA,
-                         const Eigen::Ref<const Eigen::VectorXd>& lb,
-                         const Eigen::Ref<const Eigen::VectorXd>& ub,
-                         Eigen::Ref<Eigen::VectorXd> x) = 0;
+  virtual QpStatus solve(
+      const Eigen::Ref<const Eigen::MatrixXd>& H, const Eigen::Ref<const Eigen::VectorXd>& g,
+      const Eigen::Ref<const Eigen::MatrixXd>& A, const Eigen::Ref<const Eigen::VectorXd>& lbA,
+      const Eigen::Ref<const Eigen::VectorXd>& ubA, const Eigen::Ref<const Eigen::VectorXd>& lb,
+      const Eigen::Ref<const Eigen::VectorXd>& ub, Eigen::Ref<Eigen::VectorXd> x) = 0;
 
   /// Forgets the warm start (the next solve is cold).
   virtual void reset() = 0;

@@ -1,0 +1,103 @@
+// NSPG iterations per second: CENTAURO on its wheels in a corridor of boxes 0.7 m wide (the
+// paper's §6.2 scene), the wheels drawn in so the nominal posture touches a wall, and the same
+// robot caged (every candidate collides: the loop runs its whole budget).
+
+#include <benchmark/benchmark.h>
+
+#include "nspg/posture_generator.hpp"
+#include "nspg/robot_catalog.hpp"
+
+namespace {
+
+const nspg::RobotModel& centauro() {
+  static const nspg::RobotModel m(nspg::robotSource("centauro"));
+  return m;
+}
+
+Eigen::VectorXd onFloor() {
+  Eigen::VectorXd q = centauro().referencePosture("homing_balanced");
+  q[2] = 0.780628;
+  return q;
+}
+
+nspg::Stance wheels(double y_scale) {
+  const auto& m = centauro();
+  nspg::RobotData d(m);
+  const Eigen::VectorXd q = onFloor();
+  nspg::forwardKinematics(m, d, q);
+  nspg::Stance s;
+  for (int i = 1; i <= 4; ++i) {
+    nspg::Contact c;
+    c.frame = "contact_" + std::to_string(i);
+    c.position = nspg::framePlacement(m, d, m.frameId(c.frame)).translation();
+    c.position.y() *= y_scale;
+    c.position.z() = 0;
+    c.friction = 0.7;
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+nspg::Obstacle box(const std::string& name, const Eigen::Vector3d& c, const Eigen::Vector3d& size) {
+  nspg::Obstacle o;
+  o.name = name;
+  o.pose.translation() = c;
+  o.size = size;
+  return o;
+}
+
+nspg::Environment corridor() {
+  nspg::Environment env;
+  nspg::Obstacle floor;
+  floor.name = "floor";
+  floor.type = nspg::ObstacleType::HalfSpace;
+  env.add(floor);
+  env.add(box("wall_left", {0.1, 0.45, 0.9}, {3.0, 0.2, 1.8}));
+  env.add(box("wall_right", {0.1, -0.45, 0.9}, {3.0, 0.2, 1.8}));
+  return env;
+}
+
+/// Whole NSPG calls in the corridor (seed varies per call): t̄ and iterations per second.
+void BM_NSPGCorridor(benchmark::State& state) {
+  const auto env = corridor();
+  const auto s = wheels(0.62);
+  const Eigen::VectorXd q = onFloor();
+  nspg::NSPGParameters p;
+  p.timeout = 0.5;
+  nspg::PostureGenerator nspg(centauro(), &env, p);
+  long iterations = 0, ok = 0, calls = 0;
+  for (auto _ : state) {
+    nspg.parameters().seed = static_cast<std::uint64_t>(calls);
+    const auto r = nspg.generate(s, q);
+    iterations += r.iterations;
+    ok += r.success;
+    ++calls;
+  }
+  state.counters["iterations/call"] = static_cast<double>(iterations) / calls;
+  state.counters["success"] = static_cast<double>(ok) / calls;
+  state.counters["iterations/s"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate);
+}
+
+/// A fixed budget of iterations on a caged robot: the cost of one NSPG iteration.
+void BM_NSPGIterationCaged(benchmark::State& state) {
+  nspg::Environment env;
+  env.add(box("cage", {0.1, 0.0, 0.6}, {2.0, 2.0, 1.6}));
+  nspg::NSPGParameters p;
+  p.timeout = 0;
+  p.max_iterations = 200;
+  nspg::PostureGenerator nspg(centauro(), &env, p);
+  const auto s = wheels(1.0);
+  const Eigen::VectorXd q = onFloor();
+  long iterations = 0;
+  for (auto _ : state) iterations += nspg.generate(s, q).iterations;
+  state.counters["iterations/s"] =
+      benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate);
+}
+
+BENCHMARK(BM_NSPGCorridor)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NSPGIterationCaged)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+
+BENCHMARK_MAIN();

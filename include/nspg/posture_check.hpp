@@ -1,0 +1,46 @@
+#pragma once
+/// \file posture_check.hpp
+/// Every check a posture must pass, computed afresh: contacts met (ε_IK), joint limits,
+/// quasi-static stability on the stability stance (centroidal statics), collision-free.
+/// PostureGenerator runs it on a candidate before it reports a success, and `nspg check`
+/// prints it.
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+#include "nspg/collision/collision_checker.hpp"
+#include "nspg/ik/hierarchical_ik.hpp"
+#include "nspg/statics/centroidal_statics.hpp"
+
+namespace nspg {
+
+struct PostureCheck {
+  bool feasible = false;  ///< all of the below
+  bool contacts_met = false;
+  std::vector<ContactResidual> contacts;
+  double worst_position = 0, worst_orientation = 0;
+  bool joint_limits_ok = false;
+  double joint_limit_margin = 0;
+  std::string worst_joint;
+  Eigen::Vector3d com = Eigen::Vector3d::Zero();
+  StaticsResult statics;  ///< on the stability stance
+  bool collision_free = false;
+  CollisionReport collisions;
+  std::string reasons;  ///< why not feasible, one clause per failed check
+};
+
+struct PostureCheckOptions {
+  double eps_position = 1e-5;     ///< ε_IK, m
+  double eps_orientation = 1e-4;  ///< ε_IK, rad
+  StaticsOptions statics;
+  CollisionOptions collision;
+};
+
+/// Checks q against `stance` (contacts) and `stability_stance` (statics; pass `stance` when
+/// they are the same). With `environment` null only self-collisions are checked.
+PostureCheck checkPosture(const RobotModel& robot, const Environment* environment,
+                          const Stance& stance, const Stance& stability_stance,
+                          const Eigen::VectorXd& q, const PostureCheckOptions& options = {});
+
+}  // namespace nspg

@@ -1,0 +1,391 @@
+// Point-cloud files (PLY ascii / binary little and big endian, PCD ascii / binary, XYZ), their
+// error messages, and the obstacles of an Environment.
+
+#include <algorithm>
+#include <cmath>
+#include <cstring>
+#include <functional>
+#include <limits>
+#include <random>
+
+#include "collision/environment_impl.hpp"
+#include "nspg/collision/environment.hpp"
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+const std::vector<Eigen::Vector3d> kPoints = {
+    {0.5, -1.25, 2.0}, {-3.0, 0.125, 1e-3}, {1e3, -2e-4, -7.5}, {0.0, 0.0, 0.0}};
+
+void expectPoints(const std::vector<Eigen::Vector3d>& got, const std::vector<Eigen::Vector3d>& want,
+                  double tol) {
+  ASSERT_EQ(got.size(), want.size());
+  for (std::size_t i = 0; i < want.size(); ++i)
+    EXPECT_LE((got[i] - want[i]).cwiseAbs().maxCoeff(), tol * (1 + want[i].norm()))
+        << "point " << i << ": " << got[i].transpose() << " vs " << want[i].transpose();
+}
+
+/// Bytes of binary files, in a chosen byte order.
+class Bytes {
+ public:
+  explicit Bytes(bool little) : little_(little) {}
+  template <class T>
+  Bytes& put(T v) {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &v, sizeof(T));
+    const std::uint16_t one = 1;
+    unsigned char host_little;
+    std::memcpy(&host_little, &one, 1);
+    if (static_cast<bool>(host_little) != little_) std::reverse(b, b + sizeof(T));
+    data_.append(reinterpret_cast<const char*>(b), sizeof(T));
+    return *this;
+  }
+  const std::string& str() const { return data_; }
+
+ private:
+  bool little_;
+  std::string data_;
+};
+
+TEST(PointCloudFiles, PlyAscii) {
+  test::TempDir dir;
+  std::string text =
+      "ply\nformat ascii 1.0\ncomment made by hand\nelement vertex 4\n"
+      "property float x\nproperty float y\nproperty float z\nproperty uchar red\n"
+      "property list uchar int extra\nproperty double confidence\n"
+      "element face 1\nproperty list uchar int vertex_indices\nend_header\n";
+  for (const auto& p : kPoints)
+    text += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) +
+            " 255 2 7 8 0.5\n";
+  text += "3 0 1 2\n";
+  expectPoints(readPointCloud(dir.write("c.ply", text)), kPoints, 1e-6);
+}
+
+/// A binary PLY: an element before the vertices (to skip), vertices with x y z of `type`
+/// between other properties and a list, then faces.
+std::string binaryPly(bool little, bool dbl) {
+  const char* t = dbl ? "double" : "float";
+  std::string header = std::string("ply\nformat ") +
+                       (little ? "binary_little_endian" : "binary_big_endian") +
+                       " 1.0\nelement camera 2\nproperty short id\nproperty list uchar float k\n"
+                       "element vertex 4\nproperty uchar flag\nproperty " +
+                       t + " x\nproperty " + t + " y\nproperty int16 label\nproperty " + t +
+                       " z\nproperty list uint16 uint8 tags\nelement face 1\n"
+                       "property list uchar int vertex_indices\nend_header\n";
+  Bytes b(little);
+  b.put<std::int16_t>(1).put<std::uint8_t>(2).put<float>(0.5f).put<float>(1.5f);
+  b.put<std::int16_t>(2).put<std::uint8_t>(0);
+  for (const auto& p : kPoints) {
+    b.put<std::uint8_t>(9);
+    if (dbl)
+      b.put<double>(p.x()).put<double>(p.y());
+    else
+      b.put<float>(static_cast<float>(p.x())).put<float>(static_cast<float>(p.y()));
+    b.put<std::int16_t>(-3);
+    if (dbl)
+      b.put<double>(p.z());
+    else
+      b.put<float>(static_cast<float>(p.z()));
+    b.put<std::uint16_t>(3).put<std::uint8_t>(1).put<std::uint8_t>(2).put<std::uint8_t>(3);
+  }
+  b.put<std::uint8_t>(3).put<std::int32_t>(0).put<std::int32_t>(1).put<std::int32_t>(2);
+  return header + b.str();
+}
+
+TEST(PointCloudFiles, PlyBinaryLittleEndianFloat) {
+  test::TempDir dir;
+  expectPoints(readPointCloud(dir.write("c.ply", binaryPly(true, false))), kPoints, 1e-6);
+}
+
+TEST(PointCloudFiles, PlyBinaryBigEndianDouble) {
+  test::TempDir dir;
+  expectPoints(readPointCloud(dir.write("c.ply", binaryPly(false, true))), kPoints, 1e-15);
+}
+
+TEST(PointCloudFiles, PlyBinaryBigEndianFloat) {
+  test::TempDir dir;
+  expectPoints(readPointCloud(dir.write("c.PLY", binaryPly(false, false))), kPoints, 1e-6);
+}
+
+TEST(PointCloudFiles, PcdAsciiSkipsNaNPoints) {
+  test::TempDir dir;
+  std::string text =
+      "# .PCD v0.7 - Point Cloud Data file format\nVERSION 0.7\nFIELDS x y z rgb\n"
+      "SIZE 4 4 4 4\nTYPE F F F U\nCOUNT 1 1 1 1\nWIDTH 5\nHEIGHT 1\n"
+      "VIEWPOINT 0 0 0 1 0 0 0\nPOINTS 5\nDATA ascii\n";
+  for (std::size_t i = 0; i < kPoints.size(); ++i) {
+    const auto& p = kPoints[i];
+    text += std::to_string(p.x()) + " " + std::to_string(p.y()) + " " + std::to_string(p.z()) +
+            " 4808000\n";
+    if (i == 1) text += "nan nan nan 0\n";  // an invalid return
+  }
+  expectPoints(readPointCloud(dir.write("c.pcd", text)), kPoints, 1e-6);
+}
+
+TEST(PointCloudFiles, PcdBinaryMixedFieldSizes) {
+  test::TempDir dir;
+  // x y z as float64, between a float32 intensity (COUNT 2) and a uint16 ring.
+  const std::string header =
+      "VERSION .7\nFIELDS intensity x y z ring\nSIZE 4 8 8 8 2\nTYPE F F F F U\n"
+      "COUNT 2 1 1 1 1\nWIDTH 2\nHEIGHT 3\nPOINTS 6\nDATA binary\n";
+  Bytes b(true);
+  std::vector<Eigen::Vector3d> want;
+  for (int i = 0; i < 6; ++i) {
+    const Eigen::Vector3d p =
+        i < 4 ? kPoints[static_cast<std::size_t>(i)] : Eigen::Vector3d(0.25 * i, -0.5 * i, 0.125);
+    const bool invalid = i == 2;
+    b.put<float>(1.f).put<float>(2.f);
+    b.put<double>(invalid ? std::numeric_limits<double>::quiet_NaN() : p.x());
+    b.put<double>(p.y()).put<double>(p.z()).put<std::uint16_t>(7);
+    if (!invalid) want.push_back(p);
+  }
+  expectPoints(readPointCloud(dir.write("c.pcd", header + b.str())), want, 1e-15);
+}
+
+TEST(PointCloudFiles, PcdBinaryFloat32) {
+  test::TempDir dir;
+  const std::string header =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 4\nHEIGHT 1\nPOINTS 4\nDATA binary\n";
+  Bytes b(true);
+  for (const auto& p : kPoints)
+    b.put<float>(static_cast<float>(p.x()))
+        .put<float>(static_cast<float>(p.y()))
+        .put<float>(static_cast<float>(p.z()));
+  expectPoints(readPointCloud(dir.write("c.pcd", header + b.str())), kPoints, 1e-6);
+}
+
+TEST(PointCloudFiles, XyzWithCommentsBlankLinesAndExtraColumns) {
+  test::TempDir dir;
+  std::string text = "# x y z r g b\n\n";
+  for (const auto& p : kPoints)
+    text += "  " + std::to_string(p.x()) + "\t" + std::to_string(p.y()) + " " +
+            std::to_string(p.z()) + " 10 20 30  # a point\n\n";
+  text += "1.5,2.5,3.5\n";  // comma separated
+  auto want = kPoints;
+  want.emplace_back(1.5, 2.5, 3.5);
+  expectPoints(readPointCloud(dir.write("c.xyz", text)), want, 1e-6);
+}
+
+TEST(PointCloudFiles, ErrorsNameTheFileAndTheProblem) {
+  test::TempDir dir;
+  auto fails = [&](const std::string& name, const std::string& content,
+                   std::initializer_list<std::string> parts) {
+    const std::string path = dir.write(name, content);
+    std::vector<std::string> all(parts);
+    all.push_back(path);
+    try {
+      readPointCloud(path);
+      ADD_FAILURE() << name << ": nothing thrown";
+    } catch (const Error& e) {
+      const std::string msg = e.what();
+      for (const auto& p : all)
+        EXPECT_NE(msg.find(p), std::string::npos) << name << ": message lacks '" << p << "':\n"
+                                                  << msg;
+    }
+  };
+  const std::string ply_head = "ply\nformat ascii 1.0\nelement vertex 2\n";
+  const std::string xyz_props = "property float x\nproperty float y\nproperty float z\n";
+  fails("a.ply", "plyx\n", {"not a PLY file"});
+  fails("b.ply", ply_head + xyz_props, {"end_header"});
+  fails("c.ply", "ply\nelement vertex 1\n" + xyz_props + "end_header\n1 2 3\n", {"format"});
+  fails("d.ply", "ply\nformat binary_middle_endian 1.0\nend_header\n", {"binary_middle_endian"});
+  fails("e.ply", "ply\nformat ascii 1.0\nelement face 0\nend_header\n", {"no 'vertex' element"});
+  fails("f.ply", ply_head + "property int x\nproperty float y\nproperty float z\nend_header\n",
+        {"'x'", "float or double"});
+  fails("g.ply", ply_head + "property float x\nproperty float y\nend_header\n", {"x, y or z"});
+  fails("h.ply", ply_head + xyz_props + "end_header\n1 2 3\n1 two 3\n", {":9:", "'two'"});
+  fails("i.ply", ply_head + xyz_props + "end_header\n1 2 3\n", {"truncated", "2 vertices"});
+  fails("j.ply", ply_head + "property float128 x\n", {":4:", "unknown property type 'float128'"});
+  fails("k.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 2\n" + xyz_props + "end_header\n" +
+            std::string(12, '\0'),
+        {"truncated binary data", "vertex 1"});
+  fails("l.ply", ply_head + xyz_props + "end_header\n1 2 3\ninf 2 3\n", {":9:", "infinite"});
+
+  const std::string pcd_head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\n";
+  fails("a.pcd", pcd_head, {"no DATA line"});
+  fails("b.pcd", pcd_head + "DATA binary_compressed\n", {"binary_compressed", "not supported"});
+  fails("c.pcd", pcd_head + "POINTS 3\nDATA ascii\n", {"POINTS 3", "WIDTH x HEIGHT = 2"});
+  fails("d.pcd", pcd_head + "DATA ascii\n1 2 3\n", {"truncated", "POINTS 2"});
+  fails("e.pcd", pcd_head + "DATA ascii\n1 2 3\n1 2\n", {":8:", "expected 3 values, found 2"});
+  fails("f.pcd", pcd_head + "DATA ascii\n1 2 3\n1 2 zz\n", {":8:", "'zz'"});
+  fails("g.pcd", pcd_head + "DATA binary\n" + std::string(20, '\0'),
+        {"truncated binary data", "24 bytes", "has 20"});
+  fails("h.pcd", "FIELDS x y\nSIZE 4 4\nTYPE F F\nWIDTH 1\nDATA ascii\n1 2\n", {"x, y or z"});
+  fails("i.pcd", "FIELDS x y z\nSIZE 4 4\nTYPE F F F\nWIDTH 1\nDATA ascii\n1 2 3\n",
+        {"same number of entries"});
+  fails("j.pcd", "FIELDS x y z\nSIZE 2 4 4\nTYPE I F F\nWIDTH 1\nDATA ascii\n1 2 3\n",
+        {"'x'", "float32 or float64"});
+  fails("k.pcd", "FIELDS x y z\nBOGUS 1\n", {":2:", "unknown PCD header keyword 'BOGUS'"});
+  fails("l.pcd", "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH -1\n", {":4:", "WIDTH"});
+
+  fails("a.xyz", "# header\n1 2 3\n4 5\n", {":3:", "expected three numbers", "found 2"});
+  fails("b.xyz", "1 2 3\n\n1 2 x3\n", {":3:", "'x3' is not a number"});
+  fails("c.xyz", "1 inf 3\n", {":1:", "infinite"});
+  fails("a.obj", "v 1 2 3\n", {"unknown point-cloud extension '.obj'"});
+  test::expectError([&] { readPointCloud(dir.path() + "/missing.xyz"); },
+                    {dir.path() + "/missing.xyz", "cannot open"});
+}
+
+TEST(PointCloudFiles, XyzNaNPointsAreSkipped) {
+  test::TempDir dir;
+  const auto pts = readPointCloud(dir.write("c.xyz", "1 2 3\nnan 0 0\n4 5 6\n"));
+  expectPoints(pts, {{1, 2, 3}, {4, 5, 6}}, 0);
+}
+
+// ---------------------------------------------------------------------------------------
+
+Obstacle box(const std::string& name, const Eigen::Vector3d& size) {
+  Obstacle o;
+  o.name = name;
+  o.type = ObstacleType::Box;
+  o.size = size;
+  return o;
+}
+
+TEST(Environment, ObstacleErrors) {
+  test::TempDir dir;
+  Environment env;
+  env.add(box("wall", {1, 2, 3}));
+  test::expectError([&] { env.add(box("wall", {1, 1, 1})); }, {"'wall'", "already exists"});
+  test::expectError([&] { env.add(box("", {1, 1, 1})); }, {"name is empty"});
+  test::expectError([&] { env.add(box("flat", {1, 0, 1})); }, {"'flat'", "size", "positive"});
+  test::expectError([&] { env.add(box("neg", {1, 1, -2})); }, {"'neg'", "size", "positive"});
+  Obstacle skew = box("skew", {1, 1, 1});
+  skew.pose.linear() << 1, 0.5, 0, 0, 1, 0, 0, 0, 1;
+  test::expectError([&] { env.add(skew); }, {"'skew'", "not a rotation"});
+
+  Obstacle cloud;
+  cloud.name = "cloud";
+  cloud.type = ObstacleType::PointCloud;
+  cloud.file = dir.path() + "/none.xyz";
+  cloud.resolution = 0.02;
+  test::expectError([&] { env.add(cloud); }, {"'cloud'", dir.path() + "/none.xyz", "not found"});
+  cloud.file = dir.write("c.xyz", "0 0 0\n");
+  cloud.resolution = 0;
+  test::expectError([&] { env.add(cloud); }, {"'cloud'", "resolution", "positive"});
+  cloud.resolution = 0.02;
+  cloud.file = dir.write("bad.xyz", "0 0\n");
+  test::expectError([&] { env.add(cloud); }, {dir.path() + "/bad.xyz:1:"});
+  cloud.file = dir.write("empty.xyz", "# nothing\n");
+  test::expectError([&] { env.add(cloud); }, {dir.path() + "/empty.xyz", "no points"});
+  cloud.file = dir.write("far.xyz", "0 0 0\n1e6 0 0\n");
+  test::expectError([&] { env.add(cloud); }, {dir.path() + "/far.xyz", "point 1", "outside"});
+
+  Obstacle mesh;
+  mesh.name = "mesh";
+  mesh.type = ObstacleType::Mesh;
+  mesh.file = dir.path() + "/none.stl";
+  test::expectError([&] { env.add(mesh); }, {"'mesh'", dir.path() + "/none.stl", "not found"});
+  mesh.file = dir.write("garbage.stl", "this is not a mesh at all\n");
+  test::expectError([&] { env.add(mesh); }, {dir.path() + "/garbage.stl", "'mesh'"});
+  mesh.file = dir.write("empty.stl", "solid empty\nendsolid empty\n");
+  test::expectError([&] { env.add(mesh); }, {dir.path() + "/empty.stl", "'mesh'"});
+  mesh.file = test::dataDir() + "/nspg_test/meshes/cube.stl";
+  mesh.scale = {1, 0, 1};
+  test::expectError([&] { env.add(mesh); }, {"'mesh'", "scale", "positive"});
+  EXPECT_EQ(env.size(), 1);  // only the first wall was added
+}
+
+TEST(Environment, GeometryOfEachObstacleType) {
+  test::TempDir dir;
+  Environment env;
+  Obstacle b = box("box", {0.2, 0.4, 1.0});
+  b.pose.translation() << 1, 2, 3;
+  b.pose.linear() = Eigen::AngleAxisd(M_PI / 2, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+  env.add(b);
+  Obstacle floor;
+  floor.name = "floor";
+  floor.type = ObstacleType::HalfSpace;
+  floor.pose.translation() << 0, 0, 0.5;
+  env.add(floor);
+  Obstacle mesh;
+  mesh.name = "cube";
+  mesh.type = ObstacleType::Mesh;
+  mesh.file = test::dataDir() + "/nspg_test/meshes/cube.stl";
+  mesh.scale = {2, 1, 0.5};
+  mesh.pose.translation() << -1, 0, 0;
+  env.add(mesh);
+  Obstacle cloud;
+  cloud.name = "cloud";
+  cloud.type = ObstacleType::PointCloud;
+  cloud.resolution = 0.1;
+  cloud.pose.translation() << 0, 0, 1;
+  cloud.file = dir.write("c.xyz", "0.01 0.01 0.01\n0.02 0.03 0.04\nnan 1 1\n0.55 0.01 0.01\n");
+  env.add(cloud);
+
+  ASSERT_EQ(env.size(), 4);
+  EXPECT_EQ(env.obstacles()[2].name, "cube");
+  const auto& g = env.impl().geometry;
+  // The box rotated by 90° about z: x and y extents swap.
+  EXPECT_TRUE(g[0].aabb_min.isApprox(Eigen::Vector3d(0.8, 1.9, 2.5), 1e-12));
+  EXPECT_TRUE(g[0].aabb_max.isApprox(Eigen::Vector3d(1.2, 2.1, 3.5), 1e-12));
+  EXPECT_TRUE(g[1].normal.isApprox(Eigen::Vector3d::UnitZ()));
+  EXPECT_DOUBLE_EQ(g[1].offset, 0.5);
+  // The unit cube scaled (2, 1, 0.5) and moved to x = -1.
+  EXPECT_TRUE(g[2].aabb_min.isApprox(Eigen::Vector3d(-2, -0.5, -0.25), 1e-12));
+  EXPECT_TRUE(g[2].aabb_max.isApprox(Eigen::Vector3d(0, 0.5, 0.25), 1e-12));
+  // Three valid points (the NaN one skipped) in two cells of 0.1 m, moved up by 1.
+  EXPECT_EQ(env.numPoints(3), 3u);
+  EXPECT_EQ(env.numPoints(0), 0u);
+  ASSERT_EQ(g[3].cells.size(), 2u);
+  EXPECT_EQ(g[3].cells[0].end - g[3].cells[0].begin + g[3].cells[1].end - g[3].cells[1].begin, 3u);
+  EXPECT_TRUE(g[3].aabb_min.isApprox(Eigen::Vector3d(0, 0, 1), 1e-9));
+  EXPECT_TRUE(g[3].aabb_max.isApprox(Eigen::Vector3d(0.6, 0.1, 1.1), 1e-9));
+  ASSERT_NE(g[3].cellAt({0.05, 0.05, 1.05}), nullptr);
+  EXPECT_EQ(g[3].cellAt({0.05, 0.05, 1.05})->end - g[3].cellAt({0.05, 0.05, 1.05})->begin, 2u);
+  EXPECT_EQ(g[3].cellAt({0.25, 0.05, 1.05}), nullptr);
+  EXPECT_EQ(g[3].tree->getNumLeafNodes(), 2u);
+  test::expectError([&] { env.numPoints(4); }, {"index 4", "out of range"});
+  EXPECT_STREQ(toString(ObstacleType::PointCloud), "point-cloud");
+}
+
+/// The flat octree holds exactly the occupied cells, each reachable from the root.
+TEST(Environment, FlatOctreeMatchesTheCells) {
+  test::TempDir dir;
+  std::string text;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1, 1);
+  for (int i = 0; i < 2000; ++i)
+    text += std::to_string(u(rng)) + " " + std::to_string(0.3 * u(rng)) + " " +
+            std::to_string(0.5 + 0.5 * u(rng)) + "\n";
+  Obstacle cloud;
+  cloud.name = "cloud";
+  cloud.type = ObstacleType::PointCloud;
+  cloud.resolution = 0.05;
+  cloud.file = dir.write("c.xyz", text);
+  Environment env;
+  env.add(cloud);
+  const auto& g = env.impl().geometry[0];
+  EXPECT_EQ(g.tree->getNumLeafNodes(), g.cells.size());
+  // Walk the flat tree: every leaf's box holds its cell's points; leaves counted once.
+  std::size_t leaves = 0;
+  std::function<void(std::uint32_t, int, Eigen::Vector3d, Eigen::Vector3d)> walk =
+      [&](std::uint32_t n, int depth, Eigen::Vector3d lo, Eigen::Vector3d hi) {
+        const auto& node = g.flat.nodes[n];
+        if (depth == FlatOctree::kDepth) {
+          ++leaves;
+          EXPECT_NEAR((hi - lo).maxCoeff(), 0.05, 1e-9);
+          const auto& c = g.cells[node.first];
+          for (auto k = c.begin; k < c.end; ++k)
+            EXPECT_TRUE(((g.points[k] - lo).array() >= -1e-9).all() &&
+                        ((hi - g.points[k]).array() >= -1e-9).all());
+          return;
+        }
+        for (unsigned i = 0; i < 8; ++i)
+          if (node.mask >> i & 1u) {
+            Eigen::Vector3d clo, chi;
+            octreeChildBox(lo, hi, i, clo, chi);
+            walk(g.flat.child(node, i), depth + 1, clo, chi);
+          }
+      };
+  walk(0, g.flat.root_depth, g.flat.root_min, g.flat.root_max);
+  EXPECT_EQ(leaves, g.cells.size());
+  std::size_t points = 0;
+  for (const auto& c : g.cells) points += c.end - c.begin;
+  EXPECT_EQ(points, 2000u);
+}
+
+}  // namespace
+}  // namespace nspg

@@ -1,0 +1,276 @@
+// The NSPG (Algorithm 1): a colliding free chain moves alone; a wheeled robot squeezes
+// between walls; an unstable biped moves its base; impossible requests fail with reasons;
+// runs repeat with a seed and an iteration budget; every success passes every check.
+
+#include <Eigen/Geometry>
+
+#include "nspg/posture_generator.hpp"
+#include "nspg/sequence.hpp"
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+constexpr double kCentauroHeight = 0.780628;  // base z with homing_balanced's wheels on z = 0
+
+Eigen::VectorXd centauroOnFloor() {
+  Eigen::VectorXd q = test::centauro().referencePosture("homing_balanced");
+  q[2] = kCentauroHeight;
+  return q;
+}
+
+/// Point contacts at the frames' current positions (projected onto z = 0 for the wheels).
+Stance wheelStance(const Eigen::VectorXd& q, double y_scale = 1.0) {
+  const auto& m = test::centauro();
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Stance s;
+  for (int i = 1; i <= 4; ++i) {
+    Contact c;
+    c.frame = "contact_" + std::to_string(i);
+    c.position = framePlacement(m, d, m.frameId(c.frame)).translation();
+    c.position.y() *= y_scale;
+    c.position.z() = 0.0;
+    c.friction = 0.7;
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+Obstacle box(const std::string& name, const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
+  Obstacle o;
+  o.name = name;
+  o.type = ObstacleType::Box;
+  o.pose.translation() = center;
+  o.size = size;
+  return o;
+}
+
+Obstacle floorPlane() {
+  Obstacle o;
+  o.name = "floor";
+  o.type = ObstacleType::HalfSpace;
+  return o;
+}
+
+/// q projected onto the stance: a previous posture that meets its contacts exactly.
+Eigen::VectorXd projected(const RobotModel& m, const Stance& s, const Eigen::VectorXd& q) {
+  const IKResult r = solveIK(m, s, q, q);
+  EXPECT_TRUE(r.converged) << r.message;
+  return r.q;
+}
+
+NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
+  NSPGParameters p;
+  p.max_iterations = iterations;
+  p.timeout = 0;  // iteration budgets only: deterministic
+  p.seed = seed;
+  return p;
+}
+
+void expectFeasibleOnItsOwn(const RobotModel& m, const Environment& env, const Stance& s,
+                            const PostureResult& r) {
+  ASSERT_TRUE(r.success) << r.message << "\nfirst check: " << r.check.reasons;
+  const PostureCheck c = checkPosture(m, &env, s, s, r.q);
+  EXPECT_TRUE(c.feasible) << c.reasons;
+  EXPECT_TRUE(c.contacts_met);
+  EXPECT_TRUE(c.joint_limits_ok);
+  EXPECT_TRUE(c.statics.stable);
+  EXPECT_TRUE(c.collision_free);
+}
+
+TEST(NSPG, FeasibleNominalIsReturnedAsIs) {
+  const auto& m = test::centauro();
+  const Stance s = wheelStance(centauroOnFloor());
+  const Eigen::VectorXd q = projected(m, s, centauroOnFloor());
+  Environment env;
+  env.add(floorPlane());
+  PostureGenerator nspg(m, &env, budget(100));
+  const PostureResult r = nspg.generate(s, q);
+  expectFeasibleOnItsOwn(m, env, s, r);
+  EXPECT_EQ(r.iterations, 0);
+  Eigen::VectorXd dq;
+  difference(m, q, r.q, dq);
+  EXPECT_LT(dq.norm(), 1e-3);
+}
+
+TEST(NSPG, ArmInCollisionMovesOnlyThatArm) {
+  const auto& m = test::centauro();
+  const Stance s = wheelStance(centauroOnFloor());
+  const Eigen::VectorXd q = projected(m, s, centauroOnFloor());
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  const Eigen::Vector3d hand = framePlacement(m, d, m.frameId("arm1_8")).translation();
+  Environment env;
+  env.add(floorPlane());
+  env.add(box("crate", hand + Eigen::Vector3d(0, 0, -0.02), {0.12, 0.12, 0.12}));
+  ASSERT_FALSE(checkPosture(m, &env, s, s, q).collision_free);
+  PostureGenerator nspg(m, &env, budget(3000));
+  const PostureResult r = nspg.generate(s, q);
+  expectFeasibleOnItsOwn(m, env, s, r);
+  EXPECT_GT(r.iterations, 0);
+  const Chain* arm = nullptr;
+  for (const auto& c : m.chains())
+    if (c.name == "left_arm") arm = &c;
+  ASSERT_NE(arm, nullptr);
+  Eigen::VectorXd dq;
+  difference(m, q, r.q, dq);
+  double arm_motion = 0;
+  for (int k = 0; k < m.nv(); ++k) {
+    const bool in_arm =
+        std::find(arm->v_indices.begin(), arm->v_indices.end(), k) != arm->v_indices.end();
+    if (in_arm)
+      arm_motion += std::abs(dq[k]);
+    else
+      EXPECT_LT(std::abs(dq[k]), 1e-4) << "tangent index " << k << " moved";
+  }
+  EXPECT_GT(arm_motion, 0.01);
+}
+
+void setJoint(Eigen::VectorXd& q, const std::string& joint, double value) {
+  q[test::centauro().jointIdxQ()[test::centauro().jointIndex(joint)]] = value;
+}
+
+/// homing_balanced narrowed for a 0.7 m corridor: legs turned to point forward and back
+/// (hip yaw ±0.2, the ankle yaw compensating so the wheels still roll along x), arms raised in,
+/// the left shoulder rolled out (j_arm1_2 = 0.55) so that the left hand is 4 cm into the wall.
+Eigen::VectorXd narrowWithLeftArmOut() {
+  const auto& m = test::centauro();
+  Eigen::VectorXd q = centauroOnFloor();
+  const double yaw[4] = {0.2, -0.2, -0.2, 0.2};
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = std::to_string(i + 1);
+    const double turn = yaw[i] - q[m.jointIdxQ()[m.jointIndex("hip_yaw_" + n)]];
+    setJoint(q, "hip_yaw_" + n, yaw[i]);
+    setJoint(q, "ankle_yaw_" + n, q[m.jointIdxQ()[m.jointIndex("ankle_yaw_" + n)]] - turn);
+  }
+  const double arm[4] = {-2.16, 0.30, 1.82, -0.31}, mirror[4] = {1, -1, -1, 1};
+  for (int j = 0; j < 4; ++j) {
+    setJoint(q, "j_arm1_" + std::to_string(j + 1), arm[j]);
+    setJoint(q, "j_arm2_" + std::to_string(j + 1), mirror[j] * arm[j]);
+  }
+  setJoint(q, "j_arm1_2", 0.55);
+  return q;
+}
+
+TEST(NSPG, CentauroFitsBetweenWallsSevenTenthsApart) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd start = narrowWithLeftArmOut();
+  const Stance s = wheelStance(start);
+  const Eigen::VectorXd q = projected(m, s, start);
+  Environment env;
+  env.add(floorPlane());
+  env.add(box("wall_left", {0.1, 0.35 + 0.1, 0.9}, {4.0, 0.2, 1.8}));
+  env.add(box("wall_right", {0.1, -0.35 - 0.1, 0.9}, {4.0, 0.2, 1.8}));
+  for (const auto& c : s.contacts) EXPECT_LT(std::abs(c.position.y()), 0.35 - 0.02) << c.frame;
+  const PostureCheck nominal = checkPosture(m, &env, s, s, q);
+  ASSERT_FALSE(nominal.collision_free);  // the nominal posture touches the left wall
+  bool left_wall = false;
+  for (const auto& p : nominal.collisions.pairs) left_wall |= p.second == "wall_left";
+  EXPECT_TRUE(left_wall) << nominal.reasons;
+  PostureGenerator nspg(m, &env, budget(5000));
+  const PostureResult r = nspg.generate(s, q);
+  expectFeasibleOnItsOwn(m, env, s, r);
+}
+
+TEST(NSPG, UnstableBipedMovesItsBase) {
+  const auto& m = test::talos();
+  const Eigen::VectorXd q = m.referencePosture("half_sitting");
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Stance s;
+  Contact foot;
+  foot.frame = "left_sole_link";
+  foot.type = ContactType::Surface;
+  const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(foot.frame));
+  foot.position = T.translation();
+  foot.orientation = Eigen::Quaterniond(T.linear());
+  foot.friction = 0.8;
+  foot.half_size = {0.1, 0.05};
+  s.contacts.push_back(foot);
+  Environment none;
+  ASSERT_FALSE(checkPosture(m, &none, s, s, q).statics.stable);  // CoM between the feet
+  PostureGenerator nspg(m, &none, budget(5000));
+  const PostureResult r = nspg.generate(s, q);
+  expectFeasibleOnItsOwn(m, none, s, r);
+  EXPECT_GT(r.failures.stability, 0);
+  EXPECT_NE(r.q.head<3>(), q.head<3>());  // the base moved over the foot
+}
+
+TEST(NSPG, ImpossibleRequestsFailWithReasons) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q = centauroOnFloor();
+  Stance far = wheelStance(q);
+  far.contacts[0].position.x() += 3.0;
+  Environment env;
+  env.add(floorPlane());
+  NSPGParameters p;
+  p.timeout = 0.3;
+  PostureGenerator nspg(m, &env, p);
+  PostureResult r = nspg.generate(far, q);
+  EXPECT_FALSE(r.success);
+  EXPECT_LT(r.time_s, 0.3 + 0.5);  // T plus a margin for the last iteration and the re-check
+  EXPECT_GT(r.failures.ik, 0);
+  EXPECT_NE(r.message.find("timeout"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("contacts not met"), std::string::npos) << r.message;
+
+  Environment cage;
+  cage.add(box("cage", {0.1, 0.0, 0.6}, {2.0, 2.0, 1.6}));
+  PostureGenerator trapped(m, &cage, budget(200));
+  r = trapped.generate(wheelStance(q), q);
+  EXPECT_FALSE(r.success);
+  EXPECT_GT(r.failures.collision, 0);
+  EXPECT_NE(r.message.find("in collision"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("cage"), std::string::npos) << r.message;
+}
+
+TEST(NSPG, SameSeedSameResultOtherSeedsExploreDifferently) {
+  const auto& m = test::centauro();
+  const Stance s = wheelStance(centauroOnFloor());
+  const Eigen::VectorXd q = projected(m, s, centauroOnFloor());
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Environment env;
+  env.add(
+      box("crate", framePlacement(m, d, m.frameId("arm1_8")).translation(), {0.12, 0.12, 0.12}));
+  PostureGenerator a(m, &env, budget(3000, 7)), b(m, &env, budget(3000, 7)),
+      c(m, &env, budget(3000, 8));
+  const PostureResult ra = a.generate(s, q), rb = b.generate(s, q), rc = c.generate(s, q);
+  ASSERT_TRUE(ra.success && rb.success && rc.success) << ra.message << rb.message << rc.message;
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_TRUE(ra.q == rb.q);  // bit for bit
+  EXPECT_FALSE(ra.q == rc.q);
+}
+
+TEST(NSPG, SequenceStatisticsAndStabilityStance) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q = centauroOnFloor();
+  std::vector<Stance> stances;
+  for (int i = 0; i < 3; ++i) {
+    Stance s = wheelStance(q);
+    for (auto& c : s.contacts) c.position.x() += 0.05 * i;  // rolling forward
+    stances.push_back(s);
+  }
+  Environment env;
+  env.add(floorPlane());
+  PostureGenerator nspg(m, &env, budget(2000));
+  const SequenceResult seq = generateSequence(nspg, stances, q);
+  ASSERT_EQ(seq.postures.size(), 3u);
+  for (std::size_t i = 0; i < 3; ++i) expectFeasibleOnItsOwn(m, env, stances[i], seq.postures[i]);
+  EXPECT_EQ(seq.stats.calls, 3);
+  EXPECT_DOUBLE_EQ(seq.stats.success_rate, 100.0);
+  EXPECT_GT(seq.stats.t_hik_ms, 0);
+  EXPECT_GT(seq.stats.t_cc_ms, 0);
+  EXPECT_GT(seq.stats.t_cs_ms, 0);
+  EXPECT_GT(seq.displacement[1], 0.01);
+
+  // The smaller of two stances that differ by one contact.
+  Stance three = stances[0];
+  three.contacts.pop_back();
+  EXPECT_EQ(stabilityStance(stances[0], three).size(), 3);
+  EXPECT_EQ(stabilityStance(three, stances[0]).size(), 3);
+  EXPECT_EQ(stabilityStance(stances[0], stances[1]).size(), 4);
+}
+
+}  // namespace
+}  // namespace nspg
