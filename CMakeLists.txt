@@ -72,11 +72,13 @@ target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coa
   nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp)
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}")
-set_target_properties(nspg PROPERTIES INSTALL_RPATH_USE_LINK_PATH ON)
+# Installed binaries find the wheels' libraries in the venv they were built against.
+get_filename_component(NSPG_WHEEL_LIBDIR "${pinocchio_DIR}/../.." ABSOLUTE)
+set_target_properties(nspg PROPERTIES INSTALL_RPATH "$ORIGIN;${NSPG_WHEEL_LIBDIR}")
 
 add_executable(nspg_cli ${NSPG_CLI_SOURCES})
-set_target_properties(nspg_cli PROPERTIES OUTPUT_NAME nspg INSTALL_RPATH_USE_LINK_PATH ON
-                                          INSTALL_RPATH "$ORIGIN/../lib")
+set_target_properties(nspg_cli PROPERTIES OUTPUT_NAME nspg
+                                          INSTALL_RPATH "$ORIGIN/../lib;${NSPG_WHEEL_LIBDIR}")
 target_link_libraries(nspg_cli PRIVATE nspg nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(nspg_cli PRIVATE ${NSPG_WARNINGS})
 

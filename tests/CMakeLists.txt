@@ -22,3 +22,9 @@ foreach(src IN LISTS NSPG_TEST_SOURCES)
   get_filename_component(name ${src} NAME_WE)
   nspg_test(${name} ${src})
 endforeach()
+
+# `cmake --install` gives a working `nspg` (run in the build's own scratch prefix).
+add_test(NAME Install.InstalledCliRuns
+         COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
+set_tests_properties(Install.InstalledCliRuns PROPERTIES
+  ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache;LSAN_OPTIONS=detect_leaks=0")
