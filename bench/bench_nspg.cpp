@@ -1,6 +1,7 @@
 // NSPG iterations per second: CENTAURO on its wheels in a corridor of boxes 0.7 m wide (the
-// paper's §6.2 scene), the wheels drawn in so the nominal posture touches a wall, and the same
-// robot caged (every candidate collides: the loop runs its whole budget).
+// paper's §6.2 scene) in a narrowed posture whose left hand is 4 cm into the left wall (as
+// tests/test_posture_generator.cpp), and the same robot caged (every candidate collides: the
+// loop runs its whole budget).
 
 #include <benchmark/benchmark.h>
 
@@ -20,17 +21,43 @@ Eigen::VectorXd onFloor() {
   return q;
 }
 
-nspg::Stance wheels(double y_scale) {
+void setJoint(Eigen::VectorXd& q, const std::string& joint, double value) {
+  q[centauro().jointIdxQ()[centauro().jointIndex(joint)]] = value;
+}
+
+double joint(const Eigen::VectorXd& q, const std::string& joint) {
+  return q[centauro().jointIdxQ()[centauro().jointIndex(joint)]];
+}
+
+/// Legs turned to point forward and back, arms raised in, the left shoulder rolled out.
+Eigen::VectorXd narrowWithLeftArmOut() {
+  Eigen::VectorXd q = onFloor();
+  const double yaw[4] = {0.2, -0.2, -0.2, 0.2};
+  for (int i = 0; i < 4; ++i) {
+    const std::string n = std::to_string(i + 1);
+    const double turn = yaw[i] - joint(q, "hip_yaw_" + n);
+    setJoint(q, "hip_yaw_" + n, yaw[i]);
+    setJoint(q, "ankle_yaw_" + n, joint(q, "ankle_yaw_" + n) - turn);
+  }
+  const double arm[4] = {-2.16, 0.30, 1.82, -0.31}, mirror[4] = {1, -1, -1, 1};
+  for (int j = 0; j < 4; ++j) {
+    setJoint(q, "j_arm1_" + std::to_string(j + 1), arm[j]);
+    setJoint(q, "j_arm2_" + std::to_string(j + 1), mirror[j] * arm[j]);
+  }
+  setJoint(q, "j_arm1_2", 0.55);
+  return q;
+}
+
+/// The wheel contacts of q, on the floor.
+nspg::Stance wheels(const Eigen::VectorXd& q) {
   const auto& m = centauro();
   nspg::RobotData d(m);
-  const Eigen::VectorXd q = onFloor();
   nspg::forwardKinematics(m, d, q);
   nspg::Stance s;
   for (int i = 1; i <= 4; ++i) {
     nspg::Contact c;
     c.frame = "contact_" + std::to_string(i);
     c.position = nspg::framePlacement(m, d, m.frameId(c.frame)).translation();
-    c.position.y() *= y_scale;
     c.position.z() = 0;
     c.friction = 0.7;
     s.contacts.push_back(c);
@@ -52,16 +79,17 @@ nspg::Environment corridor() {
   floor.name = "floor";
   floor.type = nspg::ObstacleType::HalfSpace;
   env.add(floor);
-  env.add(box("wall_left", {0.1, 0.45, 0.9}, {3.0, 0.2, 1.8}));
-  env.add(box("wall_right", {0.1, -0.45, 0.9}, {3.0, 0.2, 1.8}));
+  env.add(box("wall_left", {0.1, 0.45, 0.9}, {4.0, 0.2, 1.8}));
+  env.add(box("wall_right", {0.1, -0.45, 0.9}, {4.0, 0.2, 1.8}));
   return env;
 }
 
 /// Whole NSPG calls in the corridor (seed varies per call): t̄ and iterations per second.
 void BM_NSPGCorridor(benchmark::State& state) {
   const auto env = corridor();
-  const auto s = wheels(0.62);
-  const Eigen::VectorXd q = onFloor();
+  const Eigen::VectorXd start = narrowWithLeftArmOut();
+  const auto s = wheels(start);
+  const Eigen::VectorXd q = nspg::solveIK(centauro(), s, start, start).q;
   nspg::NSPGParameters p;
   p.timeout = 0.5;
   nspg::PostureGenerator nspg(centauro(), &env, p);
@@ -87,8 +115,8 @@ void BM_NSPGIterationCaged(benchmark::State& state) {
   p.timeout = 0;
   p.max_iterations = 200;
   nspg::PostureGenerator nspg(centauro(), &env, p);
-  const auto s = wheels(1.0);
   const Eigen::VectorXd q = onFloor();
+  const auto s = wheels(q);
   long iterations = 0;
   for (auto _ : state) iterations += nspg.generate(s, q).iterations;
   state.counters["iterations/s"] =

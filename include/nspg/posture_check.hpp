@@ -6,6 +6,7 @@
 /// prints it.
 
 #include <Eigen/Core>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -37,8 +38,26 @@ struct PostureCheckOptions {
   CollisionOptions collision;
 };
 
-/// Checks q against `stance` (contacts) and `stability_stance` (statics; pass `stance` when
-/// they are the same). With `environment` null only self-collisions are checked.
+/// The checks with their workspaces kept between calls (a CollisionChecker costs milliseconds
+/// to build). PostureGenerator keeps one of its own, apart from the objects its search uses.
+class PostureChecker {
+ public:
+  /// `environment` null: self-collisions only. Both must outlive the checker.
+  PostureChecker(const RobotModel& robot, const Environment* environment,
+                 const PostureCheckOptions& options = {});
+  ~PostureChecker();
+
+  /// Checks q against `stance` (contacts, collision exemption) and `stability_stance`
+  /// (statics; pass `stance` when they are the same).
+  PostureCheck check(const Stance& stance, const Stance& stability_stance,
+                     const Eigen::VectorXd& q);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+/// One-shot PostureChecker(robot, environment, options).check(stance, stability_stance, q).
 PostureCheck checkPosture(const RobotModel& robot, const Environment* environment,
                           const Stance& stance, const Stance& stability_stance,
                           const Eigen::VectorXd& q, const PostureCheckOptions& options = {});

@@ -37,7 +37,13 @@ struct NSPGParameters {
   /// Bounds of the random base linear velocity, world frame, m/s (the paper's ±50).
   Eigen::Vector3d base_velocity_bound = Eigen::Vector3d::Constant(50.0);
   std::uint64_t seed = 0;  ///< of the random generator
-  IKOptions ik;
+  /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
+  /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
+  IKOptions ik = [] {
+    IKOptions o;
+    o.settle_postural = false;
+    return o;
+  }();
   PostureCheckOptions check;
 };
 

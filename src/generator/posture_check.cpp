@@ -6,17 +6,47 @@
 
 namespace nspg {
 
-PostureCheck checkPosture(const RobotModel& robot, const Environment* environment,
-                          const Stance& stance, const Stance& stability_stance,
-                          const Eigen::VectorXd& q, const PostureCheckOptions& options) {
+struct PostureChecker::Impl {
+  Impl(const RobotModel& r, const Environment* e, const PostureCheckOptions& o)
+      : robot(r),
+        options(o),
+        ik(r, ikOptions(o)),
+        data(r),
+        statics(r.mass(), o.statics),
+        checker(r, e ? *e : emptyEnvironment(), o.collision) {}
+
+  static IKOptions ikOptions(const PostureCheckOptions& o) {
+    IKOptions io;
+    io.eps_position = o.eps_position;
+    io.eps_orientation = o.eps_orientation;
+    return io;
+  }
+  static const Environment& emptyEnvironment() {
+    static const Environment empty;
+    return empty;
+  }
+
+  const RobotModel& robot;
+  PostureCheckOptions options;
+  HierarchicalIK ik;
+  RobotData data;
+  CentroidalStatics statics;
+  CollisionChecker checker;
+};
+
+PostureChecker::PostureChecker(const RobotModel& robot, const Environment* environment,
+                               const PostureCheckOptions& options)
+    : impl_(std::make_unique<Impl>(robot, environment, options)) {}
+
+PostureChecker::~PostureChecker() = default;
+
+PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability_stance,
+                                   const Eigen::VectorXd& q) {
+  Impl& s = *impl_;
   PostureCheck c;
   std::ostringstream why;
 
-  IKOptions io;
-  io.eps_position = options.eps_position;
-  io.eps_orientation = options.eps_orientation;
-  HierarchicalIK ik(robot, io);
-  const IKResult& r = ik.evaluate(stance, q);
+  const IKResult& r = s.ik.evaluate(stance, q);
   c.contacts = r.residuals;
   c.worst_position = r.worst_position;
   c.worst_orientation = r.worst_orientation;
@@ -26,20 +56,16 @@ PostureCheck checkPosture(const RobotModel& robot, const Environment* environmen
         << " rad); ";
 
   int joint = -1;
-  c.joint_limit_margin = JointLimitsConstraint::limitMargin(robot, q, &joint);
+  c.joint_limit_margin = JointLimitsConstraint::limitMargin(s.robot, q, &joint);
   c.joint_limits_ok = c.joint_limit_margin >= 0;
-  if (joint >= 0) c.worst_joint = robot.jointNames()[static_cast<std::size_t>(joint)];
+  if (joint >= 0) c.worst_joint = s.robot.jointNames()[static_cast<std::size_t>(joint)];
   if (!c.joint_limits_ok) why << "joint '" << c.worst_joint << "' beyond its limits; ";
 
-  RobotData data(robot);
-  c.com = centerOfMass(robot, data, q);
-  CentroidalStatics statics(robot.mass(), options.statics);
-  c.statics = statics.solve(stability_stance, c.com);
+  c.com = centerOfMass(s.robot, s.data, q);
+  c.statics = s.statics.solve(stability_stance, c.com);
   if (!c.statics.stable) why << "not statically stable: " << c.statics.reason << "; ";
 
-  static const Environment empty;
-  CollisionChecker checker(robot, environment ? *environment : empty, options.collision);
-  c.collision_free = checker.isFree(q, stance, &c.collisions);
+  c.collision_free = s.checker.isFree(q, stance, &c.collisions);
   if (!c.collision_free) {
     why << "in collision:";
     for (const auto& p : c.collisions.pairs) why << " " << p.first << "-" << p.second;
@@ -50,6 +76,12 @@ PostureCheck checkPosture(const RobotModel& robot, const Environment* environmen
   c.reasons = why.str();
   if (c.reasons.size() >= 2) c.reasons.resize(c.reasons.size() - 2);
   return c;
+}
+
+PostureCheck checkPosture(const RobotModel& robot, const Environment* environment,
+                          const Stance& stance, const Stance& stability_stance,
+                          const Eigen::VectorXd& q, const PostureCheckOptions& options) {
+  return PostureChecker(robot, environment, options).check(stance, stability_stance, q);
 }
 
 }  // namespace nspg

@@ -33,6 +33,7 @@ struct PostureGenerator::Impl {
         ik(r, p.ik),
         checker(r, *env, p.check.collision),
         statics(r.mass(), p.check.statics),
+        final_check(r, env, p.check),
         data(r),
         nu(r.nv()),
         v(r.nv()),
@@ -154,6 +155,7 @@ struct PostureGenerator::Impl {
   HierarchicalIK ik;
   CollisionChecker checker;
   CentroidalStatics statics;
+  PostureChecker final_check;  ///< its own objects, apart from the search's
   RobotData data;
   std::mt19937_64 rng;
   Eigen::VectorXd nu, v, q_old, q_pose, seed;
@@ -206,7 +208,7 @@ PostureResult PostureGenerator::generate(const Stance& stance, const Eigen::Vect
   };
   // A candidate that passes the fast checks is re-checked afresh before it is returned.
   auto accept = [&]() {
-    out.check = checkPosture(s.robot, s.env, stance, stab, s.q_pose, p.check);
+    out.check = s.final_check.check(stance, stab, s.q_pose);
     return out.check.feasible;
   };
 
@@ -238,7 +240,7 @@ PostureResult PostureGenerator::generate(const Stance& stance, const Eigen::Vect
     s.updateVelocity(s.current, s.next);  // line 33
     std::swap(s.current, s.next);
   }
-  out.check = checkPosture(s.robot, s.env, stance, stab, s.q_pose, p.check);
+  out.check = s.final_check.check(stance, stab, s.q_pose);
   std::ostringstream msg;
   const bool budget = p.max_iterations >= 0 && out.iterations >= p.max_iterations;
   msg << (budget ? "iteration budget" : "timeout") << " reached after " << out.iterations

@@ -170,7 +170,8 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
   for (;;) {
     computeTasks(result_.q);
     measureResiduals();
-    if (result_.iterations > 0 && result_.contacts_met && last_step <= options_.step_tolerance) {
+    if (result_.iterations > 0 && result_.contacts_met &&
+        (!options_.settle_postural || last_step <= options_.step_tolerance)) {
       result_.converged = true;
       break;
     }

@@ -38,6 +38,10 @@ struct IKOptions {
   double eps_position = 1e-5;     ///< ε_IK, m: every contact within it...
   double eps_orientation = 1e-4;  ///< ...and within this, rad
   double step_tolerance = 1e-5;   ///< postural task settled when ‖Δ‖∞ below it
+  /// Stop only once the postural task has settled (true), or as soon as the contacts are met
+  /// after at least one step (false: the NSPG's inner loop, which only needs res_IK <= eps_IK
+  /// and continues from the candidate at the next iteration).
+  bool settle_postural = true;
   int max_iterations = 100;
   double regularization = 1e-10;  ///< ε of level 1 (damping of J Jᵀ)
   QpBackend backend =
