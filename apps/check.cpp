@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "nspg/io/problem.hpp"
+#include "loaded_problem.hpp"
 #include "posture_json.hpp"
 
 namespace nspg::cli {
@@ -17,10 +17,10 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("file", *file, "problem file (YAML)")->required();
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([file, json]() {
-    const ProblemFile problem = readProblemFile(*file);
-    const RobotModel robot(problem.robot);
-    const Eigen::VectorXd q = problemConfiguration(problem, robot);
-    validateProblemStance(problem, robot);
+    const LoadedProblem loaded(*file);
+    const ProblemFile& problem = loaded.file;
+    const RobotModel& robot = loaded.robot;
+    const Eigen::VectorXd& q = loaded.q;
     const Environment env = problemEnvironment(problem);
     const PostureCheck c =
         checkPosture(robot, &env, problem.stance, problem.stance, q, problem.parameters.check);

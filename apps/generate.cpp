@@ -5,7 +5,7 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "nspg/io/problem.hpp"
+#include "loaded_problem.hpp"
 #include "posture_json.hpp"
 
 namespace nspg::cli {
@@ -27,10 +27,10 @@ void addGenerateCommand(CLI::App& app) {
   cmd->add_option("--timeout", o->timeout, "timeout T in seconds (0: none)")
       ->check(CLI::NonNegativeNumber);
   cmd->callback([o]() {
-    const ProblemFile problem = readProblemFile(o->file);
-    const RobotModel robot(problem.robot);
-    const Eigen::VectorXd q = problemConfiguration(problem, robot);
-    validateProblemStance(problem, robot);
+    const LoadedProblem loaded(o->file);
+    const ProblemFile& problem = loaded.file;
+    const RobotModel& robot = loaded.robot;
+    const Eigen::VectorXd& q = loaded.q;
     const Environment env = problemEnvironment(problem);
     NSPGParameters params = problem.parameters;
     if (o->seed >= 0) params.seed = static_cast<std::uint64_t>(o->seed);

@@ -6,8 +6,8 @@
 
 #include "commands.hpp"
 #include "json_output.hpp"
+#include "loaded_problem.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/io/problem.hpp"
 
 namespace nspg::cli {
 
@@ -19,10 +19,10 @@ void addProjectCommand(CLI::App& app) {
   cmd->add_option("file", *file, "problem file (YAML)")->required();
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([file, json]() {
-    const ProblemFile problem = readProblemFile(*file);
-    const RobotModel robot(problem.robot);
-    const Eigen::VectorXd q = problemConfiguration(problem, robot);
-    validateProblemStance(problem, robot);
+    const LoadedProblem loaded(*file);
+    const ProblemFile& problem = loaded.file;
+    const RobotModel& robot = loaded.robot;
+    const Eigen::VectorXd& q = loaded.q;
     HierarchicalIK ik(robot);
     const IKResult& r = ik.solve(problem.stance, q, q);
     if (*json) {

@@ -18,18 +18,10 @@
 #include <memory>
 
 #include "nspg/qp/qp_solver.hpp"
+#include "qp/qp_detail.hpp"
 
 namespace nspg {
 namespace detail {
-
-void checkQpSizes(const char* backend, int n, int m, const Eigen::Ref<const Eigen::MatrixXd>& H,
-                  const Eigen::Ref<const Eigen::VectorXd>& g,
-                  const Eigen::Ref<const Eigen::MatrixXd>& A,
-                  const Eigen::Ref<const Eigen::VectorXd>& lbA,
-                  const Eigen::Ref<const Eigen::VectorXd>& ubA,
-                  const Eigen::Ref<const Eigen::VectorXd>& lb,
-                  const Eigen::Ref<const Eigen::VectorXd>& ub,
-                  const Eigen::Ref<Eigen::VectorXd>& x);
 
 namespace {
 

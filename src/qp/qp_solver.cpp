@@ -3,16 +3,10 @@
 #include <string>
 
 #include "nspg/error.hpp"
+#include "qp/qp_detail.hpp"
 
 namespace nspg {
 namespace detail {
-// Defined in qpoases_solver.cpp, proxqp_solver.cpp and eiquadprog_solver.cpp.
-std::unique_ptr<QpSolver> makeQpOasesSolver(int n, int m, const QpSettings& settings);
-std::unique_ptr<QpSolver> makeProxQpSolver(int n, int m, const QpSettings& settings);
-std::unique_ptr<QpSolver> makeEiquadprogSolver(int n, int m, const QpSettings& settings);
-
-// Shared by the backends (declared again there): throws nspg::Error when an argument of
-// QpSolver::solve() does not have the sizes the solver was created for.
 void checkQpSizes(const char* backend, int n, int m, const Eigen::Ref<const Eigen::MatrixXd>& H,
                   const Eigen::Ref<const Eigen::VectorXd>& g,
                   const Eigen::Ref<const Eigen::MatrixXd>& A,

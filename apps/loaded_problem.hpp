@@ -1,0 +1,22 @@
+#pragma once
+// A problem file read, its robot loaded, its q and stance checked against the robot: what
+// `project`, `check` and `generate` start from.
+
+#include <string>
+
+#include "nspg/io/problem.hpp"
+
+namespace nspg::cli {
+
+struct LoadedProblem {
+  explicit LoadedProblem(const std::string& path)
+      : file(readProblemFile(path)), robot(file.robot), q(problemConfiguration(file, robot)) {
+    validateProblemStance(file, robot);
+  }
+
+  ProblemFile file;
+  RobotModel robot;
+  Eigen::VectorXd q;
+};
+
+}  // namespace nspg::cli
