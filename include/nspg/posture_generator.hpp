@@ -81,6 +81,8 @@ class PostureGenerator {
 
   const RobotModel& robot() const;
   const NSPGParameters& parameters() const;
+  /// Changes take effect at the next generate(), except `check.statics` and
+  /// `check.collision`, which the checkers are built with at construction.
   NSPGParameters& parameters();
 
  private:

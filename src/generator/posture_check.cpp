@@ -1,5 +1,7 @@
 #include "nspg/posture_check.hpp"
 
+#include "generator/empty_environment.hpp"
+
 #include <sstream>
 
 #include "nspg/ik/joint_limits.hpp"
@@ -20,10 +22,6 @@ struct PostureChecker::Impl {
     io.eps_position = o.eps_position;
     io.eps_orientation = o.eps_orientation;
     return io;
-  }
-  static const Environment& emptyEnvironment() {
-    static const Environment empty;
-    return empty;
   }
 
   const RobotModel& robot;

@@ -1,5 +1,7 @@
 #include "nspg/posture_generator.hpp"
 
+#include "generator/empty_environment.hpp"
+
 #include <chrono>
 #include <random>
 #include <sstream>
@@ -28,7 +30,7 @@ struct CandidateState {
 struct PostureGenerator::Impl {
   Impl(const RobotModel& r, const Environment* e, const NSPGParameters& p)
       : robot(r),
-        env(e ? e : &empty_env()),
+        env(e ? e : &emptyEnvironment()),
         params(p),
         ik(r, p.ik),
         checker(r, *env, p.check.collision),
@@ -38,15 +40,8 @@ struct PostureGenerator::Impl {
         nu(r.nv()),
         v(r.nv()),
         constrained(r.chains().size(), 0) {
-    ik.options().eps_position = p.check.eps_position;
-    ik.options().eps_orientation = p.check.eps_orientation;
     current.chain_colliding.assign(r.chains().size(), 0);
     next.chain_colliding.assign(r.chains().size(), 0);
-  }
-
-  static const Environment& empty_env() {
-    static const Environment e;
-    return e;
   }
 
   double uniform(double lo, double hi) {
