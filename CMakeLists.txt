@@ -81,6 +81,7 @@ set_target_properties(nspg_cli PROPERTIES OUTPUT_NAME nspg
                                           INSTALL_RPATH "$ORIGIN/../lib;${NSPG_WHEEL_LIBDIR}")
 target_link_libraries(nspg_cli PRIVATE nspg nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(nspg_cli PRIVATE ${NSPG_WARNINGS})
+target_compile_definitions(nspg_cli PRIVATE NSPG_VERSION="${PROJECT_VERSION}")
 
 include(GNUInstallDirs)
 install(TARGETS nspg nspg_cli

@@ -9,5 +9,6 @@ void addRobotCommand(CLI::App& app);
 void addProjectCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
+void addRunCommand(CLI::App& app);
 
 }  // namespace nspg::cli

@@ -11,6 +11,7 @@ int main(int argc, char** argv) {
   nspg::cli::addProjectCommand(app);
   nspg::cli::addCheckCommand(app);
   nspg::cli::addGenerateCommand(app);
+  nspg::cli::addRunCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -12,6 +12,8 @@ function(nspg_test name)
   target_compile_definitions(${name} PRIVATE
     NSPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NSPG_SHARED_DIR="${NSPG_SHARED_DIR}"
+    NSPG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
+    NSPG_PYTHON="${CMAKE_SOURCE_DIR}/.venv/bin/python"
     NSPG_CLI="$<TARGET_FILE:nspg_cli>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
 endfunction()

@@ -9,20 +9,9 @@
 namespace nspg {
 namespace {
 
-struct CliRun {
-  int status;
-  std::string out;
-};
+using test::CliRun;
 
-CliRun run(const std::string& args) {
-  const std::string cmd = std::string(NSPG_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  std::array<char, 4096> buf;
-  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
-  const int st = pclose(p);
-  return {WEXITSTATUS(st), out};
-}
+CliRun run(const std::string& args) { return test::runCli(args); }
 
 void checkInfo(const nlohmann::json& j, const std::string& name, int nq, int nv) {
   for (const char* key :

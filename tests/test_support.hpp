@@ -4,6 +4,8 @@
 
 #include <gtest/gtest.h>
 
+#include <array>
+#include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <functional>
@@ -66,6 +68,25 @@ class TempDir {
  private:
   std::filesystem::path path_;
 };
+
+/// The `nspg` command's exit status and its merged stdout and stderr.
+struct CliRun {
+  int status;
+  std::string out;
+};
+
+inline CliRun runCli(const std::string& args) {
+  const std::string cmd = std::string(NSPG_CLI) + " " + args + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  std::array<char, 4096> buf;
+  while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
+  const int st = pclose(p);
+  return {WEXITSTATUS(st), out};
+}
+
+/// The project's source folder (scenarios/, docs/, scripts/).
+inline std::string sourceDir() { return NSPG_SOURCE_DIR; }
 
 inline std::string readFile(const std::string& path) {
   std::ifstream in(path);

@@ -5,6 +5,7 @@
 /// previous one when they differ by one contact, so that consecutive postures connect.
 
 #include <Eigen/Core>
+#include <functional>
 #include <vector>
 
 #include "nspg/posture_generator.hpp"
@@ -40,8 +41,20 @@ struct SequenceResult {
   SequenceStats stats;
 };
 
+/// A posture generator: (σ_i, q_{i−1}, stability stance) → result. PostureGenerator::generate
+/// and ConstrainedIKGenerator::generate fit.
+using GenerateFunction =
+    std::function<PostureResult(const Stance&, const Eigen::VectorXd&, const Stance*)>;
+/// Called after each posture with its index and result.
+using SequenceProgress = std::function<void(std::size_t, const PostureResult&)>;
+
 /// One posture per stance, each seeded by the previous successful one (q_start first).
 SequenceResult generateSequence(PostureGenerator& generator, const std::vector<Stance>& stances,
                                 const Eigen::VectorXd& q_start);
+
+/// The same with any generator of `robot`, reporting progress.
+SequenceResult generateSequence(const RobotModel& robot, const GenerateFunction& generate,
+                                const std::vector<Stance>& stances, const Eigen::VectorXd& q_start,
+                                const SequenceProgress& progress = {});
 
 }  // namespace nspg

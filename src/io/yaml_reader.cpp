@@ -5,6 +5,7 @@
 #include <sstream>
 
 #include "nspg/error.hpp"
+#include "nspg/robot_catalog.hpp"
 
 namespace nspg::yaml {
 
@@ -19,11 +20,11 @@ void Field::fail(const std::string& what) const {
 }
 
 Field Field::child(const std::string& name) const {
-  return {file, node[name], key.empty() ? name : key + "." + name};
+  return {file, node[name], key.empty() ? name : key + "." + name, line()};
 }
 
 Field Field::at(std::size_t i) const {
-  return {file, node[i], key + "[" + std::to_string(i) + "]"};
+  return {file, node[i], key + "[" + std::to_string(i) + "]", line()};
 }
 
 bool Field::has(const std::string& name) const { return node.IsMap() && node[name]; }
@@ -38,7 +39,7 @@ void Field::requireMap(std::initializer_list<const char*> allowed) const {
     if (!ok) {
       std::ostringstream known;
       for (const char* a : allowed) known << " " << a;
-      Field{file, kv.first, key.empty() ? k : key + "." + k}.fail(
+      Field{file, kv.first, key.empty() ? k : key + "." + k, line()}.fail(
           "unknown key (known:" + known.str() + ")");
     }
   }
@@ -128,16 +129,37 @@ Field loadFile(const std::string& path, std::string* storage) {
   } catch (const YAML::Exception& e) {
     throw Error(path + ": cannot read: " + e.what());
   }
-  return {storage, root, ""};
+  return {storage, root, "", 0};
 }
-
-namespace {
 
 std::string pathFrom(const std::string& base_dir, const std::string& p) {
   const std::filesystem::path path(p);
   return path.is_absolute() ? p
                             : (std::filesystem::path(base_dir) / path).lexically_normal().string();
 }
+
+RobotSource readRobot(const Field& f) {
+  if (!f.node.IsDefined()) f.fail("missing (a robot name, or {urdf: ..., srdf: ...})");
+  const std::string dir = std::filesystem::path(*f.file).parent_path().string();
+  if (f.node.IsScalar()) {
+    try {
+      return robotSource(f.string());
+    } catch (const Error& e) {
+      f.fail(e.what());
+    }
+  }
+  f.requireMap({"name", "urdf", "srdf", "package_dirs"});
+  RobotSource s;
+  s.urdf = pathFrom(dir, f.child("urdf").string());
+  if (f.has("srdf")) s.srdf = pathFrom(dir, f.child("srdf").string());
+  if (f.has("package_dirs"))
+    for (const auto& d : f.child("package_dirs").strings())
+      s.package_dirs.push_back(pathFrom(dir, d));
+  if (f.has("name")) s.name = f.child("name").string();
+  return s;
+}
+
+namespace {
 
 Eigen::Isometry3d readPose(const Field& f) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -240,9 +262,13 @@ void readParameters(const Field& f, NSPGParameters& p) {
   }
 }
 
-Contact readContact(const Field& f) {
-  f.requireMap({"frame", "type", "position", "quaternion", "friction", "half_size",
-                "min_normal_force", "max_normal_force"});
+Contact readContact(const Field& f, bool with_position) {
+  if (with_position)
+    f.requireMap({"frame", "type", "position", "quaternion", "friction", "half_size",
+                  "min_normal_force", "max_normal_force"});
+  else
+    f.requireMap({"frame", "type", "quaternion", "friction", "half_size", "min_normal_force",
+                  "max_normal_force"});
   Contact c;
   c.frame = f.child("frame").string();
   const Field type = f.child("type");
@@ -253,7 +279,7 @@ Contact readContact(const Field& f) {
     c.type = ContactType::Surface;
   else
     type.fail("'" + t + "' is not a contact type (point or surface)");
-  c.position = f.child("position").vector(3);
+  if (with_position) c.position = f.child("position").vector(3);
   if (f.has("quaternion")) c.orientation = f.child("quaternion").quaternion();
   c.friction = f.child("friction").positiveNumber();
   if (c.type == ContactType::Surface) {

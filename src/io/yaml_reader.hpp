@@ -11,6 +11,7 @@
 #include "nspg/collision/environment.hpp"
 #include "nspg/contact.hpp"
 #include "nspg/posture_generator.hpp"
+#include "nspg/robot_model.hpp"
 #include "nspg/stance.hpp"
 
 namespace nspg::yaml {
@@ -20,8 +21,11 @@ struct Field {
   const std::string* file;
   YAML::Node node;
   std::string key;
+  int parent_line = 0;  ///< the enclosing mapping's line, for a missing key
 
-  int line() const { return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : 0; }
+  int line() const {
+    return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : parent_line;
+  }
   [[noreturn]] void fail(const std::string& what) const;
   Field child(const std::string& name) const;  ///< map entry (may be undefined)
   Field at(std::size_t i) const;               ///< sequence item
@@ -43,14 +47,21 @@ struct Field {
 /// Loads a YAML file; throws nspg::Error naming the file (and the line of a syntax error).
 Field loadFile(const std::string& path, std::string* storage);
 
+/// `p` against `base_dir` unless absolute.
+std::string pathFrom(const std::string& base_dir, const std::string& p);
+
+/// `robot`: a name, or {urdf, srdf, package_dirs, name}; paths relative to the file.
+RobotSource readRobot(const Field& f);
+
 /// One obstacle of an `environment` list; files relative to `base_dir`.
 Obstacle readObstacle(const Field& f, const std::string& base_dir);
 std::vector<Obstacle> readEnvironment(const Field& f, const std::string& base_dir);
 /// The `parameters` mapping onto `p` (keys absent keep their values).
 void readParameters(const Field& f, NSPGParameters& p);
 
-/// One contact of a stance (the problem and scenario format).
-Contact readContact(const Field& f);
+/// One contact of a stance (the problem and scenario format); without `position` for the
+/// templates of stance generators (the key is then an error).
+Contact readContact(const Field& f, bool with_position = true);
 /// A stance: a sequence of contacts; their lines go to `lines` when given.
 Stance readStance(const Field& f, std::vector<int>* lines = nullptr);
 

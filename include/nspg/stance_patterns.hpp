@@ -1,0 +1,58 @@
+#pragma once
+/// \file stance_patterns.hpp
+/// Stance sequences for the common patterns of a contact planner's output: a biped walking
+/// with single and double stances along a path, and a wheeled robot rolling its wheels along
+/// a path with the same contact set (paper §6.2). docs/scenarios.md gives the rules.
+
+#include <Eigen/Core>
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "nspg/stance.hpp"
+
+namespace nspg {
+
+/// A polyline with its path frame at arc length s: origin on the polyline, x along the
+/// segment's direction projected on the horizontal plane, z up.
+class Path {
+ public:
+  /// Throws nspg::Error with fewer than two waypoints, waypoints closer than 1 mm, or a
+  /// vertical segment.
+  explicit Path(std::vector<Eigen::Vector3d> waypoints);
+
+  double length() const { return cumulative_.back(); }
+  Eigen::Isometry3d frame(double s) const;
+
+ private:
+  std::vector<Eigen::Vector3d> points_;
+  std::vector<double> cumulative_;
+};
+
+struct WalkPattern {
+  /// Foot contact templates: `position` is ignored, `orientation` is relative to the path frame.
+  Contact left, right;
+  std::vector<Eigen::Vector3d> path;  ///< waypoints of the point between the feet
+  double step_length = 0.2;           ///< m between successive footholds along the path
+  double step_width = 0.2;            ///< m between the feet's centres, across the path
+  bool left_first = true;
+  bool include_start = true;  ///< begin with the double stance at s = 0
+};
+
+/// D₀, S, D, S, D, …: footholds at s_k = min(k · step_length, L), ±step_width/2 across the
+/// path; each step is the single stance on the support foot, then the double stance with the
+/// swing foot one step_length ahead of it, until both feet stand at s = L. Double stances
+/// list the left foot first. Throws nspg::Error for a bad path or step_length ≤ 0.
+std::vector<Stance> walkStances(const WalkPattern& pattern);
+
+struct RollPattern {
+  std::vector<Contact> contacts;  ///< poses in the path frame
+  std::vector<Eigen::Vector3d> path;
+  double step_length = 0.1;
+  bool include_start = true;  ///< begin with the stance at s = 0
+};
+
+/// One stance per s = k · step_length (k ≥ 1; and s = L), each contact at path(s) ⊕ its
+/// template pose. Throws nspg::Error for a bad path or step_length ≤ 0.
+std::vector<Stance> rollStances(const RollPattern& pattern);
+
+}  // namespace nspg

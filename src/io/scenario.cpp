@@ -1,0 +1,179 @@
+#include "nspg/io/scenario.hpp"
+
+#include <filesystem>
+
+#include "io/input_checks.hpp"
+#include "io/yaml_reader.hpp"
+#include "nspg/error.hpp"
+#include "nspg/stance_patterns.hpp"
+
+namespace fs = std::filesystem;
+
+namespace nspg {
+namespace {
+
+std::vector<Eigen::Vector3d> readPath(const yaml::Field& f) {
+  f.requireSequence();
+  std::vector<Eigen::Vector3d> out;
+  for (std::size_t i = 0; i < f.size(); ++i) out.push_back(f.at(i).vector(3));
+  if (out.size() < 2) f.fail("a path needs at least two waypoints [x, y, z]");
+  return out;
+}
+
+/// Runs a generator, its errors (bad path, step) reported at `f`.
+template <class Pattern, class Generate>
+std::vector<Stance> expand(const yaml::Field& f, const Pattern& pattern, Generate generate) {
+  try {
+    return generate(pattern);
+  } catch (const Error& e) {
+    f.fail(e.what());
+  }
+}
+
+struct Expanded {
+  std::vector<Stance> stances;
+  std::vector<std::pair<std::string, int>> template_lines;  ///< frame → line
+};
+
+Expanded readWalk(const yaml::Field& f) {
+  f.requireMap({"left", "right", "path", "step_length", "step_width", "first", "include_start"});
+  WalkPattern w;
+  const yaml::Field left = f.child("left"), right = f.child("right");
+  w.left = yaml::readContact(left, false);
+  w.right = yaml::readContact(right, false);
+  if (w.left.frame == w.right.frame) right.child("frame").fail("the same frame as the left foot");
+  w.path = readPath(f.child("path"));
+  w.step_length = f.child("step_length").positiveNumber();
+  w.step_width = f.child("step_width").number();
+  if (w.step_width < 0) f.child("step_width").fail("must be >= 0");
+  if (f.has("first")) {
+    const std::string first = f.child("first").string();
+    if (first != "left" && first != "right") f.child("first").fail("must be left or right");
+    w.left_first = first == "left";
+  }
+  if (f.has("include_start")) w.include_start = f.child("include_start").boolean();
+  return {expand(f, w, walkStances), {{w.left.frame, left.line()}, {w.right.frame, right.line()}}};
+}
+
+Expanded readRoll(const yaml::Field& f) {
+  f.requireMap({"contacts", "path", "step_length", "include_start"});
+  RollPattern r;
+  Expanded out;
+  const yaml::Field contacts = f.child("contacts");
+  std::vector<int> lines;
+  r.contacts = yaml::readStance(contacts, &lines).contacts;
+  if (r.contacts.empty()) contacts.fail("at least one contact");
+  for (std::size_t i = 0; i < r.contacts.size(); ++i)
+    out.template_lines.emplace_back(r.contacts[i].frame, lines[i]);
+  r.path = readPath(f.child("path"));
+  r.step_length = f.child("step_length").positiveNumber();
+  if (f.has("include_start")) r.include_start = f.child("include_start").boolean();
+  out.stances = expand(f, r, rollStances);
+  return out;
+}
+
+void readStances(const yaml::Field& f, Scenario& s) {
+  if (!f.node.IsDefined()) f.fail("missing (a list of stances and generators)");
+  f.requireSequence();
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    const yaml::Field item = f.at(i);
+    if (item.node.IsSequence()) {
+      std::vector<int> lines;
+      s.stances.push_back(yaml::readStance(item, &lines));
+      if (s.stances.back().contacts.empty()) item.fail("a stance needs at least one contact");
+      s.stance_keys.push_back(item.key);
+      s.stance_contact_lines.push_back(lines);
+      continue;
+    }
+    if (!item.node.IsMap() || item.size() != 1)
+      item.fail("expected a stance (a list of contacts) or a generator {walk: ...} / {roll: ...}");
+    const std::string kind = item.node.begin()->first.as<std::string>();
+    const yaml::Field g = item.child(kind);
+    Expanded e;
+    if (kind == "walk")
+      e = readWalk(g);
+    else if (kind == "roll")
+      e = readRoll(g);
+    else
+      item.requireMap({"walk", "roll"});
+    for (auto& st : e.stances) {
+      std::vector<int> lines;
+      for (const auto& c : st.contacts)
+        for (const auto& [frame, line] : e.template_lines)
+          if (frame == c.frame) lines.push_back(line);
+      s.stances.push_back(std::move(st));
+      s.stance_keys.push_back(g.key);
+      s.stance_contact_lines.push_back(lines);
+    }
+  }
+  if (s.stances.empty()) f.fail("no stance");
+}
+
+void readStart(const yaml::Field& f, Scenario& s) {
+  if (!f.node.IsDefined()) f.fail("missing (an SRDF posture name, nq numbers, or {posture, ...})");
+  s.start_line = f.line();
+  if (f.node.IsScalar()) {
+    s.start_posture = f.string();
+  } else if (f.node.IsSequence()) {
+    s.start_values = f.vector();
+  } else {
+    f.requireMap({"posture", "q", "base_position", "base_quaternion"});
+    if (f.has("posture") == f.has("q")) f.fail("give exactly one of 'posture' and 'q'");
+    if (f.has("posture")) s.start_posture = f.child("posture").string();
+    if (f.has("q")) s.start_values = f.child("q").vector();
+    if (f.has("base_position")) s.start_base_position = f.child("base_position").vector(3);
+    if (f.has("base_quaternion"))
+      s.start_base_orientation = f.child("base_quaternion").quaternion();
+  }
+}
+
+}  // namespace
+
+Scenario readScenarioFile(const std::string& path) {
+  Scenario s;
+  s.path = fs::absolute(path).lexically_normal().string();
+  std::string file;
+  const yaml::Field root = yaml::loadFile(s.path, &file);
+  root.requireMap({"name", "description", "robot", "start", "environment", "stances", "parameters",
+                   "seed", "repetitions"});
+  s.name = root.has("name") ? root.child("name").string() : fs::path(s.path).stem().string();
+  if (root.has("description")) s.description = root.child("description").string();
+  s.robot = yaml::readRobot(root.child("robot"));
+  readStart(root.child("start"), s);
+  const std::string dir = fs::path(s.path).parent_path().string();
+  if (root.has("environment")) s.obstacles = yaml::readEnvironment(root.child("environment"), dir);
+  readStances(root.child("stances"), s);
+  if (root.has("parameters")) yaml::readParameters(root.child("parameters"), s.parameters);
+  s.seed = s.parameters.seed;
+  if (root.has("seed")) {
+    const int seed = root.child("seed").integer();
+    if (seed < 0) root.child("seed").fail("must be >= 0");
+    s.seed = static_cast<std::uint64_t>(seed);
+  }
+  s.parameters.seed = s.seed;
+  if (root.has("repetitions")) {
+    s.repetitions = root.child("repetitions").integer();
+    if (s.repetitions < 1) root.child("repetitions").fail("must be >= 1");
+  }
+  return s;
+}
+
+Environment scenarioEnvironment(const Scenario& s) {
+  return io::buildEnvironment(s.path, s.obstacles);
+}
+
+Eigen::VectorXd scenarioStart(const Scenario& s, const RobotModel& robot) {
+  const std::string where = s.path + ":" + std::to_string(s.start_line) + ": key 'start'";
+  Eigen::VectorXd q = io::configuration(where, s.start_posture, s.start_values, robot);
+  if (s.start_base_position) q.head<3>() = *s.start_base_position;
+  if (s.start_base_orientation) q.segment<4>(3) = s.start_base_orientation->coeffs();
+  return q;
+}
+
+void validateScenarioStances(const Scenario& s, const RobotModel& robot) {
+  for (std::size_t i = 0; i < s.stances.size(); ++i)
+    io::validateStanceAt(s.stances[i], robot, s.path, s.stance_keys[i], s.stance_contact_lines[i],
+                         " (stance " + std::to_string(i) + ")");
+}
+
+}  // namespace nspg

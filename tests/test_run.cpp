@@ -1,0 +1,236 @@
+// `nspg run` as a user runs it: every shipped scenario runs and its result.json validates
+// against docs/result.schema.json and re-checks feasible from its own content alone; failing
+// and interrupted runs; bad scenarios.
+
+#include <csignal>
+#include <nlohmann/json.hpp>
+
+#include "nspg/io/scenario.hpp"
+#include "nspg/posture_check.hpp"
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+using test::runCli;
+using test::TempDir;
+using Json = nlohmann::json;
+
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
+std::string scenarios() { return test::sourceDir() + "/scenarios"; }
+
+/// scripts/validate_json.py SCHEMA FILE: "ok" or the errors, with its status.
+test::CliRun validate(const std::string& schema, const std::string& file) {
+  const std::string cmd = std::string(NSPG_PYTHON) + " " + test::sourceDir() +
+                          "/scripts/validate_json.py " + test::sourceDir() + "/docs/" + schema +
+                          " " + file + " 2>&1";
+  FILE* p = popen(cmd.c_str(), "r");
+  std::string out;
+  char buf[4096];
+  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
+  const int st = pclose(p);
+  return {WEXITSTATUS(st), out};
+}
+
+Eigen::VectorXd vec(const Json& a) {
+  Eigen::VectorXd v(static_cast<int>(a.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) v[static_cast<int>(i)] = a[i].get<double>();
+  return v;
+}
+
+Eigen::Isometry3d pose(const Json& p) {
+  Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+  T.translation() = vec(p["position"]);
+  const Eigen::VectorXd q = vec(p["quaternion"]);
+  T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).toRotationMatrix();
+  return T;
+}
+
+Stance stanceFrom(const Json& a) {
+  Stance s;
+  for (const auto& j : a) {
+    Contact c;
+    c.frame = j["frame"];
+    c.type = j["type"] == "point" ? ContactType::Point : ContactType::Surface;
+    c.position = vec(j["position"]);
+    const Eigen::VectorXd q = vec(j["quaternion"]);
+    c.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
+    c.friction = j["friction"];
+    c.half_size = vec(j["half_size"]);
+    c.min_normal_force = j["min_normal_force"];
+    if (!j["max_normal_force"].is_null()) c.max_normal_force = j["max_normal_force"];
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+/// Re-checks every posture reported feasible from result.json alone (no scenario): the
+/// robot from its paths, the environment from its obstacles, each stance from its contacts.
+void recheck(const Json& r) {
+  RobotSource src;
+  src.urdf = r["robot"]["urdf"];
+  src.srdf = r["robot"]["srdf"];
+  src.package_dirs = r["robot"]["package_dirs"].get<std::vector<std::string>>();
+  src.lenient_srdf = true;
+  const RobotModel robot(src);
+  ASSERT_EQ(robot.nq(), r["robot"]["nq"].get<int>());
+  Environment env;
+  for (const auto& o : r["environment"]["obstacles"]) {
+    Obstacle ob;
+    ob.name = o["name"];
+    ob.pose = pose(o["pose"]);
+    const std::string type = o["type"];
+    if (type == "box") {
+      ob.type = ObstacleType::Box;
+      ob.size = vec(o["size"]);
+    } else if (type == "halfspace") {
+      ob.type = ObstacleType::HalfSpace;
+    } else {
+      ob.type = ObstacleType::Mesh;
+      ob.file = o["file"];
+      ob.scale = vec(o["scale"]);
+    }
+    env.add(ob);
+  }
+  for (const auto& o : r["environment"]["point_clouds"]) {
+    Obstacle ob;
+    ob.name = o["name"];
+    ob.type = ObstacleType::PointCloud;
+    ob.pose = pose(o["pose"]);
+    ob.file = o["file"];
+    ob.resolution = o["resolution"];
+    env.add(ob);
+  }
+  PostureChecker checker(robot, &env);
+  for (const auto& p : r["postures"]) {
+    if (!p["success"].get<bool>()) continue;
+    const Stance stance = stanceFrom(p["stance"]), stab = stanceFrom(p["stability_stance"]);
+    const PostureCheck c = checker.check(stance, stab, vec(p["q"]));
+    EXPECT_TRUE(c.feasible) << "posture " << p["index"] << ": " << c.reasons;
+    EXPECT_EQ(p["wrenches"].size(), stab.contacts.size());
+  }
+}
+
+TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(scenarios())) {
+    if (e.path().extension() != ".yaml") continue;
+    const std::string file = e.path().string();
+    SCOPED_TRACE(file);
+    if (test::readFile(file).find("cogimon") != std::string::npos && test::cogimonDir().empty())
+      continue;
+    TempDir out;
+    // Deterministic (an iteration budget, no timeout), so that the run does not depend on
+    // the machine's speed; shorter under the sanitizers.
+    const std::string budget = kSanitized ? " --timeout 0 --max-iterations 3000 --limit 4"
+                                          : " --timeout 0 --max-iterations 20000";
+    const test::CliRun r = runCli("run " + file + " --out " + out.path() + budget + " --strict");
+    EXPECT_EQ(r.status, 0) << r.out;
+    const std::string result = out.path() + "/result.json";
+    ASSERT_TRUE(std::filesystem::exists(result)) << r.out;
+    const test::CliRun v = validate("result.schema.json", result);
+    EXPECT_EQ(v.status, 0) << v.out;
+    const Json j = Json::parse(test::readFile(result));
+    EXPECT_TRUE(j["success"].get<bool>());
+    EXPECT_EQ(j["stats"]["success_rate"].get<double>(), 100.0);
+    recheck(j);
+    const test::CliRun s = validate("scenario.schema.json", file);
+    EXPECT_EQ(s.status, 0) << s.out;
+    ++n;
+  }
+  EXPECT_GT(n, 0);
+}
+
+const std::string kImpossible = R"(robot: centauro
+start: homing_balanced
+stances:
+  - - {frame: contact_1, type: point, position: [0.488, 0.366, 0.0], friction: 0.7}
+    - {frame: contact_2, type: point, position: [0.467, -0.354, 0.0], friction: 0.7}
+    - {frame: contact_3, type: point, position: [-0.5, 0.35, 0.0], friction: 0.7}
+    - {frame: contact_4, type: point, position: [-0.5, -0.35, 0.0], friction: 0.7}
+  - - {frame: contact_1, type: point, position: [3.0, 0.366, 0.0], friction: 0.7}
+    - {frame: contact_2, type: point, position: [0.467, -0.354, 0.0], friction: 0.7}
+    - {frame: contact_3, type: point, position: [-0.5, 0.35, 0.0], friction: 0.7}
+    - {frame: contact_4, type: point, position: [-0.5, -0.35, 0.0], friction: 0.7}
+parameters: {timeout: 0, max_iterations: 30}
+)";
+
+TEST(Run, FailedStancesExitZeroAndSaySoButStrictFails) {
+  TempDir tmp;
+  const std::string file = tmp.write("impossible.yaml", kImpossible);
+  const test::CliRun r = runCli("run " + file + " --out " + tmp.path() + "/out");
+  EXPECT_EQ(r.status, 0) << r.out;
+  EXPECT_NE(r.out.find("1 posture(s) not found"), std::string::npos) << r.out;
+  const Json j = Json::parse(test::readFile(tmp.path() + "/out/result.json"));
+  EXPECT_FALSE(j["success"].get<bool>());
+  EXPECT_TRUE(j["postures"][0]["success"].get<bool>());
+  EXPECT_FALSE(j["postures"][1]["success"].get<bool>());
+  EXPECT_FALSE(j["postures"][1]["message"].get<std::string>().empty());
+  EXPECT_EQ(j["stats"]["success_rate"].get<double>(), 50.0);
+  EXPECT_EQ(validate("result.schema.json", tmp.path() + "/out/result.json").status, 0);
+  const test::CliRun strict = runCli("run " + file + " --out " + tmp.path() + "/out2 --strict");
+  EXPECT_EQ(strict.status, 1) << strict.out;
+}
+
+TEST(Run, SameSeedSameResult) {
+  TempDir tmp;
+  const std::string file = tmp.write("impossible.yaml", kImpossible);
+  const std::string opts = " --repetitions 2 --seed 5 --quiet";
+  ASSERT_EQ(runCli("run " + file + " --out " + tmp.path() + "/a" + opts).status, 0);
+  ASSERT_EQ(runCli("run " + file + " --out " + tmp.path() + "/b" + opts).status, 0);
+  const Json a = Json::parse(test::readFile(tmp.path() + "/a/result.json"));
+  const Json b = Json::parse(test::readFile(tmp.path() + "/b/result.json"));
+  ASSERT_EQ(a["postures"].size(), 4u);
+  EXPECT_EQ(a["seed"], 5);
+  EXPECT_EQ(a["postures"][2]["seed"], 6);
+  for (std::size_t i = 0; i < 4; ++i) EXPECT_EQ(a["postures"][i]["q"], b["postures"][i]["q"]);
+}
+
+TEST(Run, InvalidScenarioExitsNonZeroAndWritesNothing) {
+  TempDir tmp;
+  const std::string file =
+      tmp.write("bad.yaml", "robot: centauro\nstart: homing_balanced\nstances: 3\n");
+  const test::CliRun r = runCli("run " + file + " --out " + tmp.path() + "/out");
+  EXPECT_EQ(r.status, 2);
+  EXPECT_NE(r.out.find(file + ":3: key 'stances'"), std::string::npos) << r.out;
+  EXPECT_FALSE(std::filesystem::exists(tmp.path() + "/out/result.json"));
+  const test::CliRun missing = runCli("run " + tmp.path() + "/none.yaml --out " + tmp.path());
+  EXPECT_EQ(missing.status, 2);
+  EXPECT_NE(missing.out.find("none.yaml: file not found"), std::string::npos) << missing.out;
+}
+
+TEST(Run, InterruptedRunLeavesNoHalfWrittenFile) {
+  TempDir tmp;
+  // Many hopeless stances, each up to 0.2 s: interrupted long before the end.
+  std::string text = "robot: centauro\nstart: homing_balanced\nstances:\n";
+  for (int i = 0; i < 200; ++i)
+    text += "  - - {frame: contact_1, type: point, position: [3.0, 0.366, 0.0], friction: 0.7}\n";
+  text += "parameters: {timeout: 0.2}\n";
+  const std::string file = tmp.write("long.yaml", text);
+  const std::string out = tmp.path() + "/out";
+  tmp.write("out/result.json", "previous\n");
+  const std::string cmd = std::string(NSPG_CLI) + " run " + file + " --out " + out + " --quiet > " +
+                          tmp.path() +
+                          "/log 2>&1 & pid=$!; sleep 4; kill -TERM "
+                          "$pid; wait $pid";
+  const int status = std::system(cmd.c_str());
+  EXPECT_NE(WEXITSTATUS(status), 0);
+  const std::string log = test::readFile(tmp.path() + "/log");
+  EXPECT_NE(log.find("interrupted"), std::string::npos) << log;
+  EXPECT_EQ(test::readFile(out + "/result.json"), "previous\n");
+  EXPECT_FALSE(std::filesystem::exists(out + "/.result.json.tmp"));
+}
+
+}  // namespace
+}  // namespace nspg
