@@ -1,5 +1,5 @@
 # nspg: one-command set-up, build, demo and tests.
-#   make demo            install what is missing, build, run the default job
+#   make demo            install what is missing, build, run the default scenario
 #   make test            install what is missing, build, run the test suite
 #   make test-sanitize   the same tests under AddressSanitizer + UBSan
 #   make bench           build and run the benchmarks
@@ -27,8 +27,11 @@ configure: venv
 build: configure
 	@cmake --build $(BUILD) -j $(JOBS)
 
+# The main job on the shipped default scenario: CENTAURO rolling through the 0.7 m corridor.
+DEMO_SCENARIO ?= scenarios/centauro_corridor.yaml
+DEMO_OUT ?= $(BUILD)/demo
 demo: build
-	$(BUILD)/nspg robot info centauro
+	$(BUILD)/nspg run $(DEMO_SCENARIO) --out $(DEMO_OUT)
 
 test: build
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)

@@ -1,10 +1,11 @@
 // NSPG iterations per second: CENTAURO on its wheels in a corridor of boxes 0.7 m wide (the
-// paper's §6.2 scene) in a narrowed posture whose left hand is 4 cm into the left wall (as
-// tests/test_posture_generator.cpp), and the same robot caged (every candidate collides: the
+// paper's §6.2 scene) in a narrowed posture whose left hand is 4 cm into the left wall
+// (examples/centauro_corridor.yaml), and the same robot caged (every candidate collides: the
 // loop runs its whole budget).
 
 #include <benchmark/benchmark.h>
 
+#include "nspg/io/problem.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/robot_catalog.hpp"
 
@@ -18,33 +19,6 @@ const nspg::RobotModel& centauro() {
 Eigen::VectorXd onFloor() {
   Eigen::VectorXd q = centauro().referencePosture("homing_balanced");
   q[2] = 0.780628;
-  return q;
-}
-
-void setJoint(Eigen::VectorXd& q, const std::string& joint, double value) {
-  q[centauro().jointIdxQ()[centauro().jointIndex(joint)]] = value;
-}
-
-double joint(const Eigen::VectorXd& q, const std::string& joint) {
-  return q[centauro().jointIdxQ()[centauro().jointIndex(joint)]];
-}
-
-/// Legs turned to point forward and back, arms raised in, the left shoulder rolled out.
-Eigen::VectorXd narrowWithLeftArmOut() {
-  Eigen::VectorXd q = onFloor();
-  const double yaw[4] = {0.2, -0.2, -0.2, 0.2};
-  for (int i = 0; i < 4; ++i) {
-    const std::string n = std::to_string(i + 1);
-    const double turn = yaw[i] - joint(q, "hip_yaw_" + n);
-    setJoint(q, "hip_yaw_" + n, yaw[i]);
-    setJoint(q, "ankle_yaw_" + n, joint(q, "ankle_yaw_" + n) - turn);
-  }
-  const double arm[4] = {-2.16, 0.30, 1.82, -0.31}, mirror[4] = {1, -1, -1, 1};
-  for (int j = 0; j < 4; ++j) {
-    setJoint(q, "j_arm1_" + std::to_string(j + 1), arm[j]);
-    setJoint(q, "j_arm2_" + std::to_string(j + 1), mirror[j] * arm[j]);
-  }
-  setJoint(q, "j_arm1_2", 0.55);
   return q;
 }
 
@@ -73,23 +47,13 @@ nspg::Obstacle box(const std::string& name, const Eigen::Vector3d& c, const Eige
   return o;
 }
 
-nspg::Environment corridor() {
-  nspg::Environment env;
-  nspg::Obstacle floor;
-  floor.name = "floor";
-  floor.type = nspg::ObstacleType::HalfSpace;
-  env.add(floor);
-  env.add(box("wall_left", {0.1, 0.45, 0.9}, {4.0, 0.2, 1.8}));
-  env.add(box("wall_right", {0.1, -0.45, 0.9}, {4.0, 0.2, 1.8}));
-  return env;
-}
-
 /// Whole NSPG calls in the corridor (seed varies per call): t̄ and iterations per second.
 void BM_NSPGCorridor(benchmark::State& state) {
-  const auto env = corridor();
-  const Eigen::VectorXd start = narrowWithLeftArmOut();
-  const auto s = wheels(start);
-  const Eigen::VectorXd q = nspg::solveIK(centauro(), s, start, start).q;
+  const nspg::ProblemFile problem =
+      nspg::readProblemFile(std::string(NSPG_SOURCE_DIR) + "/examples/centauro_corridor.yaml");
+  const auto env = nspg::problemEnvironment(problem);
+  const auto& s = problem.stance;
+  const Eigen::VectorXd q = nspg::problemConfiguration(problem, centauro());
   nspg::NSPGParameters p;
   p.timeout = 0.5;
   nspg::PostureGenerator nspg(centauro(), &env, p);

@@ -4,6 +4,7 @@
 
 #include <Eigen/Geometry>
 
+#include "nspg/io/problem.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/sequence.hpp"
 #include "test_support.hpp"
@@ -127,41 +128,16 @@ TEST(NSPG, ArmInCollisionMovesOnlyThatArm) {
   EXPECT_GT(arm_motion, 0.01);
 }
 
-void setJoint(Eigen::VectorXd& q, const std::string& joint, double value) {
-  q[test::centauro().jointIdxQ()[test::centauro().jointIndex(joint)]] = value;
-}
-
-/// homing_balanced narrowed for a 0.7 m corridor: legs turned to point forward and back
-/// (hip yaw ±0.2, the ankle yaw compensating so the wheels still roll along x), arms raised in,
-/// the left shoulder rolled out (j_arm1_2 = 0.55) so that the left hand is 4 cm into the wall.
-Eigen::VectorXd narrowWithLeftArmOut() {
-  const auto& m = test::centauro();
-  Eigen::VectorXd q = centauroOnFloor();
-  const double yaw[4] = {0.2, -0.2, -0.2, 0.2};
-  for (int i = 0; i < 4; ++i) {
-    const std::string n = std::to_string(i + 1);
-    const double turn = yaw[i] - q[m.jointIdxQ()[m.jointIndex("hip_yaw_" + n)]];
-    setJoint(q, "hip_yaw_" + n, yaw[i]);
-    setJoint(q, "ankle_yaw_" + n, q[m.jointIdxQ()[m.jointIndex("ankle_yaw_" + n)]] - turn);
-  }
-  const double arm[4] = {-2.16, 0.30, 1.82, -0.31}, mirror[4] = {1, -1, -1, 1};
-  for (int j = 0; j < 4; ++j) {
-    setJoint(q, "j_arm1_" + std::to_string(j + 1), arm[j]);
-    setJoint(q, "j_arm2_" + std::to_string(j + 1), mirror[j] * arm[j]);
-  }
-  setJoint(q, "j_arm1_2", 0.55);
-  return q;
-}
-
+// examples/centauro_corridor.yaml: homing_balanced narrowed for a 0.7 m corridor (legs turned
+// to point forward and back, arms raised in), the left shoulder rolled out so that the left
+// hand is 4 cm into the left wall.
 TEST(NSPG, CentauroFitsBetweenWallsSevenTenthsApart) {
   const auto& m = test::centauro();
-  const Eigen::VectorXd start = narrowWithLeftArmOut();
-  const Stance s = wheelStance(start);
-  const Eigen::VectorXd q = projected(m, s, start);
-  Environment env;
-  env.add(floorPlane());
-  env.add(box("wall_left", {0.1, 0.35 + 0.1, 0.9}, {4.0, 0.2, 1.8}));
-  env.add(box("wall_right", {0.1, -0.35 - 0.1, 0.9}, {4.0, 0.2, 1.8}));
+  const ProblemFile problem =
+      readProblemFile(test::sourceDir() + "/examples/centauro_corridor.yaml");
+  const Eigen::VectorXd q = problemConfiguration(problem, m);
+  const Stance& s = problem.stance;
+  const Environment env = problemEnvironment(problem);
   for (const auto& c : s.contacts) EXPECT_LT(std::abs(c.position.y()), 0.35 - 0.02) << c.frame;
   const PostureCheck nominal = checkPosture(m, &env, s, s, q);
   ASSERT_FALSE(nominal.collision_free);  // the nominal posture touches the left wall

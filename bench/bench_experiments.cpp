@@ -1,0 +1,215 @@
+// The paper's experiments (§6) on the shipped scenarios, printed as tables:
+//   Table 3 / Table 2: each corridor scenario, T ∈ {0.5, 1, 2} s, dt = 0.005, N = 10, over
+//     seeds 1..S: t̄ (Eq. 22), t̄_HIK, t̄_CS, t̄_CC, ī, % success, %CC, %CS;
+//   Table 4: NSPG against the constrained-IK baseline on the bipeds' point-cloud corridor,
+//     T = 1 s, side by side;
+//   §6.1: the stairs, S runs: all 18 postures found, total time per run.
+// Usage: bench_experiments [--scenarios DIR] [--seeds S] [--table3] [--table4] [--stairs]
+//        [--only NAME] (no table flag: all three). Scenarios whose robot files are absent
+// (COMAN+ without ../shared) are skipped with a note.
+
+#include <algorithm>
+#include <filesystem>
+#include <iomanip>
+#include <iostream>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nspg/error.hpp"
+#include "nspg/io/scenario.hpp"
+#include "nspg/sequence.hpp"
+#if __has_include("nspg/constrained_ik_generator.hpp")
+#include "nspg/constrained_ik_generator.hpp"
+#define NSPG_HAS_CIK 1
+#endif
+
+namespace fs = std::filesystem;
+using namespace nspg;
+
+namespace {
+
+struct Loaded {
+  Scenario scenario;
+  std::unique_ptr<RobotModel> robot;
+  std::unique_ptr<Environment> env;
+  Eigen::VectorXd q_start;
+};
+
+std::unique_ptr<Loaded> load(const std::string& path) {
+  auto l = std::make_unique<Loaded>();
+  l->scenario = readScenarioFile(path);
+  l->robot = std::make_unique<RobotModel>(l->scenario.robot);
+  l->q_start = scenarioStart(l->scenario, *l->robot);
+  validateScenarioStances(l->scenario, *l->robot);
+  l->env = std::make_unique<Environment>(scenarioEnvironment(l->scenario));
+  return l;
+}
+
+double median(std::vector<double> v) {
+  if (v.empty()) return 0;
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+struct Runs {
+  std::vector<PostureResult> calls;  ///< every call of every seed
+  std::vector<double> run_time_s;    ///< Σ t_i per seed
+  std::vector<double> run_t_mean_s;  ///< t̄ per seed
+  std::vector<int> run_found;        ///< postures found per seed
+};
+
+Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int seeds) {
+  Runs out;
+  for (int s = 1; s <= seeds; ++s) {
+    NSPGParameters p = l.scenario.parameters;
+    p.timeout = timeout;
+    p.seed = static_cast<std::uint64_t>(s);
+    SequenceResult seq;
+    if (method == "nspg") {
+      PostureGenerator g(*l.robot, l.env.get(), p);
+      seq = generateSequence(g, l.scenario.stances, l.q_start);
+    } else {
+#ifdef NSPG_HAS_CIK
+      ConstrainedIKGenerator g(*l.robot, l.env.get(), p);
+      seq = generateSequence(
+          *l.robot,
+          [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
+            return g.generate(st, q, stab);
+          },
+          l.scenario.stances, l.q_start);
+#else
+      throw Error("constrained-ik not built");
+#endif
+    }
+    double total = 0;
+    int found = 0;
+    for (auto& r : seq.postures) {
+      total += r.time_s;
+      found += r.success;
+      out.calls.push_back(std::move(r));
+    }
+    out.run_time_s.push_back(total);
+    out.run_t_mean_s.push_back(total / static_cast<double>(seq.postures.size()));
+    out.run_found.push_back(found);
+    std::cerr << "." << std::flush;
+  }
+  std::cerr << "\n";
+  return out;
+}
+
+void header() {
+  std::cout << "| robot | scenario | method | T [s] | t̄ [s] | median t̄ per run [s] | t̄ over "
+               "successes [s] | t̄_HIK [ms] | t̄_CS [ms] | t̄_CC [ms] | ī | ī (Eq. 23) | % success | "
+               "%CC | %CS |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+}
+
+void row(const Loaded& l, const std::string& method, double T, const Runs& r) {
+  const SequenceStats s = computeStats(r.calls);
+  std::cout << std::fixed << "| " << l.robot->name() << " | " << l.scenario.name << " | " << method
+            << " | " << std::setprecision(1) << T << " | " << std::setprecision(4) << s.t_mean_s
+            << " | " << median(r.run_t_mean_s) << " | " << s.t_success_mean_s << " | "
+            << std::setprecision(4) << s.t_hik_ms << " | " << s.t_cs_ms << " | " << s.t_cc_ms
+            << " | " << std::setprecision(1) << s.iterations_mean << " | " << s.iterations_eq23
+            << " | " << s.success_rate << " | " << s.fail_cc_pct << " | " << s.fail_cs_pct << " |\n"
+            << std::defaultfloat << std::flush;
+}
+
+bool available(const std::string& path, std::unique_ptr<Loaded>& out) {
+  if (!fs::exists(path)) {
+    std::cout << "(skipped: " << path << " absent)\n";
+    return false;
+  }
+  try {
+    out = load(path);
+  } catch (const Error& e) {
+    std::cout << "(skipped " << fs::path(path).filename().string() << ": " << e.what() << ")\n";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  std::string dir = std::string(NSPG_SOURCE_DIR) + "/scenarios", only;
+  int seeds = 10;
+  bool t3 = false, t4 = false, stairs = false;
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    if (a == "--scenarios" && i + 1 < argc)
+      dir = argv[++i];
+    else if (a == "--seeds" && i + 1 < argc)
+      seeds = std::stoi(argv[++i]);
+    else if (a == "--only" && i + 1 < argc)
+      only = argv[++i];
+    else if (a == "--table3")
+      t3 = true;
+    else if (a == "--table4")
+      t4 = true;
+    else if (a == "--stairs")
+      stairs = true;
+    else {
+      std::cerr << "usage: bench_experiments [--scenarios DIR] [--seeds S] [--table3] [--table4] "
+                   "[--stairs] [--only NAME]\n";
+      return 2;
+    }
+  }
+  if (!t3 && !t4 && !stairs) t3 = t4 = stairs = true;
+  auto wanted = [&](const std::string& name) { return only.empty() || name == only; };
+  std::cout << "seeds 1.." << seeds << ", dt 0.005, N 10, one thread\n\n";
+  if (t3) {
+    std::cout << "## Table 3 / Table 2: corridor scenarios\n\n";
+    header();
+    for (const char* name : {"centauro_corridor", "centauro_corridor_cloud", "coman_corridor",
+                             "coman_corridor_cloud", "talos_corridor", "talos_corridor_cloud"}) {
+      if (!wanted(name)) continue;
+      std::unique_ptr<Loaded> l;
+      if (!available(dir + "/" + name + ".yaml", l)) continue;
+      for (const double T : {0.5, 1.0, 2.0}) row(*l, "nspg", T, runSeeds(*l, "nspg", T, seeds));
+    }
+    std::cout << "\n";
+  }
+  if (t4) {
+    std::cout << "## Table 4: NSPG against the constrained IK, point-cloud corridor, T = 1 s\n\n";
+    header();
+    for (const char* name : {"coman_corridor_cloud", "talos_corridor_cloud"}) {
+      if (!wanted(name)) continue;
+      std::unique_ptr<Loaded> l;
+      if (!available(dir + "/" + name + ".yaml", l)) continue;
+      const Runs a = runSeeds(*l, "nspg", 1.0, seeds);
+      const Runs b = runSeeds(*l, "constrained-ik", 1.0, seeds);
+      row(*l, "nspg", 1.0, a);
+      row(*l, "constrained-ik", 1.0, b);
+      const SequenceStats sa = computeStats(a.calls), sb = computeStats(b.calls);
+      std::cout << "| " << l->robot->name() << " | ratio constrained-ik / nspg | | | "
+                << std::setprecision(3) << sb.t_mean_s / sa.t_mean_s << " | | "
+                << sb.t_success_mean_s / sa.t_success_mean_s << " | " << sb.t_hik_ms / sa.t_hik_ms
+                << " | | | | | | | |\n";
+    }
+    std::cout << "\n";
+  }
+  if (stairs) {
+    std::cout << "## §6.1: stairs, non-co-planar contacts\n\n"
+              << "| robot | stances | runs | runs with every posture | median total time [s] | "
+                 "max total time [s] | median t̄ per posture [s] | ī "
+                 "|\n|---|---|---|---|---|---|---|---|\n";
+    for (const char* name : {"talos_stairs", "coman_stairs"}) {
+      if (!wanted(name)) continue;
+      std::unique_ptr<Loaded> l;
+      if (!available(dir + "/" + name + ".yaml", l)) continue;
+      const Runs r = runSeeds(*l, "nspg", l->scenario.parameters.timeout, seeds);
+      const int n = static_cast<int>(l->scenario.stances.size());
+      const int all = static_cast<int>(std::count(r.run_found.begin(), r.run_found.end(), n));
+      std::cout << std::fixed << "| " << l->robot->name() << " | " << n << " | " << seeds << " | "
+                << all << " | " << std::setprecision(4) << median(r.run_time_s) << " | "
+                << *std::max_element(r.run_time_s.begin(), r.run_time_s.end()) << " | "
+                << median(r.run_t_mean_s) << " | " << std::setprecision(1)
+                << computeStats(r.calls).iterations_mean << " |\n"
+                << std::defaultfloat;
+    }
+  }
+  return 0;
+}
