@@ -12,15 +12,13 @@
 
 #include "atomic_file.hpp"
 #include "commands.hpp"
-#if __has_include("nspg/constrained_ik_generator.hpp")
 #include "nspg/constrained_ik_generator.hpp"
-#define NSPG_HAS_CIK 1
-#endif
 #include "nspg/error.hpp"
 #include "nspg/io/scenario.hpp"
 #include "nspg/sequence.hpp"
 #include "progress.hpp"
 #include "result_json.hpp"
+#include "viewer_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -102,9 +100,7 @@ int run(const RunOptions& o) {
     NSPGParameters p = sc.parameters;
     p.seed = sc.seed + static_cast<std::uint64_t>(rep);
     std::unique_ptr<PostureGenerator> nspg;
-#ifdef NSPG_HAS_CIK
     std::unique_ptr<ConstrainedIKGenerator> cik;
-#endif
     GenerateFunction generate;
     if (o.method == "nspg") {
       nspg = std::make_unique<PostureGenerator>(robot, &env, p);
@@ -112,14 +108,10 @@ int run(const RunOptions& o) {
         return nspg->generate(st, q, stab);
       };
     } else {
-#ifdef NSPG_HAS_CIK
       cik = std::make_unique<ConstrainedIKGenerator>(robot, &env, p);
       generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
         return cik->generate(st, q, stab);
       };
-#else
-      throw Error("--method constrained-ik: not built");
-#endif
     }
     const SequenceResult seq = generateSequence(
         robot, generate, sc.stances, q_start, [&](std::size_t i, const PostureResult& r) {
@@ -157,6 +149,7 @@ int run(const RunOptions& o) {
   if (!o.quiet) printSummary(sc, robot, o.method, sc.parameters, stats, failed);
   std::cout << "wrote " << (fs::absolute(out_dir) / "result.json").lexically_normal().string()
             << "\n";
+  writeRunViewer(j, robot, env, out_dir, std::cout);
   return failed > 0 && o.strict ? 1 : 0;
 }
 

@@ -17,13 +17,10 @@
 #include <string>
 #include <vector>
 
+#include "nspg/constrained_ik_generator.hpp"
 #include "nspg/error.hpp"
 #include "nspg/io/scenario.hpp"
 #include "nspg/sequence.hpp"
-#if __has_include("nspg/constrained_ik_generator.hpp")
-#include "nspg/constrained_ik_generator.hpp"
-#define NSPG_HAS_CIK 1
-#endif
 
 namespace fs = std::filesystem;
 using namespace nspg;
@@ -72,7 +69,6 @@ Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int se
       PostureGenerator g(*l.robot, l.env.get(), p);
       seq = generateSequence(g, l.scenario.stances, l.q_start);
     } else {
-#ifdef NSPG_HAS_CIK
       ConstrainedIKGenerator g(*l.robot, l.env.get(), p);
       seq = generateSequence(
           *l.robot,
@@ -80,9 +76,6 @@ Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int se
             return g.generate(st, q, stab);
           },
           l.scenario.stances, l.q_start);
-#else
-      throw Error("constrained-ik not built");
-#endif
     }
     double total = 0;
     int found = 0;

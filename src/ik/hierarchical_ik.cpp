@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <string>
+
+#include "nspg/error.hpp"
 
 namespace nspg {
 namespace {
@@ -10,6 +13,7 @@ namespace {
 /// Damping of level 1's Hessian JᵀJ + εI in the QP path (JᵀJ alone is singular).
 constexpr double kQpRegularization = 1e-8;
 constexpr double kBoundTolerance = 1e-12;
+constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 
@@ -55,6 +59,40 @@ void HierarchicalIK::setStance(const Stance& stance) {
   coupling_known_ = false;
   result_.residuals.resize(tasks_.size());
   for (std::size_t i = 0; i < tasks_.size(); ++i) result_.residuals[i].frame = task_frames_[i];
+  if (provider_) sizeConstrainedQps();
+}
+
+void HierarchicalIK::setInequalityProvider(IKConstraintProvider* provider) {
+  provider_ = provider;
+  rows_in_ = 0;
+  qpi1_.reset();
+  qpi2_.reset();
+  if (!provider_) return;
+  const int rows = provider_->maxRows();
+  if (rows < 0)
+    throw Error("HierarchicalIK: the inequality provider's maxRows() is negative (" +
+                std::to_string(rows) + ")");
+  const int nv = model_.nv();
+  A_in_.setZero(rows, nv);
+  b_in_.setZero(rows);
+  Adq_.setZero(rows);
+  lbA_in_.setConstant(rows, -kInf);
+  ubA_in_.setConstant(rows, kInf);
+  dq_free_.setZero(nv);
+  sizeConstrainedQps();
+}
+
+void HierarchicalIK::sizeConstrainedQps() {
+  const int rows = static_cast<int>(b_in_.size());
+  const int nv = model_.nv();
+  const QpBackend backend = options_.backend;
+  if (!qpi1_ || qpi1_->backend() != backend) qpi1_ = makeQpSolver(backend, nv, rows);
+  if (!qpi2_ || qpi2_->backend() != backend || qpi2_->numConstraints() != m_ + rows) {
+    qpi2_ = makeQpSolver(backend, nv, m_ + rows);
+    A2_.setZero(m_ + rows, nv);
+    lbA2_.setConstant(m_ + rows, -kInf);
+    ubA2_.setConstant(m_ + rows, kInf);
+  }
 }
 
 void HierarchicalIK::computeTasks(const Eigen::VectorXd& q) {
@@ -81,11 +119,19 @@ void HierarchicalIK::measureResiduals() {
                          result_.worst_orientation <= options_.eps_orientation;
 }
 
-bool HierarchicalIK::stepIsFeasible() const {
+bool HierarchicalIK::stepIsFeasible() {
   const auto& lb = limits_.lower();
   const auto& ub = limits_.upper();
   for (int i = 0; i < dq_.size(); ++i)
     if (dq_[i] < lb[i] - kBoundTolerance || dq_[i] > ub[i] + kBoundTolerance) return false;
+  return inequalitiesHold(dq_);
+}
+
+bool HierarchicalIK::inequalitiesHold(const Eigen::VectorXd& dq) {
+  if (rows_in_ == 0) return true;
+  Adq_.head(rows_in_).noalias() = A_in_.topRows(rows_in_) * dq;
+  for (int i = 0; i < rows_in_; ++i)
+    if (Adq_[i] > b_in_[i] + kBoundTolerance) return false;
   return true;
 }
 
@@ -144,6 +190,52 @@ bool HierarchicalIK::solveCascade() {
   return true;
 }
 
+bool HierarchicalIK::solveConstrainedCascade() {
+  sizeConstrainedQps();
+  const auto& lb = limits_.lower();
+  const auto& ub = limits_.upper();
+  const int rows = static_cast<int>(b_in_.size());
+  const int free_rows = rows - rows_in_;
+  A_in_.bottomRows(free_rows).setZero();
+  ubA_in_.tail(free_rows).setConstant(kInf);
+  for (int attempt = 0; attempt < 2; ++attempt) {
+    if (attempt == 1) {  // no Δ meets A Δ ≤ b: keep only "no row may shrink", b ← max(b, 0)
+      b_in_.head(rows_in_) = b_in_.head(rows_in_).cwiseMax(0.0);
+      ++result_.relaxed_steps;
+    }
+    ubA_in_.head(rows_in_) = b_in_.head(rows_in_);
+
+    // Level 1: the closed form Jᵀ(JJᵀ+εI)⁻¹λ_c e when it meets the bounds and the rows, else
+    // min ½ Δᵀ(JᵀJ + εI)Δ − (λ_c Jᵀe)ᵀΔ  s.t. lb ≤ Δ ≤ ub, A Δ ≤ b.
+    w_ = options_.contact_gain * e_;
+    llt_.solveInPlace(w_);
+    dq1_.noalias() = J_.transpose() * w_;
+    bool level1_free = inequalitiesHold(dq1_);
+    for (int i = 0; i < dq1_.size() && level1_free; ++i)
+      level1_free = dq1_[i] >= lb[i] - kBoundTolerance && dq1_[i] <= ub[i] + kBoundTolerance;
+    if (!level1_free) {
+      H_.noalias() = J_.transpose() * J_;
+      H_.diagonal().array() += std::max(options_.regularization, kQpRegularization);
+      g_.noalias() = -options_.contact_gain * (J_.transpose() * e_);
+      if (qpi1_->solve(H_, g_, A_in_, lbA_in_, ubA_in_, lb, ub, dq1_) != QpStatus::Solved) continue;
+    }
+    // Level 2: min ½‖Δ − Δ_d‖²  s.t. J Δ = J Δ1, lb ≤ Δ ≤ ub, A Δ ≤ b.
+    JDq1_.noalias() = J_ * dq1_;
+    A2_.topRows(m_) = J_;
+    A2_.bottomRows(rows) = A_in_;
+    lbA2_.head(m_) = JDq1_;
+    ubA2_.head(m_) = JDq1_;
+    ubA2_.tail(rows) = ubA_in_;
+    H_.setIdentity();
+    g_ = -dq_d_;
+    if (qpi2_->solve(H_, g_, A2_, lbA2_, ubA2_, lb, ub, dq_free_) != QpStatus::Solved) continue;
+    dq_ = dq_free_;
+    return true;
+  }
+  ++result_.inequality_failures;
+  return solveCascade();
+}
+
 const IKResult& HierarchicalIK::evaluate(const Stance& stance, const Eigen::VectorXd& q) {
   setStance(stance);
   result_.q = q;
@@ -163,6 +255,9 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
   JointLimitsConstraint::clampIntoLimits(model_, result_.q);
   result_.iterations = 0;
   result_.qp_steps = 0;
+  result_.inequality_steps = 0;
+  result_.relaxed_steps = 0;
+  result_.inequality_failures = 0;
   result_.converged = false;
   result_.message.clear();
   double last_step = std::numeric_limits<double>::infinity();
@@ -179,6 +274,15 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
 
     dq_d_ = postural_.desiredStep(model_, result_.q, q_ref, options_.postural_gain);
     limits_.compute(model_, result_.q, options_.dt, options_.use_velocity_limits);
+    rows_in_ = 0;
+    if (provider_) {
+      rows_in_ = provider_->update(stance, result_.q, data_, A_in_, b_in_);
+      if (rows_in_ < 0 || rows_in_ > b_in_.size() || A_in_.rows() != b_in_.size() ||
+          A_in_.cols() != model_.nv())
+        throw Error("HierarchicalIK: the inequality provider returned " + std::to_string(rows_in_) +
+                    " rows for at most " + std::to_string(b_in_.size()) + " (or resized A, b)");
+      if (rows_in_ > 0) ++result_.inequality_steps;
+    }
     // Closed form of the cascade when no bound is active.
     JJt_.noalias() = J_ * J_.transpose();
     JJt_.diagonal().array() += options_.regularization;
@@ -190,7 +294,7 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
     dq_.noalias() += J_.transpose() * w_;
     if (!stepIsFeasible()) {
       ++result_.qp_steps;
-      if (!solveCascade()) {
+      if (!(rows_in_ > 0 ? solveConstrainedCascade() : solveCascade())) {
         qp_failed = true;
         dq_ = dq_.cwiseMax(limits_.lower()).cwiseMin(limits_.upper());
       }
@@ -208,6 +312,9 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
                           : "postural task still moving after " +
                                 std::to_string(result_.iterations) + " iterations";
     if (qp_failed) result_.message += "; a QP step failed and was clipped to the bounds";
+    if (result_.inequality_failures > 0)
+      result_.message += "; " + std::to_string(result_.inequality_failures) +
+                         " steps could not meet the inequalities and ignored them";
   }
   return result_;
 }

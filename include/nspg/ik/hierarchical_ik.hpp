@@ -14,6 +14,17 @@
 /// J, e.g. an arm under foot contacts) separates, Δ_i = 0 at level 1 and clamp(Δd_i, lb_i,
 /// ub_i) at level 2. Level 1's QP is skipped when its closed form Jᵀ(JJᵀ+εI)⁻¹λ_c e is within
 /// the bounds (then it is level 1's optimum).
+///
+/// Optional linear inequalities A Δ ≤ b (an IKConstraintProvider, e.g. collision avoidance)
+/// join the joint bounds as a hard constraint at both levels:
+///   Δ1 = argmin ‖J Δ − λ_c e‖² + ε‖Δ‖²  s.t. lb ≤ Δ ≤ ub, A Δ ≤ b
+///   Δ  = argmin ‖Δ − Δ_d‖²  s.t. J Δ = J Δ1, lb ≤ Δ ≤ ub, A Δ ≤ b.
+/// The closed forms are used only when they satisfy A Δ ≤ b too. A row couples every column
+/// it touches, so on a step with rows the QPs run on all nv directions (the reduction above
+/// applies to steps without rows). When the rows and the bounds admit no Δ (a demand to
+/// move away faster than the velocity limits allow), b is relaxed to max(b, 0), which Δ = 0
+/// satisfies (counted in `relaxed_steps`); if a QP still fails, the step falls back to the
+/// bounds-only cascade (counted in `inequality_failures`).
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
@@ -29,6 +40,21 @@
 #include "nspg/stance.hpp"
 
 namespace nspg {
+
+/// A Δ ≤ b on the IK step Δ (tangent space, size nv), recomputed at every step.
+class IKConstraintProvider {
+ public:
+  virtual ~IKConstraintProvider() = default;
+
+  /// The most rows update() returns: the IK's workspaces are sized for it once.
+  virtual int maxRows() const = 0;
+
+  /// The rows at q: fills the first r rows of A (maxRows() x nv) and b (size maxRows()) and
+  /// returns r ≤ maxRows(); must not resize them. `data` holds the placements and joint
+  /// Jacobians at q (computeFrameJacobians), so frameJacobian() is valid on it.
+  virtual int update(const Stance& stance, const Eigen::VectorXd& q, RobotData& data,
+                     Eigen::MatrixXd& A, Eigen::VectorXd& b) = 0;
+};
 
 struct IKOptions {
   double contact_gain = 1.0;   ///< λ_c: fraction of the contact error corrected per step
@@ -59,7 +85,10 @@ struct IKResult {
   bool converged = false;  ///< contacts met and postural task settled
   bool contacts_met = false;
   int iterations = 0;
-  int qp_steps = 0;  ///< steps that needed the QP cascade (a bound was active)
+  int qp_steps = 0;          ///< steps that needed the QP cascade (a bound or an inequality active)
+  int inequality_steps = 0;  ///< steps with at least one inequality row
+  int relaxed_steps = 0;     ///< steps whose inequalities were relaxed to max(b, 0)
+  int inequality_failures = 0;  ///< steps that fell back to the bounds-only cascade
   std::vector<ContactResidual> residuals;
   double worst_position = 0;
   double worst_orientation = 0;
@@ -80,6 +109,17 @@ class HierarchicalIK {
   /// Residuals of q as it is against the stance (no step taken).
   const IKResult& evaluate(const Stance& stance, const Eigen::VectorXd& q);
 
+  /// Inequalities A Δ ≤ b imposed on every step from now on (null: none). Not owned: it
+  /// must outlive its use. Sizes the workspaces for provider->maxRows() rows.
+  void setInequalityProvider(IKConstraintProvider* provider);
+  IKConstraintProvider* inequalityProvider() const { return provider_; }
+
+  /// The rows of the last step taken (A: rows x nv, b), for inspection.
+  Eigen::Ref<const Eigen::MatrixXd> lastInequalityMatrix() const { return A_in_.topRows(rows_in_); }
+  Eigen::Ref<const Eigen::VectorXd> lastInequalityBound() const { return b_in_.head(rows_in_); }
+  /// The last step Δ taken (tangent space).
+  const Eigen::VectorXd& lastStep() const { return dq_; }
+
   const IKOptions& options() const { return options_; }
   IKOptions& options() { return options_; }
 
@@ -87,8 +127,11 @@ class HierarchicalIK {
   void setStance(const Stance& stance);
   void computeTasks(const Eigen::VectorXd& q);
   void measureResiduals();
-  bool stepIsFeasible() const;
+  bool stepIsFeasible();
+  bool inequalitiesHold(const Eigen::VectorXd& dq);
   bool solveCascade();
+  bool solveConstrainedCascade();
+  void sizeConstrainedQps();
 
   const RobotModel& model_;
   IKOptions options_;
@@ -106,6 +149,12 @@ class HierarchicalIK {
   bool coupling_known_ = false;
   Eigen::MatrixXd Jc_, Hc_;
   Eigen::VectorXd gc_, lbc_, ubc_, xc_, dq1c_;
+  // Inequalities A Δ ≤ b (rows_in_ of A_in_ in use; the rest zero with ubA = +∞).
+  IKConstraintProvider* provider_ = nullptr;
+  int rows_in_ = 0;
+  Eigen::MatrixXd A_in_, A2_;
+  Eigen::VectorXd b_in_, Adq_, lbA_in_, ubA_in_, lbA2_, ubA2_, dq_free_;
+  std::unique_ptr<QpSolver> qpi1_, qpi2_;
   IKResult result_;
 };
 

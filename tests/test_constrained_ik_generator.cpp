@@ -1,0 +1,379 @@
+// The constrained-IK baseline (paper Table 4): inequality rows A Δ ≤ b held by every IK step,
+// the velocity-damper row against finite differences of the distance, and the generator:
+// feasible in the corridor, repeatable with a seed, failing with reasons when it must.
+
+#include <Eigen/Geometry>
+#include <chrono>
+#include <cstdio>
+
+#include "nspg/constrained_ik_generator.hpp"
+#include "nspg/io/problem.hpp"
+#include "test_support.hpp"
+
+#include "alloc_counter.hpp"
+
+namespace nspg {
+namespace {
+
+Stance wheelStance(const RobotModel& m, const Eigen::VectorXd& q) {
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Stance s;
+  for (int i = 1; i <= 4; ++i) {
+    Contact c;
+    c.frame = "contact_" + std::to_string(i);
+    c.position = framePlacement(m, d, m.frameId(c.frame)).translation();
+    c.friction = 0.7;
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+Obstacle box(const std::string& name, const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
+  Obstacle o;
+  o.name = name;
+  o.type = ObstacleType::Box;
+  o.pose.translation() = center;
+  o.size = size;
+  return o;
+}
+
+int vIndex(const RobotModel& m, const std::string& joint) {
+  return m.jointIdxV()[static_cast<std::size_t>(m.jointIndex(joint))];
+}
+
+/// Fixed rows: one pushes an arm joint down every step (against its reference), one couples
+/// a leg joint with the base (columns the contacts tie), one mixes an arm and a leg.
+class FixedRows final : public IKConstraintProvider {
+ public:
+  explicit FixedRows(const RobotModel& m) : A_(3, m.nv()), b_(3) {
+    A_.setZero();
+    A_(0, vIndex(m, "j_arm1_1")) = 1.0;
+    b_[0] = -0.002;  // Δ_arm ≤ −0.002 rad
+    A_(1, 0) = 1.0;
+    A_(1, vIndex(m, "hip_pitch_1")) = 0.5;
+    b_[1] = -0.001;  // Δx_base + ½ Δ_hip ≤ −1 mm
+    A_(2, vIndex(m, "j_arm2_2")) = -1.0;
+    A_(2, vIndex(m, "knee_pitch_2")) = 1.0;
+    b_[2] = -0.001;
+  }
+  int maxRows() const override { return 5; }  // more room than used
+  int update(const Stance&, const Eigen::VectorXd&, RobotData&, Eigen::MatrixXd& A,
+             Eigen::VectorXd& b) override {
+    ++calls;
+    if (rows == 0) return 0;
+    A.topRows(rows) = A_.topRows(rows);
+    b.head(rows) = b_.head(rows);
+    return rows;
+  }
+  int rows = 3;
+  long calls = 0;
+
+ private:
+  Eigen::MatrixXd A_;
+  Eigen::VectorXd b_;
+};
+
+class IKInequalities : public ::testing::TestWithParam<QpBackend> {};
+
+TEST_P(IKInequalities, EveryStepHoldsTheRowsAndTheContacts) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  const Stance s = wheelStance(m, q0);
+  Eigen::VectorXd ref = q0;
+  ref[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex("j_arm1_1"))]] += 0.5;  // pulls up
+  IKOptions o;
+  o.backend = GetParam();
+  o.max_iterations = 1;  // one step per call: each step is inspected
+  HierarchicalIK ik(m, o);
+  FixedRows rows(m);
+  ik.setInequalityProvider(&rows);
+  const double tol = GetParam() == QpBackend::ProxQp ? 1e-8 : 1e-9;  // ProxQP's eps_abs is 1e-9
+  Eigen::VectorXd q = q0;
+  int qp_steps = 0;
+  for (int k = 0; k < 20; ++k) {
+    const IKResult& r = ik.solve(s, q, ref);
+    ASSERT_EQ(r.iterations, 1);
+    ASSERT_EQ(ik.lastInequalityMatrix().rows(), 3);
+    const Eigen::VectorXd slack =
+        ik.lastInequalityMatrix() * ik.lastStep() - ik.lastInequalityBound();
+    EXPECT_LE(slack.maxCoeff(), tol) << "step " << k;
+    EXPECT_EQ(r.relaxed_steps, 0);
+    EXPECT_EQ(r.inequality_failures, 0);
+    qp_steps += r.qp_steps;
+    q = r.q;
+  }
+  EXPECT_GT(qp_steps, 0);
+  EXPECT_LT(ik.evaluate(s, q).worst_position, 1e-4);  // the contacts held meanwhile
+  EXPECT_GE(JointLimitsConstraint::limitMargin(m, q), -1e-12);
+}
+
+INSTANTIATE_TEST_SUITE_P(AllBackends, IKInequalities,
+                         ::testing::Values(QpBackend::QpOases, QpBackend::ProxQp,
+                                           QpBackend::Eiquadprog),
+                         [](const auto& info) { return std::string(toString(info.param)); });
+
+TEST(IKInequalities, NoRowsIsTheUnconstrainedIKBitForBit) {
+  const auto& m = test::talos();
+  const Eigen::VectorXd q0 = m.referencePosture("half_sitting");
+  RobotData d(m);
+  forwardKinematics(m, d, q0);
+  Stance s;
+  for (const char* f : {"left_sole_link", "right_sole_link"}) {
+    Contact c;
+    c.frame = f;
+    c.type = ContactType::Surface;
+    const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(f));
+    c.position = T.translation() + Eigen::Vector3d(0.03, 0.0, 0.0);
+    c.orientation = Eigen::Quaterniond(T.linear());
+    c.half_size = {0.1, 0.05};
+    s.contacts.push_back(c);
+  }
+  HierarchicalIK plain(m), with(m);
+  FixedRows none(test::centauro());  // its rows are never used
+  none.rows = 0;
+  with.setInequalityProvider(&none);
+  const IKResult a = plain.solve(s, q0, q0);
+  const IKResult b = with.solve(s, q0, q0);
+  EXPECT_TRUE(a.converged) << a.message;
+  EXPECT_EQ(a.iterations, b.iterations);
+  EXPECT_TRUE(a.q == b.q);
+  EXPECT_EQ(none.calls, b.iterations);
+  EXPECT_EQ(b.inequality_steps, 0);
+}
+
+TEST(IKInequalities, InfeasibleRowsAreRelaxedToNoApproach) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  const Stance s = wheelStance(m, q0);
+  IKOptions o;
+  o.max_iterations = 1;
+  HierarchicalIK ik(m, o);
+  FixedRows rows(m);
+  ik.setInequalityProvider(&rows);
+  rows.rows = 1;           // Δ_arm ≤ −0.002 rad ...
+  Eigen::VectorXd q = q0;  // ... at the joint's lower limit: impossible
+  const int iq = m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex("j_arm1_1"))];
+  q[iq] = m.lowerPositionLimits()[iq];
+  const IKResult& r = ik.solve(s, q, q);
+  EXPECT_EQ(r.relaxed_steps, 1);
+  EXPECT_EQ(r.inequality_failures, 0);
+  EXPECT_LE(ik.lastStep()[vIndex(m, "j_arm1_1")], 1e-12);  // b relaxed to 0, still held
+  EXPECT_GE(JointLimitsConstraint::limitMargin(m, r.q), -1e-12);
+}
+
+TEST(IKInequalities, StepsWithRowsDoNotAllocate) {
+  NSPG_REQUIRE_ALLOCATION_COUNTING();
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  const Stance s = wheelStance(m, q0);
+  Eigen::VectorXd ref = q0;
+  ref[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex("j_arm1_1"))]] += 0.5;
+  IKOptions o;
+  o.settle_postural = false;  // converged after a step (a failure message would allocate)
+  HierarchicalIK ik(m, o);
+  FixedRows rows(m);
+  ik.setInequalityProvider(&rows);
+  Eigen::VectorXd q = ik.solve(s, q0, ref).q;  // sizes everything
+  g_allocations = 0;
+  g_counting = true;
+  const IKResult& r = ik.solve(s, q, ref);
+  g_counting = false;
+  EXPECT_TRUE(r.converged) << r.message;
+  EXPECT_GT(r.qp_steps, 0);
+  EXPECT_EQ(r.relaxed_steps, 0);
+  EXPECT_EQ(g_allocations.load(), 0);
+}
+
+std::string examplePath(const std::string& name) {
+  return test::dataDir() + "/../../examples/" + name;
+}
+
+struct Corridor {
+  ProblemFile problem = readProblemFile(examplePath("centauro_corridor.yaml"));
+  const RobotModel& robot = test::centauro();
+  Environment env = problemEnvironment(problem);
+  Eigen::VectorXd q = problemConfiguration(problem, robot);
+};
+
+NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
+  NSPGParameters p;
+  p.max_iterations = iterations;
+  p.timeout = 0;
+  p.seed = seed;
+  return p;
+}
+
+/// d(q ⊕ Δ) − d(q) ≈ −row·Δ for every damper row, Δ small and random.
+void expectRowsMatchFiniteDifferences(const RobotModel& m, const Environment& env, const Stance& s,
+                                      const Eigen::VectorXd& q, bool want_penetrating) {
+  CollisionChecker checker(m, env);
+  VelocityDamperConstraint damper(m, checker);
+  RobotData data(m);
+  computeFrameJacobians(m, data, q);
+  Eigen::MatrixXd A(damper.maxRows(), m.nv());
+  Eigen::VectorXd b(damper.maxRows());
+  const int rows = damper.update(s, q, data, A, b);
+  ASSERT_GT(rows, 0);
+  const auto pairs = damper.pairs();
+  bool penetrating = false;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  for (int trial = 0; trial < 3; ++trial) {
+    Eigen::VectorXd dq(m.nv());
+    for (int k = 0; k < m.nv(); ++k) dq[k] = 1e-5 * u(rng);
+    Eigen::VectorXd q2;
+    integrate(m, q, dq, 1.0, q2);
+    const auto after = checker.distances(q2, s, 1.0);
+    for (int i = 0; i < rows; ++i) {
+      const auto& p = pairs[static_cast<std::size_t>(i)];
+      penetrating |= p.distance < 0;
+      const double predicted = -A.row(i).dot(dq);
+      bool found = false;
+      for (const auto& a : after) {
+        if (a.link != p.link || a.obstacle != p.obstacle) continue;
+        found = true;
+        const double change = a.distance - p.distance;
+        EXPECT_NEAR(change, predicted, 1e-8 + 0.02 * std::abs(predicted))
+            << m.collisionLinks()[static_cast<std::size_t>(p.link)] << " / "
+            << env.obstacles()[static_cast<std::size_t>(p.obstacle)].name
+            << " at d = " << p.distance;
+      }
+      EXPECT_TRUE(found);
+      EXPECT_NEAR(b[i], 0.05 * (p.distance - 0.01) / 0.09, 1e-15);
+    }
+  }
+  EXPECT_EQ(penetrating, want_penetrating);
+}
+
+TEST(VelocityDamper, RowsMatchFiniteDifferencesSeparatedAndPenetrating) {
+  Corridor c;
+  // The example's left hand is 4 cm into the left wall.
+  expectRowsMatchFiniteDifferences(c.robot, c.env, c.problem.stance, c.q, true);
+  // Walls 8 cm further out: every pair separated.
+  Environment wide;
+  for (Obstacle o : c.env.obstacles()) {
+    if (o.type == ObstacleType::Box) o.pose.translation().y() *= (0.45 + 0.08) / 0.45;
+    wide.add(o);
+  }
+  expectRowsMatchFiniteDifferences(c.robot, wide, c.problem.stance, c.q, false);
+}
+
+TEST(VelocityDamper, StepsHoldTheRowsAndPushTheHandOut) {
+  Corridor c;
+  CollisionChecker checker(c.robot, c.env);
+  VelocityDamperConstraint damper(c.robot, checker);
+  IKOptions o;
+  o.max_iterations = 1;
+  HierarchicalIK ik(c.robot, o);
+  ik.setInequalityProvider(&damper);
+  auto deepest = [&](const Eigen::VectorXd& q) {
+    double d = 1.0;
+    for (const auto& p : checker.distances(q, c.problem.stance, 0.1)) d = std::min(d, p.distance);
+    return d;
+  };
+  Eigen::VectorXd q = c.q;
+  const double d0 = deepest(q);
+  ASSERT_LT(d0, -0.03);  // 4 cm into the wall
+  for (int k = 0; k < 5; ++k) {
+    const IKResult& r = ik.solve(c.problem.stance, q, c.q);  // the reference pulls back in
+    ASSERT_GT(ik.lastInequalityMatrix().rows(), 0);
+    const Eigen::VectorXd slack =
+        ik.lastInequalityMatrix() * ik.lastStep() - ik.lastInequalityBound();
+    EXPECT_LE(slack.maxCoeff(), 1e-9) << "step " << k;
+    EXPECT_EQ(r.inequality_failures, 0);
+    q = r.q;
+  }
+  EXPECT_GT(deepest(q), 0.0);  // out of the wall, against the postural reference
+  EXPECT_LT(ik.evaluate(c.problem.stance, q).worst_position, 1e-5);
+}
+
+void expectFeasible(const RobotModel& m, const Environment& env, const Stance& s,
+                    const PostureResult& r) {
+  ASSERT_TRUE(r.success) << r.message << "\ncheck: " << r.check.reasons;
+  const PostureCheck c = checkPosture(m, &env, s, s, r.q);
+  EXPECT_TRUE(c.feasible) << c.reasons;
+  EXPECT_TRUE(c.contacts_met);
+  EXPECT_TRUE(c.joint_limits_ok);
+  EXPECT_TRUE(c.statics.stable);
+  EXPECT_TRUE(c.collision_free);
+}
+
+TEST(ConstrainedIKGenerator, CorridorPostureIsFeasible) {
+  Corridor c;
+  ASSERT_FALSE(
+      checkPosture(c.robot, &c.env, c.problem.stance, c.problem.stance, c.q).collision_free);
+  ConstrainedIKGenerator gen(c.robot, &c.env, budget(200));
+  const PostureResult r = gen.generate(c.problem.stance, c.q);
+  expectFeasible(c.robot, c.env, c.problem.stance, r);
+  EXPECT_GT(r.ik_calls, 0);
+  EXPECT_EQ(r.cc_calls, r.cs_calls);
+  std::printf("corridor: %ld iterations, %ld IK solves, %.3f ms per constrained IK solve, %.3f s\n",
+              r.iterations, r.ik_calls, 1e3 * r.ik_time_s / static_cast<double>(r.ik_calls),
+              r.time_s);
+}
+
+/// Talos on its left foot only (unstable), a slab 2 cm under the soles (damper rows).
+struct OneFoot {
+  const RobotModel& robot = test::talos();
+  Eigen::VectorXd q = robot.referencePosture("half_sitting");
+  Stance stance;
+  Environment env;
+  OneFoot() {
+    RobotData d(robot);
+    forwardKinematics(robot, d, q);
+    Contact foot;
+    foot.frame = "left_sole_link";
+    foot.type = ContactType::Surface;
+    const Eigen::Isometry3d T = framePlacement(robot, d, robot.frameId(foot.frame));
+    foot.position = T.translation();
+    foot.orientation = Eigen::Quaterniond(T.linear());
+    foot.friction = 0.8;
+    foot.half_size = {0.1, 0.05};
+    stance.contacts.push_back(foot);
+    env.add(box("slab", {0.0, 0.0, T.translation().z() - 0.04}, {4.0, 4.0, 0.04}));
+  }
+};
+
+TEST(ConstrainedIKGenerator, SameSeedSameResultAndTheBaseMovesForStability) {
+  OneFoot f;
+  ASSERT_FALSE(checkPosture(f.robot, &f.env, f.stance, f.stance, f.q).statics.stable);
+  ConstrainedIKGenerator a(f.robot, &f.env, budget(300, 7)), b(f.robot, &f.env, budget(300, 7)),
+      c(f.robot, &f.env, budget(300, 8));
+  const PostureResult ra = a.generate(f.stance, f.q), rb = b.generate(f.stance, f.q),
+                      rc = c.generate(f.stance, f.q);
+  EXPECT_EQ(ra.iterations, rb.iterations);
+  EXPECT_TRUE(ra.q == rb.q);  // bit for bit
+  EXPECT_EQ(ra.success, rb.success);
+  EXPECT_GT(ra.failures.stability, 0);
+  EXPECT_FALSE(ra.q == rc.q);  // another seed explores differently
+  expectFeasible(f.robot, f.env, f.stance, ra);
+  EXPECT_NE(ra.q.head<3>(), f.q.head<3>());  // the base moved over the foot
+  // The same generator again: the same answer (state reset per call).
+  const PostureResult again = a.generate(f.stance, f.q);
+  EXPECT_TRUE(again.q == ra.q);
+}
+
+TEST(ConstrainedIKGenerator, ImpossibleRequestsFailWithReasons) {
+  const auto& m = test::centauro();
+  Corridor c;
+  Environment cage;
+  cage.add(box("cage", {0.1, 0.0, 0.6}, {2.0, 2.0, 1.6}));
+  ConstrainedIKGenerator trapped(m, &cage, budget(10));
+  const PostureResult r = trapped.generate(c.problem.stance, c.q);
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.iterations, 10);
+  EXPECT_GT(r.failures.collision, 0);
+  EXPECT_FALSE(r.check.feasible);
+  EXPECT_NE(r.message.find("iteration budget"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("in collision"), std::string::npos) << r.message;
+  EXPECT_NE(r.message.find("cage"), std::string::npos) << r.message;
+
+  ConstrainedIKOptions bad;
+  bad.damper.safety_distance = 0.2;  // above d_i
+  test::expectError([&] { ConstrainedIKGenerator g(m, &cage, {}, bad); },
+                    {"influence_distance", "safety_distance"});
+}
+
+}  // namespace
+}  // namespace nspg
