@@ -98,7 +98,7 @@ def main():
     ap.add_argument("--elevation", type=float, default=30.0, help="beams over +-this, degrees")
     ap.add_argument("--azimuth-step", type=float, default=0.1, help="degrees")
     ap.add_argument("--max-range", type=float, default=10.0, help="m")
-    ap.add_argument("--noise", type=float, default=0.01, help="range noise sigma, m (0: none)")
+    ap.add_argument("--noise", type=float, default=0.005, help="range noise sigma, m (0: none)")
     ap.add_argument("--voxel", type=float, default=0.01, help="voxel size, m (0: no downsampling)")
     a = ap.parse_args()
 

@@ -304,6 +304,50 @@ TEST(CollisionChecker, PointCloudFloorUnderTheWheelsIsExempt) {
       << describe(report);
 }
 
+TEST(CollisionChecker, NoisyScannedFloorUnderOffCentreSolesIsExempt) {
+  // COMAN+'s sole frames lie off the centre of its foot hulls (the heel reaches 0.105 m from
+  // them): a scanned floor, 2 cm cells, points up to 1.2 cm above the sole plane, must be
+  // exempt under the whole foot, and still collide with the feet without the stance.
+  const std::string dir = test::cogimonDir();
+  if (dir.empty()) GTEST_SKIP() << "skipped: ../shared/robots/cogimon is absent";
+  RobotSource src;
+  src.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";
+  src.srdf = dir + "/cogimon_srdf/srdf/cogimon.srdf";
+  src.package_dirs = {dir};
+  const RobotModel coman(src);
+  const Eigen::VectorXd q = coman.referencePosture("home");
+  RobotData d(coman);
+  forwardKinematics(coman, d, q);
+  Stance feet;
+  double z = 0;
+  for (const char* f : {"l_sole", "r_sole"}) {
+    Contact c;
+    c.frame = f;
+    c.type = ContactType::Surface;
+    c.half_size = {0.1, 0.05};
+    const Eigen::Isometry3d T = framePlacement(coman, d, coman.frameId(f));
+    c.position = T.translation();
+    c.orientation = Eigen::Quaterniond(T.linear());
+    z = c.position.z();
+    feet.contacts.push_back(c);
+  }
+  std::ostringstream floor;
+  std::mt19937 rng(3);
+  std::uniform_real_distribution<double> noise(-0.012, 0.012);
+  const Eigen::Vector3d mid = 0.5 * (feet.contacts[0].position + feet.contacts[1].position);
+  for (double x = -0.4; x < 0.4; x += 0.01)
+    for (double y = -0.3; y < 0.3; y += 0.01)
+      floor << mid.x() + x << " " << mid.y() + y << " " << z + noise(rng) << "\n";
+  test::TempDir tmp;
+  Environment env;
+  env.add(cloud(tmp, "scan", floor.str(), 0.02));
+  CollisionChecker checker(coman, env);
+  CollisionReport report;
+  EXPECT_TRUE(checker.isFree(q, feet, &report)) << describe(report);
+  EXPECT_FALSE(checker.isFree(q, Stance{}, &report));
+  EXPECT_TRUE(hasPair(report, "LFoot", "scan")) << describe(report);
+}
+
 TEST(CollisionChecker, PointCloudExemptionIsLimitedToTheLinkBoundingRadius) {
   test::TempDir dir;
   const Eigen::VectorXd q = balanced();

@@ -1,6 +1,8 @@
 // Problem files: the shipped examples load; every malformed file gives an error naming the
 // file, the line and the key.
 
+#include <cmath>
+
 #include "nspg/io/problem.hpp"
 #include "test_support.hpp"
 
@@ -155,6 +157,20 @@ TEST(ProblemFile, ErrorsFoundOnceTheRobotIsLoaded) {
   t.replace(t.find("frame: contact_2"), 16, "frame: contact_1");
   expectError([&] { load(t); }, {"p.yaml:5", "already used by contact 0"});
   expectError([&] { readProblemFile(tmp.path() + "/none.yaml"); }, {"none.yaml", "not found"});
+}
+
+TEST(ProblemFile, AcceptsContactsAsResultJsonWritesThem) {
+  // result.json writes half_size [0, 0] for a point contact and null for an unbounded force.
+  TempDir tmp;
+  const ProblemFile p = readProblemFile(tmp.write("p.yaml", R"(robot: centauro
+q: homing_balanced
+stance:
+  - {frame: contact_1, type: point, position: [0.488, 0.366, 0.0], quaternion: [0, 0, 0, 1],
+     friction: 0.7, half_size: [0, 0], min_normal_force: 0, max_normal_force: null}
+)"));
+  ASSERT_EQ(p.stance.size(), 1);
+  EXPECT_TRUE(std::isinf(p.stance.contacts[0].max_normal_force));
+  EXPECT_TRUE(p.stance.contacts[0].half_size.isZero());
 }
 
 }  // namespace

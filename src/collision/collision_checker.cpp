@@ -363,6 +363,7 @@ struct CollisionChecker::Impl {
   // Per-stance cache, keyed by the contact positions.
   bool stance_known = false;
   std::vector<Vec3> contacts;
+  std::vector<Vec3> contact_normals;  ///< z axes of the contact frames
   std::vector<char> obstacle_touches;  ///< [obstacle * nc + contact]
   // Per-call scratch.
   std::vector<signed char> link_touches;  ///< [link * nc + contact]: -1 not yet computed
@@ -548,10 +549,13 @@ void CollisionChecker::Impl::updateStance(const Stance& stance) {
   bool same = stance_known && n == nc();
   for (int c = 0; same && c < n; ++c)
     same = contacts[static_cast<std::size_t>(c)] ==
-           stance.contacts[static_cast<std::size_t>(c)].position;
+               stance.contacts[static_cast<std::size_t>(c)].position &&
+           contact_normals[static_cast<std::size_t>(c)] ==
+               stance.contacts[static_cast<std::size_t>(c)].rotation().col(2);
   if (!same) {
     ++stats.stance_updates;
     contacts.resize(static_cast<std::size_t>(n));
+    contact_normals.resize(static_cast<std::size_t>(n));
     for (int c = 0; c < n; ++c) {
       const Vec3& p = stance.contacts[static_cast<std::size_t>(c)].position;
       if (!p.allFinite())
@@ -559,6 +563,8 @@ void CollisionChecker::Impl::updateStance(const Stance& stance) {
                     stance.contacts[static_cast<std::size_t>(c)].frame +
                     "') has a non-finite position");
       contacts[static_cast<std::size_t>(c)] = p;
+      contact_normals[static_cast<std::size_t>(c)] =
+          stance.contacts[static_cast<std::size_t>(c)].rotation().col(2);
     }
     obstacle_touches.assign(static_cast<std::size_t>(nobst * n), 0);
     for (int o = 0; o < nobst; ++o)
@@ -617,7 +623,25 @@ void CollisionChecker::Impl::collectBalls(int link, int o) {
     // A link farther than its diameter from p_c cannot touch it: skip the exact test.
     if (linkTouches(link, c)) balls.push_back(c);
   }
-  ball_radius = link_radius[static_cast<std::size_t>(link)];
+  // Ball radius: the link's reach from p_c along the contact's surface — the tangential
+  // distance to its bounding sphere's centre plus that sphere's radius (a sole's frame off
+  // the foot's centre still covers the toe; a wheel's, above its contact, gives its radius
+  // alone) — plus a cell diagonal (a cell the link reaches may stick out of its sphere).
+  const auto& gs = link_geoms[static_cast<std::size_t>(link)];
+  Vec3 centre = Vec3::Zero();
+  for (int g : gs) centre += world[static_cast<std::size_t>(g)].sphere;
+  centre /= static_cast<double>(std::max<std::size_t>(gs.size(), 1));
+  double radius = 0;
+  for (int g : gs)
+    radius = std::max(radius, (world[static_cast<std::size_t>(g)].sphere - centre).norm() +
+                                  geoms[static_cast<std::size_t>(g)].sphere_radius);
+  const double cell = std::sqrt(3.0) * em.obstacles[static_cast<std::size_t>(o)].resolution;
+  ball_radius = 0;
+  for (int c : balls) {
+    const Vec3 d = centre - contacts[static_cast<std::size_t>(c)];
+    const Vec3& n = contact_normals[static_cast<std::size_t>(c)];
+    ball_radius = std::max(ball_radius, (d - n.dot(d) * n).norm() + radius + cell);
+  }
 }
 
 /// Does the box [lo, hi] lie inside one of the exemption balls (all its points exempt)?

@@ -286,11 +286,14 @@ Contact readContact(const Field& f, bool with_position) {
     const Field hs = f.child("half_size");
     c.half_size = hs.vector(2);
     if (!(c.half_size.minCoeff() > 0)) hs.fail("half-sizes of a surface contact must be > 0");
-  } else if (f.has("half_size")) {
+  } else if (f.has("half_size") && !f.child("half_size").vector(2).isZero()) {
+    // [0, 0] is accepted: result.json writes it for point contacts
     f.child("half_size").fail("only a surface contact has a half_size");
   }
   if (f.has("min_normal_force")) c.min_normal_force = f.child("min_normal_force").number();
-  if (f.has("max_normal_force")) c.max_normal_force = f.child("max_normal_force").positiveNumber();
+  // null: unbounded (as result.json writes it)
+  if (f.has("max_normal_force") && !f.child("max_normal_force").node.IsNull())
+    c.max_normal_force = f.child("max_normal_force").positiveNumber();
   return c;
 }
 
