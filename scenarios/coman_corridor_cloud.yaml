@@ -1,0 +1,34 @@
+# §6.2 of Rossini et al. 2021: COMAN+ walks through the narrow corridor (0.7 m free width, 1.8 m high).
+name: coman_corridor_cloud
+description: >-
+  The coman_corridor walk (53 stances, torso turned 67 deg, arms folded) with the walls given as
+  the simulated noisy Lidar scan data/corridor_lidar.ply (walls and floor, 5 mm range noise,
+  octree leaf 0.02 m), the floor half-space kept, T = 1 s, touch_tolerance 0.05 m (the ring-s
+  ampled scan floor need not touch a sole's contact point within 0.01 m). Feasible by
+  construction: every stance's posture was found by nspg run from the previous one and passed
+  every check; measured over seeds 1-10: 100% of 530 calls.
+robot: 
+  urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
+  srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf
+  package_dirs: [../../shared/robots/cogimon]
+start: [-1.41235208, 0, 0.958562088, 0, 0, 0, 1,
+         0, -0.363826, 0, 0.731245, -0.30742, 0,
+         0, -0.363826, 0, 0.731245, -0.30742, 0,
+         0, 1.1713131,
+         1.603, 0.007266, -0.246779365, -2.3532509, -2.51021907, -1.562, -0.232656335,
+         -0.393926039, -0.007266, -2.55, -2.45441906, 2.51373674, -1.542, 0.568392809]
+environment:
+  - {name: floor, type: halfspace}
+  - {name: scan, type: point_cloud, file: data/corridor_lidar.ply, resolution: 0.02}
+stances:
+  - walk:
+      left: {frame: l_sole, type: surface, friction: 0.8, half_size: [0.1, 0.05]}
+      right: {frame: r_sole, type: surface, friction: 0.8, half_size: [0.1, 0.05]}
+      path: [[-1.5, 0.0, 0.0], [3.5, 0.0, 0.0]]
+      step_length: 0.2
+      step_width: 0.2063
+      first: left
+      include_start: true
+parameters: {dt: 0.005, reset_every: 10, timeout: 1, touch_tolerance: 0.05}
+seed: 1
+repetitions: 1
