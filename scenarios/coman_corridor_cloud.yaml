@@ -3,8 +3,8 @@ name: coman_corridor_cloud
 description: >-
   The coman_corridor walk (53 stances, torso turned 67 deg, arms folded) with the walls given as
   the simulated noisy Lidar scan data/corridor_lidar.ply (walls and floor, 5 mm range noise,
-  octree leaf 0.02 m), the floor half-space kept, T = 1 s, touch_tolerance 0.05 m (the ring-s
-  ampled scan floor need not touch a sole's contact point within 0.01 m). Feasible by
+  octree leaf 0.02 m), the floor half-space kept, T = 1 s, touch_tolerance 0.05 m (the ring-sampled
+  scan floor need not touch a sole's contact point within 0.01 m). Feasible by
   construction: every stance's posture was found by nspg run from the previous one and passed
   every check; measured over seeds 1-10: 100% of 530 calls.
 robot: 
