@@ -56,7 +56,10 @@ inline Json environmentJson(const std::vector<Obstacle>& obstacles) {
       clouds.push_back(j);
       continue;
     }
-    j["type"] = toString(o.type);
+    // the scenario format's spelling
+    j["type"] = o.type == ObstacleType::Box    ? "box"
+                : o.type == ObstacleType::Mesh ? "mesh"
+                                               : "halfspace";
     j["pose"] = poseJson(o.pose);
     if (o.type == ObstacleType::Box) j["size"] = vectorJson(o.size);
     if (o.type == ObstacleType::Mesh) {

@@ -76,7 +76,8 @@ Stance stanceFrom(const Json& a) {
 }
 
 /// Re-checks every posture reported feasible from result.json alone (no scenario): the
-/// robot from its paths, the environment from its obstacles, each stance from its contacts.
+/// robot from its paths, the environment from its obstacles, the thresholds from its
+/// parameters, each stance from its contacts.
 void recheck(const Json& r) {
   RobotSource src;
   src.urdf = r["robot"]["urdf"];
@@ -112,7 +113,14 @@ void recheck(const Json& r) {
     ob.resolution = o["resolution"];
     env.add(ob);
   }
-  PostureChecker checker(robot, &env);
+  const Json& par = r["parameters"];
+  PostureCheckOptions options;
+  options.eps_position = par["eps_ik_position"];
+  options.eps_orientation = par["eps_ik_orientation"];
+  options.statics.eps_force = par["eps_cs_force"];
+  options.statics.eps_moment = par["eps_cs_moment"];
+  options.collision.touch_tolerance = par["touch_tolerance"];
+  PostureChecker checker(robot, &env, options);
   for (const auto& p : r["postures"]) {
     if (!p["success"].get<bool>()) continue;
     const Stance stance = stanceFrom(p["stance"]), stab = stanceFrom(p["stability_stance"]);
