@@ -9,7 +9,7 @@ BUILD_TYPE ?= Release
 VENV := .venv
 CMEEL_PREFIX = $(shell $(VENV)/bin/cmeel cmake)
 
-.PHONY: all deps venv configure build demo test test-sanitize bench format format-check clean
+.PHONY: all deps venv configure build demo test test-sanitize bench format format-check clean viewer-deps
 
 all: build
 
@@ -33,11 +33,18 @@ DEMO_OUT ?= $(BUILD)/demo
 demo: build
 	$(BUILD)/nspg run $(DEMO_SCENARIO) --out $(DEMO_OUT)
 
-test: build
+# The viewer's npm packages (three.js, esbuild, playwright-core), exactly as locked.
+viewer-deps: deps viewer/node_modules/.stamp
+
+viewer/node_modules/.stamp: viewer/package.json viewer/package-lock.json | deps
+	cd viewer && npm ci --no-audit --no-fund
+	@touch $@
+
+test: build viewer-deps
 	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
 
 # LeakSanitizer suppressions: leaks inside third-party libraries (see tests/lsan.supp).
-test-sanitize:
+test-sanitize: viewer-deps
 	@$(MAKE) --no-print-directory build BUILD=build-sanitize BUILD_TYPE=RelWithDebInfo \
 	  CMAKE_ARGS="-DNSPG_SANITIZE=ON -DNSPG_BUILD_BENCHMARKS=OFF"
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \

@@ -12,6 +12,7 @@ int main(int argc, char** argv) {
   nspg::cli::addCheckCommand(app);
   nspg::cli::addGenerateCommand(app);
   nspg::cli::addRunCommand(app);
+  nspg::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {

@@ -8,7 +8,13 @@ PACKAGES=(
   g++ make cmake ninja-build pkg-config python3-venv
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev clang-format
+  chromium
 )
+# The viewer (viewer/, docs/viewer.md) builds and tests with Node.js and npm. A Node.js
+# from elsewhere (e.g. NodeSource's, which bundles npm and conflicts with Debian's npm
+# package) is kept; Debian's nodejs and npm come in only for what is missing.
+command -v node >/dev/null 2>&1 || PACKAGES+=(nodejs)
+command -v npm >/dev/null 2>&1 || PACKAGES+=(npm)
 
 missing=()
 for p in "${PACKAGES[@]}"; do

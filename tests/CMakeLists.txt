@@ -30,3 +30,14 @@ add_test(NAME Install.InstalledCliRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.InstalledCliRuns PROPERTIES
   ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache;LSAN_OPTIONS=detect_leaks=0")
+
+# The browser viewer of a shipped scenario's result in headless Chromium, and `nspg view
+# --serve` (tests/viewer_test.sh; needs viewer/node_modules: `make viewer-deps`).
+foreach(scenario IN ITEMS centauro_corridor talos_stairs)
+  if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/${scenario}.yaml)
+    add_test(NAME Viewer.${scenario}
+             COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh ${CMAKE_BINARY_DIR} scenarios/${scenario}.yaml)
+    set_tests_properties(Viewer.${scenario} PROPERTIES TIMEOUT 900
+      ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+  endif()
+endforeach()

@@ -1,0 +1,275 @@
+#include "viewer_output.hpp"
+
+#include <algorithm>
+#include <cctype>
+#include <cstdint>
+#include <cstring>
+#include <iomanip>
+#include <iostream>
+#include <sstream>
+
+#include "atomic_file.hpp"
+#include "nspg/viewer/scene_export.hpp"
+
+namespace fs = std::filesystem;
+
+namespace nspg::cli {
+namespace {
+
+// The viewer bundle (viewer/dist/nspg-viewer.js), as raw string literals written by
+// viewer/scripts/build.mjs next to it.
+const char* const kViewerBundle[] = {
+#include "../viewer/dist/nspg-viewer.js.inc"
+};
+
+std::string viewerBundle() {
+  std::string js;
+  for (const char* part : kViewerBundle) js += part;
+  return js;
+}
+
+/// Standard base64 of a byte buffer.
+std::string base64(const void* data, std::size_t n) {
+  static const char* const kAlphabet =
+      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
+  const auto* b = static_cast<const unsigned char*>(data);
+  std::string out;
+  out.reserve(4 * ((n + 2) / 3));
+  for (std::size_t i = 0; i < n; i += 3) {
+    const std::uint32_t v = (std::uint32_t(b[i]) << 16) |
+                            (i + 1 < n ? std::uint32_t(b[i + 1]) << 8 : 0u) |
+                            (i + 2 < n ? std::uint32_t(b[i + 2]) : 0u);
+    out += kAlphabet[(v >> 18) & 63];
+    out += kAlphabet[(v >> 12) & 63];
+    out += i + 1 < n ? kAlphabet[(v >> 6) & 63] : '=';
+    out += i + 2 < n ? kAlphabet[v & 63] : '=';
+  }
+  return out;
+}
+
+template <class T>
+std::string base64(const std::vector<T>& v) {
+  return base64(v.data(), v.size() * sizeof(T));
+}
+
+Json shapeJson(const viewer::Shape& s) {
+  Json j = {{"type", viewer::toString(s.type)}};
+  if (s.type == viewer::ShapeType::Mesh || s.type == viewer::ShapeType::ConvexHull) {
+    j["vertices"] = base64(s.vertices);
+    if (s.type == viewer::ShapeType::Mesh) j["triangles"] = base64(s.triangles);
+  } else {
+    j["size"] = vectorJson(s.size);
+  }
+  return j;
+}
+
+Json geometryJson(const viewer::SceneGeometry& g) {
+  return {{"name", g.name}, {"link", g.link},       {"color", vectorJson(g.color)},
+          {"uri", g.uri},   {"missing", g.missing}, {"shape", shapeJson(g.shape)}};
+}
+
+/// [step][i] placements as float32 [x y z qx qy qz qw] per placement, base64.
+std::string placementsBase64(const std::vector<std::vector<Eigen::Isometry3d>>& steps) {
+  std::vector<float> f;
+  for (const auto& step : steps)
+    for (const auto& T : step) {
+      const Eigen::Quaterniond q(T.linear());
+      for (int a = 0; a < 3; ++a) f.push_back(static_cast<float>(T.translation()[a]));
+      for (int a = 0; a < 4; ++a) f.push_back(static_cast<float>(q.coeffs()[a]));
+    }
+  return base64(f);
+}
+
+Json poseJsonOf(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{"position", vectorJson(T.translation())}, {"quaternion", vectorJson(q.coeffs())}};
+}
+
+Json environmentSceneJson(const Environment& env) {
+  auto list = Json::array();
+  for (const auto& o : viewer::exportEnvironmentScene(env)) {
+    Json j = {{"name", o.name}, {"type", toString(o.type)}, {"pose", poseJsonOf(o.pose)}};
+    if (o.type == ObstacleType::Box) j["size"] = vectorJson(o.size);
+    if (o.type == ObstacleType::Mesh) j["mesh"] = shapeJson(o.mesh);
+    if (o.type == ObstacleType::PointCloud) {
+      j["points"] = base64(o.points);
+      j["total_points"] = o.total_points;
+    }
+    list.push_back(std::move(j));
+  }
+  return list;
+}
+
+Eigen::VectorXd toVector(const Json& a) {
+  Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
+  for (std::size_t i = 0; i < a.size(); ++i) v[static_cast<Eigen::Index>(i)] = a[i].get<double>();
+  return v;
+}
+
+/// The keyframes: the start, then each posture; a repetition after the first starts anew.
+std::vector<viewer::SceneKeyframe> keyframesOf(const Json& result, Json& labels) {
+  std::vector<viewer::SceneKeyframe> keys{{toVector(result.at("start")), false}};
+  labels.push_back({{"label", "start"}, {"posture", -1}});
+  int k = 0;
+  for (const auto& p : result.at("postures")) {
+    const int index = p.at("index").get<int>(), rep = p.at("repetition").get<int>();
+    keys.push_back({toVector(p.at("q")), !(index == 0 && rep > 0)});
+    std::string label = "posture " + std::to_string(index);
+    if (result.at("repetitions").get<int>() > 1)
+      label += " (repetition " + std::to_string(rep) + ")";
+    labels.push_back({{"label", label}, {"posture", k++}});
+  }
+  return keys;
+}
+
+/// The contact frames of every stance, in order of appearance.
+std::vector<std::string> contactFrames(const Json& result, const RobotModel& robot) {
+  std::vector<std::string> frames;
+  for (const auto& p : result.at("postures"))
+    for (const char* key : {"stance", "stability_stance"})
+      for (const auto& c : p.at(key)) {
+        const std::string f = c.at("frame").get<std::string>();
+        if (robot.hasFrame(f) && std::find(frames.begin(), frames.end(), f) == frames.end())
+          frames.push_back(f);
+      }
+  return frames;
+}
+
+std::string htmlEscape(const std::string& s) {
+  std::string out;
+  for (const char c : s) {
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
+  }
+  return out;
+}
+
+std::string indexHtml(const std::string& title) {
+  return "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+         "<meta name=\"viewport\" content=\"width=device-width, initial-scale=1\">\n"
+         "<link rel=\"icon\" href=\"data:,\">\n"
+         "<title>" +
+         htmlEscape(title) +
+         "</title>\n</head>\n<body>\n"
+         "<div id=\"nspg-viewer\"><p id=\"nspg-loading\">Loading the nspg viewer (scene.js, "
+         "nspg-viewer.js)&hellip; If this stays, JavaScript is off or a file of this folder is "
+         "missing.</p></div>\n"
+         "<script src=\"scene.js\"></script>\n<script src=\"nspg-viewer.js\"></script>\n"
+         "</body>\n</html>\n";
+}
+
+}  // namespace
+
+std::string fileUrl(const fs::path& path) {
+  std::ostringstream out;
+  out << "file://";
+  for (const unsigned char c : fs::absolute(path).lexically_normal().string()) {
+    if (std::isalnum(c) || std::strchr("/-._~", c))
+      out << c;
+    else
+      out << '%' << std::uppercase << std::hex << std::setw(2) << std::setfill('0') << int(c)
+          << std::dec;
+  }
+  return out.str();
+}
+
+ViewerFiles writeViewer(const Json& result, const RobotModel& robot, const Environment& env,
+                        const fs::path& dir) {
+  Json labels = Json::array();
+  const std::vector<viewer::SceneKeyframe> keys = keyframesOf(result, labels);
+  viewer::SceneOptions options;
+  options.frames = contactFrames(result, robot);
+  const viewer::RobotScene scene = viewer::exportRobotScene(robot, keys, options);
+
+  Json s;
+  s["format"] = 1;
+  const std::string title = "nspg: " + result.at("scenario").at("name").get<std::string>();
+  s["title"] = title;
+  s["result"] = {{"scenario", result.at("scenario")},
+                 {"method", result.at("method")},
+                 {"robot", {{"name", robot.name()}, {"nq", robot.nq()}, {"mass", robot.mass()}}},
+                 {"success", result.at("success")},
+                 {"stats", result.at("stats")},
+                 {"created", result.at("created")},
+                 {"nspg_version", result.at("nspg_version")}};
+  auto visual = Json::array(), collision = Json::array(), missing = Json::array();
+  for (const auto& g : scene.visual) visual.push_back(geometryJson(g));
+  for (const auto& g : scene.collision) collision.push_back(geometryJson(g));
+  ViewerFiles files;
+  for (const auto& m : scene.missing_meshes) {
+    missing.push_back({{"link", m.link}, {"uri", m.uri}, {"tried", m.tried}});
+    std::string line = m.uri + " (link " + m.link + "; tried";
+    for (const auto& t : m.tried) line += " " + t;
+    files.missing_meshes.push_back(line + ")");
+  }
+  s["visual"] = std::move(visual);
+  s["collision"] = std::move(collision);
+  s["missing_meshes"] = std::move(missing);
+  s["frames"] = scene.frames;
+  for (std::size_t k = 0; k < labels.size(); ++k) labels[k]["step"] = scene.keyframe_steps[k];
+  s["keyframes"] = std::move(labels);
+  std::vector<std::int32_t> step_key;
+  std::vector<float> step_t, com;
+  for (const auto& st : scene.steps) {
+    step_key.push_back(st.keyframe);
+    step_t.push_back(static_cast<float>(st.t));
+  }
+  for (const auto& c : scene.com)
+    for (int a = 0; a < 3; ++a) com.push_back(static_cast<float>(c[a]));
+  s["steps"] = {{"count", scene.steps.size()},
+                {"keyframe", base64(step_key)},
+                {"t", base64(step_t)},
+                {"visual", placementsBase64(scene.visual_placements)},
+                {"collision", placementsBase64(scene.collision_placements)},
+                {"frames", placementsBase64(scene.frame_placements)},
+                {"com", base64(com)}};
+  auto postures = Json::array();
+  for (const auto& p : result.at("postures")) {
+    Json copy = p;
+    copy.erase("q");
+    postures.push_back(std::move(copy));
+  }
+  s["postures"] = std::move(postures);
+  s["environment"] = environmentSceneJson(env);
+  s["sizes"] = {{"visual_triangles", scene.visual_triangles},
+                {"visual_triangles_loaded", scene.visual_triangles_loaded}};
+
+  const std::string scene_js =
+      "window.NSPG_SCENE = " + s.dump(-1, ' ', false, Json::error_handler_t::replace) + ";\n";
+  const std::string bundle = viewerBundle();
+  const std::string html = indexHtml(title);
+  writeFileAtomically(dir / "scene.js", scene_js);
+  writeFileAtomically(dir / "nspg-viewer.js", bundle);
+  writeFileAtomically(dir / "index.html", html);
+  files.index = fs::absolute(dir / "index.html").lexically_normal();
+  files.bytes = scene_js.size() + bundle.size() + html.size();
+  files.visual_triangles = scene.visual_triangles;
+  files.visual_triangles_loaded = scene.visual_triangles_loaded;
+  return files;
+}
+
+}  // namespace nspg::cli
+
+namespace nspg::cli {
+
+void writeRunViewer(const Json& result, const RobotModel& robot, const Environment& env,
+                    const fs::path& dir, std::ostream& log) {
+  try {
+    const ViewerFiles files = writeViewer(result, robot, env, dir);
+    for (const auto& m : files.missing_meshes)
+      std::cerr << "nspg: warning: viewer: mesh not found: " << m << "\n";
+    log << "wrote " << files.index.string() << " (viewer, " << files.bytes / 1024 << " KiB)\n";
+  } catch (const std::exception& e) {
+    std::cerr << "nspg: warning: the viewer was not written: " << e.what() << "\n";
+  }
+}
+
+}  // namespace nspg::cli

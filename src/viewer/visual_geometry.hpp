@@ -1,0 +1,28 @@
+#pragma once
+// Private: the URDF's <visual> geometry, read without Pinocchio's geometry parser so that a
+// mesh that can't be found is reported instead of aborting the load.
+
+#include <Eigen/Geometry>
+#include <vector>
+
+#include "nspg/viewer/scene_export.hpp"
+#include "robot/robot_model_impl.hpp"
+
+namespace nspg::viewer {
+
+/// A visual geometry and where it hangs: `origin` is its placement in the frame `frame_id`
+/// (the link's Pinocchio BODY frame).
+struct VisualGeometry {
+  SceneGeometry geometry;
+  int frame_id = 0;
+  Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+};
+
+/// Every <visual> of every link, in Pinocchio's frame order and named as Pinocchio names
+/// them (`LINK_i`, i counting the link's visuals from 0). Meshes are loaded with Coal's
+/// loader, scale applied; one that can't be found or read becomes a placeholder box and is
+/// appended to `missing`.
+std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
+                                               std::vector<MissingMesh>& missing);
+
+}  // namespace nspg::viewer
