@@ -1,33 +1,15 @@
 #include "nspg/constrained_ik_generator.hpp"
 
-#include "generator/empty_environment.hpp"
-
-#include <chrono>
-#include <cmath>
-#include <random>
-#include <sstream>
 #include <string>
+
+#include "generator/empty_environment.hpp"
+#include "generator/search.hpp"
 
 #include "nspg/error.hpp"
 
 namespace nspg {
-namespace {
 
-using Clock = std::chrono::steady_clock;
-
-double seconds(Clock::time_point a, Clock::time_point b) {
-  return std::chrono::duration<double>(b - a).count();
-}
-
-/// The verdicts on one candidate.
-struct CandidateState {
-  bool contacts_met = false;
-  bool free = false;
-  bool stable = false;
-  bool feasible() const { return contacts_met && free && stable; }
-};
-
-}  // namespace
+using search::CandidateState;
 
 struct ConstrainedIKGenerator::Impl {
   Impl(const RobotModel& r, const Environment* e, const NSPGParameters& p,
@@ -57,27 +39,11 @@ struct ConstrainedIKGenerator::Impl {
                   std::to_string(params.check.collision.security_margin) + " m)");
   }
 
-  double uniform(double lo, double hi) {
-    const double u = static_cast<double>(rng() >> 11) * 0x1.0p-53;  // [0, 1), portable
-    return lo + (hi - lo) * u;
-  }
+  double uniform(double lo, double hi) { return search::uniform(rng, lo, hi); }
 
-  void evaluate(const Stance& stab, const Stance& stance, const Eigen::VectorXd& q, bool met,
-                CandidateState& s, PostureResult& out) {
-    s.contacts_met = met;
-    const auto t0 = Clock::now();
-    s.free = checker.isFree(q, stance);
-    const auto t1 = Clock::now();
-    const Eigen::Vector3d com = centerOfMass(robot, data, q);
-    s.stable = statics.solve(stab, com).stable;
-    const auto t2 = Clock::now();
-    out.cc_time_s += seconds(t0, t1);
-    out.cs_time_s += seconds(t1, t2);
-    ++out.cc_calls;
-    ++out.cs_calls;
-    if (!s.free) ++out.failures.collision;
-    if (!s.stable) ++out.failures.stability;
-    if (!s.free || !s.stable) ++out.failures.failed_candidates;
+  /// Collisions and stability of the candidate q into `st`.
+  void evaluate(const Eigen::VectorXd& q, bool met, CandidateState& st, PostureResult& out) {
+    search::evaluate(checker, statics, robot, data, *stance, *stab, q, met, nullptr, st, out);
   }
 
   void randomBase() {
@@ -104,12 +70,16 @@ struct ConstrainedIKGenerator::Impl {
     }
   }
 
-  /// q_out = I(q_old, ν, dt), the world-frame base velocity rotated into the base frame.
-  void integrateVelocity(const Eigen::VectorXd& q_old, Eigen::VectorXd& q_out) {
-    v = nu;
-    const Eigen::Quaterniond base(q_old[6], q_old[3], q_old[4], q_old[5]);
-    v.head<3>() = base.conjugate() * nu.head<3>();
-    integrate(robot, q_old, v, params.dt, q_out);
+  void integrate(const Eigen::VectorXd& q_old, Eigen::VectorXd& q_out) {
+    search::integrateVelocity(robot, nu, params.dt, q_old, v, q_out);
+  }
+  void solved(const IKResult& r) {
+    relaxed_steps += r.relaxed_steps;
+    inequality_failures += r.inequality_failures;
+  }
+  void describe(std::ostream& msg) const {
+    msg << "; damper relaxed on " << relaxed_steps << " IK steps, ignored on "
+        << inequality_failures;
   }
 
   const RobotModel& robot;
@@ -126,6 +96,8 @@ struct ConstrainedIKGenerator::Impl {
   Eigen::VectorXd nu, v, q_old, q_pose, seed, q_new;
   CandidateState current, next;
   long relaxed_steps = 0, inequality_failures = 0;
+  const Stance* stance = nullptr;  ///< of the current generate()
+  const Stance* stab = nullptr;
 };
 
 ConstrainedIKGenerator::ConstrainedIKGenerator(const RobotModel& robot,
@@ -159,68 +131,9 @@ PostureResult ConstrainedIKGenerator::generate(const Stance& stance, const Eigen
   s.ik.options().eps_orientation = p.check.eps_orientation;
   s.relaxed_steps = s.inequality_failures = 0;
 
-  PostureResult out;
-  const auto start = Clock::now();
-  auto solve = [&](const Eigen::VectorXd& seed, const Eigen::VectorXd& ref) -> bool {
-    const auto t0 = Clock::now();
-    const IKResult& r = s.ik.solve(stance, seed, ref);
-    out.ik_time_s += seconds(t0, Clock::now());
-    ++out.ik_calls;
-    s.relaxed_steps += r.relaxed_steps;
-    s.inequality_failures += r.inequality_failures;
-    s.q_pose = r.q;
-    if (!r.contacts_met) ++out.failures.ik;
-    return r.contacts_met;
-  };
-  auto finish = [&](bool success, const std::string& message) {
-    out.success = success;
-    out.q = s.q_pose;
-    out.message = message;
-    out.time_s = seconds(start, Clock::now());
-    return out;
-  };
-  auto accept = [&]() {
-    out.check = s.final_check.check(stance, stab, s.q_pose);
-    return out.check.feasible;
-  };
-
-  // The nominal configuration: the constrained IK from q_{i-1}.
-  const bool met = solve(q_prev, q_prev);
-  s.evaluate(stab, stance, s.q_pose, met, s.current, out);
-  if (s.current.feasible() && accept()) return finish(true, "");
-
-  s.initialVelocity(s.current);
-  s.q_old = q_prev;
-  for (;;) {
-    if (p.max_iterations >= 0 && out.iterations >= p.max_iterations) break;
-    if (p.timeout > 0 && seconds(start, Clock::now()) >= p.timeout) break;
-    if (out.iterations > 0 && p.reset_every > 0 && out.iterations % p.reset_every == 0) {
-      s.q_old = q_prev;
-      s.initialVelocity(s.current);
-    }
-    s.integrateVelocity(s.q_old, s.q_new);
-    ++out.iterations;
-    s.seed = s.q_pose;
-    if (!solve(s.seed, s.q_new)) {  // as the NSPG: keep q_old, ν and the candidate
-      s.q_pose = s.seed;
-      continue;
-    }
-    s.q_old = s.q_new;
-    s.evaluate(stab, stance, s.q_pose, true, s.next, out);
-    if (s.next.feasible() && accept()) return finish(true, "");
-    s.updateVelocity(s.current, s.next);
-    std::swap(s.current, s.next);
-  }
-  out.check = s.final_check.check(stance, stab, s.q_pose);
-  std::ostringstream msg;
-  const bool budget = p.max_iterations >= 0 && out.iterations >= p.max_iterations;
-  msg << (budget ? "iteration budget" : "timeout") << " reached after " << out.iterations
-      << " iterations (" << out.failures.collision << " candidates in collision, "
-      << out.failures.stability << " unstable, " << out.failures.ik
-      << " IK solves not meeting the contacts; damper relaxed on " << s.relaxed_steps
-      << " IK steps, ignored on " << s.inequality_failures
-      << "); last candidate: " << out.check.reasons;
-  return finish(false, msg.str());
+  s.stance = &stance;
+  s.stab = &stab;
+  return search::run(s, stance, stab, q_prev, p);
 }
 
 }  // namespace nspg
