@@ -20,10 +20,15 @@
 #include "nspg/self_collision.hpp"
 #include "robot/collision_detail.hpp"
 #include "robot/robot_model_impl.hpp"
+#include "test_scenes.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
 namespace {
+
+using test::box;
+using test::budget;
+using test::floorPlane;
 
 /// The exact hull of a hull's vertices, qhull "Qt", or "Qx" when a vertex has more than the
 /// 255 neighbours Coal can store (CENTAURO's pelvis).
@@ -67,22 +72,6 @@ Stance wheelStance(const Eigen::VectorXd& q, double z = 0) {
     s.contacts.push_back(c);
   }
   return s;
-}
-
-Obstacle floorPlane(const std::string& name = "floor") {
-  Obstacle o;
-  o.name = name;
-  o.type = ObstacleType::HalfSpace;
-  return o;
-}
-
-Obstacle box(const std::string& name, const Vec3& centre, const Vec3& size) {
-  Obstacle o;
-  o.name = name;
-  o.type = ObstacleType::Box;
-  o.pose.translation() = centre;
-  o.size = size;
-  return o;
 }
 
 /// A point cloud: the points of `text` (x y z lines) in a file of `dir`.

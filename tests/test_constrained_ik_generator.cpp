@@ -8,12 +8,17 @@
 
 #include "nspg/constrained_ik_generator.hpp"
 #include "nspg/io/problem.hpp"
+#include "test_scenes.hpp"
 #include "test_support.hpp"
 
 #include "alloc_counter.hpp"
 
 namespace nspg {
 namespace {
+
+using test::box;
+using test::budget;
+using test::floorPlane;
 
 Stance wheelStance(const RobotModel& m, const Eigen::VectorXd& q) {
   RobotData d(m);
@@ -27,15 +32,6 @@ Stance wheelStance(const RobotModel& m, const Eigen::VectorXd& q) {
     s.contacts.push_back(c);
   }
   return s;
-}
-
-Obstacle box(const std::string& name, const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
-  Obstacle o;
-  o.name = name;
-  o.type = ObstacleType::Box;
-  o.pose.translation() = center;
-  o.size = size;
-  return o;
 }
 
 int vIndex(const RobotModel& m, const std::string& joint) {
@@ -195,14 +191,6 @@ struct Corridor {
   Environment env = problemEnvironment(problem);
   Eigen::VectorXd q = problemConfiguration(problem, robot);
 };
-
-NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
-  NSPGParameters p;
-  p.max_iterations = iterations;
-  p.timeout = 0;
-  p.seed = seed;
-  return p;
-}
 
 /// d(q ⊕ Δ) − d(q) ≈ −row·Δ for every damper row, Δ small and random.
 void expectRowsMatchFiniteDifferences(const RobotModel& m, const Environment& env, const Stance& s,

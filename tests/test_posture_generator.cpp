@@ -7,10 +7,15 @@
 #include "nspg/io/problem.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/sequence.hpp"
+#include "test_scenes.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
 namespace {
+
+using test::box;
+using test::budget;
+using test::floorPlane;
 
 constexpr double kCentauroHeight = 0.780628;  // base z with homing_balanced's wheels on z = 0
 
@@ -38,35 +43,11 @@ Stance wheelStance(const Eigen::VectorXd& q, double y_scale = 1.0) {
   return s;
 }
 
-Obstacle box(const std::string& name, const Eigen::Vector3d& center, const Eigen::Vector3d& size) {
-  Obstacle o;
-  o.name = name;
-  o.type = ObstacleType::Box;
-  o.pose.translation() = center;
-  o.size = size;
-  return o;
-}
-
-Obstacle floorPlane() {
-  Obstacle o;
-  o.name = "floor";
-  o.type = ObstacleType::HalfSpace;
-  return o;
-}
-
 /// q projected onto the stance: a previous posture that meets its contacts exactly.
 Eigen::VectorXd projected(const RobotModel& m, const Stance& s, const Eigen::VectorXd& q) {
   const IKResult r = solveIK(m, s, q, q);
   EXPECT_TRUE(r.converged) << r.message;
   return r.q;
-}
-
-NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
-  NSPGParameters p;
-  p.max_iterations = iterations;
-  p.timeout = 0;  // iteration budgets only: deterministic
-  p.seed = seed;
-  return p;
 }
 
 void expectFeasibleOnItsOwn(const RobotModel& m, const Environment& env, const Stance& s,
