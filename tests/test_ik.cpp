@@ -238,5 +238,38 @@ TEST(IK, DeterministicBitForBit) {
   EXPECT_TRUE(a.q == b.q);
 }
 
+TEST(HierarchicalIK, ARefusedLevelTwoQpStillMovesTowardTheContacts) {
+  // Talos on both feet reaching forward-left with its gripper: steps where the backends refuse
+  // level 2 take level 1's step, so the IK converges instead of standing still.
+  const auto& m = test::talos();
+  Stance s;
+  for (const auto& [frame, y] :
+       {std::pair<const char*, double>{"left_sole_link", 0.085}, {"right_sole_link", -0.085}}) {
+    Contact c;
+    c.frame = frame;
+    c.type = ContactType::Surface;
+    c.position = {0, y, 0};
+    c.friction = 0.8;
+    c.half_size = {0.1, 0.05};
+    s.contacts.push_back(c);
+  }
+  Contact hand;
+  hand.frame = "gripper_left_base_link";
+  hand.position = {0.3, 0.4, 0.9};
+  s.contacts.push_back(hand);
+  const Eigen::VectorXd q = m.referencePosture("half_sitting");
+  for (const QpBackend b : {QpBackend::Eiquadprog, QpBackend::QpOases, QpBackend::ProxQp}) {
+    IKOptions o;
+    o.backend = b;
+    const IKResult r = solveIK(m, s, q, q, o);
+    EXPECT_TRUE(r.contacts_met) << toString(b) << ": " << r.message;
+    EXPECT_LT(r.worst_position, 1e-5) << toString(b);
+    for (int i = 0; i < m.nq(); ++i) {
+      EXPECT_GE(r.q[i], m.lowerPositionLimits()[i] - 1e-9) << i;
+      EXPECT_LE(r.q[i], m.upperPositionLimits()[i] + 1e-9) << i;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace nspg

@@ -181,11 +181,17 @@ bool HierarchicalIK::solveCascade() {
         QpStatus::Solved)
       return false;
   }
-  // Level 2: min ½‖Δ − Δ_d‖²  s.t. J Δ = J Δ1, lb ≤ Δ ≤ ub.
+  // Level 2: min ½‖Δ − Δ_d‖²  s.t. J Δ = J Δ1, lb ≤ Δ ≤ ub. The backends may refuse it when
+  // its equalities are (nearly) dependent with active bounds; level 1's step, which meets them
+  // and the bounds, is then taken as it is (the postural task waits for the next step).
   JDq1_.noalias() = Jc_ * dq1c_;
   Hc_.setIdentity();
   for (int i = 0; i < nc; ++i) gc_[i] = -dq_d_[coupled_[i]];
-  if (qp2_->solve(Hc_, gc_, Jc_, JDq1_, JDq1_, lbc_, ubc_, xc_) != QpStatus::Solved) return false;
+  const bool level2 = qp2_->solve(Hc_, gc_, Jc_, JDq1_, JDq1_, lbc_, ubc_, xc_) == QpStatus::Solved;
+  if (!level2) {
+    xc_ = dq1c_;
+    ++result_.level2_fallbacks;
+  }
   for (int i = 0; i < nc; ++i) dq_[coupled_[i]] = xc_[i];
   return true;
 }
@@ -258,6 +264,7 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
   result_.inequality_steps = 0;
   result_.relaxed_steps = 0;
   result_.inequality_failures = 0;
+  result_.level2_fallbacks = 0;
   result_.converged = false;
   result_.message.clear();
   double last_step = std::numeric_limits<double>::infinity();
@@ -312,6 +319,9 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
                           : "postural task still moving after " +
                                 std::to_string(result_.iterations) + " iterations";
     if (qp_failed) result_.message += "; a QP step failed and was clipped to the bounds";
+    if (result_.level2_fallbacks > 0)
+      result_.message += "; " + std::to_string(result_.level2_fallbacks) +
+                         " steps took level 1's step (level 2's equalities were dependent)";
     if (result_.inequality_failures > 0)
       result_.message += "; " + std::to_string(result_.inequality_failures) +
                          " steps could not meet the inequalities and ignored them";

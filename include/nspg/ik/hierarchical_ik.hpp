@@ -89,6 +89,9 @@ struct IKResult {
   int inequality_steps = 0;  ///< steps with at least one inequality row
   int relaxed_steps = 0;     ///< steps whose inequalities were relaxed to max(b, 0)
   int inequality_failures = 0;  ///< steps that fell back to the bounds-only cascade
+  /// Steps whose level-2 QP failed (dependent equalities where J is singular): level 1's step
+  /// was taken, the postural task left out of that step.
+  int level2_fallbacks = 0;
   std::vector<ContactResidual> residuals;
   double worst_position = 0;
   double worst_orientation = 0;
