@@ -307,6 +307,8 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
       }
     }
     integrate(model_, result_.q, dq_, 1.0, q_next_);
+    // The QPs meet the bounds to their tolerance only: q never leaves the limits.
+    JointLimitsConstraint::clampIntoLimits(model_, q_next_);
     result_.q.swap(q_next_);
     last_step = dq_.lpNorm<Eigen::Infinity>();
     ++result_.iterations;
