@@ -271,5 +271,27 @@ TEST(HierarchicalIK, ARefusedLevelTwoQpStillMovesTowardTheContacts) {
   }
 }
 
+TEST(HierarchicalIK, StopsAtItsTimeBudget) {
+  const auto& m = test::talos();
+  Stance s;
+  Contact foot;
+  foot.frame = "left_sole_link";
+  foot.type = ContactType::Surface;
+  foot.position = {0.3, 0.2, 0.1};  // far: many steps
+  foot.friction = 0.8;
+  foot.half_size = {0.1, 0.05};
+  s.contacts.push_back(foot);
+  const Eigen::VectorXd q = m.referencePosture("half_sitting");
+  IKOptions o;
+  o.contact_gain = 0.05;
+  const IKResult full = solveIK(m, s, q, q, o);
+  ASSERT_GT(full.iterations, 5);
+  o.max_time = 1e-9;
+  const IKResult cut = solveIK(m, s, q, q, o);
+  EXPECT_LE(cut.iterations, 1);
+  EXPECT_FALSE(cut.converged);
+  EXPECT_NE(cut.message.find("time budget"), std::string::npos) << cut.message;
+}
+
 }  // namespace
 }  // namespace nspg

@@ -95,6 +95,8 @@ PostureResult run(S& s, const Stance& stance, const Stance& stab, const Eigen::V
   const auto start = Clock::now();
   auto solve = [&](const Eigen::VectorXd& seed, const Eigen::VectorXd& ref) -> bool {
     const auto t0 = Clock::now();
+    if (p.timeout > 0)  // what is left of T
+      s.ik.options().max_time = std::max(1e-6, p.timeout - seconds(start, t0));
     const IKResult& r = s.ik.solve(stance, seed, ref);
     out.ik_time_s += seconds(t0, Clock::now());
     ++out.ik_calls;

@@ -1,6 +1,7 @@
 #include "nspg/ik/hierarchical_ik.hpp"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -268,7 +269,8 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
   result_.converged = false;
   result_.message.clear();
   double last_step = std::numeric_limits<double>::infinity();
-  bool qp_failed = false;
+  bool qp_failed = false, out_of_time = false;
+  const auto started = std::chrono::steady_clock::now();
   for (;;) {
     computeTasks(result_.q);
     measureResiduals();
@@ -278,6 +280,12 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
       break;
     }
     if (result_.iterations >= options_.max_iterations) break;
+    if (options_.max_time > 0 &&
+        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >=
+            options_.max_time) {
+      out_of_time = true;
+      break;
+    }
 
     dq_d_ = postural_.desiredStep(model_, result_.q, q_ref, options_.postural_gain);
     limits_.compute(model_, result_.q, options_.dt, options_.use_velocity_limits);
@@ -320,6 +328,9 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
                                 " m, " + std::to_string(result_.worst_orientation) + " rad)"
                           : "postural task still moving after " +
                                 std::to_string(result_.iterations) + " iterations";
+    if (out_of_time)
+      result_.message +=
+          "; stopped at its time budget (" + std::to_string(options_.max_time) + " s)";
     if (qp_failed) result_.message += "; a QP step failed and was clipped to the bounds";
     if (result_.level2_fallbacks > 0)
       result_.message += "; " + std::to_string(result_.level2_fallbacks) +

@@ -69,6 +69,9 @@ struct IKOptions {
   /// and continues from the candidate at the next iteration).
   bool settle_postural = true;
   int max_iterations = 100;
+  /// s: the solve stops after this much time (≤ 0: no limit). The NSPG and the baseline give
+  /// each solve what is left of T, so that a call ends within T plus one IK step.
+  double max_time = 0;
   double regularization = 1e-10;  ///< ε of level 1 (damping of J Jᵀ)
   QpBackend backend =
       QpBackend::Eiquadprog;  ///< fastest on bound-active steps (docs/benchmarks.md)
