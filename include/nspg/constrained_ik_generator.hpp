@@ -36,6 +36,10 @@ namespace nspg {
 
 struct ConstrainedIKOptions {
   VelocityDamperOptions damper;
+  /// The IK's QP backend (replaces `NSPGParameters::ik.backend`): the damper adds a row per
+  /// close link–obstacle pair, and eiquadprog 1.3.2 was seen to cycle without end on such
+  /// QPs (COMAN+ in the Lidar corridor); qpOASES bounds its working-set changes.
+  QpBackend backend = QpBackend::QpOases;
 };
 
 class ConstrainedIKGenerator {

@@ -18,7 +18,12 @@ struct ConstrainedIKGenerator::Impl {
         env(e ? e : &emptyEnvironment()),
         params(p),
         options(o),
-        ik(r, p.ik),
+        ik(r,
+           [&] {
+             IKOptions ik = p.ik;
+             ik.backend = o.backend;
+             return ik;
+           }()),
         checker(r, *env, p.check.collision),
         damper(r, checker, o.damper),
         statics(r.mass(), p.check.statics),
@@ -127,6 +132,7 @@ PostureResult ConstrainedIKGenerator::generate(const Stance& stance, const Eigen
   s.damper.resetNormals();
   s.rng.seed(p.seed);
   s.ik.options() = p.ik;
+  s.ik.options().backend = s.options.backend;
   s.ik.options().eps_position = p.check.eps_position;
   s.ik.options().eps_orientation = p.check.eps_orientation;
   s.relaxed_steps = s.inequality_failures = 0;
