@@ -3,13 +3,14 @@
 #   make test            install what is missing, build, run the test suite
 #   make test-sanitize   the same tests under AddressSanitizer + UBSan
 #   make bench           build and run the benchmarks
+#   make experiments     the paper's experiments (docs/benchmarks.md)
 JOBS ?= $(shell nproc)
 BUILD ?= build
 BUILD_TYPE ?= Release
 VENV := .venv
 CMEEL_PREFIX = $(shell $(VENV)/bin/cmeel cmake)
 
-.PHONY: all deps venv configure build demo test test-sanitize bench format format-check clean viewer-deps
+.PHONY: all deps venv configure build demo test test-sanitize bench experiments format format-check clean viewer-deps
 
 all: build
 
@@ -51,7 +52,12 @@ test-sanitize: viewer-deps
 	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
 
 bench: build
-	@for b in $(BUILD)/bench/bench_*; do echo "== $$b"; $$b --benchmark_min_time=0.2; done
+	@for b in $(BUILD)/bench/bench_*; do \
+	  case $$b in *bench_experiments) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
+
+# The paper's experiments (§6, Tables 2-4) on the shipped scenarios: about an hour.
+experiments: build
+	$(BUILD)/bench/bench_experiments --seeds 10
 
 format:
 	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
