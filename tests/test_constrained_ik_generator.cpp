@@ -18,6 +18,7 @@ namespace {
 
 using test::box;
 using test::budget;
+using test::expectFeasibleOnItsOwn;
 using test::floorPlane;
 
 Stance wheelStance(const RobotModel& m, const Eigen::VectorXd& q) {
@@ -276,24 +277,13 @@ TEST(VelocityDamper, StepsHoldTheRowsAndPushTheHandOut) {
   EXPECT_LT(ik.evaluate(c.problem.stance, q).worst_position, 1e-5);
 }
 
-void expectFeasible(const RobotModel& m, const Environment& env, const Stance& s,
-                    const PostureResult& r) {
-  ASSERT_TRUE(r.success) << r.message << "\ncheck: " << r.check.reasons;
-  const PostureCheck c = checkPosture(m, &env, s, s, r.q);
-  EXPECT_TRUE(c.feasible) << c.reasons;
-  EXPECT_TRUE(c.contacts_met);
-  EXPECT_TRUE(c.joint_limits_ok);
-  EXPECT_TRUE(c.statics.stable);
-  EXPECT_TRUE(c.collision_free);
-}
-
 TEST(ConstrainedIKGenerator, CorridorPostureIsFeasible) {
   Corridor c;
   ASSERT_FALSE(
       checkPosture(c.robot, &c.env, c.problem.stance, c.problem.stance, c.q).collision_free);
   ConstrainedIKGenerator gen(c.robot, &c.env, budget(200));
   const PostureResult r = gen.generate(c.problem.stance, c.q);
-  expectFeasible(c.robot, c.env, c.problem.stance, r);
+  expectFeasibleOnItsOwn(c.robot, c.env, c.problem.stance, r);
   EXPECT_GT(r.ik_calls, 0);
   EXPECT_EQ(r.cc_calls, r.cs_calls);
   std::printf("corridor: %ld iterations, %ld IK solves, %.3f ms per constrained IK solve, %.3f s\n",
@@ -335,7 +325,7 @@ TEST(ConstrainedIKGenerator, SameSeedSameResultAndTheBaseMovesForStability) {
   EXPECT_EQ(ra.success, rb.success);
   EXPECT_GT(ra.failures.stability, 0);
   EXPECT_FALSE(ra.q == rc.q);  // another seed explores differently
-  expectFeasible(f.robot, f.env, f.stance, ra);
+  expectFeasibleOnItsOwn(f.robot, f.env, f.stance, ra);
   EXPECT_NE(ra.q.head<3>(), f.q.head<3>());  // the base moved over the foot
   // The same generator again: the same answer (state reset per call).
   const PostureResult again = a.generate(f.stance, f.q);

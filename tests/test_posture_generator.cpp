@@ -15,6 +15,7 @@ namespace {
 
 using test::box;
 using test::budget;
+using test::expectFeasibleOnItsOwn;
 using test::floorPlane;
 
 constexpr double kCentauroHeight = 0.780628;  // base z with homing_balanced's wheels on z = 0
@@ -48,17 +49,6 @@ Eigen::VectorXd projected(const RobotModel& m, const Stance& s, const Eigen::Vec
   const IKResult r = solveIK(m, s, q, q);
   EXPECT_TRUE(r.converged) << r.message;
   return r.q;
-}
-
-void expectFeasibleOnItsOwn(const RobotModel& m, const Environment& env, const Stance& s,
-                            const PostureResult& r) {
-  ASSERT_TRUE(r.success) << r.message << "\nfirst check: " << r.check.reasons;
-  const PostureCheck c = checkPosture(m, &env, s, s, r.q);
-  EXPECT_TRUE(c.feasible) << c.reasons;
-  EXPECT_TRUE(c.contacts_met);
-  EXPECT_TRUE(c.joint_limits_ok);
-  EXPECT_TRUE(c.statics.stable);
-  EXPECT_TRUE(c.collision_free);
 }
 
 TEST(NSPG, FeasibleNominalIsReturnedAsIs) {

@@ -1,10 +1,14 @@
 #pragma once
-// Shared builders of the tests' scenes: obstacles and NSPG parameter budgets.
+// Shared builders of the tests' scenes: obstacles, NSPG parameter budgets, and the check of
+// a generator's success.
+
+#include <gtest/gtest.h>
 
 #include <cstdint>
 #include <string>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/posture_check.hpp"
 #include "nspg/posture_generator.hpp"
 
 namespace nspg::test {
@@ -34,6 +38,18 @@ inline NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
   p.timeout = 0;
   p.seed = seed;
   return p;
+}
+
+/// A generator's success, re-checked afresh by checkPosture against `s` alone.
+inline void expectFeasibleOnItsOwn(const RobotModel& m, const Environment& env, const Stance& s,
+                                   const PostureResult& r) {
+  ASSERT_TRUE(r.success) << r.message << "\nfirst check: " << r.check.reasons;
+  const PostureCheck c = checkPosture(m, &env, s, s, r.q);
+  EXPECT_TRUE(c.feasible) << c.reasons;
+  EXPECT_TRUE(c.contacts_met);
+  EXPECT_TRUE(c.joint_limits_ok);
+  EXPECT_TRUE(c.statics.stable);
+  EXPECT_TRUE(c.collision_free);
 }
 
 }  // namespace nspg::test
