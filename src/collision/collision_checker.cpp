@@ -363,7 +363,7 @@ struct CollisionChecker::Impl {
   // Per-stance cache, keyed by the contact positions.
   bool stance_known = false;
   std::vector<Vec3> contacts;
-  std::vector<Vec3> contact_normals;  ///< z axes of the contact frames
+  std::vector<Vec3> contact_normals;   ///< z axes of the contact frames
   std::vector<char> obstacle_touches;  ///< [obstacle * nc + contact]
   // Per-call scratch.
   std::vector<signed char> link_touches;  ///< [link * nc + contact]: -1 not yet computed
