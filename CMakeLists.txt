@@ -69,9 +69,10 @@ target_include_directories(nspg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
-  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp)
+  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp nlohmann_json::nlohmann_json)
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
-target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}")
+target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}"
+                                        NSPG_VERSION="${PROJECT_VERSION}")
 # Installed binaries find the wheels' libraries in the venv they were built against.
 get_filename_component(NSPG_WHEEL_LIBDIR "${pinocchio_DIR}/../.." ABSOLUTE)
 set_target_properties(nspg PROPERTIES INSTALL_RPATH "$ORIGIN;${NSPG_WHEEL_LIBDIR}")

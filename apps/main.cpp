@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "commands.hpp"
+#include "nspg/cancellation.hpp"
 #include "nspg/error.hpp"
 
 int main(int argc, char** argv) {
@@ -17,6 +18,9 @@ int main(int argc, char** argv) {
     app.parse(argc, argv);
   } catch (const CLI::ParseError& e) {
     return app.exit(e);
+  } catch (const nspg::Cancelled& e) {
+    std::cerr << "nspg: " << e.what() << ": nothing written\n";
+    return e.signal() > 0 ? 128 + e.signal() : 130;
   } catch (const nspg::Error& e) {
     std::cerr << "nspg: error: " << e.what() << "\n";
     return 2;

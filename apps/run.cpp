@@ -1,34 +1,27 @@
 // `nspg run SCENARIO --out DIR [--method nspg|constrained-ik] [--repetitions R] [--seed S]
-// [--timeout T] [--max-iterations N] [--strict] [--quiet]`: one posture per stance of a
-// scenario, repeated; a summary like the paper's Table 3; DIR/result.json written atomically.
+// [--timeout T] [--max-iterations N] [--limit K] [--strict] [--quiet]`: runScenario on a
+// scenario file, a progress bar, a summary like the paper's Table 3, DIR/result.json and the
+// viewer beside it.
 
-#include <atomic>
-#include <chrono>
-#include <csignal>
-#include <ctime>
 #include <filesystem>
 #include <iomanip>
 #include <iostream>
 
-#include "atomic_file.hpp"
 #include "commands.hpp"
-#include "nspg/constrained_ik_generator.hpp"
 #include "nspg/error.hpp"
-#include "nspg/io/scenario.hpp"
-#include "nspg/sequence.hpp"
+#include "nspg/io/atomic_file.hpp"
+#include "nspg/run/result_file.hpp"
+#include "nspg/run/run_scenario.hpp"
+#include "nspg/viewer/viewer_page.hpp"
 #include "progress.hpp"
-#include "result_json.hpp"
-#include "viewer_output.hpp"
+#include "signals.hpp"
 
 namespace fs = std::filesystem;
 
 namespace nspg::cli {
 namespace {
 
-std::atomic<int> g_signal{0};
-extern "C" void onSignal(int s) { g_signal = s; }
-
-struct RunOptions {
+struct RunCommandOptions {
   std::string scenario, out, method = "nspg";
   int repetitions = 0, limit = 0;
   long seed = -1, max_iterations = -2;
@@ -36,18 +29,12 @@ struct RunOptions {
   bool strict = false, quiet = false;
 };
 
-std::string isoNow() {
-  const std::time_t t = std::time(nullptr);
-  char buf[32];
-  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", std::gmtime(&t));
-  return buf;
-}
-
-void printSummary(const Scenario& sc, const RobotModel& robot, const std::string& method,
-                  const NSPGParameters& p, const SequenceStats& s, int failed) {
+void printSummary(const RunResult& r, std::size_t stances) {
+  const NSPGParameters& p = r.parameters;
+  const SequenceStats& s = r.stats;
   std::cout << std::fixed << "\n"
-            << sc.name << ": " << robot.name() << ", " << sc.stances.size() << " stances x "
-            << sc.repetitions << " repetition(s), method " << method << "\n\n"
+            << r.scenario_name << ": " << r.robot.name << ", " << stances << " stances x "
+            << r.repetitions << " repetition(s), method " << r.method << "\n\n"
             << "   dt     N    T [s]   t [s]     t_HIK [ms]  t_CS [ms]  t_CC [ms]  i       "
                "% success  %CC    %CS\n"
             << std::setprecision(3) << std::setw(7) << p.dt << std::setw(5) << p.reset_every
@@ -59,105 +46,58 @@ void printSummary(const Scenario& sc, const RobotModel& robot, const std::string
             << std::defaultfloat;
   std::cout << "t: mean time per call (Eq. 22); i: mean NSPG iterations per call; %CC / %CS: "
                "collision / stability failures per failed candidate (Table 2)\n";
-  if (failed > 0)
-    std::cout << failed << " posture(s) not found (see result.json 'message')\n";
+  if (r.failed() > 0)
+    std::cout << r.failed() << " posture(s) not found (see result.json 'message')\n";
   else
     std::cout << "every posture found\n";
 }
 
-int run(const RunOptions& o) {
-  const Scenario sc = [&] {
-    Scenario s = readScenarioFile(o.scenario);
-    if (o.repetitions > 0) s.repetitions = o.repetitions;
-    if (o.seed >= 0) s.seed = static_cast<std::uint64_t>(o.seed);
-    if (o.max_iterations > -2) s.parameters.max_iterations = o.max_iterations;
-    if (o.timeout >= 0) s.parameters.timeout = o.timeout;
-    if (o.limit > 0 && static_cast<std::size_t>(o.limit) < s.stances.size()) {
-      s.stances.resize(o.limit);
-      s.stance_keys.resize(o.limit);
-      s.stance_contact_lines.resize(o.limit);
-    }
-    return s;
-  }();
-  const RobotModel robot(sc.robot);
-  for (const auto& w : robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
-  const Eigen::VectorXd q_start = scenarioStart(sc, robot);
-  validateScenarioStances(sc, robot);
-  const Environment env = scenarioEnvironment(sc);
+int run(const RunCommandOptions& o) {
+  const LoadedScenario sc =
+      loadScenario(o.scenario, static_cast<std::size_t>(std::max(o.limit, 0)));
+  for (const auto& w : sc.robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
   const fs::path out_dir(o.out);
-  std::error_code ec;
-  fs::create_directories(out_dir, ec);
-  if (!fs::is_directory(out_dir))
-    throw Error(o.out + ": cannot create the output folder" + (ec ? ": " + ec.message() : ""));
+  checkWritableFolder(o.out);
 
-  std::signal(SIGINT, onSignal);
-  std::signal(SIGTERM, onSignal);
-  Progress progress(sc.stances.size() * static_cast<std::size_t>(sc.repetitions), o.quiet);
-  Json postures = Json::array();
-  std::vector<PostureResult> all;
-  int failed = 0;
-  for (int rep = 0; rep < sc.repetitions; ++rep) {
-    NSPGParameters p = sc.parameters;
-    p.seed = sc.seed + static_cast<std::uint64_t>(rep);
-    std::unique_ptr<PostureGenerator> nspg;
-    std::unique_ptr<ConstrainedIKGenerator> cik;
-    GenerateFunction generate;
-    if (o.method == "nspg") {
-      nspg = std::make_unique<PostureGenerator>(robot, &env, p);
-      generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
-        return nspg->generate(st, q, stab);
-      };
-    } else {
-      cik = std::make_unique<ConstrainedIKGenerator>(robot, &env, p);
-      generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
-        return cik->generate(st, q, stab);
-      };
-    }
-    const SequenceResult seq = generateSequence(
-        robot, generate, sc.stances, q_start, [&](std::size_t i, const PostureResult& r) {
-          progress.update(rep, sc.repetitions, i, sc.stances.size(), r.success, r.time_s,
-                          r.iterations, r.message);
-          if (g_signal)
-            throw Error("interrupted (signal " + std::to_string(g_signal.load()) +
-                        "): nothing written to " + o.out);
-        });
-    for (std::size_t i = 0; i < seq.postures.size(); ++i) {
-      postures.push_back(postureJson(i, rep, p.seed, sc.stances[i], seq.stability_stances[i],
-                                     seq.postures[i], seq.displacement[i]));
-      if (!seq.postures[i].success) ++failed;
-      all.push_back(seq.postures[i]);
-    }
+  RunOptions options;
+  options.method = methodFromString(o.method);
+  if (o.repetitions > 0) options.repetitions = o.repetitions;
+  if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
+  if (o.max_iterations > -2) options.max_iterations = o.max_iterations;
+  if (o.timeout >= 0) options.timeout = o.timeout;
+
+  const int repetitions = options.repetitions.value_or(sc.scenario.repetitions);
+  Progress progress(sc.scenario.stances.size() * static_cast<std::size_t>(repetitions), o.quiet);
+  const RunResult result = runScenario(
+      sc, options,
+      [&](const RunProgress& e) {
+        progress.update(e.repetition, e.repetitions, e.index, e.stances, e.result->success,
+                        e.result->time_s, e.result->iterations, e.result->message);
+      },
+      cancelOnSignals());
+
+  const fs::path file = out_dir / "result.json";
+  writeResultFile(result, file.string());
+  if (!o.quiet) printSummary(result, sc.scenario.stances.size());
+  std::cout << "wrote " << fs::absolute(file).lexically_normal().string() << "\n";
+  try {
+    const viewer::ViewerFiles files =
+        viewer::writeViewer(result, sc.robot, sc.environment, out_dir);
+    for (const auto& m : files.missing_meshes)
+      std::cerr << "nspg: warning: viewer: mesh not found: " << m << "\n";
+    std::cout << "wrote " << files.index.string() << " (viewer, " << files.bytes / 1024
+              << " KiB)\n";
+  } catch (const std::exception& e) {  // result.json, written before, stays the output
+    std::cerr << "nspg: warning: the viewer was not written: " << e.what() << "\n";
   }
-  const SequenceStats stats = computeStats(all);
-
-  Json j;
-  j["nspg_version"] = NSPG_VERSION;
-  j["scenario"] = {{"name", sc.name}, {"file", sc.path}, {"description", sc.description}};
-  j["method"] = o.method;
-  j["robot"] = robotJson(robot);
-  j["environment"] = environmentJson(sc.obstacles);
-  j["start"] = vectorJson(q_start);
-  j["parameters"] = parametersJson(sc.parameters);
-  j["seed"] = sc.seed;
-  j["repetitions"] = sc.repetitions;
-  j["postures"] = std::move(postures);
-  j["stats"] = statsJson(stats);
-  j["success"] = failed == 0;
-  j["created"] = isoNow();
-  writeFileAtomically(out_dir / "result.json", j.dump(1) + "\n");
-
-  if (!o.quiet) printSummary(sc, robot, o.method, sc.parameters, stats, failed);
-  std::cout << "wrote " << (fs::absolute(out_dir) / "result.json").lexically_normal().string()
-            << "\n";
-  writeRunViewer(j, robot, env, out_dir, std::cout);
-  return failed > 0 && o.strict ? 1 : 0;
+  return result.failed() > 0 && o.strict ? 1 : 0;
 }
 
 }  // namespace
 
 void addRunCommand(CLI::App& app) {
   auto* cmd = app.add_subcommand("run", "Generate the postures of a scenario (a stance sequence)");
-  auto o = std::make_shared<RunOptions>();
+  auto o = std::make_shared<RunCommandOptions>();
   cmd->add_option("scenario", o->scenario, "scenario file (YAML, docs/scenarios.md)")->required();
   cmd->add_option("--out", o->out, "output folder (result.json)")->required();
   cmd->add_option("--method", o->method, "posture generator")

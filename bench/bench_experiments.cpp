@@ -17,9 +17,8 @@
 #include <string>
 #include <vector>
 
-#include "nspg/constrained_ik_generator.hpp"
 #include "nspg/error.hpp"
-#include "nspg/io/scenario.hpp"
+#include "nspg/run/run_scenario.hpp"
 #include "nspg/sequence.hpp"
 
 namespace fs = std::filesystem;
@@ -27,22 +26,7 @@ using namespace nspg;
 
 namespace {
 
-struct Loaded {
-  Scenario scenario;
-  std::unique_ptr<RobotModel> robot;
-  std::unique_ptr<Environment> env;
-  Eigen::VectorXd q_start;
-};
-
-std::unique_ptr<Loaded> load(const std::string& path) {
-  auto l = std::make_unique<Loaded>();
-  l->scenario = readScenarioFile(path);
-  l->robot = std::make_unique<RobotModel>(l->scenario.robot);
-  l->q_start = scenarioStart(l->scenario, *l->robot);
-  validateScenarioStances(l->scenario, *l->robot);
-  l->env = std::make_unique<Environment>(scenarioEnvironment(l->scenario));
-  return l;
-}
+using Loaded = LoadedScenario;
 
 double median(std::vector<double> v) {
   if (v.empty()) return 0;
@@ -58,38 +42,27 @@ struct Runs {
   std::vector<int> run_found;        ///< postures found per seed
 };
 
+/// The scenario run with seeds 1..S (runScenario's repetitions: repetition r has seed 1 + r).
 Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int seeds) {
-  Runs out;
-  for (int s = 1; s <= seeds; ++s) {
-    NSPGParameters p = l.scenario.parameters;
-    p.timeout = timeout;
-    p.seed = static_cast<std::uint64_t>(s);
-    SequenceResult seq;
-    if (method == "nspg") {
-      PostureGenerator g(*l.robot, l.env.get(), p);
-      seq = generateSequence(g, l.scenario.stances, l.q_start);
-    } else {
-      ConstrainedIKGenerator g(*l.robot, l.env.get(), p);
-      seq = generateSequence(
-          *l.robot,
-          [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
-            return g.generate(st, q, stab);
-          },
-          l.scenario.stances, l.q_start);
-    }
-    double total = 0;
-    int found = 0;
-    for (auto& r : seq.postures) {
-      total += r.time_s;
-      found += r.success;
-      out.calls.push_back(std::move(r));
-    }
-    out.run_time_s.push_back(total);
-    out.run_t_mean_s.push_back(total / static_cast<double>(seq.postures.size()));
-    out.run_found.push_back(found);
-    std::cerr << "." << std::flush;
-  }
+  RunOptions o;
+  o.method = methodFromString(method);
+  o.timeout = timeout;
+  o.seed = 1;
+  o.repetitions = seeds;
+  const RunResult run = runScenario(l, o, [](const RunProgress& e) {
+    if (e.index + 1 == e.stances) std::cerr << "." << std::flush;
+  });
   std::cerr << "\n";
+  Runs out;
+  out.run_time_s.assign(static_cast<std::size_t>(seeds), 0.0);
+  out.run_found.assign(static_cast<std::size_t>(seeds), 0);
+  for (const auto& rec : run.postures) {
+    out.run_time_s[static_cast<std::size_t>(rec.repetition)] += rec.result.time_s;
+    out.run_found[static_cast<std::size_t>(rec.repetition)] += rec.result.success;
+    out.calls.push_back(rec.result);
+  }
+  const double n = static_cast<double>(l.scenario.stances.size());
+  for (const double t : out.run_time_s) out.run_t_mean_s.push_back(t / n);
   return out;
 }
 
@@ -101,7 +74,7 @@ void header() {
 
 void row(const Loaded& l, const std::string& method, double T, const Runs& r) {
   const SequenceStats s = computeStats(r.calls);
-  std::cout << std::fixed << "| " << l.robot->name() << " | " << l.scenario.name << " | " << method
+  std::cout << std::fixed << "| " << l.robot.name() << " | " << l.scenario.name << " | " << method
             << " | " << std::setprecision(1) << T << " | " << std::setprecision(4) << s.t_mean_s
             << " | " << median(r.run_t_mean_s) << " | " << s.t_success_mean_s << " | "
             << std::setprecision(4) << s.t_hik_ms << " | " << s.t_cs_ms << " | " << s.t_cc_ms
@@ -116,7 +89,7 @@ bool available(const std::string& path, std::unique_ptr<Loaded>& out) {
     return false;
   }
   try {
-    out = load(path);
+    out = std::make_unique<Loaded>(loadScenario(path));
   } catch (const Error& e) {
     std::cout << "(skipped " << fs::path(path).filename().string() << ": " << e.what() << ")\n";
     return false;
@@ -177,7 +150,7 @@ int main(int argc, char** argv) {
       row(*l, "nspg", 1.0, a);
       row(*l, "constrained-ik", 1.0, b);
       const SequenceStats sa = computeStats(a.calls), sb = computeStats(b.calls);
-      std::cout << "| " << l->robot->name() << " | ratio constrained-ik / nspg | | | "
+      std::cout << "| " << l->robot.name() << " | ratio constrained-ik / nspg | | | "
                 << std::setprecision(3) << sb.t_mean_s / sa.t_mean_s << " | | "
                 << sb.t_success_mean_s / sa.t_success_mean_s << " | " << sb.t_hik_ms / sa.t_hik_ms
                 << " | | | | | | | |\n";
@@ -196,7 +169,7 @@ int main(int argc, char** argv) {
       const Runs r = runSeeds(*l, "nspg", l->scenario.parameters.timeout, seeds);
       const int n = static_cast<int>(l->scenario.stances.size());
       const int all = static_cast<int>(std::count(r.run_found.begin(), r.run_found.end(), n));
-      std::cout << std::fixed << "| " << l->robot->name() << " | " << n << " | " << seeds << " | "
+      std::cout << std::fixed << "| " << l->robot.name() << " | " << n << " | " << seeds << " | "
                 << all << " | " << std::setprecision(4) << median(r.run_time_s) << " | "
                 << *std::max_element(r.run_time_s.begin(), r.run_time_s.end()) << " | "
                 << median(r.run_t_mean_s) << " | " << std::setprecision(1)

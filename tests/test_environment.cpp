@@ -338,7 +338,17 @@ TEST(Environment, GeometryOfEachObstacleType) {
   EXPECT_EQ(g[3].cellAt({0.25, 0.05, 1.05}), nullptr);
   EXPECT_EQ(g[3].tree->getNumLeafNodes(), 2u);
   test::expectError([&] { env.numPoints(4); }, {"index 4", "out of range"});
-  EXPECT_STREQ(toString(ObstacleType::PointCloud), "point-cloud");
+}
+
+/// One spelling per obstacle type, the scenario files', read back by obstacleTypeFromString.
+TEST(Environment, ObstacleTypeSpellingsRoundTrip) {
+  EXPECT_STREQ(toString(ObstacleType::HalfSpace), "halfspace");
+  EXPECT_STREQ(toString(ObstacleType::PointCloud), "point_cloud");
+  for (ObstacleType t :
+       {ObstacleType::Box, ObstacleType::HalfSpace, ObstacleType::Mesh, ObstacleType::PointCloud})
+    EXPECT_EQ(obstacleTypeFromString(toString(t)), t);
+  test::expectError([] { obstacleTypeFromString("half-space"); },
+                    {"'half-space'", "box, halfspace, mesh, point_cloud"});
 }
 
 /// The flat octree holds exactly the occupied cells, each reachable from the root.

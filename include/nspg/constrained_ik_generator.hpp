@@ -55,7 +55,8 @@ class ConstrainedIKGenerator {
   /// A posture for `stance` near `q_prev`, stable on `stability_stance` (null: `stance`),
   /// as PostureGenerator::generate.
   PostureResult generate(const Stance& stance, const Eigen::VectorXd& q_prev,
-                         const Stance* stability_stance = nullptr);
+                         const Stance* stability_stance = nullptr,
+                         const CancellationToken* cancel = nullptr);
 
   const RobotModel& robot() const;
   const NSPGParameters& parameters() const;

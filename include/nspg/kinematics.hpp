@@ -53,6 +53,10 @@ void frameJacobian(const RobotModel& model, RobotData& data, int frame_id, Eigen
 Eigen::Vector3d centerOfMass(const RobotData& data);
 void centerOfMassJacobian(const RobotData& data, Eigen::Ref<Matrix3Xd> J);
 
+/// p_CoM from the joint placements `data` already holds (forwardKinematics, computeKinematics
+/// or computeFrameJacobians at some q): the CoM of that q, no kinematics recomputed.
+Eigen::Vector3d updateCenterOfMass(const RobotModel& model, RobotData& data);
+
 /// p_CoM at q, computing only what it needs.
 Eigen::Vector3d centerOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 

@@ -25,6 +25,7 @@
 #include <memory>
 #include <string>
 
+#include "nspg/cancellation.hpp"
 #include "nspg/posture_check.hpp"
 
 namespace nspg {
@@ -56,7 +57,8 @@ struct FailureCounts {
 
 struct PostureResult {
   bool success = false;
-  Eigen::VectorXd q;  ///< the posture (the last candidate on failure)
+  bool cancelled = false;  ///< stopped by the cancellation token (no posture)
+  Eigen::VectorXd q;       ///< the posture (the last candidate on failure)
   double time_s = 0;
   long iterations = 0;  ///< NSPG iterations (the nominal projection is iteration 0)
   FailureCounts failures;
@@ -75,9 +77,11 @@ class PostureGenerator {
   ~PostureGenerator();
 
   /// NSPG(s_{i-1}, σ_i): a posture for `stance` near `q_prev`, stable on `stability_stance`
-  /// (null: `stance` itself).
+  /// (null: `stance` itself). The search polls `cancel` before every iteration and IK step:
+  /// once it is cancelled the call returns at once with `cancelled` set.
   PostureResult generate(const Stance& stance, const Eigen::VectorXd& q_prev,
-                         const Stance* stability_stance = nullptr);
+                         const Stance* stability_stance = nullptr,
+                         const CancellationToken* cancel = nullptr);
 
   const RobotModel& robot() const;
   const NSPGParameters& parameters() const;

@@ -6,6 +6,8 @@
 #include <coal/shape/convex.h>
 #include <coal/shape/geometric_shapes.h>
 
+#include <pinocchio/algorithm/geometry.hpp>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
@@ -377,7 +379,7 @@ struct CollisionChecker::Impl {
   int nc() const { return static_cast<int>(contacts.size()); }
   void checkConfiguration(const Eigen::VectorXd& q) const;
   void updateStance(const Stance& stance);
-  void placeGeometries(const Eigen::VectorXd& q);
+  void placeGeometries(const RobotData& kinematics);
   bool obstacleTouches(int o, const Vec3& p);
   bool cloudTouches(const ObstacleGeometry& og, const NodeRef& node, const Vec3& p,
                     double eps2) const;
@@ -486,9 +488,9 @@ void CollisionChecker::Impl::checkConfiguration(const Eigen::VectorXd& q) const 
   if (!q.allFinite()) throw Error("collision checker: q has a non-finite entry");
 }
 
-void CollisionChecker::Impl::placeGeometries(const Eigen::VectorXd& q) {
+void CollisionChecker::Impl::placeGeometries(const RobotData& kinematics) {
   auto& d = data.impl();
-  updateGeometryPlacements(rm, d, q);
+  pinocchio::updateGeometryPlacements(rm.model, kinematics.impl().data, rm.geom, d.geom_data);
   for (std::size_t g = 0; g < geoms.size(); ++g) {
     const auto& M = d.geom_data.oMg[g];
     const auto& b = geoms[g];
@@ -827,6 +829,13 @@ bool CollisionChecker::isFree(const Eigen::VectorXd& q, const Stance& stance,
                               CollisionReport* report) {
   Impl& s = *impl_;
   s.checkConfiguration(q);
+  pinocchio::forwardKinematics(s.rm.model, s.data.impl().data, q);
+  return isFree(s.data, stance, report);
+}
+
+bool CollisionChecker::isFree(const RobotData& kinematics, const Stance& stance,
+                              CollisionReport* report) {
+  Impl& s = *impl_;
   ++s.stats.checks;
   if (report) {
     report->free = true;
@@ -838,7 +847,7 @@ bool CollisionChecker::isFree(const Eigen::VectorXd& q, const Stance& stance,
     std::fill(s.link_hit.begin(), s.link_hit.end(), 0);
   }
   s.updateStance(stance);
-  s.placeGeometries(q);
+  s.placeGeometries(kinematics);
   bool free = true;
   if (s.options.check_self) {
     const double m = s.options.security_margin;
@@ -898,7 +907,8 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Eigen
   s.checkConfiguration(q);
   if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
   s.updateStance(stance);
-  s.placeGeometries(q);
+  pinocchio::forwardKinematics(s.rm.model, s.data.impl().data, q);
+  s.placeGeometries(s.data);
   s.distances.clear();
   for (int l = 0; l < s.nlinks; ++l) {
     for (int o = 0; o < s.nobst; ++o) {

@@ -264,13 +264,20 @@ const char* toString(ObstacleType type) {
     case ObstacleType::Box:
       return "box";
     case ObstacleType::HalfSpace:
-      return "half-space";
+      return "halfspace";
     case ObstacleType::Mesh:
       return "mesh";
     case ObstacleType::PointCloud:
-      return "point-cloud";
+      return "point_cloud";
   }
   return "unknown";
+}
+
+ObstacleType obstacleTypeFromString(const std::string& name) {
+  for (ObstacleType t :
+       {ObstacleType::Box, ObstacleType::HalfSpace, ObstacleType::Mesh, ObstacleType::PointCloud})
+    if (name == toString(t)) return t;
+  throw Error("'" + name + "' is not an obstacle type (box, halfspace, mesh, point_cloud)");
 }
 
 Environment::Environment() : impl_(std::make_unique<Impl>()) {}

@@ -1,15 +1,19 @@
 #pragma once
-// Private: Algorithm 1's search loop and the pieces the NSPG and the constrained-IK baseline
-// share. They differ in their IK (with or without the damper rows) and in how ν is drawn
-// and adapted; the loop, the candidate checks and the integration of ν are the same.
+// Private: Algorithm 1's search loop and what the NSPG and the constrained-IK baseline share.
+// They differ in their IK (with or without the damper rows) and in how ν is drawn and
+// adapted; the prologue, the loop, the candidate checks, Eq. 20 and the integration of ν are
+// the same.
 
 #include <algorithm>
 #include <chrono>
+#include <optional>
 #include <random>
 #include <sstream>
 #include <string>
 #include <vector>
 
+#include "nspg/bound_stance.hpp"
+#include "nspg/cancellation.hpp"
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
@@ -38,39 +42,31 @@ struct CandidateState {
   bool feasible() const { return contacts_met && free && stable; }
 };
 
-/// The fast checks of a candidate q: collisions (with the colliding chains when `report` is
-/// given) and stability on `stab`, timed and counted into `out`.
-inline void evaluate(CollisionChecker& checker, CentroidalStatics& statics, const RobotModel& robot,
-                     RobotData& data, const Stance& stance, const Stance& stab,
-                     const Eigen::VectorXd& q, bool met, CollisionReport* report, CandidateState& s,
-                     PostureResult& out) {
-  s.contacts_met = met;
-  const auto t0 = Clock::now();
-  if (report) {
-    report->pairs.clear();
-    report->chains.clear();
+/// Eq. 20 on the base's linear velocity ν_b (the first three entries of ν): stability lost
+/// adds a fresh random velocity (20a–b); needed and absent, one is drawn; no longer needed
+/// (stable, and for the NSPG no constrained chain or base link colliding), it is removed
+/// (20c). `bound`: the uniform draw's half-range per axis, world frame.
+inline void adaptBaseVelocity(bool was_stable, bool now_stable, bool needed,
+                              const Eigen::Vector3d& bound, std::mt19937_64& rng,
+                              Eigen::VectorXd& nu) {
+  if (was_stable && !now_stable) {
+    for (int k = 0; k < 3; ++k) nu[k] += uniform(rng, -bound[k], bound[k]);
+  } else if (needed && nu.head<3>().squaredNorm() == 0) {
+    for (int k = 0; k < 3; ++k) nu[k] = uniform(rng, -bound[k], bound[k]);
+  } else if (!needed) {
+    nu.head<3>().setZero();
   }
-  s.free = checker.isFree(q, stance, report);
-  const auto t1 = Clock::now();
-  if (report) {
-    std::fill(s.chain_colliding.begin(), s.chain_colliding.end(), 0);
-    for (int c : report->chains) s.chain_colliding[static_cast<std::size_t>(c)] = 1;
-    s.base_colliding = report->base_colliding;
-  }
-  const Eigen::Vector3d com = centerOfMass(robot, data, q);
-  s.stable = statics.solve(stab, com).stable;
-  const auto t2 = Clock::now();
-  out.cc_time_s += seconds(t0, t1);
-  out.cs_time_s += seconds(t1, t2);
-  ++out.cc_calls;
-  ++out.cs_calls;
-  if (!s.free) ++out.failures.collision;
-  if (!s.stable) ++out.failures.stability;
-  if (!s.free || !s.stable) ++out.failures.failed_candidates;
+}
+
+/// A random base linear velocity in ±bound (world frame), no base rotation.
+inline void randomBaseVelocity(const Eigen::Vector3d& bound, std::mt19937_64& rng,
+                               Eigen::VectorXd& nu) {
+  for (int k = 0; k < 3; ++k) nu[k] = uniform(rng, -bound[k], bound[k]);
+  nu.segment<3>(3).setZero();
 }
 
 /// q_out = I(q_old, ν, dt) (line 25), ν's base velocity given in the world frame and rotated
-/// into the base frame; `v` is scratch.
+/// into the base frame (R_bᵀ ṗ_b); `v` is scratch.
 inline void integrateVelocity(const RobotModel& robot, const Eigen::VectorXd& nu, double dt,
                               const Eigen::VectorXd& q_old, Eigen::VectorXd& v,
                               Eigen::VectorXd& q_out) {
@@ -80,24 +76,63 @@ inline void integrateVelocity(const RobotModel& robot, const Eigen::VectorXd& nu
   integrate(robot, q_old, v, dt, q_out);
 }
 
+/// What both generators hold: the robot, the checks the search runs on its candidates, the
+/// afresh re-check of a success, the random generator, ν and the candidate buffers, and the
+/// call's stances bound once.
+struct SearchCore {
+  SearchCore(const RobotModel& r, const Environment* e, const NSPGParameters& p,
+             const IKOptions& ik_options);
+
+  /// generate()'s prologue: σ_i and the stability stance validated and bound once, the seed
+  /// checked, the random generator seeded, the IK's options set (its tolerances the checks').
+  void begin(const Stance& stance, const Stance* stability_stance, const Eigen::VectorXd& q_prev,
+             const char* seed_name, const IKOptions& ik_options, const CancellationToken* cancel);
+
+  /// Collisions (with the colliding chains when `report` is given) and stability of the
+  /// candidate the IK returned last, on the IK's kinematics (nothing recomputed), timed and
+  /// counted into `out`.
+  void evaluate(bool met, CollisionReport* report, CandidateState& s, PostureResult& out);
+
+  double uniform(double lo, double hi) { return search::uniform(rng, lo, hi); }
+  void integrate(const Eigen::VectorXd& from, Eigen::VectorXd& to) {
+    integrateVelocity(robot, nu, params.dt, from, v, to);
+  }
+
+  const RobotModel& robot;
+  const Environment* env;
+  NSPGParameters params;
+  HierarchicalIK ik;
+  CollisionChecker checker;
+  CentroidalStatics statics;
+  PostureChecker final_check;  ///< its own objects, apart from the search's
+  std::mt19937_64 rng;
+  Eigen::VectorXd nu, v, q_old, q_pose, seed, q_new;
+  CandidateState current, next;
+  std::optional<BoundStance> stance, stab;  ///< of the current generate()
+  const CancellationToken* cancel = nullptr;
+};
+
 /// Algorithm 1: the nominal projection (§5.1); then, until a candidate passes the fast
-/// checks and the afresh re-check (`final_check`), the timeout or the budget: q_new =
-/// I(q_old, ν, dt), q_pose = IK(seed q_pose, ref q_new), q_old ← q_new when the contacts are
-/// met, ν adapted (§5.4), q_old reset to q_{i−1} and ν redrawn every N iterations.
-/// `S` provides ik, final_check, q_pose, seed, q_old, q_new, current, next, and
-/// evaluate(q, met, state, out), initialVelocity(state), updateVelocity(was, now),
-/// integrate(q_old, q_new), solved(IKResult), and describe(std::ostream&) (what it adds to
-/// a failure's message).
+/// checks and the afresh re-check (`final_check`), the timeout, the budget or a cancellation:
+/// q_new = I(q_old, ν, dt), q_pose = IK(seed q_pose, ref q_new), q_old ← q_new when the
+/// contacts are met, ν adapted (§5.4), q_old reset to q_{i−1} and ν redrawn every N
+/// iterations. `S` derives from SearchCore and provides evaluate(met, state, out),
+/// initialVelocity(state), updateVelocity(was, now), solved(IKResult) and describe(std::ostream&)
+/// (what it adds to a failure's message).
 template <class S>
-PostureResult run(S& s, const Stance& stance, const Stance& stab, const Eigen::VectorXd& q_prev,
-                  const NSPGParameters& p) {
+PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
+  const NSPGParameters& p = s.params;
+  const auto& stance = *s.stance;
   PostureResult out;
   const auto start = Clock::now();
+  IKLimits limits;
+  limits.cancel = s.cancel;
+  if (p.timeout > 0)
+    limits.deadline = start + std::chrono::duration_cast<Clock::duration>(
+                                  std::chrono::duration<double>(p.timeout));
   auto solve = [&](const Eigen::VectorXd& seed, const Eigen::VectorXd& ref) -> bool {
     const auto t0 = Clock::now();
-    if (p.timeout > 0)  // what is left of T
-      s.ik.options().max_time = std::max(1e-6, p.timeout - seconds(start, t0));
-    const IKResult& r = s.ik.solve(stance, seed, ref);
+    const IKResult& r = s.ik.solve(stance, seed, ref, limits);
     out.ik_time_s += seconds(t0, Clock::now());
     ++out.ik_calls;
     s.solved(r);
@@ -113,19 +148,23 @@ PostureResult run(S& s, const Stance& stance, const Stance& stab, const Eigen::V
     return out;
   };
   auto accept = [&]() {
-    out.check = s.final_check.check(stance, stab, s.q_pose);
+    out.check = s.final_check.check(stance.stance(), s.stab->stance(), s.q_pose);
     return out.check.feasible;
   };
 
   const bool met = solve(q_prev, q_prev);
-  s.evaluate(s.q_pose, met, s.current, out);
+  s.evaluate(met, s.current, out);
   if (s.current.feasible() && accept()) return finish(true, "");
 
   s.initialVelocity(s.current);
   s.q_old = q_prev;
   for (;;) {
+    if (s.cancel && s.cancel->cancelled()) {
+      out.cancelled = true;
+      break;
+    }
     if (p.max_iterations >= 0 && out.iterations >= p.max_iterations) break;
-    if (p.timeout > 0 && seconds(start, Clock::now()) >= p.timeout) break;
+    if (p.timeout > 0 && Clock::now() >= limits.deadline) break;
     if (out.iterations > 0 && p.reset_every > 0 && out.iterations % p.reset_every == 0) {
       s.q_old = q_prev;  // line 10
       s.initialVelocity(s.current);
@@ -133,18 +172,22 @@ PostureResult run(S& s, const Stance& stance, const Stance& stab, const Eigen::V
     s.integrate(s.q_old, s.q_new);  // line 25
     ++out.iterations;
     s.seed = s.q_pose;
-    if (!solve(s.seed, s.q_new)) {  // lines 26–30: keep q_old, ν and the candidate
+    if (!solve(s.seed, s.q_new)) {  // lines 26–30: keep q_old and the candidate
       s.q_pose = s.seed;
       continue;
     }
     s.q_old = s.q_new;  // line 32
-    s.evaluate(s.q_pose, true, s.next, out);
+    s.evaluate(true, s.next, out);
     if (s.next.feasible() && accept()) return finish(true, "");
     s.updateVelocity(s.current, s.next);  // line 33
     std::swap(s.current, s.next);
   }
-  out.check = s.final_check.check(stance, stab, s.q_pose);
   std::ostringstream msg;
+  if (out.cancelled) {
+    msg << "cancelled after " << out.iterations << " iterations";
+    return finish(false, msg.str());
+  }
+  out.check = s.final_check.check(stance.stance(), s.stab->stance(), s.q_pose);
   const bool budget = p.max_iterations >= 0 && out.iterations >= p.max_iterations;
   msg << (budget ? "iteration budget" : "timeout") << " reached after " << out.iterations
       << " iterations (" << out.failures.collision << " candidates in collision, "

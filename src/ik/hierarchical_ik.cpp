@@ -33,6 +33,7 @@ HierarchicalIK::HierarchicalIK(const RobotModel& model, const IKOptions& options
 HierarchicalIK::~HierarchicalIK() = default;
 
 void HierarchicalIK::setStance(const Stance& stance) {
+  stance_key_ = 0;
   bool same = static_cast<int>(tasks_.size()) == stance.size();
   for (int i = 0; same && i < stance.size(); ++i)
     same = task_frames_[i] == stance.contacts[i].frame &&
@@ -97,7 +98,12 @@ void HierarchicalIK::sizeConstrainedQps() {
 }
 
 void HierarchicalIK::computeTasks(const Eigen::VectorXd& q) {
-  computeFrameJacobians(model_, data_, q);
+  // A solve seeded by the previous solve's answer (the NSPG's next candidate) starts where
+  // data_ already is: the kinematics are not recomputed for the same q.
+  if (q_kinematics_.size() != q.size() || q_kinematics_ != q) {
+    computeFrameJacobians(model_, data_, q);
+    q_kinematics_ = q;
+  }
   int row = 0;
   for (auto& t : tasks_) {
     t.compute(model_, data_, e_.segment(row, t.rows()), J_.middleRows(row, t.rows()));
@@ -256,8 +262,22 @@ const IKResult& HierarchicalIK::evaluate(const Stance& stance, const Eigen::Vect
 }
 
 const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorXd& q_seed,
-                                      const Eigen::VectorXd& q_ref) {
+                                      const Eigen::VectorXd& q_ref, const IKLimits& limits) {
   setStance(stance);
+  return run(stance, q_seed, q_ref, limits);
+}
+
+const IKResult& HierarchicalIK::solve(const BoundStance& stance, const Eigen::VectorXd& q_seed,
+                                      const Eigen::VectorXd& q_ref, const IKLimits& limits) {
+  if (stance_key_ == 0 || stance_key_ != stance.key()) {
+    setStance(stance.stance());
+    stance_key_ = stance.key();
+  }
+  return run(stance.stance(), q_seed, q_ref, limits);
+}
+
+const IKResult& HierarchicalIK::run(const Stance& stance, const Eigen::VectorXd& q_seed,
+                                    const Eigen::VectorXd& q_ref, const IKLimits& limits) {
   result_.q = q_seed;
   JointLimitsConstraint::clampIntoLimits(model_, result_.q);
   result_.iterations = 0;
@@ -267,10 +287,17 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
   result_.inequality_failures = 0;
   result_.level2_fallbacks = 0;
   result_.converged = false;
+  result_.cancelled = false;
   result_.message.clear();
   double last_step = std::numeric_limits<double>::infinity();
   bool qp_failed = false, out_of_time = false;
   const auto started = std::chrono::steady_clock::now();
+  auto deadline = limits.deadline;
+  if (options_.max_time > 0)
+    deadline = std::min(deadline,
+                        started + std::chrono::duration_cast<std::chrono::steady_clock::duration>(
+                                      std::chrono::duration<double>(options_.max_time)));
+  const bool timed = deadline != std::chrono::steady_clock::time_point::max();
   for (;;) {
     computeTasks(result_.q);
     measureResiduals();
@@ -280,9 +307,11 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
       break;
     }
     if (result_.iterations >= options_.max_iterations) break;
-    if (options_.max_time > 0 &&
-        std::chrono::duration<double>(std::chrono::steady_clock::now() - started).count() >=
-            options_.max_time) {
+    if (limits.cancel && limits.cancel->cancelled()) {
+      result_.cancelled = true;
+      break;
+    }
+    if (timed && std::chrono::steady_clock::now() >= deadline) {
       out_of_time = true;
       break;
     }
@@ -328,9 +357,8 @@ const IKResult& HierarchicalIK::solve(const Stance& stance, const Eigen::VectorX
                                 " m, " + std::to_string(result_.worst_orientation) + " rad)"
                           : "postural task still moving after " +
                                 std::to_string(result_.iterations) + " iterations";
-    if (out_of_time)
-      result_.message +=
-          "; stopped at its time budget (" + std::to_string(options_.max_time) + " s)";
+    if (out_of_time) result_.message += "; stopped at its time budget";
+    if (result_.cancelled) result_.message += "; cancelled";
     if (qp_failed) result_.message += "; a QP step failed and was clipped to the bounds";
     if (result_.level2_fallbacks > 0)
       result_.message += "; " + std::to_string(result_.level2_fallbacks) +

@@ -65,6 +65,10 @@ void centerOfMassJacobian(const RobotData& data, Eigen::Ref<Matrix3Xd> J) {
   J = data.impl().data.Jcom;
 }
 
+Eigen::Vector3d updateCenterOfMass(const RobotModel& model, RobotData& data) {
+  return pinocchio::centerOfMass(model.impl().model, data.impl().data, pinocchio::POSITION, false);
+}
+
 Eigen::Vector3d centerOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
   return pinocchio::centerOfMass(model.impl().model, data.impl().data, q, false);
 }

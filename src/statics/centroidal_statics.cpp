@@ -256,6 +256,16 @@ CentroidalStatics::Workspace& CentroidalStatics::workspaceFor(const Stance& stan
 /// of Eq. 15 decide stability.
 const StaticsResult& CentroidalStatics::solve(const Stance& stance, const Eigen::Vector3d& com) {
   validateStance(stance);
+  return solveValid(stance, com);
+}
+
+const StaticsResult& CentroidalStatics::solve(const BoundStance& stance,
+                                              const Eigen::Vector3d& com) {
+  return solveValid(stance.stance(), com);
+}
+
+const StaticsResult& CentroidalStatics::solveValid(const Stance& stance,
+                                                   const Eigen::Vector3d& com) {
   if (!com.allFinite()) throw Error("CentroidalStatics::solve: the CoM position is not finite");
   if (stance.size() == 0) return empty_result_;
 

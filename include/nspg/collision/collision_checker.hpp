@@ -90,6 +90,10 @@ class CollisionChecker {
   /// excepted: Coal allocates). Throws nspg::Error for a q of the wrong size or non-finite.
   bool isFree(const Eigen::VectorXd& q, const Stance& stance, CollisionReport* report = nullptr);
 
+  /// Like isFree(q, ...), on the placements `data` already holds (forwardKinematics,
+  /// computeKinematics or computeFrameJacobians at the q to check): no kinematics recomputed.
+  bool isFree(const RobotData& data, const Stance& stance, CollisionReport* report = nullptr);
+
   /// Distances between every collision link and every obstacle closer than `max_distance`
   /// at q (the exempt pairs left out), for collision-avoidance constraints. One entry per
   /// (link, obstacle) pair: the smallest over the link's geometries. Signed (negative when

@@ -63,6 +63,10 @@ class Environment {
 /// is an error. Throws nspg::Error naming the file and the problem (and the line, for text).
 std::vector<Eigen::Vector3d> readPointCloud(const std::string& path);
 
+/// The one spelling of each obstacle type, as scenario and result files write it: `box`,
+/// `halfspace`, `mesh`, `point_cloud`.
 const char* toString(ObstacleType type);
+/// The inverse of toString; throws nspg::Error naming the accepted spellings.
+ObstacleType obstacleTypeFromString(const std::string& name);
 
 }  // namespace nspg

@@ -28,10 +28,13 @@
 
 #include <Eigen/Cholesky>
 #include <Eigen/Core>
+#include <chrono>
 #include <memory>
 #include <string>
 #include <vector>
 
+#include "nspg/bound_stance.hpp"
+#include "nspg/cancellation.hpp"
 #include "nspg/ik/contact_task.hpp"
 #include "nspg/ik/joint_limits.hpp"
 #include "nspg/ik/postural_task.hpp"
@@ -69,12 +72,19 @@ struct IKOptions {
   /// and continues from the candidate at the next iteration).
   bool settle_postural = true;
   int max_iterations = 100;
-  /// s: the solve stops after this much time (≤ 0: no limit). The NSPG and the baseline give
-  /// each solve what is left of T, so that a call ends within T plus one IK step.
+  /// s: each solve stops after this much time (≤ 0: no limit); see also IKLimits.
   double max_time = 0;
   double regularization = 1e-10;  ///< ε of level 1 (damping of J Jᵀ)
   QpBackend backend =
       QpBackend::Eiquadprog;  ///< fastest on bound-active steps (docs/benchmarks.md)
+};
+
+/// What bounds one solve from outside: a deadline (the generators pass what is left of T, so
+/// that a call ends within T plus one IK step) and a cancellation token, both polled before
+/// every step.
+struct IKLimits {
+  std::chrono::steady_clock::time_point deadline = std::chrono::steady_clock::time_point::max();
+  const CancellationToken* cancel = nullptr;
 };
 
 struct ContactResidual {
@@ -95,6 +105,7 @@ struct IKResult {
   /// Steps whose level-2 QP failed (dependent equalities where J is singular): level 1's step
   /// was taken, the postural task left out of that step.
   int level2_fallbacks = 0;
+  bool cancelled = false;  ///< stopped by IKLimits::cancel
   std::vector<ContactResidual> residuals;
   double worst_position = 0;
   double worst_orientation = 0;
@@ -108,12 +119,22 @@ class HierarchicalIK {
 
   /// solveIK(σ, q_seed, q_ref): at least one step from q_seed (clamped into the joint
   /// limits), until the contacts are met and the postural task has settled, or the iteration
-  /// cap. The stance must be valid for the robot (validateStance).
+  /// cap, the time budget or `limits`. The stance must be valid for the robot
+  /// (validateStance). Afterwards data() holds the kinematics at result().q.
   const IKResult& solve(const Stance& stance, const Eigen::VectorXd& q_seed,
-                        const Eigen::VectorXd& q_ref);
+                        const Eigen::VectorXd& q_ref, const IKLimits& limits = {});
+  /// The same on a bound stance: its tasks are rebuilt only when its key changes.
+  const IKResult& solve(const BoundStance& stance, const Eigen::VectorXd& q_seed,
+                        const Eigen::VectorXd& q_ref, const IKLimits& limits = {});
 
-  /// Residuals of q as it is against the stance (no step taken).
+  /// Residuals of q as it is against the stance (no step taken); data() then holds the
+  /// kinematics at q.
   const IKResult& evaluate(const Stance& stance, const Eigen::VectorXd& q);
+
+  /// The placements and joint Jacobians at the last q the IK evaluated (result().q after
+  /// solve or evaluate), for the checks of that candidate: nothing recomputed. The caller may
+  /// compute the CoM in it (updateCenterOfMass) but must not move it to another q.
+  RobotData& data() { return data_; }
 
   /// Inequalities A Δ ≤ b imposed on every step from now on (null: none). Not owned: it
   /// must outlive its use. Sizes the workspaces for provider->maxRows() rows.
@@ -131,6 +152,8 @@ class HierarchicalIK {
 
  private:
   void setStance(const Stance& stance);
+  const IKResult& run(const Stance& stance, const Eigen::VectorXd& q_seed,
+                      const Eigen::VectorXd& q_ref, const IKLimits& limits);
   void computeTasks(const Eigen::VectorXd& q);
   void measureResiduals();
   bool stepIsFeasible();
@@ -142,10 +165,12 @@ class HierarchicalIK {
   const RobotModel& model_;
   IKOptions options_;
   RobotData data_;
+  Eigen::VectorXd q_kinematics_;  ///< the q data_ holds the kinematics of (empty: none)
   PosturalTask postural_;
   JointLimitsConstraint limits_;
   std::vector<ContactTask> tasks_;
   std::vector<std::string> task_frames_;
+  std::uint64_t stance_key_ = 0;  ///< of the bound stance the tasks hold (0: none known)
   int m_ = 0;
   Eigen::MatrixXd J_, JJt_, H_;
   Eigen::VectorXd e_, w_, dq_, dq1_, dq_d_, g_, JDq1_, q_next_;

@@ -28,6 +28,7 @@
 #include <string>
 #include <vector>
 
+#include "nspg/bound_stance.hpp"
 #include "nspg/contact.hpp"
 #include "nspg/qp/qp_solver.hpp"
 #include "nspg/stance.hpp"
@@ -96,6 +97,8 @@ class CentroidalStatics {
   /// the next call. After the first call with a given sequence of contact types, repeated
   /// calls with that sequence allocate nothing and warm-start the QP.
   const StaticsResult& solve(const Stance& stance, const Eigen::Vector3d& com);
+  /// The same on a stance validated when it was bound.
+  const StaticsResult& solve(const BoundStance& stance, const Eigen::Vector3d& com);
 
   double mass() const { return mass_; }
   const StaticsOptions& options() const { return options_; }
@@ -103,6 +106,7 @@ class CentroidalStatics {
  private:
   struct Workspace;
   Workspace& workspaceFor(const Stance& stance);
+  const StaticsResult& solveValid(const Stance& stance, const Eigen::Vector3d& com);
 
   double mass_;
   StaticsOptions options_;

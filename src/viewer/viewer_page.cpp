@@ -1,25 +1,29 @@
-#include "viewer_output.hpp"
+#include "nspg/viewer/viewer_page.hpp"
 
 #include <algorithm>
 #include <cctype>
 #include <cstdint>
 #include <cstring>
 #include <iomanip>
-#include <iostream>
 #include <sstream>
 
-#include "atomic_file.hpp"
+#include "nspg/error.hpp"
 #include "nspg/viewer/scene_export.hpp"
+#include "run/result_json.hpp"
+#include "nspg/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 
-namespace nspg::cli {
+namespace nspg::viewer {
 namespace {
+
+using result_json::Json;
+using result_json::vector;
 
 // The viewer bundle (viewer/dist/nspg-viewer.js), as raw string literals written by
 // viewer/scripts/build.mjs next to it.
 const char* const kViewerBundle[] = {
-#include "../viewer/dist/nspg-viewer.js.inc"
+#include "../../viewer/dist/nspg-viewer.js.inc"
 };
 
 std::string viewerBundle() {
@@ -52,19 +56,19 @@ std::string base64(const std::vector<T>& v) {
   return base64(v.data(), v.size() * sizeof(T));
 }
 
-Json shapeJson(const viewer::Shape& s) {
-  Json j = {{"type", viewer::toString(s.type)}};
-  if (s.type == viewer::ShapeType::Mesh || s.type == viewer::ShapeType::ConvexHull) {
+Json shapeJson(const Shape& s) {
+  Json j = {{"type", toString(s.type)}};
+  if (s.type == ShapeType::Mesh || s.type == ShapeType::ConvexHull) {
     j["vertices"] = base64(s.vertices);
-    if (s.type == viewer::ShapeType::Mesh) j["triangles"] = base64(s.triangles);
+    if (s.type == ShapeType::Mesh) j["triangles"] = base64(s.triangles);
   } else {
-    j["size"] = vectorJson(s.size);
+    j["size"] = vector(s.size);
   }
   return j;
 }
 
-Json geometryJson(const viewer::SceneGeometry& g) {
-  return {{"name", g.name}, {"link", g.link},       {"color", vectorJson(g.color)},
+Json geometryJson(const SceneGeometry& g) {
+  return {{"name", g.name}, {"link", g.link},       {"color", vector(g.color)},
           {"uri", g.uri},   {"missing", g.missing}, {"shape", shapeJson(g.shape)}};
 }
 
@@ -82,14 +86,14 @@ std::string placementsBase64(const std::vector<std::vector<Eigen::Isometry3d>>& 
 
 Json poseJsonOf(const Eigen::Isometry3d& T) {
   const Eigen::Quaterniond q(T.linear());
-  return {{"position", vectorJson(T.translation())}, {"quaternion", vectorJson(q.coeffs())}};
+  return {{"position", vector(T.translation())}, {"quaternion", vector(q.coeffs())}};
 }
 
 Json environmentSceneJson(const Environment& env) {
   auto list = Json::array();
-  for (const auto& o : viewer::exportEnvironmentScene(env)) {
+  for (const auto& o : exportEnvironmentScene(env)) {
     Json j = {{"name", o.name}, {"type", toString(o.type)}, {"pose", poseJsonOf(o.pose)}};
-    if (o.type == ObstacleType::Box) j["size"] = vectorJson(o.size);
+    if (o.type == ObstacleType::Box) j["size"] = vector(o.size);
     if (o.type == ObstacleType::Mesh) j["mesh"] = shapeJson(o.mesh);
     if (o.type == ObstacleType::PointCloud) {
       j["points"] = base64(o.points);
@@ -100,39 +104,45 @@ Json environmentSceneJson(const Environment& env) {
   return list;
 }
 
-Eigen::VectorXd toVector(const Json& a) {
-  Eigen::VectorXd v(static_cast<Eigen::Index>(a.size()));
-  for (std::size_t i = 0; i < a.size(); ++i) v[static_cast<Eigen::Index>(i)] = a[i].get<double>();
-  return v;
-}
-
 /// The keyframes: the start, then each posture; a repetition after the first starts anew.
-std::vector<viewer::SceneKeyframe> keyframesOf(const Json& result, Json& labels) {
-  std::vector<viewer::SceneKeyframe> keys{{toVector(result.at("start")), false}};
+std::vector<SceneKeyframe> keyframesOf(const RunResult& result, Json& labels) {
+  std::vector<SceneKeyframe> keys{{result.start, false}};
   labels.push_back({{"label", "start"}, {"posture", -1}});
   int k = 0;
-  for (const auto& p : result.at("postures")) {
-    const int index = p.at("index").get<int>(), rep = p.at("repetition").get<int>();
-    keys.push_back({toVector(p.at("q")), !(index == 0 && rep > 0)});
-    std::string label = "posture " + std::to_string(index);
-    if (result.at("repetitions").get<int>() > 1)
-      label += " (repetition " + std::to_string(rep) + ")";
+  for (const auto& p : result.postures) {
+    keys.push_back({p.result.q, !(p.index == 0 && p.repetition > 0)});
+    std::string label = "posture " + std::to_string(p.index);
+    if (result.repetitions > 1) label += " (repetition " + std::to_string(p.repetition) + ")";
     labels.push_back({{"label", label}, {"posture", k++}});
   }
   return keys;
 }
 
 /// The contact frames of every stance, in order of appearance.
-std::vector<std::string> contactFrames(const Json& result, const RobotModel& robot) {
+std::vector<std::string> contactFrames(const RunResult& result, const RobotModel& robot) {
   std::vector<std::string> frames;
-  for (const auto& p : result.at("postures"))
-    for (const char* key : {"stance", "stability_stance"})
-      for (const auto& c : p.at(key)) {
-        const std::string f = c.at("frame").get<std::string>();
-        if (robot.hasFrame(f) && std::find(frames.begin(), frames.end(), f) == frames.end())
-          frames.push_back(f);
-      }
+  for (const auto& p : result.postures)
+    for (const Stance* s : {&p.stance, &p.stability_stance})
+      for (const auto& c : s->contacts)
+        if (robot.hasFrame(c.frame) &&
+            std::find(frames.begin(), frames.end(), c.frame) == frames.end())
+          frames.push_back(c.frame);
   return frames;
+}
+
+/// What the page can't draw: a non-finite or absurd number (|x| > 1e6) in q or the start,
+/// named by posture and field.
+void checkDrawable(const RunResult& result) {
+  auto check = [](const Eigen::VectorXd& q, const std::string& what) {
+    for (Eigen::Index i = 0; i < q.size(); ++i)
+      if (!std::isfinite(q[i]) || std::abs(q[i]) > 1e6)
+        throw Error("viewer: " + what + " q[" + std::to_string(i) + "] = " +
+                    std::to_string(q[i]) + " cannot be drawn (beyond ±1e6)");
+  };
+  check(result.start, "the start posture's");
+  for (std::size_t k = 0; k < result.postures.size(); ++k)
+    check(result.postures[k].result.q, "posture " + std::to_string(k) + " (postures[" +
+                                           std::to_string(k) + "].q):");
 }
 
 std::string htmlEscape(const std::string& s) {
@@ -181,25 +191,29 @@ std::string fileUrl(const fs::path& path) {
   return out.str();
 }
 
-ViewerFiles writeViewer(const Json& result, const RobotModel& robot, const Environment& env,
+ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
                         const fs::path& dir) {
+  checkDrawable(result);
   Json labels = Json::array();
-  const std::vector<viewer::SceneKeyframe> keys = keyframesOf(result, labels);
-  viewer::SceneOptions options;
+  const std::vector<SceneKeyframe> keys = keyframesOf(result, labels);
+  SceneOptions options;
   options.frames = contactFrames(result, robot);
-  const viewer::RobotScene scene = viewer::exportRobotScene(robot, keys, options);
+  const RobotScene scene = exportRobotScene(robot, keys, options);
 
   Json s;
   s["format"] = 1;
-  const std::string title = "nspg: " + result.at("scenario").at("name").get<std::string>();
+  const std::string title = "nspg: " + result.scenario_name;
   s["title"] = title;
-  s["result"] = {{"scenario", result.at("scenario")},
-                 {"method", result.at("method")},
+  s["result"] = {{"scenario",
+                  {{"name", result.scenario_name},
+                   {"file", result.scenario_file},
+                   {"description", result.scenario_description}}},
+                 {"method", result.method},
                  {"robot", {{"name", robot.name()}, {"nq", robot.nq()}, {"mass", robot.mass()}}},
-                 {"success", result.at("success")},
-                 {"stats", result.at("stats")},
-                 {"created", result.at("created")},
-                 {"nspg_version", result.at("nspg_version")}};
+                 {"success", result.success},
+                 {"stats", result_json::stats(result.stats)},
+                 {"created", result.created},
+                 {"nspg_version", result.nspg_version}};
   auto visual = Json::array(), collision = Json::array(), missing = Json::array();
   for (const auto& g : scene.visual) visual.push_back(geometryJson(g));
   for (const auto& g : scene.collision) collision.push_back(geometryJson(g));
@@ -232,10 +246,10 @@ ViewerFiles writeViewer(const Json& result, const RobotModel& robot, const Envir
                 {"frames", placementsBase64(scene.frame_placements)},
                 {"com", base64(com)}};
   auto postures = Json::array();
-  for (const auto& p : result.at("postures")) {
-    Json copy = p;
-    copy.erase("q");
-    postures.push_back(std::move(copy));
+  for (const auto& p : result.postures) {
+    Json j = result_json::posture(p);
+    j.erase("q");
+    postures.push_back(std::move(j));
   }
   s["postures"] = std::move(postures);
   s["environment"] = environmentSceneJson(env);
@@ -246,9 +260,9 @@ ViewerFiles writeViewer(const Json& result, const RobotModel& robot, const Envir
       "window.NSPG_SCENE = " + s.dump(-1, ' ', false, Json::error_handler_t::replace) + ";\n";
   const std::string bundle = viewerBundle();
   const std::string html = indexHtml(title);
-  writeFileAtomically(dir / "scene.js", scene_js);
-  writeFileAtomically(dir / "nspg-viewer.js", bundle);
-  writeFileAtomically(dir / "index.html", html);
+  writeFileAtomically((dir / "scene.js").string(), scene_js);
+  writeFileAtomically((dir / "nspg-viewer.js").string(), bundle);
+  writeFileAtomically((dir / "index.html").string(), html);
   files.index = fs::absolute(dir / "index.html").lexically_normal();
   files.bytes = scene_js.size() + bundle.size() + html.size();
   files.visual_triangles = scene.visual_triangles;
@@ -256,20 +270,4 @@ ViewerFiles writeViewer(const Json& result, const RobotModel& robot, const Envir
   return files;
 }
 
-}  // namespace nspg::cli
-
-namespace nspg::cli {
-
-void writeRunViewer(const Json& result, const RobotModel& robot, const Environment& env,
-                    const fs::path& dir, std::ostream& log) {
-  try {
-    const ViewerFiles files = writeViewer(result, robot, env, dir);
-    for (const auto& m : files.missing_meshes)
-      std::cerr << "nspg: warning: viewer: mesh not found: " << m << "\n";
-    log << "wrote " << files.index.string() << " (viewer, " << files.bytes / 1024 << " KiB)\n";
-  } catch (const std::exception& e) {
-    std::cerr << "nspg: warning: the viewer was not written: " << e.what() << "\n";
-  }
-}
-
-}  // namespace nspg::cli
+}  // namespace nspg::viewer

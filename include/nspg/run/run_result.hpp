@@ -1,0 +1,68 @@
+#pragma once
+/// \file run/run_result.hpp
+/// What a run of a scenario produced, as one value: the inputs as they were resolved (robot
+/// files, obstacles, start posture, parameters), one record per NSPG call and the paper's
+/// statistics. result_file.hpp writes it to result.json and reads it back; the CLI, the
+/// benches and the viewer work on this value, never on the JSON text.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "nspg/collision/environment.hpp"
+#include "nspg/posture_generator.hpp"
+#include "nspg/robot_model.hpp"
+#include "nspg/sequence.hpp"
+#include "nspg/stance.hpp"
+
+namespace nspg {
+
+/// The robot as a result names it: enough to load it again (RobotSource) and to read q.
+struct RobotDescription {
+  std::string name, urdf, srdf;
+  std::vector<std::string> package_dirs;
+  std::string root_joint;  ///< `freeflyer` or `urdf`
+  std::vector<std::string> joint_names;
+  int nq = 0, nv = 0;
+  double mass = 0;
+};
+
+RobotDescription describeRobot(const RobotModel& robot);
+
+/// The robot's files, to load it again (its SRDF read leniently: a result is drawn or
+/// re-checked, and the names it uses were checked when it was made).
+RobotSource robotSource(const RobotDescription& robot);
+
+/// One NSPG call of a run: σ_i, the stance it was made stable on, its result, and its
+/// displacement ‖q_i ⊖ q_seed‖ from the posture that seeded it.
+struct PostureRecord {
+  std::size_t index = 0;  ///< i, the stance's index in the sequence
+  int repetition = 0;
+  std::uint64_t seed = 0;  ///< the repetition's seed
+  Stance stance;
+  Stance stability_stance;
+  PostureResult result;
+  double displacement = 0;
+};
+
+struct RunResult {
+  std::string nspg_version;
+  std::string scenario_name, scenario_file, scenario_description;
+  std::string method;  ///< toString(Method): `nspg` or `constrained-ik`
+  RobotDescription robot;
+  std::vector<Obstacle> obstacles;
+  Eigen::VectorXd start;  ///< q_start
+  NSPGParameters parameters;
+  std::uint64_t seed = 0;  ///< the first repetition's; repetition r uses seed + r
+  int repetitions = 1;
+  std::vector<PostureRecord> postures;  ///< in the order generated
+  SequenceStats stats;
+  bool success = false;  ///< every posture found
+  std::string created;   ///< ISO 8601, UTC
+
+  /// Postures not found.
+  int failed() const;
+};
+
+}  // namespace nspg

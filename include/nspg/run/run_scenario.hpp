@@ -1,0 +1,74 @@
+#pragma once
+/// \file run/run_scenario.hpp
+/// A run of a scenario as a library call: the scenario loaded (robot, environment, q_start),
+/// then its stance sequence generated `repetitions` times, each repetition from q_start with
+/// a generator seeded `seed + r` (§6.1's runs), into one RunResult with the paper's
+/// statistics over every call. `nspg run`, the benches and the bindings all go through it.
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <functional>
+#include <optional>
+#include <string>
+
+#include "nspg/cancellation.hpp"
+#include "nspg/collision/environment.hpp"
+#include "nspg/io/scenario.hpp"
+#include "nspg/robot_model.hpp"
+#include "nspg/run/run_result.hpp"
+
+namespace nspg {
+
+/// The posture generator a run uses: the NSPG (Algorithm 1) or the paper's constrained-IK
+/// baseline (§6.3, Table 4).
+enum class Method { NSPG, ConstrainedIK };
+
+const char* toString(Method method);  ///< `nspg`, `constrained-ik`
+/// Throws nspg::Error naming the accepted spellings.
+Method methodFromString(const std::string& name);
+
+/// A scenario with everything it needs built: the robot, the environment and q_start, each
+/// stance checked against the robot.
+struct LoadedScenario {
+  Scenario scenario;
+  RobotModel robot;
+  Environment environment;
+  Eigen::VectorXd q_start;
+};
+
+/// Reads and loads a scenario file; `limit` > 0 keeps only its first `limit` stances.
+/// Throws nspg::Error naming the file, line and key at fault.
+LoadedScenario loadScenario(const std::string& path, std::size_t limit = 0);
+
+/// What a run may override of its scenario file.
+struct RunOptions {
+  Method method = Method::NSPG;
+  std::optional<int> repetitions;
+  std::optional<std::uint64_t> seed;
+  std::optional<double> timeout;       ///< T, s (0: none)
+  std::optional<long> max_iterations;  ///< per call (-1: none)
+};
+
+/// One call done: which, of how many, and its result.
+struct RunProgress {
+  int repetition = 0, repetitions = 1;
+  std::size_t index = 0, stances = 0;  ///< the stance's index, and stances per repetition
+  std::size_t done = 0, total = 0;     ///< calls done so far (this one included), and in all
+  const PostureResult* result = nullptr;
+};
+
+/// Called after every NSPG call, one call at a time (under the run's lock), possibly from a
+/// thread other than the caller's: the callback needs no locking of its own.
+using ProgressCallback = std::function<void(const RunProgress&)>;
+
+/// The parameters a run uses: the scenario's, with `options`' overrides.
+NSPGParameters runParameters(const Scenario& scenario, const RunOptions& options);
+
+/// Generates the scenario's postures. `cancel` is polled by the search (before every
+/// iteration and IK step): once cancelled, the run stops within one IK step and throws
+/// nspg::Cancelled; no partial result is returned.
+RunResult runScenario(const LoadedScenario& scenario, const RunOptions& options = {},
+                      const ProgressCallback& progress = {},
+                      const CancellationToken* cancel = nullptr);
+
+}  // namespace nspg

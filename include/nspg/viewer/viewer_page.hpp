@@ -1,0 +1,35 @@
+#pragma once
+/// \file viewer/viewer_page.hpp
+/// The browser viewer of a run (docs/viewer.md): DIR/index.html, DIR/scene.js (the robot's
+/// meshes, the environment and every posture, as `window.NSPG_SCENE`) and DIR/nspg-viewer.js
+/// (the bundled viewer, compiled into nspg), each written atomically.
+
+#include <cstddef>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "nspg/collision/environment.hpp"
+#include "nspg/robot_model.hpp"
+#include "nspg/run/run_result.hpp"
+
+namespace nspg::viewer {
+
+/// What writeViewer wrote.
+struct ViewerFiles {
+  std::filesystem::path index;  ///< DIR/index.html, absolute
+  std::size_t bytes = 0;        ///< the three files together
+  std::size_t visual_triangles = 0, visual_triangles_loaded = 0;
+  std::vector<std::string> missing_meshes;  ///< "URI (tried ...)"
+};
+
+/// Writes the viewer of `result` into `dir`: the robot drawn in the start posture and each
+/// posture, with interpolated steps between consecutive ones. Throws nspg::Error naming the
+/// posture and the field when a q can't be drawn (not finite, or beyond ±1e6).
+ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
+                        const std::filesystem::path& dir);
+
+/// "file:///abs/path" of a local file, with the characters URLs reserve escaped.
+std::string fileUrl(const std::filesystem::path& path);
+
+}  // namespace nspg::viewer

@@ -1,0 +1,58 @@
+#pragma once
+// Private: how the NSPG draws and adapts its random velocity ν (§5.2, §5.4), as free
+// functions of the candidates' verdicts, so that each rule is tested on its own.
+
+#include <random>
+#include <vector>
+
+#include "generator/search.hpp"
+
+namespace nspg::search {
+
+/// The base moves when the candidate is unstable, a link on no chain collides, or a chain
+/// constrained by a contact collides (§5.2.1: such a chain moves only through the base).
+inline bool baseNeeded(const CandidateState& s, const std::vector<char>& constrained) {
+  if (!s.stable || s.base_colliding) return true;
+  for (std::size_t c = 0; c < constrained.size(); ++c)
+    if (s.chain_colliding[c] && constrained[c]) return true;
+  return false;
+}
+
+/// ν_c uniform in ±the chain's velocity limits (line 16, Eq. 19a).
+inline void randomChainVelocity(const RobotModel& robot, std::size_t chain, std::mt19937_64& rng,
+                                Eigen::VectorXd& nu) {
+  const auto& vmax = robot.velocityLimits();
+  for (int k : robot.chains()[chain].v_indices) nu[k] = uniform(rng, -vmax[k], vmax[k]);
+}
+
+inline void zeroChainVelocity(const RobotModel& robot, std::size_t chain, Eigen::VectorXd& nu) {
+  for (int k : robot.chains()[chain].v_indices) nu[k] = 0.0;
+}
+
+/// Lines 11–23: ν = 0, then random joint velocities for each colliding free chain and a
+/// random base linear velocity when the base is needed.
+inline void initialVelocity(const RobotModel& robot, const std::vector<char>& constrained,
+                            const CandidateState& s, const Eigen::Vector3d& bound,
+                            std::mt19937_64& rng, Eigen::VectorXd& nu) {
+  nu.setZero();
+  for (std::size_t c = 0; c < constrained.size(); ++c)
+    if (s.chain_colliding[c] && !constrained[c]) randomChainVelocity(robot, c, rng, nu);
+  if (baseNeeded(s, constrained)) randomBaseVelocity(bound, rng, nu);
+}
+
+/// §5.4 after a candidate: the free chains that start colliding (C_more) get random
+/// components (Eq. 19a), those that stop (C_less) lose theirs (19b); constrained chains have
+/// none of their own; the base as Eq. 20 (adaptBaseVelocity).
+inline void updateVelocity(const RobotModel& robot, const std::vector<char>& constrained,
+                           const CandidateState& was, const CandidateState& now,
+                           const Eigen::Vector3d& bound, std::mt19937_64& rng,
+                           Eigen::VectorXd& nu) {
+  for (std::size_t c = 0; c < constrained.size(); ++c) {
+    if (constrained[c]) continue;
+    if (now.chain_colliding[c] && !was.chain_colliding[c]) randomChainVelocity(robot, c, rng, nu);
+    if (!now.chain_colliding[c] && was.chain_colliding[c]) zeroChainVelocity(robot, c, nu);
+  }
+  adaptBaseVelocity(was.stable, now.stable, baseNeeded(now, constrained), bound, rng, nu);
+}
+
+}  // namespace nspg::search

@@ -1,0 +1,506 @@
+#include "nspg/run/result_file.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "nspg/error.hpp"
+#include "nspg/io/atomic_file.hpp"
+#include "run/result_json.hpp"
+
+namespace nspg {
+
+namespace result_json {
+
+Json pose(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{"position", vector(T.translation())}, {"quaternion", vector(q.coeffs())}};
+}
+
+Json stance(const Stance& s) {
+  auto a = Json::array();
+  for (const auto& c : s.contacts)
+    a.push_back({{"frame", c.frame},
+                 {"type", toString(c.type)},
+                 {"position", vector(c.position)},
+                 {"quaternion", vector(c.orientation.coeffs())},
+                 {"friction", c.friction},
+                 {"half_size", vector(c.half_size)},
+                 {"min_normal_force", c.min_normal_force},
+                 {"max_normal_force", number(c.max_normal_force)}});
+  return a;
+}
+
+Json robot(const RobotDescription& r) {
+  return {{"name", r.name},
+          {"urdf", r.urdf},
+          {"srdf", r.srdf},
+          {"package_dirs", r.package_dirs},
+          {"root_joint", r.root_joint},
+          {"joint_names", r.joint_names},
+          {"nq", r.nq},
+          {"nv", r.nv},
+          {"mass", r.mass}};
+}
+
+Json environment(const std::vector<Obstacle>& obstacles) {
+  auto list = Json::array(), clouds = Json::array();
+  for (const auto& o : obstacles) {
+    Json j = {{"name", o.name}};
+    if (o.type == ObstacleType::PointCloud) {
+      j["file"] = o.file;
+      j["resolution"] = o.resolution;
+      j["pose"] = pose(o.pose);
+      clouds.push_back(j);
+      continue;
+    }
+    j["type"] = toString(o.type);
+    j["pose"] = pose(o.pose);
+    if (o.type == ObstacleType::Box) j["size"] = vector(o.size);
+    if (o.type == ObstacleType::Mesh) {
+      j["file"] = o.file;
+      j["scale"] = vector(o.scale);
+    }
+    list.push_back(j);
+  }
+  return {{"obstacles", list}, {"point_clouds", clouds}};
+}
+
+Json parameters(const NSPGParameters& p) {
+  return {{"dt", p.dt},
+          {"reset_every", p.reset_every},
+          {"timeout", p.timeout},
+          {"max_iterations", p.max_iterations},
+          {"base_velocity_bound", vector(p.base_velocity_bound)},
+          {"ik_backend", toString(p.ik.backend)},
+          {"statics_backend", toString(p.check.statics.backend)},
+          {"eps_ik_position", p.check.eps_position},
+          {"eps_ik_orientation", p.check.eps_orientation},
+          {"eps_cs_force", p.check.statics.eps_force},
+          {"eps_cs_moment", p.check.statics.eps_moment},
+          {"touch_tolerance", p.check.collision.touch_tolerance},
+          {"ik_max_iterations", p.ik.max_iterations}};
+}
+
+Json posture(const PostureRecord& rec) {
+  const PostureResult& r = rec.result;
+  const PostureCheck& c = r.check;
+  auto wrenches = Json::array();
+  if (c.statics.solved)
+    for (const auto& w : c.statics.wrenches) wrenches.push_back(vector(w));
+  auto collisions = Json::array();
+  for (const auto& p : c.collisions.pairs)
+    collisions.push_back({{"first", p.first}, {"second", p.second}, {"self", p.self}});
+  return {{"index", rec.index},
+          {"repetition", rec.repetition},
+          {"seed", rec.seed},
+          {"stance", stance(rec.stance)},
+          {"stability_stance", stance(rec.stability_stance)},
+          {"success", r.success},
+          {"message", r.success ? std::string() : r.message},
+          {"q", vector(r.q)},
+          {"wrenches", wrenches},
+          {"com", vector(c.com)},
+          {"time_s", r.time_s},
+          {"iterations", r.iterations},
+          {"ik_residual",
+           {{"position", number(c.worst_position)}, {"orientation", number(c.worst_orientation)}}},
+          {"statics_residual",
+           {{"force", number(c.statics.force_residual)},
+            {"moment", number(c.statics.moment_residual)}}},
+          {"displacement", number(rec.displacement)},
+          {"collisions", collisions},
+          {"failures",
+           {{"collision", r.failures.collision},
+            {"stability", r.failures.stability},
+            {"ik", r.failures.ik},
+            {"failed_candidates", r.failures.failed_candidates}}},
+          {"timing",
+           {{"ik_calls", r.ik_calls},
+            {"cs_calls", r.cs_calls},
+            {"cc_calls", r.cc_calls},
+            {"ik_time_s", r.ik_time_s},
+            {"cs_time_s", r.cs_time_s},
+            {"cc_time_s", r.cc_time_s}}}};
+}
+
+Json stats(const SequenceStats& s) {
+  return {{"calls", s.calls},
+          {"t_mean_s", s.t_mean_s},
+          {"t_success_mean_s", s.t_success_mean_s},
+          {"t_hik_ms", s.t_hik_ms},
+          {"t_cs_ms", s.t_cs_ms},
+          {"t_cc_ms", s.t_cc_ms},
+          {"iterations_mean", s.iterations_mean},
+          {"iterations_eq23", s.iterations_eq23},
+          {"iterations_per_s", s.iterations_per_s},
+          {"success_rate", s.success_rate},
+          {"fail_cc_pct", s.fail_cc_pct},
+          {"fail_cs_pct", s.fail_cs_pct}};
+}
+
+Json result(const RunResult& r) {
+  Json j;
+  j["format_version"] = kResultFormatVersion;
+  j["nspg_version"] = r.nspg_version;
+  j["scenario"] = {{"name", r.scenario_name},
+                   {"file", r.scenario_file},
+                   {"description", r.scenario_description}};
+  j["method"] = r.method;
+  j["robot"] = robot(r.robot);
+  j["environment"] = environment(r.obstacles);
+  j["start"] = vector(r.start);
+  j["parameters"] = parameters(r.parameters);
+  j["seed"] = r.seed;
+  j["repetitions"] = r.repetitions;
+  auto postures = Json::array();
+  for (const auto& p : r.postures) postures.push_back(posture(p));
+  j["postures"] = std::move(postures);
+  j["stats"] = stats(r.stats);
+  j["success"] = r.success;
+  j["created"] = r.created;
+  return j;
+}
+
+}  // namespace result_json
+
+namespace {
+
+using result_json::Json;
+
+/// Reads a result.json value, naming the key at fault: "FILE: key 'postures[3].q': ...".
+class Reader {
+ public:
+  explicit Reader(std::string source) : source_(std::move(source)) {}
+
+  [[noreturn]] void fail(const std::string& key, const std::string& what) const {
+    throw Error(source_ + ": key '" + key + "': " + what);
+  }
+
+  const Json& at(const Json& j, const std::string& key, const std::string& path) const {
+    if (!j.is_object()) fail(path, "expected an object");
+    const auto it = j.find(key);
+    if (it == j.end()) fail(join(path, key), "missing");
+    return *it;
+  }
+
+  static std::string join(const std::string& path, const std::string& key) {
+    return path.empty() ? key : path + "." + key;
+  }
+  static std::string index(const std::string& path, std::size_t i) {
+    return path + "[" + std::to_string(i) + "]";
+  }
+
+  std::string str(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& v = at(j, key, path);
+    if (!v.is_string()) fail(join(path, key), "expected a string");
+    return v.get<std::string>();
+  }
+  bool boolean(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& v = at(j, key, path);
+    if (!v.is_boolean()) fail(join(path, key), "expected true or false");
+    return v.get<bool>();
+  }
+  /// A finite number; null reads as `null_value` when it is given (±∞, "not solved").
+  double num(const Json& v, const std::string& key,
+             double null_value = std::numeric_limits<double>::quiet_NaN()) const {
+    if (v.is_null() && !std::isnan(null_value)) return null_value;
+    if (!v.is_number()) fail(key, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x)) fail(key, "not a finite number");
+    return x;
+  }
+  double num(const Json& j, const std::string& key, const std::string& path,
+             double null_value = std::numeric_limits<double>::quiet_NaN()) const {
+    return num(at(j, key, path), join(path, key), null_value);
+  }
+  template <class Int>
+  Int integer(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& v = at(j, key, path);
+    const std::string k = join(path, key);
+    if (!v.is_number_integer()) fail(k, "expected an integer");
+    if (v.is_number_unsigned()) {
+      const auto u = v.get<std::uint64_t>();
+      if (u > static_cast<std::uint64_t>(std::numeric_limits<Int>::max())) fail(k, "out of range");
+      return static_cast<Int>(u);
+    }
+    const auto s = v.get<std::int64_t>();
+    if (s < static_cast<std::int64_t>(std::numeric_limits<Int>::min()) ||
+        (s > 0 && static_cast<std::uint64_t>(s) >
+                      static_cast<std::uint64_t>(std::numeric_limits<Int>::max())))
+      fail(k, "out of range");
+    return static_cast<Int>(s);
+  }
+  Eigen::VectorXd vec(const Json& j, const std::string& key, const std::string& path,
+                      long size = -1,
+                      double null_value = std::numeric_limits<double>::quiet_NaN()) const {
+    const Json& v = at(j, key, path);
+    const std::string k = join(path, key);
+    if (!v.is_array()) fail(k, "expected an array of numbers");
+    if (size >= 0 && static_cast<long>(v.size()) != size)
+      fail(k, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out[static_cast<Eigen::Index>(i)] = num(v[i], index(k, i), null_value);
+    return out;
+  }
+  const Json& array(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& v = at(j, key, path);
+    if (!v.is_array()) fail(join(path, key), "expected an array");
+    return v;
+  }
+
+  Eigen::Isometry3d pose(const Json& j, const std::string& key, const std::string& path) const {
+    const Json& p = at(j, key, path);
+    const std::string k = join(path, key);
+    const Eigen::VectorXd x = vec(p, "position", k, 3), q = vec(p, "quaternion", k, 4);
+    if (std::abs(q.norm() - 1) > 1e-6) fail(join(k, "quaternion"), "not of unit norm");
+    Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+    T.linear() = Eigen::Quaterniond(q[3], q[0], q[1], q[2]).normalized().toRotationMatrix();
+    T.translation() = x;
+    return T;
+  }
+
+  Stance stance(const Json& j, const std::string& key, const std::string& path) const {
+    Stance s;
+    const Json& a = array(j, key, path);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const std::string k = index(join(path, key), i);
+      const Json& c = a[i];
+      Contact ct;
+      ct.frame = str(c, "frame", k);
+      const std::string type = str(c, "type", k);
+      if (type == "point")
+        ct.type = ContactType::Point;
+      else if (type == "surface")
+        ct.type = ContactType::Surface;
+      else
+        fail(join(k, "type"), "'" + type + "' is not a contact type (point, surface)");
+      ct.position = vec(c, "position", k, 3);
+      const Eigen::VectorXd q = vec(c, "quaternion", k, 4);
+      ct.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
+      ct.friction = num(c, "friction", k);
+      ct.half_size = vec(c, "half_size", k, 2);
+      ct.min_normal_force = num(c, "min_normal_force", k);
+      ct.max_normal_force = num(c, "max_normal_force", k, std::numeric_limits<double>::infinity());
+      s.contacts.push_back(std::move(ct));
+    }
+    try {
+      validateStance(s);
+    } catch (const Error& e) {
+      fail(join(path, key), e.what());
+    }
+    return s;
+  }
+
+  PostureRecord posture(const Json& p, const std::string& k, int nq) const {
+    PostureRecord rec;
+    constexpr double kInf = std::numeric_limits<double>::infinity();
+    rec.index = integer<std::size_t>(p, "index", k);
+    rec.repetition = integer<int>(p, "repetition", k);
+    rec.seed = integer<std::uint64_t>(p, "seed", k);
+    rec.stance = stance(p, "stance", k);
+    rec.stability_stance = stance(p, "stability_stance", k);
+    PostureResult& r = rec.result;
+    r.success = boolean(p, "success", k);
+    r.message = str(p, "message", k);
+    r.q = vec(p, "q", k, nq);
+    PostureCheck& c = r.check;
+    const Json& wrenches = array(p, "wrenches", k);
+    for (std::size_t i = 0; i < wrenches.size(); ++i) {
+      const std::string wk = index(join(k, "wrenches"), i);
+      if (!wrenches[i].is_array()) fail(wk, "expected an array of numbers");
+      Eigen::VectorXd w(static_cast<Eigen::Index>(wrenches[i].size()));
+      for (std::size_t a = 0; a < wrenches[i].size(); ++a)
+        w[static_cast<Eigen::Index>(a)] = num(wrenches[i][a], index(wk, a));
+      c.statics.wrenches.push_back(std::move(w));
+    }
+    c.statics.solved = !c.statics.wrenches.empty();
+    c.com = vec(p, "com", k, 3);
+    r.time_s = num(p, "time_s", k);
+    r.iterations = integer<long>(p, "iterations", k);
+    const Json& ik = at(p, "ik_residual", k);
+    c.worst_position = num(ik, "position", join(k, "ik_residual"), kInf);
+    c.worst_orientation = num(ik, "orientation", join(k, "ik_residual"), kInf);
+    const Json& cs = at(p, "statics_residual", k);
+    c.statics.force_residual = num(cs, "force", join(k, "statics_residual"), kInf);
+    c.statics.moment_residual = num(cs, "moment", join(k, "statics_residual"), kInf);
+    rec.displacement = num(p, "displacement", k, kInf);
+    const Json& collisions = array(p, "collisions", k);
+    for (std::size_t i = 0; i < collisions.size(); ++i) {
+      const std::string ck = index(join(k, "collisions"), i);
+      c.collisions.pairs.push_back({str(collisions[i], "first", ck),
+                                    str(collisions[i], "second", ck),
+                                    boolean(collisions[i], "self", ck)});
+    }
+    c.collisions.free = c.collisions.pairs.empty();
+    c.collision_free = c.collisions.free;
+    const Json& f = at(p, "failures", k);
+    const std::string fk = join(k, "failures");
+    r.failures.collision = integer<long>(f, "collision", fk);
+    r.failures.stability = integer<long>(f, "stability", fk);
+    r.failures.ik = integer<long>(f, "ik", fk);
+    r.failures.failed_candidates = integer<long>(f, "failed_candidates", fk);
+    const Json& t = at(p, "timing", k);
+    const std::string tk = join(k, "timing");
+    r.ik_calls = integer<long>(t, "ik_calls", tk);
+    r.cs_calls = integer<long>(t, "cs_calls", tk);
+    r.cc_calls = integer<long>(t, "cc_calls", tk);
+    r.ik_time_s = num(t, "ik_time_s", tk);
+    r.cs_time_s = num(t, "cs_time_s", tk);
+    r.cc_time_s = num(t, "cc_time_s", tk);
+    c.feasible = r.success;
+    return rec;
+  }
+
+ private:
+  std::string source_;
+};
+
+}  // namespace
+
+std::string resultToJson(const RunResult& result) {
+  return result_json::result(result).dump(1) + "\n";
+}
+
+RunResult resultFromJson(const std::string& text, const std::string& source) {
+  Json j;
+  try {
+    j = Json::parse(text);
+  } catch (const std::exception& e) {
+    throw Error(source + ": not JSON: " + e.what());
+  }
+  const Reader in(source);
+  if (!j.is_object()) throw Error(source + ": not an nspg result (docs/result-format.md)");
+  if (!j.contains("format_version"))
+    throw Error(source +
+                ": no 'format_version': not an nspg result, or one written by nspg 0.1 "
+                "before the format was versioned (this nspg reads version " +
+                std::to_string(kResultFormatVersion) + "); run the scenario again");
+  const int version = in.integer<int>(j, "format_version", "");
+  if (version != kResultFormatVersion)
+    throw Error(source + ": result format_version " + std::to_string(version) +
+                " is not known to this nspg, which reads version " +
+                std::to_string(kResultFormatVersion));
+  RunResult r;
+  r.nspg_version = in.str(j, "nspg_version", "");
+  const Json& sc = in.at(j, "scenario", "");
+  r.scenario_name = in.str(sc, "name", "scenario");
+  r.scenario_file = in.str(sc, "file", "scenario");
+  r.scenario_description = in.str(sc, "description", "scenario");
+  r.method = in.str(j, "method", "");
+  if (r.method != "nspg" && r.method != "constrained-ik")
+    in.fail("method", "'" + r.method + "' is not a method (nspg, constrained-ik)");
+  const Json& rb = in.at(j, "robot", "");
+  r.robot.name = in.str(rb, "name", "robot");
+  r.robot.urdf = in.str(rb, "urdf", "robot");
+  r.robot.srdf = in.str(rb, "srdf", "robot");
+  const Json& dirs = in.array(rb, "package_dirs", "robot");
+  for (std::size_t i = 0; i < dirs.size(); ++i) {
+    if (!dirs[i].is_string()) in.fail(Reader::index("robot.package_dirs", i), "expected a string");
+    r.robot.package_dirs.push_back(dirs[i].get<std::string>());
+  }
+  r.robot.root_joint = in.str(rb, "root_joint", "robot");
+  const Json& names = in.array(rb, "joint_names", "robot");
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    if (!names[i].is_string()) in.fail(Reader::index("robot.joint_names", i), "expected a string");
+    r.robot.joint_names.push_back(names[i].get<std::string>());
+  }
+  r.robot.nq = in.integer<int>(rb, "nq", "robot");
+  r.robot.nv = in.integer<int>(rb, "nv", "robot");
+  if (r.robot.nq < 7 || r.robot.nv < 6) in.fail("robot.nq", "too small for a floating base");
+  r.robot.mass = in.num(rb, "mass", "robot");
+
+  const Json& env = in.at(j, "environment", "");
+  const Json& obstacles = in.array(env, "obstacles", "environment");
+  for (std::size_t i = 0; i < obstacles.size(); ++i) {
+    const std::string k = Reader::index("environment.obstacles", i);
+    Obstacle o;
+    o.name = in.str(obstacles[i], "name", k);
+    try {
+      o.type = obstacleTypeFromString(in.str(obstacles[i], "type", k));
+    } catch (const Error& e) {
+      in.fail(k + ".type", e.what());
+    }
+    if (o.type == ObstacleType::PointCloud)
+      in.fail(k + ".type", "point clouds are in point_clouds");
+    o.pose = in.pose(obstacles[i], "pose", k);
+    if (o.type == ObstacleType::Box) o.size = in.vec(obstacles[i], "size", k, 3);
+    if (o.type == ObstacleType::Mesh) {
+      o.file = in.str(obstacles[i], "file", k);
+      o.scale = in.vec(obstacles[i], "scale", k, 3);
+    }
+    r.obstacles.push_back(std::move(o));
+  }
+  const Json& clouds = in.array(env, "point_clouds", "environment");
+  for (std::size_t i = 0; i < clouds.size(); ++i) {
+    const std::string k = Reader::index("environment.point_clouds", i);
+    Obstacle o;
+    o.type = ObstacleType::PointCloud;
+    o.name = in.str(clouds[i], "name", k);
+    o.file = in.str(clouds[i], "file", k);
+    o.resolution = in.num(clouds[i], "resolution", k);
+    o.pose = in.pose(clouds[i], "pose", k);
+    r.obstacles.push_back(std::move(o));
+  }
+  r.start = in.vec(j, "start", "", r.robot.nq);
+
+  const Json& p = in.at(j, "parameters", "");
+  NSPGParameters& np = r.parameters;
+  np.dt = in.num(p, "dt", "parameters");
+  np.reset_every = in.integer<int>(p, "reset_every", "parameters");
+  np.timeout = in.num(p, "timeout", "parameters");
+  np.max_iterations = in.integer<long>(p, "max_iterations", "parameters");
+  np.base_velocity_bound = in.vec(p, "base_velocity_bound", "parameters", 3);
+  try {
+    np.ik.backend = qpBackendFromString(in.str(p, "ik_backend", "parameters"));
+    np.check.statics.backend = qpBackendFromString(in.str(p, "statics_backend", "parameters"));
+  } catch (const Error& e) {
+    in.fail("parameters", e.what());
+  }
+  np.check.eps_position = in.num(p, "eps_ik_position", "parameters");
+  np.check.eps_orientation = in.num(p, "eps_ik_orientation", "parameters");
+  np.check.statics.eps_force = in.num(p, "eps_cs_force", "parameters");
+  np.check.statics.eps_moment = in.num(p, "eps_cs_moment", "parameters");
+  np.check.collision.touch_tolerance = in.num(p, "touch_tolerance", "parameters");
+  np.ik.max_iterations = in.integer<int>(p, "ik_max_iterations", "parameters");
+  r.seed = in.integer<std::uint64_t>(j, "seed", "");
+  np.seed = r.seed;
+  r.repetitions = in.integer<int>(j, "repetitions", "");
+
+  const Json& postures = in.array(j, "postures", "");
+  for (std::size_t i = 0; i < postures.size(); ++i)
+    r.postures.push_back(in.posture(postures[i], Reader::index("postures", i), r.robot.nq));
+
+  const Json& s = in.at(j, "stats", "");
+  SequenceStats& st = r.stats;
+  st.calls = in.integer<int>(s, "calls", "stats");
+  st.t_mean_s = in.num(s, "t_mean_s", "stats");
+  st.t_success_mean_s = in.num(s, "t_success_mean_s", "stats");
+  st.t_hik_ms = in.num(s, "t_hik_ms", "stats");
+  st.t_cs_ms = in.num(s, "t_cs_ms", "stats");
+  st.t_cc_ms = in.num(s, "t_cc_ms", "stats");
+  st.iterations_mean = in.num(s, "iterations_mean", "stats");
+  st.iterations_eq23 = in.num(s, "iterations_eq23", "stats");
+  st.iterations_per_s = in.num(s, "iterations_per_s", "stats");
+  st.success_rate = in.num(s, "success_rate", "stats");
+  st.fail_cc_pct = in.num(s, "fail_cc_pct", "stats");
+  st.fail_cs_pct = in.num(s, "fail_cs_pct", "stats");
+  r.success = in.boolean(j, "success", "");
+  r.created = in.str(j, "created", "");
+  return r;
+}
+
+void writeResultFile(const RunResult& result, const std::string& path) {
+  writeFileAtomically(path, resultToJson(result));
+}
+
+RunResult readResultFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read the result file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  return resultFromJson(text.str(), path);
+}
+
+}  // namespace nspg

@@ -1,0 +1,166 @@
+#include "nspg/run/run_scenario.hpp"
+
+#include <ctime>
+#include <memory>
+#include <mutex>
+
+#include "nspg/constrained_ik_generator.hpp"
+#include "nspg/error.hpp"
+#include "nspg/sequence.hpp"
+
+#ifndef NSPG_VERSION
+#define NSPG_VERSION "unknown"
+#endif
+
+namespace nspg {
+namespace {
+
+std::string isoNow() {
+  const std::time_t t = std::time(nullptr);
+  std::tm utc{};
+  gmtime_r(&t, &utc);
+  char buf[32];
+  std::strftime(buf, sizeof buf, "%Y-%m-%dT%H:%M:%SZ", &utc);
+  return buf;
+}
+
+}  // namespace
+
+const char* toString(Method method) {
+  switch (method) {
+    case Method::NSPG:
+      return "nspg";
+    case Method::ConstrainedIK:
+      return "constrained-ik";
+  }
+  return "unknown";
+}
+
+Method methodFromString(const std::string& name) {
+  if (name == "nspg") return Method::NSPG;
+  if (name == "constrained-ik") return Method::ConstrainedIK;
+  throw Error("'" + name + "' is not a method (nspg, constrained-ik)");
+}
+
+RobotDescription describeRobot(const RobotModel& m) {
+  RobotDescription d;
+  d.name = m.name();
+  d.urdf = m.urdfPath();
+  d.srdf = m.srdfPath();
+  d.package_dirs = m.packageDirs();
+  d.root_joint = toString(m.rootJoint());
+  d.joint_names = m.jointNames();
+  d.nq = m.nq();
+  d.nv = m.nv();
+  d.mass = m.mass();
+  return d;
+}
+
+RobotSource robotSource(const RobotDescription& robot) {
+  RobotSource s;
+  s.name = robot.name;
+  s.urdf = robot.urdf;
+  s.srdf = robot.srdf;
+  s.package_dirs = robot.package_dirs;
+  s.lenient_srdf = true;
+  return s;
+}
+
+int RunResult::failed() const {
+  int n = 0;
+  for (const auto& p : postures) n += p.result.success ? 0 : 1;
+  return n;
+}
+
+LoadedScenario loadScenario(const std::string& path, std::size_t limit) {
+  Scenario sc = readScenarioFile(path);
+  if (limit > 0 && limit < sc.stances.size()) {
+    sc.stances.resize(limit);
+    sc.stance_keys.resize(limit);
+    sc.stance_contact_lines.resize(limit);
+  }
+  RobotModel robot(sc.robot);
+  Eigen::VectorXd q_start = scenarioStart(sc, robot);
+  validateScenarioStances(sc, robot);
+  Environment env = scenarioEnvironment(sc);
+  return LoadedScenario{std::move(sc), std::move(robot), std::move(env), std::move(q_start)};
+}
+
+NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {
+  NSPGParameters p = sc.parameters;
+  if (o.timeout) p.timeout = *o.timeout;
+  if (o.max_iterations) p.max_iterations = *o.max_iterations;
+  p.seed = o.seed ? *o.seed : sc.seed;
+  return p;
+}
+
+RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
+                      const ProgressCallback& progress, const CancellationToken* cancel) {
+  const Scenario& sc = ls.scenario;
+  const RobotModel& robot = ls.robot;
+  RunResult out;
+  out.nspg_version = NSPG_VERSION;
+  out.scenario_name = sc.name;
+  out.scenario_file = sc.path;
+  out.scenario_description = sc.description;
+  out.method = toString(o.method);
+  out.robot = describeRobot(robot);
+  out.obstacles = sc.obstacles;
+  out.start = ls.q_start;
+  out.parameters = runParameters(sc, o);
+  out.seed = out.parameters.seed;
+  out.repetitions = o.repetitions ? *o.repetitions : sc.repetitions;
+  if (out.repetitions < 1)
+    throw Error("run: repetitions must be at least 1, got " + std::to_string(out.repetitions));
+
+  const std::size_t n = sc.stances.size();
+  std::mutex progress_lock;
+  std::size_t done = 0;
+  std::vector<PostureResult> all;
+  for (int rep = 0; rep < out.repetitions; ++rep) {
+    NSPGParameters p = out.parameters;
+    p.seed = out.seed + static_cast<std::uint64_t>(rep);
+    std::unique_ptr<PostureGenerator> nspg;
+    std::unique_ptr<ConstrainedIKGenerator> cik;
+    GenerateFunction generate;
+    if (o.method == Method::NSPG) {
+      nspg = std::make_unique<PostureGenerator>(robot, &ls.environment, p);
+      generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
+        return nspg->generate(st, q, stab, cancel);
+      };
+    } else {
+      cik = std::make_unique<ConstrainedIKGenerator>(robot, &ls.environment, p);
+      generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
+        return cik->generate(st, q, stab, cancel);
+      };
+    }
+    SequenceResult seq = generateSequence(
+        robot, generate, sc.stances, ls.q_start, [&](std::size_t i, const PostureResult& r) {
+          if (r.cancelled || (cancel && cancel->cancelled()))
+            throw Cancelled(cancel ? cancel->signal() : 0);
+          if (!progress) return;
+          const std::lock_guard<std::mutex> lock(progress_lock);
+          ++done;
+          progress({rep, out.repetitions, i, n, done, n * static_cast<std::size_t>(out.repetitions),
+                    &r});
+        });
+    for (std::size_t i = 0; i < seq.postures.size(); ++i) {
+      PostureRecord rec;
+      rec.index = i;
+      rec.repetition = rep;
+      rec.seed = p.seed;
+      rec.stance = sc.stances[i];
+      rec.stability_stance = std::move(seq.stability_stances[i]);
+      rec.displacement = seq.displacement[i];
+      all.push_back(seq.postures[i]);
+      rec.result = std::move(seq.postures[i]);
+      out.postures.push_back(std::move(rec));
+    }
+  }
+  out.stats = computeStats(all);
+  out.success = out.failed() == 0;
+  out.created = isoNow();
+  return out;
+}
+
+}  // namespace nspg
