@@ -6,8 +6,11 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
+#include <limits>
 #include <vector>
 
+#include "nspg/io/input_limits.hpp"
 #include "nspg/stance.hpp"
 
 namespace nspg {
@@ -41,8 +44,17 @@ struct WalkPattern {
 /// D₀, S, D, S, D, …: footholds at s_k = min(k · step_length, L), ±step_width/2 across the
 /// path; each step is the single stance on the support foot, then the double stance with the
 /// swing foot one step_length ahead of it, until both feet stand at s = L. Double stances
-/// list the left foot first. Throws nspg::Error for a bad path or step_length ≤ 0.
-std::vector<Stance> walkStances(const WalkPattern& pattern);
+/// list the left foot first. Throws nspg::Error for a bad path or step_length ≤ 0, and,
+/// before making any, when the walk makes more than `max_stances` stances. Only the first
+/// `keep_first` stances are made (the count above is still that of the whole walk).
+std::vector<Stance> walkStances(
+    const WalkPattern& pattern, std::size_t max_stances = limits::kDefaultMaxStances,
+    std::size_t keep_first = std::numeric_limits<std::size_t>::max());
+
+/// The number of stances of walkStances(pattern), computed without making them (in O(1) for
+/// a walk beyond 10^7 steps, whose count is then exact to a step); saturates at SIZE_MAX.
+/// Throws nspg::Error for a bad path or step_length.
+std::size_t walkStanceCount(const WalkPattern& pattern);
 
 struct RollPattern {
   std::vector<Contact> contacts;  ///< poses in the path frame
@@ -52,7 +64,13 @@ struct RollPattern {
 };
 
 /// One stance per s = k · step_length (k ≥ 1; and s = L), each contact at path(s) ⊕ its
-/// template pose. Throws nspg::Error for a bad path or step_length ≤ 0.
-std::vector<Stance> rollStances(const RollPattern& pattern);
+/// template pose. Throws nspg::Error for a bad path or step_length ≤ 0, and, before making
+/// any, when there are more than `max_stances`; only the first `keep_first` are made.
+std::vector<Stance> rollStances(
+    const RollPattern& pattern, std::size_t max_stances = limits::kDefaultMaxStances,
+    std::size_t keep_first = std::numeric_limits<std::size_t>::max());
+
+/// The number of stances of rollStances(pattern), computed in O(1); saturates at SIZE_MAX.
+std::size_t rollStanceCount(const RollPattern& pattern);
 
 }  // namespace nspg

@@ -21,11 +21,16 @@ ProblemFile readProblemFile(const std::string& path) {
   if (q.node.IsScalar())
     p.q_posture = q.string();
   else
-    p.q_values = q.vector();
-  p.stance = yaml::readStance(root.child("stance"), &p.contact_lines);
+    p.q_values = q.lengths();
+  const yaml::Field stance = root.child("stance");
+  p.stance = yaml::readStance(stance, &p.contact_lines);
+  if (p.stance.contacts.empty()) stance.fail("a stance needs at least one contact");
   const std::string dir = fs::path(p.path).parent_path().string();
   if (root.has("environment")) p.obstacles = yaml::readEnvironment(root.child("environment"), dir);
-  if (root.has("parameters")) yaml::readParameters(root.child("parameters"), p.parameters);
+  if (root.has("parameters")) {
+    yaml::readParameters(root.child("parameters"), p.parameters);
+    p.warnings = yaml::budgetWarnings(root.child("parameters"), p.parameters);
+  }
   return p;
 }
 

@@ -1,10 +1,15 @@
 #include "nspg/io/scenario.hpp"
 
+#include <algorithm>
+#include <climits>
+#include <cstdint>
 #include <filesystem>
+#include <limits>
 
 #include "io/input_checks.hpp"
 #include "io/yaml_reader.hpp"
 #include "nspg/error.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "nspg/stance_patterns.hpp"
 
 namespace fs = std::filesystem;
@@ -15,27 +20,35 @@ namespace {
 std::vector<Eigen::Vector3d> readPath(const yaml::Field& f) {
   f.requireSequence();
   std::vector<Eigen::Vector3d> out;
-  for (std::size_t i = 0; i < f.size(); ++i) out.push_back(f.at(i).vector(3));
+  double length = 0;
+  for (std::size_t i = 0; i < f.size(); ++i) {
+    out.push_back(f.at(i).lengths(3));
+    if (i > 0) length += (out[i] - out[i - 1]).norm();
+  }
   if (out.size() < 2) f.fail("a path needs at least two waypoints [x, y, z]");
+  f.checked([&](const std::string& w) {
+    return limits::checkNonNegativeLength(length, w + ", the path's length");
+  });
   return out;
 }
 
-/// Runs a generator, its errors (bad path, step) reported at `f`.
-template <class Pattern, class Generate>
-std::vector<Stance> expand(const yaml::Field& f, const Pattern& pattern, Generate generate) {
+/// Runs a generator, its errors (bad path, step, too many stances) reported at `f`.
+template <class Generate>
+auto expand(const yaml::Field& f, Generate generate) -> decltype(generate()) {
   try {
-    return generate(pattern);
+    return generate();
   } catch (const Error& e) {
     f.fail(e.what());
   }
 }
 
 struct Expanded {
-  std::vector<Stance> stances;
+  std::vector<Stance> stances;  ///< the first `keep` of them
+  std::size_t count = 0;        ///< the generator's whole count
   std::vector<std::pair<std::string, int>> template_lines;  ///< frame → line
 };
 
-Expanded readWalk(const yaml::Field& f) {
+Expanded readWalk(const yaml::Field& f, const ScenarioReadOptions& o, std::size_t keep) {
   f.requireMap({"left", "right", "path", "step_length", "step_width", "first", "include_start"});
   WalkPattern w;
   const yaml::Field left = f.child("left"), right = f.child("right");
@@ -43,19 +56,22 @@ Expanded readWalk(const yaml::Field& f) {
   w.right = yaml::readContact(right, false);
   if (w.left.frame == w.right.frame) right.child("frame").fail("the same frame as the left foot");
   w.path = readPath(f.child("path"));
-  w.step_length = f.child("step_length").positiveNumber();
-  w.step_width = f.child("step_width").number();
-  if (w.step_width < 0) f.child("step_width").fail("must be >= 0");
+  w.step_length = f.child("step_length").positiveLength();
+  w.step_width = f.child("step_width").nonNegativeLength();
   if (f.has("first")) {
     const std::string first = f.child("first").string();
     if (first != "left" && first != "right") f.child("first").fail("must be left or right");
     w.left_first = first == "left";
   }
   if (f.has("include_start")) w.include_start = f.child("include_start").boolean();
-  return {expand(f, w, walkStances), {{w.left.frame, left.line()}, {w.right.frame, right.line()}}};
+  Expanded out;
+  out.count = expand(f, [&] { return walkStanceCount(w); });
+  out.stances = expand(f, [&] { return walkStances(w, o.max_stances, keep); });
+  out.template_lines = {{w.left.frame, left.line()}, {w.right.frame, right.line()}};
+  return out;
 }
 
-Expanded readRoll(const yaml::Field& f) {
+Expanded readRoll(const yaml::Field& f, const ScenarioReadOptions& o, std::size_t keep) {
   f.requireMap({"contacts", "path", "step_length", "include_start"});
   RollPattern r;
   Expanded out;
@@ -66,16 +82,28 @@ Expanded readRoll(const yaml::Field& f) {
   for (std::size_t i = 0; i < r.contacts.size(); ++i)
     out.template_lines.emplace_back(r.contacts[i].frame, lines[i]);
   r.path = readPath(f.child("path"));
-  r.step_length = f.child("step_length").positiveNumber();
+  r.step_length = f.child("step_length").positiveLength();
   if (f.has("include_start")) r.include_start = f.child("include_start").boolean();
-  out.stances = expand(f, r, rollStances);
+  out.count = expand(f, [&] { return rollStanceCount(r); });
+  out.stances = expand(f, [&] { return rollStances(r, o.max_stances, keep); });
   return out;
 }
 
-void readStances(const yaml::Field& f, Scenario& s) {
+void readStances(const yaml::Field& f, Scenario& s, const ScenarioReadOptions& o) {
   if (!f.node.IsDefined()) f.fail("missing (a list of stances and generators)");
   f.requireSequence();
+  // every entry is at least one stance: a list too long fails before any is read
+  if (f.size() > o.max_stances)
+    f.fail(std::to_string(f.size()) + " entries, more than the maximum " +
+           std::to_string(o.max_stances) + " stances");
+  const std::size_t keep =
+      o.stance_limit > 0 ? o.stance_limit : std::numeric_limits<std::size_t>::max();
+  std::size_t total = 0;  // stances of the entries read, generators counted whole
   for (std::size_t i = 0; i < f.size(); ++i) {
+    if (o.stance_limit > 0 && s.stances.size() >= keep) {
+      s.stances_truncated = true;  // the entries after the K-th stance are not read
+      break;
+    }
     const yaml::Field item = f.at(i);
     if (item.node.IsSequence()) {
       std::vector<int> lines;
@@ -83,19 +111,33 @@ void readStances(const yaml::Field& f, Scenario& s) {
       if (s.stances.back().contacts.empty()) item.fail("a stance needs at least one contact");
       s.stance_keys.push_back(item.key);
       s.stance_contact_lines.push_back(lines);
+      ++total;
+      f.checked([&](const std::string& w) {
+        limits::checkStanceCount(total, o.max_stances, w + " up to " + item.key);
+        return 0;
+      });
       continue;
     }
+    item.requireUniqueKeys();
     if (!item.node.IsMap() || item.size() != 1)
       item.fail("expected a stance (a list of contacts) or a generator {walk: ...} / {roll: ...}");
-    const std::string kind = item.node.begin()->first.as<std::string>();
+    const std::string kind = item.node.begin()->first.Scalar();
     const yaml::Field g = item.child(kind);
     Expanded e;
     if (kind == "walk")
-      e = readWalk(g);
+      e = readWalk(g, o, keep - s.stances.size());
     else if (kind == "roll")
-      e = readRoll(g);
+      e = readRoll(g, o, keep - s.stances.size());
     else
       item.requireMap({"walk", "roll"});
+    total = e.count > std::numeric_limits<std::size_t>::max() - total
+                ? std::numeric_limits<std::size_t>::max()
+                : total + e.count;
+    f.checked([&](const std::string& w) {
+      limits::checkStanceCount(total, o.max_stances, w + " up to " + item.key);
+      return 0;
+    });
+    if (e.stances.size() < e.count) s.stances_truncated = true;
     for (auto& st : e.stances) {
       std::vector<int> lines;
       for (const auto& c : st.contacts)
@@ -115,13 +157,13 @@ void readStart(const yaml::Field& f, Scenario& s) {
   if (f.node.IsScalar()) {
     s.start_posture = f.string();
   } else if (f.node.IsSequence()) {
-    s.start_values = f.vector();
+    s.start_values = f.lengths();
   } else {
     f.requireMap({"posture", "q", "base_position", "base_quaternion"});
     if (f.has("posture") == f.has("q")) f.fail("give exactly one of 'posture' and 'q'");
     if (f.has("posture")) s.start_posture = f.child("posture").string();
-    if (f.has("q")) s.start_values = f.child("q").vector();
-    if (f.has("base_position")) s.start_base_position = f.child("base_position").vector(3);
+    if (f.has("q")) s.start_values = f.child("q").lengths();
+    if (f.has("base_position")) s.start_base_position = f.child("base_position").lengths(3);
     if (f.has("base_quaternion"))
       s.start_base_orientation = f.child("base_quaternion").quaternion();
   }
@@ -130,6 +172,10 @@ void readStart(const yaml::Field& f, Scenario& s) {
 }  // namespace
 
 Scenario readScenarioFile(const std::string& path) {
+  return readScenarioFile(path, ScenarioReadOptions{});
+}
+
+Scenario readScenarioFile(const std::string& path, const ScenarioReadOptions& options) {
   Scenario s;
   s.path = fs::absolute(path).lexically_normal().string();
   std::string file;
@@ -142,19 +188,16 @@ Scenario readScenarioFile(const std::string& path) {
   readStart(root.child("start"), s);
   const std::string dir = fs::path(s.path).parent_path().string();
   if (root.has("environment")) s.obstacles = yaml::readEnvironment(root.child("environment"), dir);
-  readStances(root.child("stances"), s);
-  if (root.has("parameters")) yaml::readParameters(root.child("parameters"), s.parameters);
+  readStances(root.child("stances"), s, options);
+  if (root.has("parameters")) {
+    yaml::readParameters(root.child("parameters"), s.parameters);
+    s.warnings = yaml::budgetWarnings(root.child("parameters"), s.parameters);
+  }
   s.seed = s.parameters.seed;
-  if (root.has("seed")) {
-    const int seed = root.child("seed").integer();
-    if (seed < 0) root.child("seed").fail("must be >= 0");
-    s.seed = static_cast<std::uint64_t>(seed);
-  }
+  if (root.has("seed")) s.seed = root.child("seed").unsignedInteger(UINT64_MAX);
   s.parameters.seed = s.seed;
-  if (root.has("repetitions")) {
-    s.repetitions = root.child("repetitions").integer();
-    if (s.repetitions < 1) root.child("repetitions").fail("must be >= 1");
-  }
+  if (root.has("repetitions"))
+    s.repetitions = static_cast<int>(root.child("repetitions").integer(1, INT_MAX));
   return s;
 }
 

@@ -1,10 +1,15 @@
 #include "io/yaml_reader.hpp"
 
+#include <cerrno>
+#include <climits>
 #include <cmath>
+#include <cstdlib>
 #include <filesystem>
+#include <map>
 #include <sstream>
 
 #include "nspg/error.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "nspg/robot_catalog.hpp"
 
 namespace nspg::yaml {
@@ -19,6 +24,14 @@ void Field::fail(const std::string& what) const {
   throw Error(msg.str());
 }
 
+void Field::rethrow(const Error& e) const {
+  std::ostringstream msg;
+  msg << *file;
+  if (line() > 0) msg << ":" << line();
+  msg << ": " << e.what();
+  throw Error(msg.str());
+}
+
 Field Field::child(const std::string& name) const {
   return {file, node[name], key.empty() ? name : key + "." + name, line()};
 }
@@ -29,11 +42,27 @@ Field Field::at(std::size_t i) const {
 
 bool Field::has(const std::string& name) const { return node.IsMap() && node[name]; }
 
+void Field::requireUniqueKeys() const {
+  if (!node.IsMap()) return;
+  // yaml-cpp keeps every pair of a mapping but finds only the first of a key given twice
+  std::map<std::string, int> first_line;
+  for (const auto& kv : node) {
+    const Field k{file, kv.first, key, line()};
+    if (!kv.first.IsScalar()) k.fail("a key must be a string");
+    const std::string name = kv.first.Scalar();
+    const auto [it, added] = first_line.emplace(name, k.line());
+    if (!added)
+      Field{file, kv.first, key.empty() ? name : key + "." + name, line()}.fail(
+          "duplicate key (first given at line " + std::to_string(it->second) + ")");
+  }
+}
+
 void Field::requireMap(std::initializer_list<const char*> allowed) const {
   if (!node.IsDefined()) fail("missing (expected a mapping)");
   if (!node.IsMap()) fail("expected a mapping");
+  requireUniqueKeys();
   for (const auto& kv : node) {
-    const std::string k = kv.first.as<std::string>();
+    const std::string k = kv.first.Scalar();
     bool ok = false;
     for (const char* a : allowed) ok = ok || k == a;
     if (!ok) {
@@ -57,16 +86,35 @@ double Field::number() const {
   try {
     v = node.as<double>();
   } catch (const YAML::Exception&) {
-    fail("'" + node.Scalar() + "' is not a number");
+    errno = 0;
+    char* end = nullptr;
+    const std::string& text = node.Scalar();
+    std::strtod(text.c_str(), &end);
+    if (errno == ERANGE && end == text.c_str() + text.size() && !text.empty())
+      fail("'" + text + "' is beyond the range of a double: must be a finite number");
+    fail("'" + text + "' is not a number");
   }
-  if (!std::isfinite(v)) fail("must be a finite number");
-  return v;
+  return checked([&](const std::string& w) { return limits::checkFinite(v, w); });
 }
 
 double Field::positiveNumber() const {
   const double v = number();
-  if (!(v > 0)) fail("must be > 0, got " + node.Scalar());
-  return v;
+  return checked([&](const std::string& w) { return limits::checkPositive(v, w); });
+}
+
+double Field::length() const {
+  const double v = number();
+  return checked([&](const std::string& w) { return limits::checkLength(v, w); });
+}
+
+double Field::positiveLength() const {
+  const double v = number();
+  return checked([&](const std::string& w) { return limits::checkPositiveLength(v, w); });
+}
+
+double Field::nonNegativeLength() const {
+  const double v = number();
+  return checked([&](const std::string& w) { return limits::checkNonNegativeLength(v, w); });
 }
 
 std::string Field::string() const {
@@ -84,13 +132,17 @@ bool Field::boolean() const {
   }
 }
 
-int Field::integer() const {
+int Field::integer() const { return static_cast<int>(integer(INT_MIN, INT_MAX)); }
+
+long long Field::integer(long long min, long long max) const {
   if (!node.IsDefined() || !node.IsScalar()) fail("expected an integer");
-  try {
-    return node.as<int>();
-  } catch (const YAML::Exception&) {
-    fail("'" + node.Scalar() + "' is not an integer");
-  }
+  return checked(
+      [&](const std::string& w) { return limits::parseInteger(node.Scalar(), min, max, w); });
+}
+
+std::uint64_t Field::unsignedInteger(std::uint64_t max) const {
+  if (!node.IsDefined() || !node.IsScalar()) fail("expected an integer");
+  return checked([&](const std::string& w) { return limits::parseUnsigned(node.Scalar(), max, w); });
 }
 
 Eigen::VectorXd Field::vector(int size) const {
@@ -100,6 +152,12 @@ Eigen::VectorXd Field::vector(int size) const {
     fail("expected " + std::to_string(size) + " numbers, got " + std::to_string(node.size()));
   Eigen::VectorXd v(static_cast<int>(node.size()));
   for (std::size_t i = 0; i < node.size(); ++i) v[static_cast<int>(i)] = at(i).number();
+  return v;
+}
+
+Eigen::VectorXd Field::lengths(int size) const {
+  Eigen::VectorXd v = vector(size);
+  for (std::size_t i = 0; i < node.size(); ++i) at(i).length();
   return v;
 }
 
@@ -163,7 +221,7 @@ namespace {
 
 Eigen::Isometry3d readPose(const Field& f) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
-  if (f.has("position")) T.translation() = f.child("position").vector(3);
+  if (f.has("position")) T.translation() = f.child("position").lengths(3);
   if (f.has("quaternion")) T.linear() = f.child("quaternion").quaternion().toRotationMatrix();
   return T;
 }
@@ -182,6 +240,7 @@ Obstacle readObstacle(const Field& f, const std::string& base_dir) {
     const Field size = f.child("size");
     o.size = size.vector(3);
     if (!(o.size.minCoeff() > 0)) size.fail("a box's size (full edge lengths) must be > 0");
+    for (std::size_t i = 0; i < 3; ++i) size.at(i).positiveLength();
   } else if (t == "halfspace") {
     f.requireMap({"name", "type", "position", "quaternion"});
     o.type = ObstacleType::HalfSpace;
@@ -189,12 +248,12 @@ Obstacle readObstacle(const Field& f, const std::string& base_dir) {
     f.requireMap({"name", "type", "position", "quaternion", "file", "scale"});
     o.type = ObstacleType::Mesh;
     o.file = pathFrom(base_dir, f.child("file").string());
-    if (f.has("scale")) o.scale = f.child("scale").vector(3);
+    if (f.has("scale")) o.scale = f.child("scale").lengths(3);
   } else if (t == "point_cloud") {
     f.requireMap({"name", "type", "position", "quaternion", "file", "resolution"});
     o.type = ObstacleType::PointCloud;
     o.file = pathFrom(base_dir, f.child("file").string());
-    o.resolution = f.child("resolution").positiveNumber();
+    o.resolution = f.child("resolution").positiveLength();
   } else {
     type.fail("'" + t + "' is not an obstacle type (box, halfspace, mesh, point_cloud)");
   }
@@ -222,22 +281,25 @@ void readParameters(const Field& f, NSPGParameters& p) {
                 "ik_backend", "statics_backend", "eps_ik_position", "eps_ik_orientation",
                 "eps_cs_force", "eps_cs_moment", "touch_tolerance", "ik_max_iterations"});
   if (f.has("dt")) p.dt = f.child("dt").positiveNumber();
-  if (f.has("reset_every")) {
-    p.reset_every = f.child("reset_every").integer();
-    if (p.reset_every < 1) f.child("reset_every").fail("must be >= 1");
+  if (f.has("reset_every"))
+    p.reset_every = static_cast<int>(f.child("reset_every").integer(1, INT_MAX));
+  if (f.has("timeout")) {
+    const Field t = f.child("timeout");
+    const double v = t.number();
+    p.timeout = t.checked([&](const std::string& w) { return limits::checkTimeout(v, w); });
   }
-  if (f.has("timeout")) p.timeout = f.child("timeout").number();
-  if (f.has("max_iterations")) p.max_iterations = f.child("max_iterations").integer();
+  if (f.has("max_iterations")) {
+    const Field m = f.child("max_iterations");
+    const long long v = m.integer(LLONG_MIN, LLONG_MAX);
+    p.max_iterations =
+        m.checked([&](const std::string& w) { return limits::checkIterationBudget(v, w); });
+  }
   if (f.has("base_velocity_bound")) {
     const Field b = f.child("base_velocity_bound");
     p.base_velocity_bound = b.vector(3);
     if (p.base_velocity_bound.minCoeff() < 0) b.fail("bounds must be >= 0");
   }
-  if (f.has("seed")) {
-    const int s = f.child("seed").integer();
-    if (s < 0) f.child("seed").fail("must be >= 0");
-    p.seed = static_cast<std::uint64_t>(s);
-  }
+  if (f.has("seed")) p.seed = f.child("seed").unsignedInteger(UINT64_MAX);
   auto backend = [&](const char* key) {
     const Field b = f.child(key);
     try {
@@ -255,11 +317,17 @@ void readParameters(const Field& f, NSPGParameters& p) {
   if (f.has("eps_cs_moment"))
     p.check.statics.eps_moment = f.child("eps_cs_moment").positiveNumber();
   if (f.has("touch_tolerance"))
-    p.check.collision.touch_tolerance = f.child("touch_tolerance").positiveNumber();
-  if (f.has("ik_max_iterations")) {
-    p.ik.max_iterations = f.child("ik_max_iterations").integer();
-    if (p.ik.max_iterations < 1) f.child("ik_max_iterations").fail("must be >= 1");
-  }
+    p.check.collision.touch_tolerance = f.child("touch_tolerance").positiveLength();
+  if (f.has("ik_max_iterations"))
+    p.ik.max_iterations = static_cast<int>(f.child("ik_max_iterations").integer(1, INT_MAX));
+}
+
+std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParameters& p) {
+  const auto w = limits::budgetWarning(p.timeout, p.max_iterations);
+  if (!w) return {};
+  const Field at = parameters.has("timeout") ? parameters.child("timeout") : parameters;
+  return {*at.file + ":" + std::to_string(at.line()) + ": key '" +
+          (at.key.empty() ? std::string("parameters") : at.key) + "': " + *w};
 }
 
 Contact readContact(const Field& f, bool with_position) {
@@ -279,13 +347,16 @@ Contact readContact(const Field& f, bool with_position) {
     c.type = ContactType::Surface;
   else
     type.fail("'" + t + "' is not a contact type (point or surface)");
-  if (with_position) c.position = f.child("position").vector(3);
+  if (with_position) c.position = f.child("position").lengths(3);
   if (f.has("quaternion")) c.orientation = f.child("quaternion").quaternion();
-  c.friction = f.child("friction").positiveNumber();
+  const Field mu = f.child("friction");
+  const double friction = mu.number();
+  c.friction = mu.checked([&](const std::string& w) { return limits::checkFriction(friction, w); });
   if (c.type == ContactType::Surface) {
     const Field hs = f.child("half_size");
     c.half_size = hs.vector(2);
     if (!(c.half_size.minCoeff() > 0)) hs.fail("half-sizes of a surface contact must be > 0");
+    for (std::size_t i = 0; i < 2; ++i) hs.at(i).positiveLength();
   } else if (f.has("half_size") && !f.child("half_size").vector(2).isZero()) {
     // [0, 0] is accepted: result.json writes it for point contacts
     f.child("half_size").fail("only a surface contact has a half_size");

@@ -4,12 +4,14 @@
 #include <yaml-cpp/yaml.h>
 
 #include <Eigen/Core>
+#include <cstdint>
 #include <initializer_list>
 #include <string>
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
 #include "nspg/contact.hpp"
+#include "nspg/error.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/robot_model.hpp"
 #include "nspg/stance.hpp"
@@ -27,21 +29,43 @@ struct Field {
     return node.IsDefined() && node.Mark().line >= 0 ? node.Mark().line + 1 : parent_line;
   }
   [[noreturn]] void fail(const std::string& what) const;
+  /// "key 'KEY'" (empty for the root), the name the checks of input_limits.hpp take.
+  std::string where() const { return key.empty() ? std::string() : "key '" + key + "'"; }
+  /// `check(where())`, its nspg::Error prefixed by "FILE:LINE: ".
+  template <class Check>
+  auto checked(Check&& check) const -> decltype(check(std::string())) {
+    try {
+      return check(where());
+    } catch (const Error& e) {
+      rethrow(e);
+    }
+  }
   Field child(const std::string& name) const;  ///< map entry (may be undefined)
   Field at(std::size_t i) const;               ///< sequence item
   bool has(const std::string& name) const;
-  void requireMap(std::initializer_list<const char*> allowed) const;  ///< unknown keys: error
+  /// A mapping with only `allowed` keys, none twice (the error names both lines).
+  void requireMap(std::initializer_list<const char*> allowed) const;
+  void requireUniqueKeys() const;  ///< a key given twice: error naming both lines
   void requireSequence() const;
   std::size_t size() const { return node.size(); }
 
-  double number() const;
-  double positiveNumber() const;
+  double number() const;          ///< finite
+  double positiveNumber() const;  ///< finite, > 0
+  double length() const;          ///< m, within ±1e4
+  double positiveLength() const;  ///< m, in (0, 1e4]
+  double nonNegativeLength() const;
   std::string string() const;
   bool boolean() const;
-  int integer() const;
-  Eigen::VectorXd vector(int size = -1) const;  ///< a list of numbers; size -1: any
-  Eigen::Quaterniond quaternion() const;        ///< [x, y, z, w], unit within 1e-6
+  int integer() const;  ///< within int
+  long long integer(long long min, long long max) const;
+  std::uint64_t unsignedInteger(std::uint64_t max) const;
+  Eigen::VectorXd vector(int size = -1) const;   ///< a list of numbers; size -1: any
+  Eigen::VectorXd lengths(int size = -1) const;  ///< a list of numbers within ±1e4 m
+  Eigen::Quaterniond quaternion() const;         ///< [x, y, z, w], unit within 1e-6
   std::vector<std::string> strings() const;
+
+ private:
+  [[noreturn]] void rethrow(const Error& e) const;
 };
 
 /// Loads a YAML file; throws nspg::Error naming the file (and the line of a syntax error).
@@ -58,11 +82,13 @@ Obstacle readObstacle(const Field& f, const std::string& base_dir);
 std::vector<Obstacle> readEnvironment(const Field& f, const std::string& base_dir);
 /// The `parameters` mapping onto `p` (keys absent keep their values).
 void readParameters(const Field& f, NSPGParameters& p);
+/// The warning "FILE:LINE: key 'parameters': ..." when `p` has neither timeout nor budget.
+std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParameters& p);
 
 /// One contact of a stance (the problem and scenario format); without `position` for the
 /// templates of stance generators (the key is then an error).
 Contact readContact(const Field& f, bool with_position = true);
-/// A stance: a sequence of contacts; their lines go to `lines` when given.
+/// A stance: a sequence of contacts (an empty one is read); their lines go to `lines`.
 Stance readStance(const Field& f, std::vector<int>* lines = nullptr);
 
 }  // namespace nspg::yaml

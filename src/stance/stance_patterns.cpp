@@ -2,6 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <sstream>
 #include <string>
 
 #include "nspg/error.hpp"
@@ -36,9 +38,49 @@ Eigen::Isometry3d Path::frame(double s) const {
 
 namespace {
 
+constexpr double kEps = 1e-9;  // m: a foothold this close to the path's end is at the end
+constexpr std::size_t kMax = std::numeric_limits<std::size_t>::max();
+
 void checkStep(double step_length) {
   if (!(step_length > 0) || !std::isfinite(step_length))
     throw Error("step_length must be > 0, got " + std::to_string(step_length));
+}
+
+/// a + b, saturated at SIZE_MAX.
+std::size_t add(std::size_t a, std::size_t b) { return a > kMax - b ? kMax : a + b; }
+
+/// A count held in a double, saturated at SIZE_MAX.
+std::size_t saturated(double n) { return n >= 1.8e19 ? kMax : static_cast<std::size_t>(n); }
+
+/// The number of steps of a walk of length L: the generator's loop below, without stances.
+/// Foothold k lands at p_k = min(p_{k-1} + step, L), p_0 = 0; after step k the feet stand on
+/// p_k and p_{k-1}, so the walk ends after step m + 1, m the first with p_m ≥ L − ε.
+std::size_t walkSteps(double L, double step) {
+  const double estimate = std::ceil((L - kEps) / step);
+  if (!(estimate <= 1e7)) return add(saturated(estimate), 1);  // beyond any sane maximum
+  double p = 0;
+  std::size_t m = 0;
+  do {
+    p = std::min(p + step, L);
+    ++m;
+  } while (p < L - kEps);
+  return m + 1;
+}
+
+/// The number of k ≥ 1 with k · step < L − ε (rounding is monotonic in k).
+std::size_t rollSteps(double L, double step) {
+  const double estimate = std::ceil((L - kEps) / step) - 1;
+  if (!(estimate <= 1e15)) return saturated(estimate);
+  double k = std::max(estimate, 0.0);
+  while (k >= 1 && k * step >= L - kEps) k -= 1;
+  while ((k + 1) * step < L - kEps) k += 1;
+  return static_cast<std::size_t>(k);
+}
+
+std::string describe(const char* what, double step, double L) {
+  std::ostringstream s;
+  s << what << " (step_length " << step << " m along a path of " << L << " m)";
+  return s.str();
 }
 
 /// The template contact placed in the path frame at s, shifted by `offset` (path frame).
@@ -53,11 +95,22 @@ Contact placed(const Contact& c, const Path& path, double s, const Eigen::Vector
 
 }  // namespace
 
-std::vector<Stance> walkStances(const WalkPattern& w) {
+std::size_t walkStanceCount(const WalkPattern& w) {
+  checkStep(w.step_length);
+  const Path path(w.path);
+  const std::size_t steps = walkSteps(path.length(), w.step_length);
+  return add(steps > kMax / 2 ? kMax : 2 * steps, w.include_start ? 1 : 0);
+}
+
+std::vector<Stance> walkStances(const WalkPattern& w, std::size_t max_stances,
+                                std::size_t keep_first) {
   checkStep(w.step_length);
   if (!(w.step_width >= 0)) throw Error("step_width must be >= 0");
   const Path path(w.path);
   const double L = path.length();
+  const std::size_t count = walkStanceCount(w);
+  limits::checkStanceCount(count, max_stances, describe("the walk", w.step_length, L));
+  const std::size_t n = std::min(count, keep_first);
   const Eigen::Vector3d left_offset(0, w.step_width / 2, 0), right_offset(0, -w.step_width / 2, 0);
   double s_left = 0, s_right = 0;
   auto foot = [&](bool left) {
@@ -65,28 +118,43 @@ std::vector<Stance> walkStances(const WalkPattern& w) {
                 : placed(w.right, path, s_right, right_offset);
   };
   std::vector<Stance> out;
-  if (w.include_start) out.push_back(Stance{{foot(true), foot(false)}});
+  out.reserve(n);
+  if (w.include_start && out.size() < n) out.push_back(Stance{{foot(true), foot(false)}});
   bool swing_left = w.left_first;
-  const double eps = 1e-9;
-  while (s_left < L - eps || s_right < L - eps) {
+  while ((s_left < L - kEps || s_right < L - kEps) && out.size() < n) {
     const double s_support = swing_left ? s_right : s_left;
     out.push_back(Stance{{foot(!swing_left)}});
     (swing_left ? s_left : s_right) = std::min(s_support + w.step_length, L);
-    out.push_back(Stance{{foot(true), foot(false)}});
+    if (out.size() < n) out.push_back(Stance{{foot(true), foot(false)}});
     swing_left = !swing_left;
+    // the count is exact to a step for the longest walks: never more than the maximum
+    limits::checkStanceCount(out.size(), max_stances, describe("the walk", w.step_length, L));
   }
   return out;
 }
 
-std::vector<Stance> rollStances(const RollPattern& r) {
+std::size_t rollStanceCount(const RollPattern& r) {
+  checkStep(r.step_length);
+  const Path path(r.path);
+  return add(add(rollSteps(path.length(), r.step_length), 1), r.include_start ? 1 : 0);
+}
+
+std::vector<Stance> rollStances(const RollPattern& r, std::size_t max_stances,
+                                std::size_t keep_first) {
   checkStep(r.step_length);
   const Path path(r.path);
   const double L = path.length();
+  const std::size_t count = rollStanceCount(r);
+  limits::checkStanceCount(count, max_stances, describe("the roll", r.step_length, L));
+  const std::size_t n = std::min(count, keep_first);
   std::vector<double> s;
+  s.reserve(n);
   if (r.include_start) s.push_back(0.0);
-  for (int k = 1; k * r.step_length < L - 1e-9; ++k) s.push_back(k * r.step_length);
-  s.push_back(L);
+  for (std::size_t k = 1; s.size() < n && static_cast<double>(k) * r.step_length < L - kEps; ++k)
+    s.push_back(static_cast<double>(k) * r.step_length);
+  if (s.size() < n) s.push_back(L);
   std::vector<Stance> out;
+  out.reserve(n);
   for (const double sk : s) {
     Stance st;
     for (const auto& c : r.contacts) st.contacts.push_back(placed(c, path, sk, c.position));

@@ -6,6 +6,7 @@
 
 #include <Eigen/Core>
 #include <string>
+#include <vector>
 
 #include "nspg/collision/environment.hpp"
 #include "nspg/posture_generator.hpp"
@@ -27,9 +28,13 @@ struct ProblemFile {
   std::vector<Obstacle> obstacles;
   /// `parameters`: NSPG parameters (defaults for the keys absent).
   NSPGParameters parameters;
+  /// "FILE:LINE: key '...': ..." for what is valid but likely a mistake (no timeout and no
+  /// iteration budget); the library prints nothing, the caller shows them.
+  std::vector<std::string> warnings;
 };
 
-/// Reads and checks the file's syntax and types; throws nspg::Error "FILE:LINE: key '...': ...".
+/// Reads and checks the file's syntax, types and ranges (io/input_limits.hpp), a key given
+/// twice and an empty stance; throws nspg::Error "FILE:LINE: key '...': ...".
 ProblemFile readProblemFile(const std::string& path);
 
 /// The obstacles of a problem, with their geometry built (files read now).

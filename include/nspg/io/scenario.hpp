@@ -7,12 +7,14 @@
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
+#include <cstddef>
 #include <cstdint>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/robot_model.hpp"
 #include "nspg/stance.hpp"
@@ -36,13 +38,30 @@ struct Scenario {
   std::vector<Stance> stances;
   std::vector<std::string> stance_keys;
   std::vector<std::vector<int>> stance_contact_lines;
+  /// True when ScenarioReadOptions::stance_limit cut the sequence short.
+  bool stances_truncated = false;
   NSPGParameters parameters;  ///< `parameters.seed` is `seed`
   std::uint64_t seed = 0;
   int repetitions = 1;
+  /// "FILE:LINE: key '...': ..." for what is valid but likely a mistake (no timeout and no
+  /// iteration budget); the library prints nothing, the caller shows them.
+  std::vector<std::string> warnings;
 };
 
-/// Reads the file and checks its syntax and types (generators expanded); throws nspg::Error
-/// "FILE:LINE: key '...': ...". Files it names must exist.
+struct ScenarioReadOptions {
+  /// The most stances the sequence may have, generators expanded: more is an error naming
+  /// the key and the count, found before the stances are made.
+  std::size_t max_stances = limits::kDefaultMaxStances;
+  /// K > 0: keep only σ_1 … σ_K (`nspg run --limit K`): a generator makes only the stances
+  /// kept and the entries of `stances` after the K-th stance are not read; 0: every stance.
+  std::size_t stance_limit = 0;
+};
+
+/// Reads the file and checks its syntax, types and ranges (io/input_limits.hpp) and a key
+/// given twice, generators expanded; throws nspg::Error "FILE:LINE: key '...': ...". Files
+/// it names must exist.
+Scenario readScenarioFile(const std::string& path, const ScenarioReadOptions& options);
+/// readScenarioFile with the default options (at most 100,000 stances, all kept).
 Scenario readScenarioFile(const std::string& path);
 
 /// The obstacles with their geometry built (point clouds and meshes read now).
