@@ -47,9 +47,9 @@ struct WalkPattern {
 /// list the left foot first. Throws nspg::Error for a bad path or step_length ≤ 0, and,
 /// before making any, when the walk makes more than `max_stances` stances. Only the first
 /// `keep_first` stances are made (the count above is still that of the whole walk).
-std::vector<Stance> walkStances(
-    const WalkPattern& pattern, std::size_t max_stances = limits::kDefaultMaxStances,
-    std::size_t keep_first = std::numeric_limits<std::size_t>::max());
+std::vector<Stance> walkStances(const WalkPattern& pattern,
+                                std::size_t max_stances = limits::kDefaultMaxStances,
+                                std::size_t keep_first = std::numeric_limits<std::size_t>::max());
 
 /// The number of stances of walkStances(pattern), computed without making them (in O(1) for
 /// a walk beyond 10^7 steps, whose count is then exact to a step); saturates at SIZE_MAX.
@@ -66,9 +66,9 @@ struct RollPattern {
 /// One stance per s = k · step_length (k ≥ 1; and s = L), each contact at path(s) ⊕ its
 /// template pose. Throws nspg::Error for a bad path or step_length ≤ 0, and, before making
 /// any, when there are more than `max_stances`; only the first `keep_first` are made.
-std::vector<Stance> rollStances(
-    const RollPattern& pattern, std::size_t max_stances = limits::kDefaultMaxStances,
-    std::size_t keep_first = std::numeric_limits<std::size_t>::max());
+std::vector<Stance> rollStances(const RollPattern& pattern,
+                                std::size_t max_stances = limits::kDefaultMaxStances,
+                                std::size_t keep_first = std::numeric_limits<std::size_t>::max());
 
 /// The number of stances of rollStances(pattern), computed in O(1); saturates at SIZE_MAX.
 std::size_t rollStanceCount(const RollPattern& pattern);

@@ -99,8 +99,7 @@ double checkTimeout(double value, const std::string& what) {
 long checkIterationBudget(long long value, const std::string& what) {
   if (value < -1)
     fail(what, "must be >= -1 (-1: no iteration budget), got " + std::to_string(value));
-  return static_cast<long>(
-      checkRange(value, -1, std::numeric_limits<long>::max(), what));
+  return static_cast<long>(checkRange(value, -1, std::numeric_limits<long>::max(), what));
 }
 
 long long checkRange(long long value, long long min, long long max, const std::string& what) {
@@ -117,17 +116,18 @@ long long parseInteger(const std::string& text, long long min, long long max,
   if (!decimal(text, negative, magnitude, overflow)) fail(what, "'" + text + "' is not an integer");
   const std::uint64_t most_negative =
       static_cast<std::uint64_t>(std::numeric_limits<long long>::max()) + 1;
-  const bool fits = !overflow && (negative ? magnitude <= most_negative
-                                           : magnitude <= static_cast<std::uint64_t>(
-                                                              std::numeric_limits<long long>::max()));
+  const bool fits =
+      !overflow &&
+      (negative ? magnitude <= most_negative
+                : magnitude <= static_cast<std::uint64_t>(std::numeric_limits<long long>::max()));
   long long value = 0;
   if (fits)
     value = negative ? (magnitude == most_negative ? std::numeric_limits<long long>::min()
                                                    : -static_cast<long long>(magnitude))
                      : static_cast<long long>(magnitude);
   if (!fits || value < min || value > max)
-    fail(what, text + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) +
-                   "]");
+    fail(what,
+         text + " is out of range [" + std::to_string(min) + ", " + std::to_string(max) + "]");
   return value;
 }
 

@@ -43,12 +43,13 @@ auto expand(const yaml::Field& f, Generate generate) -> decltype(generate()) {
 }
 
 struct Expanded {
-  std::vector<Stance> stances;  ///< the first `keep` of them
-  std::size_t count = 0;        ///< the generator's whole count
+  std::vector<Stance> stances;                              ///< the first `keep` of them
+  std::size_t count = 0;                                    ///< the generator's whole count
   std::vector<std::pair<std::string, int>> template_lines;  ///< frame → line
 };
 
-Expanded readWalk(const yaml::Field& f, const ScenarioReadOptions& o, std::size_t keep) {
+Expanded readWalk(const yaml::Field& f, const yaml::Field& at, const ScenarioReadOptions& o,
+                  std::size_t keep) {
   f.requireMap({"left", "right", "path", "step_length", "step_width", "first", "include_start"});
   WalkPattern w;
   const yaml::Field left = f.child("left"), right = f.child("right");
@@ -65,13 +66,14 @@ Expanded readWalk(const yaml::Field& f, const ScenarioReadOptions& o, std::size_
   }
   if (f.has("include_start")) w.include_start = f.child("include_start").boolean();
   Expanded out;
-  out.count = expand(f, [&] { return walkStanceCount(w); });
-  out.stances = expand(f, [&] { return walkStances(w, o.max_stances, keep); });
+  out.count = expand(at, [&] { return walkStanceCount(w); });
+  out.stances = expand(at, [&] { return walkStances(w, o.max_stances, keep); });
   out.template_lines = {{w.left.frame, left.line()}, {w.right.frame, right.line()}};
   return out;
 }
 
-Expanded readRoll(const yaml::Field& f, const ScenarioReadOptions& o, std::size_t keep) {
+Expanded readRoll(const yaml::Field& f, const yaml::Field& at, const ScenarioReadOptions& o,
+                  std::size_t keep) {
   f.requireMap({"contacts", "path", "step_length", "include_start"});
   RollPattern r;
   Expanded out;
@@ -84,8 +86,8 @@ Expanded readRoll(const yaml::Field& f, const ScenarioReadOptions& o, std::size_
   r.path = readPath(f.child("path"));
   r.step_length = f.child("step_length").positiveLength();
   if (f.has("include_start")) r.include_start = f.child("include_start").boolean();
-  out.count = expand(f, [&] { return rollStanceCount(r); });
-  out.stances = expand(f, [&] { return rollStances(r, o.max_stances, keep); });
+  out.count = expand(at, [&] { return rollStanceCount(r); });
+  out.stances = expand(at, [&] { return rollStances(r, o.max_stances, keep); });
   return out;
 }
 
@@ -112,7 +114,7 @@ void readStances(const yaml::Field& f, Scenario& s, const ScenarioReadOptions& o
       s.stance_keys.push_back(item.key);
       s.stance_contact_lines.push_back(lines);
       ++total;
-      f.checked([&](const std::string& w) {
+      yaml::Field{f.file, item.node, f.key, item.line()}.checked([&](const std::string& w) {
         limits::checkStanceCount(total, o.max_stances, w + " up to " + item.key);
         return 0;
       });
@@ -123,17 +125,19 @@ void readStances(const yaml::Field& f, Scenario& s, const ScenarioReadOptions& o
       item.fail("expected a stance (a list of contacts) or a generator {walk: ...} / {roll: ...}");
     const std::string kind = item.node.begin()->first.Scalar();
     const yaml::Field g = item.child(kind);
+    // the generator's own errors (its path, its count) at the entry's line
+    const yaml::Field at{g.file, item.node, g.key, item.line()};
     Expanded e;
     if (kind == "walk")
-      e = readWalk(g, o, keep - s.stances.size());
+      e = readWalk(g, at, o, keep - s.stances.size());
     else if (kind == "roll")
-      e = readRoll(g, o, keep - s.stances.size());
+      e = readRoll(g, at, o, keep - s.stances.size());
     else
       item.requireMap({"walk", "roll"});
     total = e.count > std::numeric_limits<std::size_t>::max() - total
                 ? std::numeric_limits<std::size_t>::max()
                 : total + e.count;
-    f.checked([&](const std::string& w) {
+    yaml::Field{f.file, item.node, f.key, item.line()}.checked([&](const std::string& w) {
       limits::checkStanceCount(total, o.max_stances, w + " up to " + item.key);
       return 0;
     });

@@ -142,7 +142,8 @@ long long Field::integer(long long min, long long max) const {
 
 std::uint64_t Field::unsignedInteger(std::uint64_t max) const {
   if (!node.IsDefined() || !node.IsScalar()) fail("expected an integer");
-  return checked([&](const std::string& w) { return limits::parseUnsigned(node.Scalar(), max, w); });
+  return checked(
+      [&](const std::string& w) { return limits::parseUnsigned(node.Scalar(), max, w); });
 }
 
 Eigen::VectorXd Field::vector(int size) const {
