@@ -2,6 +2,7 @@
 // error messages, and the obstacles of an Environment.
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
 #include <cstring>
 #include <functional>
@@ -200,12 +201,12 @@ TEST(PointCloudFiles, ErrorsNameTheFileAndTheProblem) {
   fails("k.ply",
         "ply\nformat binary_little_endian 1.0\nelement vertex 2\n" + xyz_props + "end_header\n" +
             std::string(12, '\0'),
-        {"truncated binary data", "vertex 1"});
+        {"truncated binary data", "'element vertex 2'", "24 bytes", "has 12"});
   fails("l.ply", ply_head + xyz_props + "end_header\n1 2 3\ninf 2 3\n", {":9:", "infinite"});
 
   const std::string pcd_head = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\n";
   fails("a.pcd", pcd_head, {"no DATA line"});
-  fails("b.pcd", pcd_head + "DATA binary_compressed\n", {"binary_compressed", "not supported"});
+  fails("b.pcd", pcd_head + "DATA binary_compressed\n", {"truncated binary_compressed data"});
   fails("c.pcd", pcd_head + "POINTS 3\nDATA ascii\n", {"POINTS 3", "WIDTH x HEIGHT = 2"});
   fails("d.pcd", pcd_head + "DATA ascii\n1 2 3\n", {"truncated", "POINTS 2"});
   fails("e.pcd", pcd_head + "DATA ascii\n1 2 3\n1 2\n", {":8:", "expected 3 values, found 2"});
@@ -232,6 +233,204 @@ TEST(PointCloudFiles, XyzNaNPointsAreSkipped) {
   test::TempDir dir;
   const auto pts = readPointCloud(dir.write("c.xyz", "1 2 3\nnan 0 0\n4 5 6\n"));
   expectPoints(pts, {{1, 2, 3}, {4, 5, 6}}, 0);
+}
+
+// ---------------------------------------------------------------------------------------
+// Header counts against the file's size (nothing reserved before), and PCD binary_compressed
+
+/// A tiny LZF compressor (greedy, the format of liblzf: literal runs of up to 32 bytes,
+/// back references of 3 to 264 bytes at a distance of up to 8192), for the reader's tests.
+std::string lzfCompress(const std::string& in) {
+  std::string out, literal;
+  auto flush = [&] {
+    for (std::size_t at = 0; at < literal.size(); at += 32) {
+      const std::size_t n = std::min<std::size_t>(32, literal.size() - at);
+      out += static_cast<char>(n - 1);
+      out.append(literal, at, n);
+    }
+    literal.clear();
+  };
+  std::size_t i = 0;
+  while (i < in.size()) {
+    std::size_t best = 0, distance = 0;
+    for (std::size_t d = 1; d <= std::min<std::size_t>(i, 8192); ++d) {
+      std::size_t l = 0;
+      while (l < 264 && i + l < in.size() && in[i + l] == in[i + l - d]) ++l;
+      if (l > best) best = l, distance = d;
+    }
+    if (best < 3) {
+      literal += in[i++];
+      continue;
+    }
+    flush();
+    const std::size_t len = best - 2, off = distance - 1;
+    out += static_cast<char>((std::min<std::size_t>(len, 7) << 5) | (off >> 8));
+    if (len >= 7) out += static_cast<char>(len - 7);
+    out += static_cast<char>(off & 0xff);
+    i += best;
+  }
+  flush();
+  return out;
+}
+
+/// A PCD binary_compressed body: sizes, then `data` compressed (or `lzf` as given).
+std::string compressedBody(const std::string& data, const std::string* lzf = nullptr) {
+  const std::string c = lzf ? *lzf : lzfCompress(data);
+  Bytes b(true);
+  b.put<std::uint32_t>(static_cast<std::uint32_t>(c.size()))
+      .put<std::uint32_t>(static_cast<std::uint32_t>(data.size()));
+  return b.str() + c;
+}
+
+TEST(PointCloudFiles, PcdBinaryCompressed) {
+  test::TempDir dir;
+  // PCL's layout: the fields one after the other (all x, all y, ...), each for every point;
+  // an intensity of COUNT 2 and a uint16 ring between them, one NaN point.
+  const int n = 60;
+  std::vector<Eigen::Vector3d> points, want;
+  for (int i = 0; i < n; ++i)
+    points.emplace_back(0.01 * (i % 7), -0.5 + 0.02 * i, i % 3 == 0 ? 0.0 : 1.25);
+  points[5].x() = std::numeric_limits<double>::quiet_NaN();
+  for (int i = 0; i < n; ++i)
+    if (i != 5) want.push_back(points[static_cast<std::size_t>(i)]);
+  Bytes columns(true);
+  for (int c = 0; c < 3; ++c)
+    for (const auto& p : points) columns.put<float>(static_cast<float>(p[c]));
+  for (int i = 0; i < n; ++i) columns.put<float>(7.f).put<float>(static_cast<float>(i));
+  for (int i = 0; i < n; ++i) columns.put<std::uint16_t>(static_cast<std::uint16_t>(i % 16));
+  const std::string header =
+      "VERSION .7\nFIELDS x y z intensity ring\nSIZE 4 4 4 4 2\nTYPE F F F F U\n"
+      "COUNT 1 1 1 2 1\nWIDTH 60\nHEIGHT 1\nPOINTS 60\nDATA binary_compressed\n";
+  const std::string lzf = lzfCompress(columns.str());
+  ASSERT_LT(lzf.size(), columns.str().size()) << "the test's compressor made no references";
+  expectPoints(readPointCloud(dir.write("c.pcd", header + compressedBody(columns.str()))), want,
+               1e-6);
+
+  // a hand-made literal-only stream: 2 points, 24 bytes in one run of 24
+  Bytes raw(true);
+  for (float v : {1.f, 4.f, 2.f, 5.f, 3.f, 6.f}) raw.put<float>(v);
+  const std::string literal = std::string(1, static_cast<char>(23)) + raw.str();
+  const std::string head2 =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nDATA binary_compressed\n";
+  expectPoints(readPointCloud(dir.write("lit.pcd", head2 + compressedBody(raw.str(), &literal))),
+               {{1, 2, 3}, {4, 5, 6}}, 0);
+}
+
+TEST(PointCloudFiles, CorruptCompressedDataIsAnError) {
+  test::TempDir dir;
+  const std::string head =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 2\nHEIGHT 1\nDATA binary_compressed\n";
+  const std::string data(24, '\0');
+  auto fails = [&](const std::string& name, const std::string& body,
+                   std::initializer_list<std::string> parts) {
+    const std::string path = dir.write(name, head + body);
+    std::vector<std::string> all(parts);
+    all.push_back(path);
+    try {
+      readPointCloud(path);
+      ADD_FAILURE() << name << ": nothing thrown";
+    } catch (const Error& e) {
+      for (const auto& p : all)
+        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << name << ": " << e.what();
+    }
+  };
+  // a reference 2 bytes back at the start of the output
+  const std::string before_start = std::string("\x20\x01", 2);
+  fails("a.pcd", compressedBody(data, &before_start), {"corrupt LZF", "before the start"});
+  const std::string short_literal = std::string("\x1f", 1) + std::string(10, 'x');
+  fails("b.pcd", compressedBody(data, &short_literal), {"corrupt LZF", "literal run"});
+  const std::string too_long = std::string(1, '\x1f') + std::string(32, 'x');  // 32 > 24
+  fails("c.pcd", compressedBody(data, &too_long), {"corrupt LZF", "more bytes"});
+  const std::string too_short = std::string(1, '\x03') + std::string(4, 'x');
+  fails("d.pcd", compressedBody(data, &too_short), {"corrupt LZF", "4 bytes"});
+  const std::string cut = std::string(1, '\xe0');  // a long reference without its bytes
+  fails("e.pcd", compressedBody(data, &cut), {"corrupt LZF", "past the end"});
+  // sizes that do not fit the header or the file, found before anything is allocated
+  Bytes huge(true);
+  huge.put<std::uint32_t>(4).put<std::uint32_t>(4000000000u);
+  fails("f.pcd", huge.str() + "abcd", {"POINTS 2", "uncompressed size 4000000000"});
+  Bytes claim(true);
+  claim.put<std::uint32_t>(1000).put<std::uint32_t>(24);
+  fails("g.pcd", claim.str() + "abcd", {"compressed size of 1000 bytes", "has 4"});
+  fails("h.pcd", "\x01\x00", {"truncated binary_compressed"});
+  const std::string big_head =
+      "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\nWIDTH 100000000\nHEIGHT 1\n"
+      "DATA binary_compressed\n";
+  Bytes ratio(true);
+  ratio.put<std::uint32_t>(4).put<std::uint32_t>(1200000000u);
+  const std::string path = dir.write("i.pcd", big_head + ratio.str() + "abcd");
+  test::expectError([&] { readPointCloud(path); }, {path, "cannot come from 4 bytes of LZF data"});
+}
+
+TEST(PointCloudFiles, HeaderCountsBeyondTheFileAreErrors) {
+  test::TempDir dir;
+  auto fails = [&](const std::string& name, const std::string& content,
+                   std::initializer_list<std::string> parts) {
+    const std::string path = dir.write(name, content);
+    std::vector<std::string> all(parts);
+    all.push_back(path);
+    const auto t0 = std::chrono::steady_clock::now();
+    try {
+      readPointCloud(path);
+      ADD_FAILURE() << name << ": nothing thrown";
+    } catch (const Error& e) {
+      for (const auto& p : all)
+        EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << name << ": " << e.what();
+    }
+    EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0)
+        << name;
+  };
+  const std::string xyz = "property float x\nproperty float y\nproperty float z\n";
+  const std::string max = "18446744073709551615";  // 2^64 - 1
+  fails("a.ply",
+        "ply\nformat ascii 1.0\nelement vertex " + max + "\n" + xyz + "end_header\n1 2 3\n",
+        {"PLY header", "'element vertex " + max + "'"});
+  fails("b.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex " + max + "\n" + xyz +
+            "end_header\n" + std::string(12, '\0'),
+        {"truncated binary data", "PLY header 'element vertex " + max + "'", "more than 2^64",
+         "12 a vertex"});
+  fails("c.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1000000000000\n" + xyz +
+            "end_header\n" + std::string(24, '\0'),
+        {"'element vertex 1000000000000'", "12000000000000 bytes", "has 24 after the header"});
+  fails("d.ply",
+        "ply\nformat ascii 1.0\nelement face " + max + "\nproperty list uchar int idx\n" +
+            "element vertex 1\n" + xyz + "end_header\n3 0 1 2\n1 2 3\n",
+        {"'element face " + max + "'"});
+  // an ascii list count beyond the line, and a binary float list count
+  fails("e.ply",
+        "ply\nformat ascii 1.0\nelement vertex 1\nproperty list uchar float extra\n" + xyz +
+            "end_header\n" + max + " 1 2 3\n",
+        {":9:", "expected a value for 'extra'"});
+  Bytes b(true);
+  b.put<float>(1e30f).put<float>(1.f).put<float>(2.f).put<float>(3.f);
+  fails("f.ply",
+        "ply\nformat binary_little_endian 1.0\nelement vertex 1\n"
+        "property list float float extra\n" +
+            xyz + "end_header\n" + b.str(),
+        {"truncated binary data", "vertex 0"});
+  // an element of no properties takes no bytes: a huge count is read at once
+  Bytes one(true);
+  one.put<float>(1.f).put<float>(2.f).put<float>(3.f);
+  const std::string empty_elements =
+      dir.write("g.ply", "ply\nformat binary_little_endian 1.0\nelement nothing " + max +
+                             "\nelement vertex 1\n" + xyz + "end_header\n" + one.str());
+  expectPoints(readPointCloud(empty_elements), {{1, 2, 3}}, 0);
+
+  const std::string pcd_fields = "FIELDS x y z\nSIZE 4 4 4\nTYPE F F F\n";
+  fails("a.pcd", pcd_fields + "POINTS 1000000000000\nDATA ascii\n1 2 3\n",
+        {"truncated", "POINTS 1000000000000", "the data has 6 bytes"});
+  fails("b.pcd", pcd_fields + "WIDTH 1000000000000\nHEIGHT 1\nDATA binary\n" + one.str(),
+        {"truncated binary data", "POINTS 1000000000000", "the file has 12"});
+  fails("c.pcd", pcd_fields + "POINTS " + max + "\nDATA binary\n" + one.str(),
+        {"POINTS " + max, "more than 2^64"});
+  fails("d.pcd", pcd_fields + "WIDTH 9223372036854775808\nHEIGHT 4\nDATA ascii\n1 2 3\n",
+        {"WIDTH 9223372036854775808 x HEIGHT 4"});
+  fails("e.pcd",
+        "FIELDS x y z w\nSIZE 4 4 4 4\nTYPE F F F F\nCOUNT 1 1 1 " + max +
+            "\nWIDTH 1\nDATA ascii\n1 2 3 4\n",
+        {"COUNT " + max, "field 'w'"});
 }
 
 // ---------------------------------------------------------------------------------------

@@ -1,6 +1,8 @@
-// Point-cloud files: PLY (ascii, binary little / big endian), PCD v0.7 (ascii, binary) and
-// XYZ text. Points with a NaN coordinate are skipped (PCD marks invalid returns that way);
-// an infinite coordinate is an error.
+// Point-cloud files: PLY (ascii, binary little / big endian), PCD v0.7 (ascii, binary,
+// binary_compressed) and XYZ text. Points with a NaN coordinate are skipped (PCD marks invalid
+// returns that way); an infinite coordinate is an error. Header counts are checked against
+// the file's size before anything is reserved: a binary body must hold exactly the bytes
+// they need, an ascii one at least a byte a value.
 
 #include <algorithm>
 #include <cctype>
@@ -11,6 +13,7 @@
 #include <cstring>
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -52,6 +55,11 @@ bool parseCount(const std::string& token, std::size_t& value) {
   if (errno == ERANGE) return false;
   value = static_cast<std::size_t>(v);
   return true;
+}
+
+/// Whether `count` items of at least `per_item` bytes each fit in `bytes` (no overflow).
+bool fits(std::size_t count, std::size_t per_item, std::size_t bytes) {
+  return per_item == 0 || count <= bytes / per_item;
 }
 
 /// The whole file in memory, read by lines (header, text formats) or by bytes (binary body).
@@ -283,6 +291,37 @@ std::vector<Eigen::Vector3d> readPly(Source& src) {
   if (ix < 0 || iy < 0 || iz < 0) src.fail("PLY vertex element lacks an x, y or z property");
   const std::size_t before = static_cast<std::size_t>(vit - elements.begin());
 
+  // The header's counts against the bytes after it, before any reserve: each item of a
+  // binary element takes at least its scalars (a list at least its count), each ascii line
+  // at least a byte a value (a line at least one byte).
+  {
+    const std::size_t body = src.size() - src.offset();
+    std::size_t left = body + 1;  // + 1: the last line's end may be missing
+    for (std::size_t e = 0; e <= before; ++e) {
+      const PlyElement& el = elements[e];
+      std::size_t per_item = 0;
+      for (const auto& p : el.properties)
+        per_item += format == PlyFormat::Ascii ? 1 : scalarSize(p.list ? p.count_type : p.type);
+      if (format == PlyFormat::Ascii) per_item = std::max<std::size_t>(per_item, 1);
+      if (fits(el.count, per_item, left)) {
+        left -= el.count * per_item;
+        continue;
+      }
+      const std::string field =
+          "PLY header 'element " + el.name + " " + std::to_string(el.count) + "'";
+      const std::string need = fits(el.count, per_item, std::numeric_limits<std::size_t>::max())
+                                   ? std::to_string(el.count * per_item)
+                                   : std::string("more than 2^64");
+      if (format == PlyFormat::Ascii)
+        src.fail("truncated: " + field + " needs " + std::to_string(el.count) +
+                 " lines of at least " + std::to_string(per_item) + " bytes, the file has " +
+                 std::to_string(body) + " bytes after the header");
+      src.fail("truncated binary data: " + field + " needs at least " + need + " bytes (" +
+               std::to_string(per_item) + " a " + el.name + "), the file has " +
+               std::to_string(body) + " after the header");
+    }
+  }
+
   std::vector<Eigen::Vector3d> out;
   out.reserve(vit->count);
   if (format == PlyFormat::Ascii) {
@@ -305,7 +344,7 @@ std::vector<Eigen::Vector3d> readPly(Source& src) {
             src.failLine("vertex " + std::to_string(k) + ": bad list count for '" + p.name + "'");
           ++at;
         }
-        if (at + n > t.size())
+        if (at >= t.size() || n > t.size() - at)
           src.failLine("vertex " + std::to_string(k) + ": expected a value for '" + p.name + "'");
         const int slot = i == ix ? 0 : i == iy ? 1 : i == iz ? 2 : -1;
         if (slot >= 0 && !parseNumber(t[at], xyz[slot]))
@@ -322,38 +361,35 @@ std::vector<Eigen::Vector3d> readPly(Source& src) {
   const bool little = format == PlyFormat::BinaryLittle;
   std::size_t pos = src.offset();
   auto need = [&](std::size_t n, const std::string& what) {
-    if (pos + n > src.size()) src.fail("truncated binary data (" + what + ")");
+    if (n > src.size() - pos) src.fail("truncated binary data (" + what + ")");
+  };
+  // A list's count, checked against the bytes left (a float count, too).
+  auto listCount = [&](const PlyProperty& p, const std::string& what) {
+    need(scalarSize(p.count_type), what);
+    const double c = readScalar(src.bytes(pos), p.count_type, little);
+    pos += scalarSize(p.count_type);
+    if (!(c >= 0) || c != std::floor(c)) src.fail("bad list count in " + what);
+    if (c > static_cast<double>(src.size() - pos))
+      src.fail("truncated binary data (" + what + ": a list of " + std::to_string(c) + ")");
+    return static_cast<std::size_t>(c);
   };
   auto skipItem = [&](const PlyElement& e, std::size_t k) {
     for (const auto& p : e.properties) {
       const std::string what = "element '" + e.name + "' " + std::to_string(k);
-      std::size_t n = 1;
-      if (p.list) {
-        need(scalarSize(p.count_type), what);
-        const double c = readScalar(src.bytes(pos), p.count_type, little);
-        if (c < 0) src.fail("negative list count in " + what);
-        n = static_cast<std::size_t>(c);
-        pos += scalarSize(p.count_type);
-      }
+      const std::size_t n = p.list ? listCount(p, what) : 1;
       need(n * scalarSize(p.type), what);
       pos += n * scalarSize(p.type);
     }
   };
   for (std::size_t e = 0; e < before; ++e)
-    for (std::size_t k = 0; k < elements[e].count; ++k) skipItem(elements[e], k);
+    if (!elements[e].properties.empty())  // an element without properties takes no bytes
+      for (std::size_t k = 0; k < elements[e].count; ++k) skipItem(elements[e], k);
   for (std::size_t k = 0; k < vit->count; ++k) {
     double xyz[3] = {0, 0, 0};
     for (int i = 0; i < static_cast<int>(vit->properties.size()); ++i) {
       const auto& p = vit->properties[static_cast<std::size_t>(i)];
       const std::string what = "vertex " + std::to_string(k) + " of " + std::to_string(vit->count);
-      std::size_t n = 1;
-      if (p.list) {
-        need(scalarSize(p.count_type), what);
-        const double c = readScalar(src.bytes(pos), p.count_type, little);
-        if (c < 0) src.fail("negative list count in " + what);
-        n = static_cast<std::size_t>(c);
-        pos += scalarSize(p.count_type);
-      }
+      const std::size_t n = p.list ? listCount(p, what) : 1;
       need(n * scalarSize(p.type), what);
       const int slot = i == ix ? 0 : i == iy ? 1 : i == iz ? 2 : -1;
       if (slot >= 0) xyz[slot] = readScalar(src.bytes(pos), p.type, little);
@@ -363,6 +399,48 @@ std::vector<Eigen::Vector3d> readPly(Source& src) {
              [&] { src.fail("vertex " + std::to_string(k) + " has an infinite coordinate"); });
   }
   return out;
+}
+
+// ---------------------------------------------------------------------------------------
+// LZF (the format of liblzf, which PCL's binary_compressed uses), written from the format:
+// a control byte c < 32 is followed by c + 1 literal bytes; otherwise it is a back reference
+// of length (c >> 5) + 2 (length bits 7: plus the next byte) at distance ((c & 31) << 8) +
+// next byte + 1 back in the output, copied byte by byte (it may overlap itself).
+
+/// The most bytes one byte of LZF data can make: a 3-byte reference makes up to 264.
+constexpr std::size_t kLzfMaxRatio = 88;
+
+/// Decompresses `in` into `out`, which it must fill exactly; "" or what is wrong.
+std::string lzfDecompress(const unsigned char* in, std::size_t in_size,
+                          std::vector<unsigned char>& out) {
+  std::size_t ip = 0, op = 0;
+  const std::size_t out_size = out.size();
+  while (ip < in_size) {
+    const unsigned ctrl = in[ip++];
+    if (ctrl < 32) {
+      const std::size_t len = ctrl + 1;
+      if (len > in_size - ip) return "a literal run past the end of the data";
+      if (len > out_size - op) return "more bytes than the uncompressed size";
+      std::memcpy(out.data() + op, in + ip, len);
+      ip += len;
+      op += len;
+      continue;
+    }
+    std::size_t len = ctrl >> 5;
+    if (len == 7) {
+      if (ip >= in_size) return "a back reference past the end of the data";
+      len += in[ip++];
+    }
+    if (ip >= in_size) return "a back reference past the end of the data";
+    const std::size_t distance = ((ctrl & 31u) << 8) + in[ip++] + 1;
+    len += 2;
+    if (distance > op) return "a back reference before the start of the output";
+    if (len > out_size - op) return "more bytes than the uncompressed size";
+    for (std::size_t i = 0; i < len; ++i, ++op) out[op] = out[op - distance];
+  }
+  if (op != out_size)
+    return std::to_string(op) + " bytes, not the uncompressed size " + std::to_string(out_size);
+  return "";
 }
 
 // ---------------------------------------------------------------------------------------
@@ -422,20 +500,26 @@ std::vector<Eigen::Vector3d> readPcd(Source& src) {
     }
   }
   if (data.empty()) src.fail("PCD header has no DATA line");
-  if (data == "binary_compressed")
-    src.fail("PCD 'DATA binary_compressed' is not supported (save as ascii or binary)");
-  if (data != "ascii" && data != "binary")
-    src.fail("PCD DATA '" + data + "' is not ascii or binary");
+  if (data != "ascii" && data != "binary" && data != "binary_compressed")
+    src.fail("PCD DATA '" + data + "' is not ascii, binary or binary_compressed");
   if (fields.empty()) src.fail("PCD header has no FIELDS line");
   if (sizes.size() != fields.size() || types.size() != fields.size())
     src.fail("PCD header: FIELDS, SIZE and TYPE must have the same number of entries");
   if (counts.empty()) counts.assign(fields.size(), 1);
   if (counts.size() != fields.size()) src.fail("PCD header: COUNT must have one entry per field");
   if (!have_width && !have_points) src.fail("PCD header has neither WIDTH nor POINTS");
+  const std::size_t body = src.size() - src.offset();  // bytes after the header
+  if (!fits(width, height, std::numeric_limits<std::size_t>::max()))
+    src.fail("PCD header: WIDTH " + std::to_string(width) + " x HEIGHT " + std::to_string(height) +
+             " is beyond any file");
   if (!have_points) points = width * height;
   if (have_width && points != width * height)
     src.fail("PCD header: POINTS " + std::to_string(points) +
              " is not WIDTH x HEIGHT = " + std::to_string(width * height));
+  for (std::size_t i = 0; i < fields.size(); ++i)
+    if (counts[i] > body + 1)  // a point holds COUNT values of the field
+      src.fail("PCD header: COUNT " + std::to_string(counts[i]) + " of field '" + fields[i] +
+               "' is more than the file's " + std::to_string(body) + " bytes of data");
 
   int slot_field[3] = {-1, -1, -1};
   std::vector<Scalar> scalar(fields.size(), Scalar::Float32);
@@ -459,7 +543,7 @@ std::vector<Eigen::Vector3d> readPcd(Source& src) {
       if (tc != 'F' || (sz != 4 && sz != 8) || counts[i] != 1)
         src.fail("PCD field '" + f + "' must be one float32 or float64 (TYPE F, SIZE 4 or 8)");
       slot_field[slot] = static_cast<int>(i);
-    } else if (!ok && data == "binary") {
+    } else if (!ok && data != "ascii") {
       src.fail("PCD field '" + f + "': unsupported SIZE " + std::to_string(sz) + " for TYPE " +
                types[i]);
     }
@@ -468,11 +552,16 @@ std::vector<Eigen::Vector3d> readPcd(Source& src) {
     src.fail("PCD file lacks an x, y or z field");
 
   std::vector<Eigen::Vector3d> out;
-  out.reserve(points);
   if (data == "ascii") {
     std::vector<std::size_t> first(fields.size());
     std::size_t total = 0;
     for (std::size_t i = 0; i < fields.size(); ++i) first[i] = total, total += counts[i];
+    // a point is a line of `total` values of at least a byte each
+    if (!fits(points, total, body + 1))
+      src.fail("truncated: PCD header POINTS " + std::to_string(points) + " of " +
+               std::to_string(total) + " values need at least " + std::to_string(total) +
+               " bytes each, the data has " + std::to_string(body) + " bytes");
+    out.reserve(points);
     std::size_t k = 0;
     while (k < points && src.line(line)) {
       const auto t = split(line);
@@ -501,16 +590,55 @@ std::vector<Eigen::Vector3d> readPcd(Source& src) {
   for (std::size_t i = 0; i < fields.size(); ++i)
     offset[i] = stride, stride += sizes[i] * counts[i];
   const std::size_t start = src.offset();
-  if (src.size() < start + points * stride)
-    src.fail("truncated binary data: POINTS " + std::to_string(points) + " need " +
-             std::to_string(points * stride) + " bytes, the file has " +
-             std::to_string(src.size() - start));
+  if (data == "binary") {
+    if (!fits(points, stride, body))
+      src.fail("truncated binary data: POINTS " + std::to_string(points) + " need " +
+               (fits(points, stride, std::numeric_limits<std::size_t>::max())
+                    ? std::to_string(points * stride)
+                    : std::string("more than 2^64")) +
+               " bytes, the file has " + std::to_string(body));
+    out.reserve(points);
+    for (std::size_t k = 0; k < points; ++k) {
+      const std::size_t base = start + k * stride;
+      double xyz[3];
+      for (int c = 0; c < 3; ++c) {
+        const std::size_t f = static_cast<std::size_t>(slot_field[c]);
+        xyz[c] = readScalar(src.bytes(base + offset[f]), scalar[f], true);
+      }
+      addPoint(out, xyz[0], xyz[1], xyz[2],
+               [&] { src.fail("point " + std::to_string(k) + " has an infinite coordinate"); });
+    }
+    return out;
+  }
+
+  // binary_compressed (PCL): uint32 compressed size, uint32 uncompressed size, LZF data;
+  // the uncompressed data holds the fields one after the other, each for every point.
+  if (body < 8) src.fail("truncated binary_compressed data: no compressed and uncompressed sizes");
+  const std::size_t compressed =
+      static_cast<std::size_t>(readScalar(src.bytes(start), Scalar::UInt32, true));
+  const std::size_t uncompressed =
+      static_cast<std::size_t>(readScalar(src.bytes(start + 4), Scalar::UInt32, true));
+  if (compressed > body - 8)
+    src.fail("truncated binary_compressed data: a compressed size of " +
+             std::to_string(compressed) + " bytes, the file has " + std::to_string(body - 8));
+  if (!fits(points, stride, uncompressed) || points * stride != uncompressed)
+    src.fail("PCD binary_compressed: POINTS " + std::to_string(points) + " of " +
+             std::to_string(stride) + " bytes do not make the uncompressed size " +
+             std::to_string(uncompressed));
+  if (!fits(uncompressed / kLzfMaxRatio, 1, compressed))
+    src.fail("PCD binary_compressed: an uncompressed size of " + std::to_string(uncompressed) +
+             " bytes cannot come from " + std::to_string(compressed) + " bytes of LZF data");
+  std::vector<unsigned char> raw(uncompressed);
+  const std::string problem =
+      lzfDecompress(reinterpret_cast<const unsigned char*>(src.bytes(start + 8)), compressed, raw);
+  if (!problem.empty()) src.fail("PCD binary_compressed: corrupt LZF data: " + problem);
+  out.reserve(points);
   for (std::size_t k = 0; k < points; ++k) {
-    const std::size_t base = start + k * stride;
     double xyz[3];
     for (int c = 0; c < 3; ++c) {
       const std::size_t f = static_cast<std::size_t>(slot_field[c]);
-      xyz[c] = readScalar(src.bytes(base + offset[f]), scalar[f], true);
+      const std::size_t at = points * offset[f] + k * sizes[f] * counts[f];
+      xyz[c] = readScalar(reinterpret_cast<const char*>(raw.data() + at), scalar[f], true);
     }
     addPoint(out, xyz[0], xyz[1], xyz[2],
              [&] { src.fail("point " + std::to_string(k) + " has an infinite coordinate"); });
