@@ -544,5 +544,22 @@ TEST(StancePatternCounts, MatchTheStancesMade) {
   expectError([&] { walkStances(w, 100); }, {"2003 stances", "maximum 100"});
 }
 
+TEST(StancePatternCounts, ManyWaypointsStayFast) {
+  // 200,000 waypoints 1 cm apart and 40,000 stances: the path frame is a binary search, not
+  // a walk along the waypoints for each stance
+  RollPattern r;
+  Contact c;
+  c.frame = "a";
+  r.contacts = {c};
+  for (int i = 0; i < 200000; ++i) r.path.emplace_back(0.01 * i, i % 2 ? 0.001 : 0.0, 0.0);
+  r.step_length = 0.05;
+  std::vector<Stance> stances;
+  const double t = seconds([&] { stances = rollStances(r); });
+  EXPECT_EQ(stances.size(), rollStanceCount(r));
+  EXPECT_GT(stances.size(), 39000u);
+  EXPECT_LT(t, 2.0);
+  EXPECT_NEAR(stances.back().contacts[0].position.x(), 0.01 * 199999, 1e-9);
+}
+
 }  // namespace
 }  // namespace nspg

@@ -26,8 +26,10 @@ Path::Path(std::vector<Eigen::Vector3d> waypoints) : points_(std::move(waypoints
 
 Eigen::Isometry3d Path::frame(double s) const {
   s = std::clamp(s, 0.0, length());
-  std::size_t i = 1;
-  while (i + 1 < points_.size() && cumulative_[i] <= s) ++i;
+  // the segment [i - 1, i] holding s: the first i ≥ 1 with cumulative_[i] > s (the last
+  // segment past the end); a binary search, for a path of many waypoints
+  const std::size_t i = static_cast<std::size_t>(
+      std::upper_bound(cumulative_.begin() + 1, cumulative_.end() - 1, s) - cumulative_.begin());
   const Eigen::Vector3d d = points_[i] - points_[i - 1];
   const double t = (s - cumulative_[i - 1]) / (cumulative_[i] - cumulative_[i - 1]);
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
