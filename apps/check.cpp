@@ -28,6 +28,7 @@ void addCheckCommand(CLI::App& app) {
       Json j;
       addCheckJson(j, problem.stance, problem.stance, c);
       std::cout << j.dump(2) << "\n";
+      if (!c.feasible) throw CLI::RuntimeError(1);
       return;
     }
     std::cout << (c.feasible ? "feasible" : "NOT feasible: " + c.reasons) << "\n"
@@ -52,6 +53,7 @@ void addCheckCommand(CLI::App& app) {
               << "collisions   " << (c.collision_free ? "none" : "");
     for (const auto& p : c.collisions.pairs) std::cout << " " << p.first << "-" << p.second;
     std::cout << "\n";
+    if (!c.feasible) throw CLI::RuntimeError(1);
   });
 }
 

@@ -6,7 +6,10 @@
 
 #include "commands.hpp"
 #include "loaded_problem.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "posture_json.hpp"
+#include "search_options.hpp"
+#include "signals.hpp"
 
 namespace nspg::cli {
 
@@ -15,29 +18,31 @@ void addGenerateCommand(CLI::App& app) {
   struct Opts {
     std::string file;
     bool json = false;
-    long seed = -1, max_iterations = -2;
-    double timeout = -1;
+    SearchOptions search;
   };
   auto o = std::make_shared<Opts>();
   cmd->add_option("file", o->file, "problem file (YAML)")->required();
   cmd->add_flag("--json", o->json, "print one JSON object");
-  cmd->add_option("--seed", o->seed, "random seed (overrides parameters.seed)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-iterations", o->max_iterations, "iteration budget (-1: none)");
-  cmd->add_option("--timeout", o->timeout, "timeout T in seconds (0: none)")
-      ->check(CLI::NonNegativeNumber);
+  o->search.add(cmd, "random seed (overrides parameters.seed)");
   cmd->callback([o]() {
+    const auto seed = o->search.seedValue();
+    const auto timeout = o->search.timeoutValue();
+    const auto max_iterations = o->search.maxIterationsValue();
     const LoadedProblem loaded(o->file);
     const ProblemFile& problem = loaded.file;
     const RobotModel& robot = loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
     const Environment env = problemEnvironment(problem);
     NSPGParameters params = problem.parameters;
-    if (o->seed >= 0) params.seed = static_cast<std::uint64_t>(o->seed);
-    if (o->max_iterations > -2) params.max_iterations = o->max_iterations;
-    if (o->timeout >= 0) params.timeout = o->timeout;
+    if (seed) params.seed = *seed;
+    if (max_iterations) params.max_iterations = *max_iterations;
+    if (timeout) params.timeout = *timeout;
+    if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))
+      std::cerr << "nspg: warning: " << *w << " (Ctrl-C stops it)\n";
     PostureGenerator nspg(robot, &env, params);
-    const PostureResult r = nspg.generate(problem.stance, q);
+    const CancellationToken* cancel = cancelOnSignals();
+    const PostureResult r = nspg.generate(problem.stance, q, nullptr, cancel);
+    if (r.cancelled) throw Cancelled(cancel->signal());
     if (o->json) {
       Json j;
       j["success"] = r.success;
@@ -54,6 +59,7 @@ void addGenerateCommand(CLI::App& app) {
       addCheckJson(check, problem.stance, problem.stance, r.check);
       j["check"] = check;
       std::cout << j.dump(2) << "\n";
+      if (!r.success) throw CLI::RuntimeError(1);
       return;
     }
     std::cout << (r.success ? "success" : "FAILED") << " in " << std::fixed << std::setprecision(4)
@@ -64,6 +70,7 @@ void addGenerateCommand(CLI::App& app) {
     std::cout << std::defaultfloat << std::setprecision(9) << "q";
     for (int i = 0; i < r.q.size(); ++i) std::cout << " " << r.q[i];
     std::cout << "\n";
+    if (!r.success) throw CLI::RuntimeError(1);
   });
 }
 

@@ -8,6 +8,7 @@
 int main(int argc, char** argv) {
   CLI::App app{"nspg: null-space posture generator for legged and humanoid robots"};
   app.require_subcommand(1);
+  app.set_version_flag("--version", "nspg " NSPG_VERSION);
   nspg::cli::addRobotCommand(app);
   nspg::cli::addProjectCommand(app);
   nspg::cli::addCheckCommand(app);
@@ -16,8 +17,11 @@ int main(int argc, char** argv) {
   nspg::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);
+  } catch (const CLI::RuntimeError& e) {  // a command's own status (1: infeasible)
+    return e.get_exit_code();
   } catch (const CLI::ParseError& e) {
-    return app.exit(e);
+    // --help and --version exit 0; every usage error is bad input: 2 (docs/cli.md).
+    return app.exit(e) == 0 ? 0 : 2;
   } catch (const nspg::Cancelled& e) {
     std::cerr << "nspg: " << e.what() << ": nothing written\n";
     return e.signal() > 0 ? 128 + e.signal() : 130;

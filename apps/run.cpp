@@ -13,7 +13,9 @@
 #include "nspg/run/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/viewer/viewer_page.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "progress.hpp"
+#include "search_options.hpp"
 #include "signals.hpp"
 
 namespace fs = std::filesystem;
@@ -22,10 +24,8 @@ namespace nspg::cli {
 namespace {
 
 struct RunCommandOptions {
-  std::string scenario, out, method = "nspg";
-  int repetitions = 0, limit = 0;
-  long seed = -1, max_iterations = -2;
-  double timeout = -1;
+  std::string scenario, out, method = "nspg", repetitions, limit, max_stances;
+  SearchOptions search;
   bool strict = false, quiet = false;
 };
 
@@ -76,6 +76,8 @@ int run(const RunCommandOptions& o) {
       },
       cancelOnSignals());
 
+  // A signal after the last call but before the file: still nothing written.
+  if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
   const fs::path file = out_dir / "result.json";
   writeResultFile(result, file.string());
   if (!o.quiet) printSummary(result, sc.scenario.stances.size());
@@ -102,14 +104,11 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder (result.json)")->required();
   cmd->add_option("--method", o->method, "posture generator")
       ->check(CLI::IsMember({"nspg", "constrained-ik"}));
-  cmd->add_option("--repetitions", o->repetitions, "overrides the file's repetitions")
-      ->check(CLI::PositiveNumber);
-  cmd->add_option("--seed", o->seed, "seed of the first repetition (overrides the file)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--timeout", o->timeout, "timeout T in seconds (0: none)")
-      ->check(CLI::NonNegativeNumber);
-  cmd->add_option("--max-iterations", o->max_iterations, "iteration budget per call (-1: none)");
-  cmd->add_option("--limit", o->limit, "only the first N stances")->check(CLI::PositiveNumber);
+  cmd->add_option("--repetitions", o->repetitions, "overrides the file's repetitions (>= 1)");
+  o->search.add(cmd, "seed of the first repetition (overrides the file)");
+  cmd->add_option("--limit", o->limit, "only the first N stances (N >= 1)");
+  cmd->add_option("--max-stances", o->max_stances,
+                  "the most stances a scenario may expand to (default 100000)");
   cmd->add_flag("--strict", o->strict, "exit with status 1 when a posture is not found");
   cmd->add_flag("--quiet", o->quiet, "no progress and no summary");
   cmd->callback([o]() {

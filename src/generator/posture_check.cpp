@@ -2,6 +2,7 @@
 
 #include "generator/empty_environment.hpp"
 
+#include <limits>
 #include <sstream>
 
 #include "nspg/ik/joint_limits.hpp"
@@ -43,6 +44,15 @@ PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability
   Impl& s = *impl_;
   PostureCheck c;
   std::ostringstream why;
+  if (q.size() != s.robot.nq() || !q.allFinite()) {
+    c.reasons = q.size() != s.robot.nq() ? "q has " + std::to_string(q.size()) +
+                                               " entries, the robot nq = " +
+                                               std::to_string(s.robot.nq())
+                                         : "q has a non-finite entry";
+    c.worst_position = c.worst_orientation = std::numeric_limits<double>::infinity();
+    c.statics.force_residual = c.statics.moment_residual = std::numeric_limits<double>::infinity();
+    return c;
+  }
 
   const IKResult& r = s.ik.evaluate(stance, q);
   c.contacts = r.residuals;

@@ -290,7 +290,7 @@ const IKResult& HierarchicalIK::run(const Stance& stance, const Eigen::VectorXd&
   result_.cancelled = false;
   result_.message.clear();
   double last_step = std::numeric_limits<double>::infinity();
-  bool qp_failed = false, out_of_time = false;
+  bool qp_failed = false, out_of_time = false, diverged = false;
   const auto started = std::chrono::steady_clock::now();
   auto deadline = limits.deadline;
   if (options_.max_time > 0)
@@ -344,6 +344,10 @@ const IKResult& HierarchicalIK::run(const Stance& stance, const Eigen::VectorXd&
       }
     }
     integrate(model_, result_.q, dq_, 1.0, q_next_);
+    if (!q_next_.allFinite()) {  // an overflow upstream: stop at the last finite q
+      diverged = true;
+      break;
+    }
     // The QPs meet the bounds to their tolerance only: q never leaves the limits.
     JointLimitsConstraint::clampIntoLimits(model_, q_next_);
     result_.q.swap(q_next_);
@@ -358,6 +362,7 @@ const IKResult& HierarchicalIK::run(const Stance& stance, const Eigen::VectorXd&
                           : "postural task still moving after " +
                                 std::to_string(result_.iterations) + " iterations";
     if (out_of_time) result_.message += "; stopped at its time budget";
+    if (diverged) result_.message += "; a step gave a non-finite q (stopped before it)";
     if (result_.cancelled) result_.message += "; cancelled";
     if (qp_failed) result_.message += "; a QP step failed and was clipped to the bounds";
     if (result_.level2_fallbacks > 0)

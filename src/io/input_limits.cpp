@@ -1,6 +1,8 @@
 #include "nspg/io/input_limits.hpp"
 
 #include <cctype>
+#include <cerrno>
+#include <cstdlib>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -139,6 +141,18 @@ std::uint64_t parseUnsigned(const std::string& text, std::uint64_t max, const st
   if (overflow || magnitude > max)
     fail(what, text + " is out of range [0, " + std::to_string(max) + "]");
   return magnitude;
+}
+
+double parseNumber(const std::string& text, const std::string& what) {
+  const char* begin = text.c_str();
+  char* end = nullptr;
+  errno = 0;
+  const double v = std::strtod(begin, &end);
+  const bool word = text.find_first_of("nNiI") != std::string::npos;  // nan, inf: not numbers
+  if (text.empty() || end != begin + text.size() || word || std::isspace(text[0]))
+    fail(what, "'" + text + "' is not a number");
+  if (errno == ERANGE && std::abs(v) > 1) fail(what, text + " is beyond the range of a double");
+  return checkFinite(v, what);
 }
 
 void checkStanceCount(std::size_t count, std::size_t max, const std::string& what) {

@@ -234,29 +234,33 @@ Obstacle readObstacle(const Field& f, const std::string& base_dir) {
   Obstacle o;
   o.name = f.child("name").string();
   const Field type = f.child("type");
-  const std::string t = type.string();
-  if (t == "box") {
-    f.requireMap({"name", "type", "position", "quaternion", "size"});
-    o.type = ObstacleType::Box;
-    const Field size = f.child("size");
-    o.size = size.vector(3);
-    if (!(o.size.minCoeff() > 0)) size.fail("a box's size (full edge lengths) must be > 0");
-    for (std::size_t i = 0; i < 3; ++i) size.at(i).positiveLength();
-  } else if (t == "halfspace") {
-    f.requireMap({"name", "type", "position", "quaternion"});
-    o.type = ObstacleType::HalfSpace;
-  } else if (t == "mesh") {
-    f.requireMap({"name", "type", "position", "quaternion", "file", "scale"});
-    o.type = ObstacleType::Mesh;
-    o.file = pathFrom(base_dir, f.child("file").string());
-    if (f.has("scale")) o.scale = f.child("scale").lengths(3);
-  } else if (t == "point_cloud") {
-    f.requireMap({"name", "type", "position", "quaternion", "file", "resolution"});
-    o.type = ObstacleType::PointCloud;
-    o.file = pathFrom(base_dir, f.child("file").string());
-    o.resolution = f.child("resolution").positiveLength();
-  } else {
-    type.fail("'" + t + "' is not an obstacle type (box, halfspace, mesh, point_cloud)");
+  try {
+    o.type = obstacleTypeFromString(type.string());
+  } catch (const Error& e) {
+    type.fail(e.what());
+  }
+  switch (o.type) {
+    case ObstacleType::Box: {
+      f.requireMap({"name", "type", "position", "quaternion", "size"});
+      const Field size = f.child("size");
+      o.size = size.vector(3);
+      if (!(o.size.minCoeff() > 0)) size.fail("a box's size (full edge lengths) must be > 0");
+      for (std::size_t i = 0; i < 3; ++i) size.at(i).positiveLength();
+      break;
+    }
+    case ObstacleType::HalfSpace:
+      f.requireMap({"name", "type", "position", "quaternion"});
+      break;
+    case ObstacleType::Mesh:
+      f.requireMap({"name", "type", "position", "quaternion", "file", "scale"});
+      o.file = pathFrom(base_dir, f.child("file").string());
+      if (f.has("scale")) o.scale = f.child("scale").lengths(3);
+      break;
+    case ObstacleType::PointCloud:
+      f.requireMap({"name", "type", "position", "quaternion", "file", "resolution"});
+      o.file = pathFrom(base_dir, f.child("file").string());
+      o.resolution = f.child("resolution").positiveLength();
+      break;
   }
   o.pose = readPose(f);
   if ((o.type == ObstacleType::Mesh || o.type == ObstacleType::PointCloud) &&

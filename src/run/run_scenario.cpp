@@ -1,11 +1,13 @@
 #include "nspg/run/run_scenario.hpp"
 
 #include <ctime>
+#include <limits>
 #include <memory>
 #include <mutex>
 
 #include "nspg/constrained_ik_generator.hpp"
 #include "nspg/error.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "nspg/sequence.hpp"
 
 #ifndef NSPG_VERSION
@@ -72,13 +74,8 @@ int RunResult::failed() const {
   return n;
 }
 
-LoadedScenario loadScenario(const std::string& path, std::size_t limit) {
-  Scenario sc = readScenarioFile(path);
-  if (limit > 0 && limit < sc.stances.size()) {
-    sc.stances.resize(limit);
-    sc.stance_keys.resize(limit);
-    sc.stance_contact_lines.resize(limit);
-  }
+LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& options) {
+  Scenario sc = readScenarioFile(path, options);
   RobotModel robot(sc.robot);
   Eigen::VectorXd q_start = scenarioStart(sc, robot);
   validateScenarioStances(sc, robot);
@@ -88,8 +85,9 @@ LoadedScenario loadScenario(const std::string& path, std::size_t limit) {
 
 NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {
   NSPGParameters p = sc.parameters;
-  if (o.timeout) p.timeout = *o.timeout;
-  if (o.max_iterations) p.max_iterations = *o.max_iterations;
+  if (o.timeout) p.timeout = limits::checkTimeout(*o.timeout, "run option timeout");
+  if (o.max_iterations)
+    p.max_iterations = limits::checkIterationBudget(*o.max_iterations, "run option max_iterations");
   p.seed = o.seed ? *o.seed : sc.seed;
   return p;
 }
@@ -111,7 +109,13 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
   out.seed = out.parameters.seed;
   out.repetitions = o.repetitions ? *o.repetitions : sc.repetitions;
   if (out.repetitions < 1)
-    throw Error("run: repetitions must be at least 1, got " + std::to_string(out.repetitions));
+    throw Error("run option repetitions: must be at least 1, got " +
+                std::to_string(out.repetitions));
+  if (out.seed > std::numeric_limits<std::uint64_t>::max() -
+                     static_cast<std::uint64_t>(out.repetitions - 1))
+    throw Error("run option seed: " + std::to_string(out.seed) + " + " +
+                std::to_string(out.repetitions - 1) +
+                " repetitions overflows a 64-bit seed");
 
   const std::size_t n = sc.stances.size();
   std::mutex progress_lock;

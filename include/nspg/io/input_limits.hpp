@@ -46,6 +46,10 @@ long long parseInteger(const std::string& text, long long min, long long max,
 /// A non-negative decimal integer's text within [0, max] (seeds: the whole uint64 range).
 std::uint64_t parseUnsigned(const std::string& text, std::uint64_t max, const std::string& what);
 
+/// A real number's text (decimal or scientific notation, nothing after it), finite: "nan",
+/// "inf", "1e999" and "3x" are errors naming `what`.
+double parseNumber(const std::string& text, const std::string& what);
+
 /// The number of stances of a sequence against its maximum: more is an error "WHAT: COUNT
 /// stances, more than the maximum MAX".
 void checkStanceCount(std::size_t count, std::size_t max, const std::string& what);

@@ -36,9 +36,10 @@ struct LoadedScenario {
   Eigen::VectorXd q_start;
 };
 
-/// Reads and loads a scenario file; `limit` > 0 keeps only its first `limit` stances.
-/// Throws nspg::Error naming the file, line and key at fault.
-LoadedScenario loadScenario(const std::string& path, std::size_t limit = 0);
+/// Reads and loads a scenario file (`options.stance_limit` K > 0: only its first K stances are
+/// made). Throws nspg::Error naming the file, line and key at fault; what is valid but likely a
+/// mistake is in `scenario.warnings`.
+LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& options = {});
 
 /// What a run may override of its scenario file.
 struct RunOptions {
@@ -61,7 +62,8 @@ struct RunProgress {
 /// thread other than the caller's: the callback needs no locking of its own.
 using ProgressCallback = std::function<void(const RunProgress&)>;
 
-/// The parameters a run uses: the scenario's, with `options`' overrides.
+/// The parameters a run uses: the scenario's, with `options`' overrides (checked with the
+/// file's rules, io/input_limits.hpp; throws nspg::Error naming the option).
 NSPGParameters runParameters(const Scenario& scenario, const RunOptions& options);
 
 /// Generates the scenario's postures. `cancel` is polled by the search (before every
