@@ -15,6 +15,7 @@
 #include "alloc_counter.hpp"
 #include "collision/environment_impl.hpp"
 #include "collision/gjk.hpp"
+#include "collision/narrow_phase.hpp"
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/self_collision.hpp"
@@ -479,7 +480,7 @@ TEST(CollisionChecker, SelfCollisionsMatchExactDistancesOnRandomConfigurations) 
   RobotData d(robot());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
-  int colliding = 0, free = 0, model_disagrees = 0;
+  int colliding = 0, free = 0;
   for (int k = 0; k < 150; ++k) {
     const Eigen::VectorXd q = randomConfiguration(robot(), [&] { return u(rng); });
     CollisionReport report;
@@ -496,12 +497,125 @@ TEST(CollisionChecker, SelfCollisionsMatchExactDistancesOnRandomConfigurations) 
           << "sample " << k << ": " << lp.first << "-" << lp.second << " at " << dist;
     }
     EXPECT_EQ(report.pairs.size(), truth) << "sample " << k << describe(report);
-    model_disagrees += selfCollisions(robot(), d, q).size() != report.pairs.size();
+    // The model's queries are the checker's: the same pairs, and the first hit among them.
+    std::set<std::pair<std::string, std::string>> checked, model;
+    for (const auto& p : report.pairs) checked.insert({p.first, p.second});
+    for (const auto& p : selfCollisions(robot(), d, q)) model.insert({p.first, p.second});
+    EXPECT_EQ(model, checked) << "sample " << k << describe(report);
+    const auto first = selfCollisions(robot(), d, q, true);
+    ASSERT_EQ(first.size(), f ? 0u : 1u) << "sample " << k;
+    if (!f) {
+      EXPECT_TRUE(checked.count({first[0].first, first[0].second})) << "sample " << k;
+    }
+    EXPECT_EQ(isSelfCollisionFree(robot(), d, q), f) << "sample " << k;
     (f ? free : colliding) += 1;
   }
   EXPECT_GT(colliding, 10);
   EXPECT_GT(free, 10);
-  RecordProperty("samples_where_the_models_query_disagrees", model_disagrees);
+}
+
+/// Random postures about `q`: joints drawn towards a random configuration by up to a fifth
+/// of the way, the base shifted sideways by up to ±4 cm.
+std::vector<Eigen::VectorXd> posturesAbout(const Eigen::VectorXd& q, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::VectorXd> out;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd r = randomConfiguration(robot(), [&] { return u(rng); });
+    Eigen::VectorXd p = q;
+    const double t = 0.2 * u(rng) * u(rng);
+    p.tail(q.size() - 7) += t * (r.tail(q.size() - 7) - q.tail(q.size() - 7));
+    p[1] += 0.08 * (u(rng) - 0.5);
+    out.push_back(p);
+  }
+  return out;
+}
+
+/// A floor, a box wall on the left and a noisy cloud wall on the right of CENTAURO.
+Environment corridor(const test::TempDir& dir) {
+  Environment env;
+  env.add(floorPlane());
+  env.add(box("left", {0, 0.6, 0.9}, {3, 0.1, 1.8}));
+  Obstacle wall = cloud(dir, "cloud", planeY(-1, 1, 0, 1.5, 0.01, 0.005), 0.02);
+  wall.pose.translation() << 0, -0.58, 0;
+  env.add(wall);
+  return env;
+}
+
+void expectSameReport(const CollisionReport& a, const CollisionReport& b, int k) {
+  EXPECT_EQ(a.free, b.free) << "sample " << k;
+  ASSERT_EQ(a.pairs.size(), b.pairs.size()) << "sample " << k << describe(a) << " /" << describe(b);
+  for (std::size_t i = 0; i < a.pairs.size(); ++i) {
+    EXPECT_EQ(a.pairs[i].first, b.pairs[i].first) << "sample " << k;
+    EXPECT_EQ(a.pairs[i].second, b.pairs[i].second) << "sample " << k;
+    EXPECT_EQ(a.pairs[i].self, b.pairs[i].self) << "sample " << k;
+  }
+  EXPECT_EQ(a.chains, b.chains) << "sample " << k;
+  EXPECT_EQ(a.base_colliding, b.base_colliding) << "sample " << k;
+}
+
+TEST(CollisionChecker, ThePlacementsOverloadGivesTheSameVerdictsAndReports) {
+  test::TempDir dir;
+  const Environment env = corridor(dir);
+  CollisionChecker checker(robot(), env);
+  const Stance stance = wheelStance(balanced());
+  RobotData d(robot());
+  int free = 0, colliding = 0;
+  int k = 0;
+  for (const auto& q : posturesAbout(balanced(), 60, 21)) {
+    CollisionReport from_q, from_data;
+    const bool f = checker.isFree(q, stance, &from_q);
+    EXPECT_EQ(checker.isFree(q, stance), f) << "sample " << k;
+    // Each kinematics function leaves placements the check can use.
+    switch (k % 3) {
+      case 0:
+        forwardKinematics(robot(), d, q);
+        break;
+      case 1:
+        computeKinematics(robot(), d, q);
+        break;
+      default:
+        computeFrameJacobians(robot(), d, q);
+        break;
+    }
+    EXPECT_EQ(checker.isFree(d, stance, &from_data), f) << "sample " << k;
+    EXPECT_EQ(checker.isFree(d, stance), f) << "sample " << k;
+    expectSameReport(from_q, from_data, k);
+    (f ? free : colliding) += 1;
+    ++k;
+  }
+  EXPECT_GE(free, 5);
+  EXPECT_GE(colliding, 5);
+  // The data of another robot is refused.
+  const RobotModel walker(test::walkerSource());
+  RobotData other(walker);
+  forwardKinematics(walker, other, walker.defaultPosture());
+  test::expectError([&] { checker.isFree(other, Stance{}); }, {"robot data", robot().name()});
+}
+
+TEST(CollisionChecker, CoalsNarrowPhaseGivesTheSameReports) {
+  test::TempDir dir;
+  const Environment env = corridor(dir);
+  CollisionChecker ours(robot(), env), coals(robot(), env);
+  internal::useCoalNarrowPhase(coals, true);
+  const Stance stance = wheelStance(balanced());
+  int k = 0, colliding = 0;
+  std::vector<Eigen::VectorXd> qs = posturesAbout(balanced(), 60, 22);
+  std::mt19937 rng(23);
+  std::uniform_real_distribution<double> u(0, 1);
+  for (int i = 0; i < 40; ++i) qs.push_back(randomConfiguration(robot(), [&] { return u(rng); }));
+  for (const auto& q : qs) {
+    CollisionReport a, b;
+    const bool f = ours.isFree(q, stance, &a);
+    EXPECT_EQ(coals.isFree(q, stance, &b), f) << "sample " << k;
+    EXPECT_EQ(coals.isFree(q, stance), f) << "sample " << k;
+    EXPECT_EQ(ours.isFree(q, stance), f) << "sample " << k;
+    expectSameReport(a, b, k);
+    colliding += !f;
+    ++k;
+  }
+  EXPECT_GE(colliding, 20);
+  EXPECT_EQ(ours.stats().self_narrow, coals.stats().self_narrow);
 }
 
 TEST(CollisionChecker, ABoxAtThePelvisOnlyIsBaseColliding) {
@@ -707,7 +821,7 @@ TEST(CollisionChecker, CloudDistanceIsTheDistanceToItsCells) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The boolean GJK test against Coal's distances
+// The boolean GJK tests (nspg's and Coal's) against Coal's distances
 
 TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
   const auto& r = robot().impl();
@@ -733,6 +847,8 @@ TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
   }
   supports.back().setPoint();
   coal::Sphere tiny(1e-9);  // Coal's stand-in for the point
+  coal::Sphere point(0.0);  // the point for Coal's GJK
+  NarrowPhase coals(NarrowPhaseEngine::Coal);
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   int within = 0, apart = 0;
@@ -749,9 +865,17 @@ TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
     const double dist = coal::distance(ga, coal::Transform3s(Ra, ta), shapes[b].get(),
                                        coal::Transform3s(Rb, tb), request, result);
     if (std::abs(dist - margin) < 1e-6) continue;
-    const bool got = gjk::within({&supports[a], Ra, ta}, {&supports[b], Rb, tb}, margin, ta - tb);
+    const gjk::Placed pa{&supports[a], Ra, ta}, pb{&supports[b], Rb, tb};
+    const bool got = gjk::within(pa, pb, margin, ta - tb);
     EXPECT_EQ(got, dist <= margin)
         << "shapes " << a << ", " << b << ": distance " << dist << ", margin " << margin;
+    // Coal's GJK as the checker runs it (NarrowPhaseEngine::Coal).
+    const coal::ShapeBase& sa =
+        a < shapes.size() ? static_cast<const coal::ShapeBase&>(*shapes[a]) : point;
+    const auto& sb = static_cast<const coal::ShapeBase&>(*shapes[b]);
+    EXPECT_EQ(coals.within({pa, sa}, {pb, sb}, margin, ta - tb), dist <= margin)
+        << "Coal's GJK, shapes " << a << ", " << b << ": distance " << dist << ", margin "
+        << margin;
     (got ? within : apart) += 1;
   }
   EXPECT_GT(within, 500);
@@ -832,6 +956,34 @@ TEST(CollisionChecker, PerStanceWorkIsCachedAndIsFreeDoesNotAllocate) {
   EXPECT_TRUE(free);
   EXPECT_FALSE(hit_left);
   EXPECT_FALSE(hit_right);
+  // On placements computed by the caller, with either narrow phase.
+  RobotData at_q(robot()), at_left(robot());
+  forwardKinematics(robot(), at_q, q);
+  computeKinematics(robot(), at_left, left);
+  CollisionChecker coals(robot(), env);
+  internal::useCoalNarrowPhase(coals, true);
+  coals.isFree(q, stance);
+  g_allocations = 0;
+  g_counting = true;
+  bool free_data = false, hit_data = true, free_coal = false, hit_coal = true;
+  for (int i = 0; i < 20; ++i) {
+    free_data = checker.isFree(at_q, stance);
+    hit_data = checker.isFree(at_left, stance);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 20; ++i) {
+    free_coal = coals.isFree(q, stance);
+    hit_coal = coals.isFree(right, stance);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0) << "Coal's GJK";
+  EXPECT_TRUE(free_data);
+  EXPECT_FALSE(hit_data);
+  EXPECT_TRUE(free_coal);
+  EXPECT_FALSE(hit_coal);
   EXPECT_EQ(checker.stats().stance_updates, 1u);  // same contact positions: cached
   Stance moved = stance;
   moved.contacts[0].position.x() += 0.01;

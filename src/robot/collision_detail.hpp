@@ -1,5 +1,5 @@
 #pragma once
-// Private: narrow-phase tests between the robot's own geometry objects.
+// Private: the geometry placements of the robot's collision geometries.
 
 #include <Eigen/Core>
 
@@ -10,11 +10,5 @@ namespace nspg {
 /// Geometry placements at q (forward kinematics included).
 void updateGeometryPlacements(const RobotModel::Impl& robot, RobotData::Impl& data,
                               const Eigen::VectorXd& q);
-
-/// Do geometry objects a and b intersect at the placements last computed?
-bool geometriesCollide(const RobotModel::Impl& robot, RobotData::Impl& data, int a, int b);
-
-/// Does any geometry of link la intersect any geometry of link lb?
-bool linksCollide(const RobotModel::Impl& robot, RobotData::Impl& data, int la, int lb);
 
 }  // namespace nspg

@@ -1,12 +1,12 @@
 #include "nspg/self_collision.hpp"
 
-#include <coal/collision.h>
-
 #include <pinocchio/algorithm/geometry.hpp>
-#include <pinocchio/collision/coal-pinocchio-conversions.hpp>
 
 #include <algorithm>
 
+#include "collision/narrow_phase.hpp"
+#include "collision/robot_geometry.hpp"
+#include "collision/self_pairs.hpp"
 #include "nspg/error.hpp"
 #include "robot/collision_detail.hpp"
 #include "robot/robot_model_impl.hpp"
@@ -18,51 +18,26 @@ void updateGeometryPlacements(const RobotModel::Impl& robot, RobotData::Impl& da
   pinocchio::updateGeometryPlacements(robot.model, data.data, robot.geom, data.geom_data, q);
 }
 
-bool geometriesCollide(const RobotModel::Impl& robot, RobotData::Impl& data, int a, int b) {
-  const auto& ga = robot.geom.geometryObjects[static_cast<std::size_t>(a)];
-  const auto& gb = robot.geom.geometryObjects[static_cast<std::size_t>(b)];
-  // Broad phase: disjoint bounding spheres, |c_a − c_b| > r_a + r_b, cannot collide.
-  const auto& Ma = data.geom_data.oMg[static_cast<std::size_t>(a)];
-  const auto& Mb = data.geom_data.oMg[static_cast<std::size_t>(b)];
-  const Eigen::Vector3d ca = Ma.act(robot.geom_center[static_cast<std::size_t>(a)]);
-  const Eigen::Vector3d cb = Mb.act(robot.geom_center[static_cast<std::size_t>(b)]);
-  const double r = robot.geom_radius[static_cast<std::size_t>(a)] +
-                   robot.geom_radius[static_cast<std::size_t>(b)];
-  if ((ca - cb).squaredNorm() > r * r) return false;
-  data.result.clear();
-  return coal::collide(
-             ga.geometry.get(),
-             pinocchio::toCoalTransform3s(data.geom_data.oMg[static_cast<std::size_t>(a)]),
-             gb.geometry.get(),
-             pinocchio::toCoalTransform3s(data.geom_data.oMg[static_cast<std::size_t>(b)]),
-             data.request, data.result) > 0;
-}
-
-bool linksCollide(const RobotModel::Impl& robot, RobotData::Impl& data, int la, int lb) {
-  const int n = static_cast<int>(robot.geom_link.size());
-  for (int a = 0; a < n; ++a) {
-    if (robot.geom_link[a] != la) continue;
-    for (int b = 0; b < n; ++b)
-      if (robot.geom_link[b] == lb && geometriesCollide(robot, data, a, b)) return true;
-  }
-  return false;
-}
-
 std::vector<LinkPair> selfCollisions(const RobotModel& model, RobotData& data,
                                      const Eigen::VectorXd& q, bool stop_at_first) {
+  validateConfiguration(model, q, "self-collision query");
   const auto& r = model.impl();
   auto& d = data.impl();
   updateGeometryPlacements(r, d, q);
+  RobotGeometry geometry(r);
+  geometry.place(d.geom_data);
+  SelfCollisionPairs pairs(geometry, r.geom_pairs, static_cast<int>(r.pairs.size()));
+  NarrowPhase narrow;
+  std::size_t tests = 0;
   std::vector<LinkPair> out;
-  int last = -1;
-  for (const auto& gp : r.geom_pairs) {
-    if (gp.link_pair == last) continue;  // this link pair is already known to collide
-    if (geometriesCollide(r, d, gp.first, gp.second)) {
-      out.push_back(r.pairs[static_cast<std::size_t>(gp.link_pair)]);
-      last = gp.link_pair;
-      if (stop_at_first) break;
-    }
+  if (stop_at_first) {
+    if (pairs.collide(narrow, 0, SelfCollisionPairs::Mode::FirstHit, tests))
+      out.push_back(r.pairs[static_cast<std::size_t>(pairs.firstHit())]);
+    return out;
   }
+  pairs.collide(narrow, 0, SelfCollisionPairs::Mode::AllPairs, tests);
+  for (std::size_t lp = 0; lp < r.pairs.size(); ++lp)
+    if (pairs.hits()[lp]) out.push_back(r.pairs[lp]);
   return out;
 }
 
@@ -76,8 +51,17 @@ bool linksInCollision(const RobotModel& model, RobotData& data, const Eigen::Vec
     return static_cast<int>(it - r.collision_links.begin());
   };
   const int la = index(a), lb = index(b);
+  validateConfiguration(model, q, "self-collision query");
   updateGeometryPlacements(r, data.impl(), q);
-  return linksCollide(r, data.impl(), la, lb);
+  RobotGeometry geometry(r);
+  geometry.place(data.impl().geom_data);
+  std::vector<GeometryPair> both;
+  for (int ga : geometry.linkGeometries(la))
+    for (int gb : geometry.linkGeometries(lb)) both.push_back({ga, gb, 0});
+  SelfCollisionPairs pairs(geometry, both, 1);
+  NarrowPhase narrow;
+  std::size_t tests = 0;
+  return pairs.collide(narrow, 0, SelfCollisionPairs::Mode::FirstHit, tests);
 }
 
 bool isSelfCollisionFree(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {

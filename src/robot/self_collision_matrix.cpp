@@ -9,6 +9,9 @@
 #include <sstream>
 
 #include "nspg/error.hpp"
+#include "collision/narrow_phase.hpp"
+#include "collision/robot_geometry.hpp"
+#include "collision/self_pairs.hpp"
 #include "nspg/kinematics.hpp"
 #include "robot/collision_detail.hpp"
 #include "util/hash.hpp"
@@ -82,20 +85,39 @@ void writeCache(const std::string& path, const RobotModel::Impl& r, const PairRe
   if (ec) fs::remove(tmp, ec);
 }
 
+/// Geometry pairs of the link pairs `links`, each with its index in `links`.
+std::vector<GeometryPair> geometryPairs(const RobotGeometry& geometry,
+                                        const std::vector<std::pair<int, int>>& links) {
+  std::vector<GeometryPair> out;
+  for (std::size_t k = 0; k < links.size(); ++k)
+    for (int ga : geometry.linkGeometries(links[k].first))
+      for (int gb : geometry.linkGeometries(links[k].second))
+        out.push_back({ga, gb, static_cast<int>(k)});
+  return out;
+}
+
 /// MoveIt's "default" rule (in collision at the reference posture) and "always" rule (in
-/// collision in at least `always_fraction` of random configurations).
+/// collision in at least `always_fraction` of random configurations), tested as the
+/// collision checker tests self pairs.
 PairReasons computeDisabled(const RobotModel::Impl& r, const std::vector<std::pair<int, int>>& cand,
                             const Eigen::VectorXd& reference, const SelfCollisionMatrixOptions& o) {
   RobotData::Impl data(r);
+  RobotGeometry geometry(r);
+  NarrowPhase narrow;
+  std::size_t tests = 0;
   PairReasons out;
   updateGeometryPlacements(r, data, reference);
+  geometry.place(data.geom_data);
+  SelfCollisionPairs all(geometry, geometryPairs(geometry, cand), static_cast<int>(cand.size()));
+  all.collide(narrow, 0, SelfCollisionPairs::Mode::AllPairs, tests);
   std::vector<std::pair<int, int>> rest;
-  for (const auto& p : cand) {
-    if (linksCollide(r, data, p.first, p.second))
-      out[p] = "default";
+  for (std::size_t k = 0; k < cand.size(); ++k) {
+    if (all.hits()[k])
+      out[cand[k]] = "default";
     else
-      rest.push_back(p);
+      rest.push_back(cand[k]);
   }
+  SelfCollisionPairs others(geometry, geometryPairs(geometry, rest), static_cast<int>(rest.size()));
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<int> hits(rest.size(), 0);
@@ -105,8 +127,9 @@ PairReasons computeDisabled(const RobotModel::Impl& r, const std::vector<std::pa
     for (int i = 0; i < nq; ++i) uq[i] = u(rng);
     randomConfigurationFromUniform(r, uq.data(), q);
     updateGeometryPlacements(r, data, q);
-    for (std::size_t k = 0; k < rest.size(); ++k)
-      if (linksCollide(r, data, rest[k].first, rest[k].second)) ++hits[k];
+    geometry.place(data.geom_data);
+    others.collide(narrow, 0, SelfCollisionPairs::Mode::AllPairs, tests);
+    for (std::size_t k = 0; k < rest.size(); ++k) hits[k] += others.hits()[k];
   }
   for (std::size_t k = 0; k < rest.size(); ++k)
     if (o.samples > 0 && hits[k] >= o.always_fraction * o.samples) out[rest[k]] = "always";

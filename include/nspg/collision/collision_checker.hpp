@@ -21,6 +21,12 @@
 
 namespace nspg {
 
+class CollisionChecker;
+namespace internal {
+/// Benchmarks only, not part of the API: Coal's GJK instead of nspg's for the boolean tests.
+void useCoalNarrowPhase(CollisionChecker& checker, bool coal);
+}  // namespace internal
+
 struct CollisionOptions {
   double touch_tolerance = 0.01;  ///< ε_touch, m
   double security_margin = 0.0;   ///< m: pairs closer than this count as colliding
@@ -90,6 +96,10 @@ class CollisionChecker {
   /// excepted: Coal allocates). Throws nspg::Error for a q of the wrong size or non-finite.
   bool isFree(const Eigen::VectorXd& q, const Stance& stance, CollisionReport* report = nullptr);
 
+  /// Like isFree(q, ...), on the placements `data` already holds (forwardKinematics,
+  /// computeKinematics or computeFrameJacobians at the q to check): no kinematics recomputed.
+  bool isFree(const RobotData& data, const Stance& stance, CollisionReport* report = nullptr);
+
   /// Distances between every collision link and every obstacle closer than `max_distance`
   /// at q (the exempt pairs left out), for collision-avoidance constraints. One entry per
   /// (link, obstacle) pair: the smallest over the link's geometries. Signed (negative when
@@ -116,6 +126,7 @@ class CollisionChecker {
   void resetStats();
 
  private:
+  friend void internal::useCoalNarrowPhase(CollisionChecker&, bool);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };

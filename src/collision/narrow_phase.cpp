@@ -1,0 +1,122 @@
+// The narrow phase: boolean GJK on convex shapes (nspg's or Coal's), Coal's collision and
+// distance functions for the rest.
+
+#include "collision/narrow_phase.hpp"
+
+#include <coal/collision_func_matrix.h>
+#include <coal/distance_func_matrix.h>
+
+#include <utility>
+
+#include "nspg/error.hpp"
+
+namespace nspg {
+namespace {
+
+/// Shapes whose local AABB is finite and computed: GJK may start from their centres.
+bool boundedShape(const coal::CollisionGeometry* g) {
+  switch (g->getNodeType()) {
+    case coal::GEOM_BOX:
+    case coal::GEOM_SPHERE:
+    case coal::GEOM_CAPSULE:
+    case coal::GEOM_CONE:
+    case coal::GEOM_CYLINDER:
+    case coal::GEOM_CONVEX:
+    case coal::GEOM_ELLIPSOID:
+      return true;
+    default:
+      return false;
+  }
+}
+
+const coal::CollisionFunctionMatrix& collisionTable() {
+  static const coal::CollisionFunctionMatrix table;
+  return table;
+}
+
+const coal::DistanceFunctionMatrix& distanceTable() {
+  static const coal::DistanceFunctionMatrix table;
+  return table;
+}
+
+}  // namespace
+
+NarrowPhase::NarrowPhase(NarrowPhaseEngine engine)
+    : engine_(engine), gjk_(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE) {
+  request_.enable_contact = false;
+  request_.num_max_contacts = 1;
+  request_.distance_upper_bound = 0;  // a boolean query: stop at a separating plane
+  distance_request_.enable_nearest_points = true;
+  distance_request_.enable_signed_distance = true;
+}
+
+bool NarrowPhase::within(const PlacedConvex& a, const PlacedConvex& b, double margin,
+                         const Eigen::Vector3d& guess) {
+  if (engine_ == NarrowPhaseEngine::Coal) return coalWithin(a, b, margin, guess);
+  return gjk::within(a.placed, b.placed, margin, guess);
+}
+
+bool NarrowPhase::coalWithin(const PlacedConvex& a, const PlacedConvex& b, double margin,
+                             const Eigen::Vector3d& guess) {
+  const coal::Transform3s ta(a.placed.R, a.placed.t), tb(b.placed.R, b.placed.t);
+  minkowski_.set<coal::details::SupportOptions::WithSweptSphere>(&a.shape, &b.shape, ta, tb);
+  gjk_.reset(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE);
+  gjk_.setDistanceEarlyBreak(margin);
+  coal::Vec3s v = a.placed.R.transpose() * guess;  // the difference in a's frame
+  if (!(v.squaredNorm() > 1e-24)) v = coal::Vec3s::UnitX();
+  switch (gjk_.evaluate(minkowski_, v)) {
+    case coal::details::GJK::NoCollisionEarlyStopped:
+      return false;
+    case coal::details::GJK::NoCollision:
+      return gjk_.distance <= margin;
+    default:  // in collision, or undecided (conservative)
+      return true;
+  }
+}
+
+bool NarrowPhase::collide(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
+                          const coal::CollisionGeometry* b, const coal::Transform3s& tb,
+                          double margin) {
+  if (a->getObjectType() == coal::OT_GEOM && b->getObjectType() == coal::OT_BVH)
+    return collideOrdered(b, tb, a, ta, margin);
+  return collideOrdered(a, ta, b, tb, margin);
+}
+
+double NarrowPhase::distance(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
+                             const coal::CollisionGeometry* b, const coal::Transform3s& tb,
+                             Eigen::Vector3d& pa, Eigen::Vector3d& pb) {
+  const bool swap = a->getObjectType() == coal::OT_GEOM && b->getObjectType() == coal::OT_BVH;
+  const coal::CollisionGeometry* x = swap ? b : a;
+  const coal::CollisionGeometry* y = swap ? a : b;
+  const auto f = distanceTable().distance_matrix[x->getNodeType()][y->getNodeType()];
+  if (!f) throw Error("collision checker: Coal has no distance between these geometry types");
+  distance_request_.gjk_initial_guess = boundedShape(a) && boundedShape(b)
+                                            ? coal::GJKInitialGuess::BoundingVolumeGuess
+                                            : coal::GJKInitialGuess::DefaultGuess;
+  distance_solver_.set(distance_request_);
+  distance_solver_.support_func_cached_guess.setZero();
+  distance_result_.clear();
+  const double d = f(x, swap ? tb : ta, y, swap ? ta : tb, &distance_solver_, distance_request_,
+                     distance_result_);
+  pa = distance_result_.nearest_points[swap ? 1 : 0];
+  pb = distance_result_.nearest_points[swap ? 0 : 1];
+  return d;
+}
+
+bool NarrowPhase::collideOrdered(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
+                                 const coal::CollisionGeometry* b, const coal::Transform3s& tb,
+                                 double margin) {
+  const auto f = collisionTable().collision_matrix[a->getNodeType()][b->getNodeType()];
+  if (!f) throw Error("collision checker: Coal has no collision test between these geometry types");
+  request_.security_margin = margin;
+  request_.gjk_initial_guess = boundedShape(a) && boundedShape(b)
+                                   ? coal::GJKInitialGuess::BoundingVolumeGuess
+                                   : coal::GJKInitialGuess::DefaultGuess;
+  solver_.set(request_);
+  // The support hints are vertex indices of the previous pair's shapes: start afresh.
+  solver_.support_func_cached_guess.setZero();
+  result_.clear();
+  return f(a, ta, b, tb, &solver_, request_, result_) > 0;
+}
+
+}  // namespace nspg
