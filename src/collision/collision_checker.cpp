@@ -179,8 +179,7 @@ bool CollisionChecker::Impl::environmentCollides(int g, int o) {
       const Obb ob{og.obb_center, og.obb_axes, og.obb_half};
       if (pointObbDistance2(w.sphere, ob) > r * r) return false;
       if (!obbOverlap(w.obb, ob, m)) return false;
-      if (em.obstacles[static_cast<std::size_t>(o)].type == ObstacleType::Mesh || !b.convex)
-        break;
+      if (em.obstacles[static_cast<std::size_t>(o)].type == ObstacleType::Mesh || !b.convex) break;
       ++stats.environment_narrow;
       const gjk::Placed other{&obstacle_support[static_cast<std::size_t>(o)], og.obb_axes,
                               og.obb_center};

@@ -15,9 +15,9 @@ namespace nspg {
 
 using Vec3 = Eigen::Vector3d;
 
-ContactExemption::ContactExemption(const Environment::Impl& environment,
-                                   const RobotGeometry& robot, NarrowPhase& narrow,
-                                   double touch_tolerance, CollisionStats& stats)
+ContactExemption::ContactExemption(const Environment::Impl& environment, const RobotGeometry& robot,
+                                   NarrowPhase& narrow, double touch_tolerance,
+                                   CollisionStats& stats)
     : env_(environment),
       robot_(robot),
       narrow_(narrow),

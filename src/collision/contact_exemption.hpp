@@ -57,8 +57,8 @@ class ContactExemption {
 
   bool stance_known_ = false;
   std::vector<Eigen::Vector3d> contacts_;
-  std::vector<Eigen::Vector3d> normals_;  ///< z axes of the contact frames
-  std::vector<char> obstacle_touches_;    ///< [obstacle * nc + contact]
+  std::vector<Eigen::Vector3d> normals_;   ///< z axes of the contact frames
+  std::vector<char> obstacle_touches_;     ///< [obstacle * nc + contact]
   std::vector<signed char> link_touches_;  ///< [link * nc + contact]: -1 not yet computed
   std::vector<int> balls_;
   double ball_radius_ = 0;

@@ -60,7 +60,8 @@ bool NarrowPhase::coalWithin(const PlacedConvex& a, const PlacedConvex& b, doubl
                              const Eigen::Vector3d& guess) {
   const coal::Transform3s ta(a.placed.R, a.placed.t), tb(b.placed.R, b.placed.t);
   minkowski_.set<coal::details::SupportOptions::WithSweptSphere>(&a.shape, &b.shape, ta, tb);
-  gjk_.reset(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE);
+  // No gjk_.reset(): its COAL_ASSERT on the tolerance allocates (an exception object built on
+  // every call); evaluate() starts afresh, and the settings are the constructor's.
   gjk_.setDistanceEarlyBreak(margin);
   coal::Vec3s v = a.placed.R.transpose() * guess;  // the difference in a's frame
   if (!(v.squaredNorm() > 1e-24)) v = coal::Vec3s::UnitX();

@@ -50,8 +50,7 @@ class NarrowPhase {
   bool coalWithin(const PlacedConvex& a, const PlacedConvex& b, double margin,
                   const Eigen::Vector3d& guess);
   bool collideOrdered(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
-                      const coal::CollisionGeometry* b, const coal::Transform3s& tb,
-                      double margin);
+                      const coal::CollisionGeometry* b, const coal::Transform3s& tb, double margin);
 
   NarrowPhaseEngine engine_;
   coal::details::MinkowskiDiff minkowski_;

@@ -16,9 +16,9 @@ SelfCollisionPairs::SelfCollisionPairs(const RobotGeometry& robot,
       second_link_(static_cast<std::size_t>(link_pairs), -1) {
   pairs_.reserve(pairs.size());
   for (const auto& gp : pairs) {
-    pairs_.push_back({gp.first, gp.second, gp.link_pair,
-                      robot.prepared(gp.first).sphere_radius +
-                          robot.prepared(gp.second).sphere_radius});
+    pairs_.push_back(
+        {gp.first, gp.second, gp.link_pair,
+         robot.prepared(gp.first).sphere_radius + robot.prepared(gp.second).sphere_radius});
     first_link_[static_cast<std::size_t>(gp.link_pair)] = robot.link(gp.first);
     second_link_[static_cast<std::size_t>(gp.link_pair)] = robot.link(gp.second);
   }

@@ -32,9 +32,7 @@ class SelfCollisionPairs {
   int firstHit() const { return first_hit_; }
   /// The two collision links of a link pair (indices in RobotModel::collisionLinks()).
   int firstLink(int link_pair) const { return first_link_[static_cast<std::size_t>(link_pair)]; }
-  int secondLink(int link_pair) const {
-    return second_link_[static_cast<std::size_t>(link_pair)];
-  }
+  int secondLink(int link_pair) const { return second_link_[static_cast<std::size_t>(link_pair)]; }
 
  private:
   bool pairCollides(NarrowPhase& narrow, int a, int b, double margin);

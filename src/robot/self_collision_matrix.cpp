@@ -8,10 +8,10 @@
 #include <set>
 #include <sstream>
 
-#include "nspg/error.hpp"
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "collision/self_pairs.hpp"
+#include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
 #include "robot/collision_detail.hpp"
 #include "util/hash.hpp"
