@@ -5,8 +5,6 @@
 // on its four wheel contacts, in a posture that fits the corridor (free: every pair checked)
 // and at homing_balanced (its legs and arms cross the walls: colliding). Also self-collision
 // only and environment only. Counters per check: narrow-phase tests and octree nodes visited.
-// The *_CoalGJK variants run the same checks with Coal's GJK as the narrow phase of convex
-// pairs instead of nspg's (docs/collision.md, "Narrow phase: ours or Coal's").
 
 #include <benchmark/benchmark.h>
 
@@ -141,9 +139,8 @@ const Environment& cloudCorridor() {
 }
 
 void check(benchmark::State& state, const Environment& env, const Eigen::VectorXd& q,
-           bool expect_free, CollisionOptions options = {}, bool coal_gjk = false) {
+           bool expect_free, CollisionOptions options = {}) {
   CollisionChecker checker(centauro(), env, options);
-  nspg::internal::useCoalNarrowPhase(checker, coal_gjk);
   const Stance stance = wheels(q);
   nspg::CollisionReport report;
   if (checker.isFree(q, stance, &report) != expect_free) {
@@ -182,28 +179,7 @@ void BM_CloudEnvironmentOnly(benchmark::State& s) {
   check(s, cloudCorridor(), narrow(), true, only(false));
 }
 
-void BM_BoxCorridorFree_CoalGJK(benchmark::State& s) {
-  check(s, boxCorridor(), narrow(), true, {}, true);
-}
-void BM_BoxCorridorColliding_CoalGJK(benchmark::State& s) {
-  check(s, boxCorridor(), homing(), false, {}, true);
-}
-void BM_CloudCorridorFree_CoalGJK(benchmark::State& s) {
-  check(s, cloudCorridor(), narrow(), true, {}, true);
-}
-void BM_SelfOnly_CoalGJK(benchmark::State& s) {
-  check(s, boxCorridor(), narrow(), true, only(true), true);
-}
-void BM_BoxEnvironmentOnly_CoalGJK(benchmark::State& s) {
-  check(s, boxCorridor(), narrow(), true, only(false), true);
-}
-
 BENCHMARK(BM_BoxCorridorFree)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BoxCorridorFree_CoalGJK)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BoxCorridorColliding_CoalGJK)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_CloudCorridorFree_CoalGJK)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SelfOnly_CoalGJK)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_BoxEnvironmentOnly_CoalGJK)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_BoxCorridorColliding)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CloudCorridorFree)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_CloudCorridorColliding)->Unit(benchmark::kMicrosecond);

@@ -14,7 +14,6 @@
 
 #include "alloc_counter.hpp"
 #include "collision/environment_impl.hpp"
-#include "collision/gjk.hpp"
 #include "collision/narrow_phase.hpp"
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/kinematics.hpp"
@@ -593,31 +592,6 @@ TEST(CollisionChecker, ThePlacementsOverloadGivesTheSameVerdictsAndReports) {
   test::expectError([&] { checker.isFree(other, Stance{}); }, {"robot data", robot().name()});
 }
 
-TEST(CollisionChecker, CoalsNarrowPhaseGivesTheSameReports) {
-  test::TempDir dir;
-  const Environment env = corridor(dir);
-  CollisionChecker ours(robot(), env), coals(robot(), env);
-  internal::useCoalNarrowPhase(coals, true);
-  const Stance stance = wheelStance(balanced());
-  int k = 0, colliding = 0;
-  std::vector<Eigen::VectorXd> qs = posturesAbout(balanced(), 60, 22);
-  std::mt19937 rng(23);
-  std::uniform_real_distribution<double> u(0, 1);
-  for (int i = 0; i < 40; ++i) qs.push_back(randomConfiguration(robot(), [&] { return u(rng); }));
-  for (const auto& q : qs) {
-    CollisionReport a, b;
-    const bool f = ours.isFree(q, stance, &a);
-    EXPECT_EQ(coals.isFree(q, stance, &b), f) << "sample " << k;
-    EXPECT_EQ(coals.isFree(q, stance), f) << "sample " << k;
-    EXPECT_EQ(ours.isFree(q, stance), f) << "sample " << k;
-    expectSameReport(a, b, k);
-    colliding += !f;
-    ++k;
-  }
-  EXPECT_GE(colliding, 20);
-  EXPECT_EQ(ours.stats().self_narrow, coals.stats().self_narrow);
-}
-
 TEST(CollisionChecker, ABoxAtThePelvisOnlyIsBaseColliding) {
   const Eigen::VectorXd q = balanced();
   const auto v = hullVertices(q, "pelvis");
@@ -821,12 +795,12 @@ TEST(CollisionChecker, CloudDistanceIsTheDistanceToItsCells) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The boolean GJK tests (nspg's and Coal's) against Coal's distances
+// The narrow phase's boolean test and support points against Coal's distances and the hulls
 
-TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
+TEST(NarrowPhase, WithinMarginAgreesWithCoalDistance) {
   const auto& r = robot().impl();
-  // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a point.
-  std::vector<std::shared_ptr<coal::CollisionGeometry>> shapes;
+  // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a capsule, a point.
+  std::vector<std::shared_ptr<coal::ShapeBase>> shapes;
   for (const char* link : {"pelvis", "ankle2_1", "arm1_4", "ball1"})
     for (std::size_t g = 0; g < r.geom.ngeoms; ++g)
       if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] == link) {
@@ -836,50 +810,51 @@ TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
         auto pts = std::make_shared<std::vector<coal::Vec3s>>(*c->points);
         shapes.emplace_back(exactHullOf(pts, c->num_points));
       }
+  const std::size_t hulls = shapes.size();
   shapes.push_back(std::make_shared<coal::Box>(0.3, 0.05, 0.2));
   shapes.push_back(std::make_shared<coal::Cylinder>(0.124, 0.03));
   shapes.push_back(std::make_shared<coal::Sphere>(0.07));
   shapes.push_back(std::make_shared<coal::Capsule>(0.05, 0.2));
-  std::vector<gjk::Support> supports(shapes.size() + 1);
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    shapes[i]->computeLocalAABB();
-    ASSERT_TRUE(supports[i].set(*shapes[i]));
-  }
-  supports.back().setPoint();
-  coal::Sphere tiny(1e-9);  // Coal's stand-in for the point
-  coal::Sphere point(0.0);  // the point for Coal's GJK
-  NarrowPhase coals(NarrowPhaseEngine::Coal);
+  for (auto& sh : shapes) sh->computeLocalAABB();
+  coal::Sphere point(0.0);  // the point of the touch tests
+  coal::Sphere tiny(1e-9);  // its stand-in for coal::distance
+  NarrowPhase narrow;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   int within = 0, apart = 0;
   for (int k = 0; k < 4000; ++k) {
-    const std::size_t a = static_cast<std::size_t>(rng() % supports.size());
+    const std::size_t a = static_cast<std::size_t>(rng() % (shapes.size() + 1));
     const std::size_t b = static_cast<std::size_t>(rng() % shapes.size());
     const Eigen::Matrix3d Ra = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
     const Eigen::Matrix3d Rb = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
     const Vec3 ta(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)), tb = Vec3::Zero();
     const double margin = k % 2 ? 0.0 : 0.03 * (u(rng) + 1);
+    const coal::ShapeBase& sa = a < shapes.size() ? *shapes[a] : point;
     const coal::CollisionGeometry* ga = a < shapes.size() ? shapes[a].get() : &tiny;
+    const coal::Transform3s Ta(Ra, ta), Tb(Rb, tb);
     coal::DistanceRequest request(false, true);
     coal::DistanceResult result;
-    const double dist = coal::distance(ga, coal::Transform3s(Ra, ta), shapes[b].get(),
-                                       coal::Transform3s(Rb, tb), request, result);
+    const double dist = coal::distance(ga, Ta, shapes[b].get(), Tb, request, result);
     if (std::abs(dist - margin) < 1e-6) continue;
-    const gjk::Placed pa{&supports[a], Ra, ta}, pb{&supports[b], Rb, tb};
-    const bool got = gjk::within(pa, pb, margin, ta - tb);
+    const bool got = narrow.within(sa, Ta, *shapes[b], Tb, margin, ta - tb);
     EXPECT_EQ(got, dist <= margin)
         << "shapes " << a << ", " << b << ": distance " << dist << ", margin " << margin;
-    // Coal's GJK as the checker runs it (NarrowPhaseEngine::Coal).
-    const coal::ShapeBase& sa =
-        a < shapes.size() ? static_cast<const coal::ShapeBase&>(*shapes[a]) : point;
-    const auto& sb = static_cast<const coal::ShapeBase&>(*shapes[b]);
-    EXPECT_EQ(coals.within({pa, sa}, {pb, sb}, margin, ta - tb), dist <= margin)
-        << "Coal's GJK, shapes " << a << ", " << b << ": distance " << dist << ", margin "
-        << margin;
     (got ? within : apart) += 1;
   }
   EXPECT_GT(within, 500);
   EXPECT_GT(apart, 500);
+  // Support points of the hulls: the farthest vertex along the direction.
+  for (int k = 0; k < 2000; ++k) {
+    const std::size_t h = static_cast<std::size_t>(rng() % hulls);
+    const auto& c = static_cast<const coal::ConvexBase&>(*shapes[h]);
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const coal::Transform3s T(R, Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 d = Vec3(u(rng), u(rng), u(rng)).normalized();
+    double best = -1e300;
+    for (unsigned i = 0; i < c.num_points; ++i)
+      best = std::max(best, d.dot(T.transform((*c.points)[i])));
+    EXPECT_NEAR(d.dot(narrow.support(c, T, d)), best, 1e-9) << "hull " << h;
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -956,34 +931,21 @@ TEST(CollisionChecker, PerStanceWorkIsCachedAndIsFreeDoesNotAllocate) {
   EXPECT_TRUE(free);
   EXPECT_FALSE(hit_left);
   EXPECT_FALSE(hit_right);
-  // On placements computed by the caller, with either narrow phase.
+  // On placements computed by the caller.
   RobotData at_q(robot()), at_left(robot());
   forwardKinematics(robot(), at_q, q);
   computeKinematics(robot(), at_left, left);
-  CollisionChecker coals(robot(), env);
-  internal::useCoalNarrowPhase(coals, true);
-  coals.isFree(q, stance);
   g_allocations = 0;
   g_counting = true;
-  bool free_data = false, hit_data = true, free_coal = false, hit_coal = true;
+  bool free_data = false, hit_data = true;
   for (int i = 0; i < 20; ++i) {
     free_data = checker.isFree(at_q, stance);
     hit_data = checker.isFree(at_left, stance);
   }
   g_counting = false;
   EXPECT_EQ(g_allocations.load(), 0);
-  g_allocations = 0;
-  g_counting = true;
-  for (int i = 0; i < 20; ++i) {
-    free_coal = coals.isFree(q, stance);
-    hit_coal = coals.isFree(right, stance);
-  }
-  g_counting = false;
-  EXPECT_EQ(g_allocations.load(), 0) << "Coal's GJK";
   EXPECT_TRUE(free_data);
   EXPECT_FALSE(hit_data);
-  EXPECT_TRUE(free_coal);
-  EXPECT_FALSE(hit_coal);
   EXPECT_EQ(checker.stats().stance_updates, 1u);  // same contact positions: cached
   Stance moved = stance;
   moved.contacts[0].position.x() += 0.01;

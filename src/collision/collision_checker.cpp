@@ -14,7 +14,6 @@
 #include "collision/bounding_volumes.hpp"
 #include "collision/contact_exemption.hpp"
 #include "collision/environment_impl.hpp"
-#include "collision/gjk.hpp"
 #include "collision/narrow_phase.hpp"
 #include "collision/octree_traversal.hpp"
 #include "collision/robot_geometry.hpp"
@@ -45,9 +44,7 @@ struct CollisionChecker::Impl {
   int nlinks = 0, nobst = 0;
   std::vector<double> link_radius;
   std::vector<std::vector<int>> link_chains;
-  std::vector<gjk::Support> obstacle_support;  ///< per obstacle (boxes)
-  gjk::Support cell_support;                   ///< an octree cell, resized per cell
-  coal::Box cell_shape;                        ///< the same cell for Coal's GJK
+  coal::Box cell_shape;             ///< an octree cell for the boolean GJK, resized per cell
   std::vector<coal::Box> cell_box;  ///< per obstacle: a box of the cloud's cell size (Coal)
 
   // Report scratch.
@@ -103,11 +100,6 @@ CollisionChecker::Impl::Impl(const RobotModel& r, const Environment& e, const Co
       if (std::find(chains[c].links.begin(), chains[c].links.end(),
                     rm.collision_links[static_cast<std::size_t>(l)]) != chains[c].links.end())
         link_chains[static_cast<std::size_t>(l)].push_back(static_cast<int>(c));
-  obstacle_support.resize(static_cast<std::size_t>(nobst));
-  for (int k = 0; k < nobst; ++k)
-    if (e.obstacles()[static_cast<std::size_t>(k)].type == ObstacleType::Box)
-      obstacle_support[static_cast<std::size_t>(k)].setBox(
-          em.geometry[static_cast<std::size_t>(k)].obb_half);
   cell_box.resize(static_cast<std::size_t>(nobst));
   for (int k = 0; k < nobst; ++k) {
     const auto& og = em.geometry[static_cast<std::size_t>(k)];
@@ -143,10 +135,10 @@ bool CollisionChecker::Impl::cellCollides(int g, const NodeRef& leaf, double mar
   const Vec3 half = 0.5 * (leaf.hi - leaf.lo);
   ++stats.environment_narrow;
   if (b.convex) {
-    cell_support.setBox(half);
     cell_shape.halfSide = half;
-    const gjk::Placed cell{&cell_support, Mat3::Identity(), centre};
-    return narrow.within({w.placed, *b.convex}, {cell, cell_shape}, margin, w.sphere - centre);
+    coal::Transform3s tc = coal::Transform3s::Identity();
+    tc.setTranslation(centre);
+    return narrow.within(*b.convex, w.tf, cell_shape, tc, margin, w.sphere - centre);
   }
   box.halfSide = half;
   coal::Transform3s tc = coal::Transform3s::Identity();
@@ -171,7 +163,7 @@ bool CollisionChecker::Impl::environmentCollides(int g, int o) {
       if (!b.convex) break;
       ++stats.environment_narrow;
       // The geometry's lowest point along the normal, exactly.
-      if (og.normal.dot(w.placed(-og.normal)) - og.offset > m) return false;
+      if (og.normal.dot(narrow.support(*b.convex, w.tf, -og.normal)) - og.offset > m) return false;
       return !exemption.pairExempt(link, o);
     }
     case ObstacleType::Box:
@@ -181,11 +173,8 @@ bool CollisionChecker::Impl::environmentCollides(int g, int o) {
       if (!obbOverlap(w.obb, ob, m)) return false;
       if (em.obstacles[static_cast<std::size_t>(o)].type == ObstacleType::Mesh || !b.convex) break;
       ++stats.environment_narrow;
-      const gjk::Placed other{&obstacle_support[static_cast<std::size_t>(o)], og.obb_axes,
-                              og.obb_center};
-      if (!narrow.within({w.placed, *b.convex},
-                         {other, static_cast<const coal::ShapeBase&>(*og.geometry)}, m,
-                         w.sphere - og.obb_center))
+      if (!narrow.within(*b.convex, w.tf, static_cast<const coal::ShapeBase&>(*og.geometry),
+                         og.placement, m, w.sphere - og.obb_center))
         return false;
       return !exemption.pairExempt(link, o);
     }
@@ -400,11 +389,4 @@ double CollisionChecker::linkBoundingRadius(int link) const {
 const CollisionStats& CollisionChecker::stats() const { return impl_->stats; }
 void CollisionChecker::resetStats() { impl_->stats = CollisionStats(); }
 
-namespace internal {
-
-void useCoalNarrowPhase(CollisionChecker& checker, bool coal) {
-  checker.impl_->narrow.setEngine(coal ? NarrowPhaseEngine::Coal : NarrowPhaseEngine::Nspg);
-}
-
-}  // namespace internal
 }  // namespace nspg

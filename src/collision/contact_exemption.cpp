@@ -27,7 +27,6 @@ ContactExemption::ContactExemption(const Environment::Impl& environment, const R
       point_(0.0) {
   touch_sphere_.computeLocalAABB();
   point_.computeLocalAABB();
-  point_support_.setPoint();
 }
 
 void ContactExemption::beginCheck(const Stance& stance) {
@@ -99,8 +98,9 @@ bool ContactExemption::linkTouches(int link, int c) {
     ++stats_.touch_tests;
     bool touches;
     if (b.convex) {
-      const gjk::Placed at{&point_support_, Eigen::Matrix3d::Identity(), p};
-      touches = narrow_.within({w.placed, *b.convex}, {at, point_}, eps_, w.sphere - p);
+      coal::Transform3s tp = coal::Transform3s::Identity();
+      tp.setTranslation(p);
+      touches = narrow_.within(*b.convex, w.tf, point_, tp, eps_, w.sphere - p);
     } else {
       coal::Transform3s tp = coal::Transform3s::Identity();
       tp.setTranslation(p);

@@ -9,7 +9,6 @@
 #include <vector>
 
 #include "collision/environment_impl.hpp"
-#include "collision/gjk.hpp"
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "nspg/collision/collision_checker.hpp"
@@ -53,7 +52,6 @@ class ContactExemption {
   CollisionStats& stats_;
   coal::Sphere touch_sphere_;  ///< radius ε_touch, for Coal's collide
   coal::Sphere point_;         ///< a point, for the boolean GJK
-  gjk::Support point_support_;
 
   bool stance_known_ = false;
   std::vector<Eigen::Vector3d> contacts_;

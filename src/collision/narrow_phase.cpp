@@ -1,5 +1,5 @@
-// The narrow phase: boolean GJK on convex shapes (nspg's or Coal's), Coal's collision and
-// distance functions for the rest.
+// The narrow phase: Coal's GJK as a boolean test on convex shapes, support points, Coal's
+// collision and distance functions for the rest.
 
 #include "collision/narrow_phase.hpp"
 
@@ -41,8 +41,7 @@ const coal::DistanceFunctionMatrix& distanceTable() {
 
 }  // namespace
 
-NarrowPhase::NarrowPhase(NarrowPhaseEngine engine)
-    : engine_(engine), gjk_(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE) {
+NarrowPhase::NarrowPhase() : gjk_(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE) {
   request_.enable_contact = false;
   request_.num_max_contacts = 1;
   request_.distance_upper_bound = 0;  // a boolean query: stop at a separating plane
@@ -50,20 +49,14 @@ NarrowPhase::NarrowPhase(NarrowPhaseEngine engine)
   distance_request_.enable_signed_distance = true;
 }
 
-bool NarrowPhase::within(const PlacedConvex& a, const PlacedConvex& b, double margin,
+bool NarrowPhase::within(const coal::ShapeBase& a, const coal::Transform3s& ta,
+                         const coal::ShapeBase& b, const coal::Transform3s& tb, double margin,
                          const Eigen::Vector3d& guess) {
-  if (engine_ == NarrowPhaseEngine::Coal) return coalWithin(a, b, margin, guess);
-  return gjk::within(a.placed, b.placed, margin, guess);
-}
-
-bool NarrowPhase::coalWithin(const PlacedConvex& a, const PlacedConvex& b, double margin,
-                             const Eigen::Vector3d& guess) {
-  const coal::Transform3s ta(a.placed.R, a.placed.t), tb(b.placed.R, b.placed.t);
-  minkowski_.set<coal::details::SupportOptions::WithSweptSphere>(&a.shape, &b.shape, ta, tb);
+  minkowski_.set<coal::details::SupportOptions::WithSweptSphere>(&a, &b, ta, tb);
   // No gjk_.reset(): its COAL_ASSERT on the tolerance allocates (an exception object built on
   // every call); evaluate() starts afresh, and the settings are the constructor's.
   gjk_.setDistanceEarlyBreak(margin);
-  coal::Vec3s v = a.placed.R.transpose() * guess;  // the difference in a's frame
+  coal::Vec3s v = ta.getRotation().transpose() * guess;  // the difference in a's frame
   if (!(v.squaredNorm() > 1e-24)) v = coal::Vec3s::UnitX();
   switch (gjk_.evaluate(minkowski_, v)) {
     case coal::details::GJK::NoCollisionEarlyStopped:
@@ -73,6 +66,39 @@ bool NarrowPhase::coalWithin(const PlacedConvex& a, const PlacedConvex& b, doubl
     default:  // in collision, or undecided (conservative)
       return true;
   }
+}
+
+Eigen::Vector3d NarrowPhase::support(const coal::ShapeBase& s, const coal::Transform3s& ts,
+                                     const Eigen::Vector3d& direction) {
+  constexpr int kWith = coal::details::SupportOptions::WithSweptSphere;
+  const coal::Vec3s d = ts.getRotation().transpose() * direction;
+  coal::Vec3s p = coal::Vec3s::Zero();
+  int hint = 0;
+  switch (s.getNodeType()) {
+    case coal::GEOM_BOX:
+      coal::details::getShapeSupport<kWith>(static_cast<const coal::Box*>(&s), d, p, hint,
+                                            support_data_);
+      break;
+    case coal::GEOM_SPHERE:
+      coal::details::getShapeSupport<kWith>(static_cast<const coal::Sphere*>(&s), d, p, hint,
+                                            support_data_);
+      break;
+    case coal::GEOM_CAPSULE:
+      coal::details::getShapeSupport<kWith>(static_cast<const coal::Capsule*>(&s), d, p, hint,
+                                            support_data_);
+      break;
+    case coal::GEOM_CYLINDER:
+      coal::details::getShapeSupport<kWith>(static_cast<const coal::Cylinder*>(&s), d, p, hint,
+                                            support_data_);
+      break;
+    case coal::GEOM_CONVEX:
+      coal::details::getShapeSupport<kWith>(static_cast<const coal::ConvexBase*>(&s), d, p, hint,
+                                            support_data_);
+      break;
+    default:
+      throw Error("collision checker: no support function for this geometry type");
+  }
+  return ts.transform(p);
 }
 
 bool NarrowPhase::collide(const coal::CollisionGeometry* a, const coal::Transform3s& ta,

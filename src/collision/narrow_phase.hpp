@@ -1,7 +1,7 @@
 #pragma once
-// Private: the narrow phase. A boolean proximity test on convex shapes, by nspg's GJK
-// (gjk.hpp) or Coal's (its GJK run directly, without the collision functions that allocate),
-// and Coal's collision and distance functions for everything else.
+// Private: the narrow phase, Coal's: a boolean proximity test on convex shapes by its GJK run
+// directly (allocation-free, unlike its collision functions), support points, and its
+// collision and distance functions for everything else.
 
 #include <coal/collision_data.h>
 #include <coal/narrowphase/gjk.h>
@@ -10,51 +10,41 @@
 
 #include <Eigen/Core>
 
-#include "collision/gjk.hpp"
-
 namespace nspg {
-
-/// Which GJK runs the boolean tests on convex shapes (internal: for the benchmark).
-enum class NarrowPhaseEngine { Nspg, Coal };
-
-/// A convex shape placed in the world, for both engines.
-struct PlacedConvex {
-  const gjk::Placed& placed;  ///< nspg's support mapping, R and t
-  const coal::ShapeBase& shape;
-};
 
 class NarrowPhase {
  public:
-  explicit NarrowPhase(NarrowPhaseEngine engine = NarrowPhaseEngine::Nspg);
-
-  NarrowPhaseEngine engine() const { return engine_; }
-  void setEngine(NarrowPhaseEngine engine) { engine_ = engine; }
+  NarrowPhase();
 
   /// Are convex shapes a and b at most `margin` (≥ 0) apart? `guess`: a direction from b
-  /// towards a (between their centres). Allocation-free.
-  bool within(const PlacedConvex& a, const PlacedConvex& b, double margin,
-              const Eigen::Vector3d& guess);
+  /// towards a in the world (between their centres). Allocation-free once the largest hull
+  /// has been seen.
+  bool within(const coal::ShapeBase& a, const coal::Transform3s& ta, const coal::ShapeBase& b,
+              const coal::Transform3s& tb, double margin, const Eigen::Vector3d& guess);
+
+  /// The point of convex shape s (box, sphere, capsule, cylinder or hull) farthest along
+  /// `direction`, world frame. Allocation-free as within().
+  Eigen::Vector3d support(const coal::ShapeBase& s, const coal::Transform3s& ts,
+                          const Eigen::Vector3d& direction);
 
   /// Are a and b closer than `margin` (intersecting for 0)? Coal's collision functions, for
-  /// meshes and shapes without a support mapping; Coal 3.0.3 allocates inside every call
+  /// meshes and shapes that are not convex shapes; Coal 3.0.3 allocates inside every call
   /// (its COAL_ASSERT builds an exception object even when the check passes).
   bool collide(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                const coal::CollisionGeometry* b, const coal::Transform3s& tb, double margin);
 
-  /// Signed distance between a and b and the closest points (world frame). Coal's.
+  /// Signed distance between a and b and the closest points (world frame).
   double distance(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                   const coal::CollisionGeometry* b, const coal::Transform3s& tb,
                   Eigen::Vector3d& pa, Eigen::Vector3d& pb);
 
  private:
-  bool coalWithin(const PlacedConvex& a, const PlacedConvex& b, double margin,
-                  const Eigen::Vector3d& guess);
   bool collideOrdered(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                       const coal::CollisionGeometry* b, const coal::Transform3s& tb, double margin);
 
-  NarrowPhaseEngine engine_;
   coal::details::MinkowskiDiff minkowski_;
   coal::details::GJK gjk_;
+  coal::details::ShapeSupportData support_data_;
   coal::CollisionRequest request_;
   coal::CollisionResult result_;
   coal::GJKSolver solver_;

@@ -18,7 +18,7 @@ namespace {
 /// already (src/robot), so this is a safeguard: hulls built with pre-merged facets ("Qt
 /// C-0.001") have graphs with local maxima, where hill climbing (Coal's support function
 /// too) misses the true support by centimetres in some directions. Null for small hulls and
-/// when qhull fails: every vertex is then scanned.
+/// when qhull fails: the model's hull is used.
 std::shared_ptr<coal::ConvexBase> exactHull(const coal::ConvexBase& c) {
   if (c.num_points <= coal::ConvexBase::num_vertices_large_convex_threshold) return nullptr;
   auto points = std::make_shared<std::vector<coal::Vec3s>>(c.points->begin(),
@@ -80,8 +80,17 @@ std::shared_ptr<PreparedGeometry> prepare(const coal::CollisionGeometry& source)
   p->box_center = box.center();
   p->box_half = (box.max_ - box.min_) / 2;
   boundingSphere(*p->geometry, p->sphere_center, p->sphere_radius);
-  if (p->support.set(*p->geometry, p->hull != nullptr))
-    p->convex = static_cast<const coal::ShapeBase*>(p->geometry);
+  switch (p->geometry->getNodeType()) {
+    case coal::GEOM_BOX:
+    case coal::GEOM_SPHERE:
+    case coal::GEOM_CAPSULE:
+    case coal::GEOM_CYLINDER:
+    case coal::GEOM_CONVEX:
+      p->convex = static_cast<const coal::ShapeBase*>(p->geometry);
+      break;
+    default:
+      break;
+  }
   return p;
 }
 

@@ -9,8 +9,6 @@
 #include <memory>
 #include <vector>
 
-#include "collision/gjk.hpp"
-
 namespace nspg {
 
 struct PreparedGeometry {
@@ -18,13 +16,13 @@ struct PreparedGeometry {
   std::shared_ptr<coal::ConvexBase> hull;
   /// The shape tested: `hull` when there is one, else the model's geometry.
   const coal::CollisionGeometry* geometry = nullptr;
-  /// `geometry` as a convex shape for the boolean GJK; null: only Coal's collide handles it.
+  /// `geometry` as a convex shape for the boolean GJK (box, sphere, capsule, cylinder or
+  /// hull); null: Coal's collision functions handle it.
   const coal::ShapeBase* convex = nullptr;
   Eigen::Vector3d box_center = Eigen::Vector3d::Zero();  ///< local AABB
   Eigen::Vector3d box_half = Eigen::Vector3d::Zero();
   Eigen::Vector3d sphere_center = Eigen::Vector3d::Zero();  ///< through the farthest point
   double sphere_radius = 0;
-  gjk::Support support;  ///< Kind::None when `convex` is null
 };
 
 /// The prepared form of each of `geometries`, from the process-wide cache (one lock for the

@@ -20,7 +20,6 @@ void RobotGeometry::place(const pinocchio::GeometryData& data) {
     const PreparedGeometry& p = *prepared_[g];
     GeometryWorld& w = world_[g];
     w.tf = coal::Transform3s(M.rotation(), M.translation());
-    w.placed = {&p.support, M.rotation(), M.translation()};
     w.obb.R = M.rotation();
     w.obb.c = M.act(p.box_center);
     w.obb.h = p.box_half;

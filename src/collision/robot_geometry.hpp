@@ -10,7 +10,6 @@
 #include <vector>
 
 #include "collision/bounding_volumes.hpp"
-#include "collision/gjk.hpp"
 #include "collision/prepared_geometry.hpp"
 #include "robot/robot_model_impl.hpp"
 
@@ -19,7 +18,6 @@ namespace nspg {
 /// A robot geometry's placement and bounds in the world.
 struct GeometryWorld {
   coal::Transform3s tf;
-  gjk::Placed placed;
   Obb obb;
   Eigen::Vector3d sphere = Eigen::Vector3d::Zero();  ///< bounding-sphere centre
   Eigen::Vector3d aabb_min = Eigen::Vector3d::Zero(), aabb_max = Eigen::Vector3d::Zero();

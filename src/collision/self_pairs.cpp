@@ -30,8 +30,7 @@ bool SelfCollisionPairs::pairCollides(NarrowPhase& narrow, int a, int b, double 
   const PreparedGeometry& ga = robot_.prepared(a);
   const PreparedGeometry& gb = robot_.prepared(b);
   if (ga.convex && gb.convex)
-    return narrow.within({wa.placed, *ga.convex}, {wb.placed, *gb.convex}, margin,
-                         wa.sphere - wb.sphere);
+    return narrow.within(*ga.convex, wa.tf, *gb.convex, wb.tf, margin, wa.sphere - wb.sphere);
   return narrow.collide(ga.geometry, wa.tf, gb.geometry, wb.tf, margin);
 }
 

@@ -21,12 +21,6 @@
 
 namespace nspg {
 
-class CollisionChecker;
-namespace internal {
-/// Benchmarks only, not part of the API: Coal's GJK instead of nspg's for the boolean tests.
-void useCoalNarrowPhase(CollisionChecker& checker, bool coal);
-}  // namespace internal
-
 struct CollisionOptions {
   double touch_tolerance = 0.01;  ///< ε_touch, m
   double security_margin = 0.0;   ///< m: pairs closer than this count as colliding
@@ -69,14 +63,14 @@ struct CollisionStats {
 };
 
 /// Broad phase: bounding spheres, then oriented boxes (each geometry's local AABB, placed).
-/// Narrow phase: an allocation-free boolean GJK on the convex hulls, boxes, cylinders,
-/// spheres and capsules (it stops at the first separating plane), half-spaces exactly by the
-/// support point along the normal; meshes and other shapes go to Coal's narrow phase (which
-/// allocates inside Coal 3.0.3). The hulls are the exact hulls of the model's hull vertices
-/// (rebuilt once per model with qhull "Qt"), so that support points found by hill climbing
-/// are exact. Point clouds: the octree is entered from a grid of its ~0.25 m nodes under the
-/// link's box and traversed down to the occupied cells the link's box reaches; each is a box
-/// tested with GJK. Contact exemption as above: the touching tests run only for a pair that
+/// Narrow phase: Coal's GJK run as an allocation-free boolean test on the convex hulls, boxes,
+/// cylinders, spheres and capsules (it stops at the first separating plane), half-spaces
+/// exactly by the support point along the normal; meshes and other shapes go to Coal's
+/// collision functions (which allocate inside Coal 3.0.3). The hulls are the exact hulls of the
+/// model's hull vertices (rebuilt once per process with qhull "Qt"), so that support points found
+/// by hill climbing are exact. Point clouds: the octree is entered from a grid of its ~0.25 m nodes
+/// under the link's box and traversed down to the occupied cells the link's box reaches; each is a
+/// box tested with GJK. Contact exemption as above: the touching tests run only for a pair that
 /// collides; for a point cloud, a cell (or a whole node) is skipped when all of its points
 /// lie within the link's bounding radius of a contact point both touch. The per-stance work
 /// (which obstacles touch which contact) is cached, keyed by the contact positions.
@@ -126,7 +120,6 @@ class CollisionChecker {
   void resetStats();
 
  private:
-  friend void internal::useCoalNarrowPhase(CollisionChecker&, bool);
   struct Impl;
   std::unique_ptr<Impl> impl_;
 };
