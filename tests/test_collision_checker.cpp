@@ -14,7 +14,7 @@
 
 #include "alloc_counter.hpp"
 #include "collision/environment_impl.hpp"
-#include "collision/gjk.hpp"
+#include "collision/narrow_phase.hpp"
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/self_collision.hpp"
@@ -479,7 +479,7 @@ TEST(CollisionChecker, SelfCollisionsMatchExactDistancesOnRandomConfigurations) 
   RobotData d(robot());
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
-  int colliding = 0, free = 0, model_disagrees = 0;
+  int colliding = 0, free = 0;
   for (int k = 0; k < 150; ++k) {
     const Eigen::VectorXd q = randomConfiguration(robot(), [&] { return u(rng); });
     CollisionReport report;
@@ -496,12 +496,100 @@ TEST(CollisionChecker, SelfCollisionsMatchExactDistancesOnRandomConfigurations) 
           << "sample " << k << ": " << lp.first << "-" << lp.second << " at " << dist;
     }
     EXPECT_EQ(report.pairs.size(), truth) << "sample " << k << describe(report);
-    model_disagrees += selfCollisions(robot(), d, q).size() != report.pairs.size();
+    // The model's queries are the checker's: the same pairs, and the first hit among them.
+    std::set<std::pair<std::string, std::string>> checked, model;
+    for (const auto& p : report.pairs) checked.insert({p.first, p.second});
+    for (const auto& p : selfCollisions(robot(), d, q)) model.insert({p.first, p.second});
+    EXPECT_EQ(model, checked) << "sample " << k << describe(report);
+    const auto first = selfCollisions(robot(), d, q, true);
+    ASSERT_EQ(first.size(), f ? 0u : 1u) << "sample " << k;
+    if (!f) {
+      EXPECT_TRUE(checked.count({first[0].first, first[0].second})) << "sample " << k;
+    }
+    EXPECT_EQ(isSelfCollisionFree(robot(), d, q), f) << "sample " << k;
     (f ? free : colliding) += 1;
   }
   EXPECT_GT(colliding, 10);
   EXPECT_GT(free, 10);
-  RecordProperty("samples_where_the_models_query_disagrees", model_disagrees);
+}
+
+/// Random postures about `q`: joints drawn towards a random configuration by up to a fifth
+/// of the way, the base shifted sideways by up to ±4 cm.
+std::vector<Eigen::VectorXd> posturesAbout(const Eigen::VectorXd& q, int n, unsigned seed) {
+  std::mt19937 rng(seed);
+  std::uniform_real_distribution<double> u(0, 1);
+  std::vector<Eigen::VectorXd> out;
+  for (int k = 0; k < n; ++k) {
+    const Eigen::VectorXd r = randomConfiguration(robot(), [&] { return u(rng); });
+    Eigen::VectorXd p = q;
+    const double t = 0.2 * u(rng) * u(rng);
+    p.tail(q.size() - 7) += t * (r.tail(q.size() - 7) - q.tail(q.size() - 7));
+    p[1] += 0.08 * (u(rng) - 0.5);
+    out.push_back(p);
+  }
+  return out;
+}
+
+/// A floor, a box wall on the left and a noisy cloud wall on the right of CENTAURO.
+Environment corridor(const test::TempDir& dir) {
+  Environment env;
+  env.add(floorPlane());
+  env.add(box("left", {0, 0.6, 0.9}, {3, 0.1, 1.8}));
+  Obstacle wall = cloud(dir, "cloud", planeY(-1, 1, 0, 1.5, 0.01, 0.005), 0.02);
+  wall.pose.translation() << 0, -0.58, 0;
+  env.add(wall);
+  return env;
+}
+
+void expectSameReport(const CollisionReport& a, const CollisionReport& b, int k) {
+  EXPECT_EQ(a.free, b.free) << "sample " << k;
+  ASSERT_EQ(a.pairs.size(), b.pairs.size()) << "sample " << k << describe(a) << " /" << describe(b);
+  for (std::size_t i = 0; i < a.pairs.size(); ++i) {
+    EXPECT_EQ(a.pairs[i].first, b.pairs[i].first) << "sample " << k;
+    EXPECT_EQ(a.pairs[i].second, b.pairs[i].second) << "sample " << k;
+    EXPECT_EQ(a.pairs[i].self, b.pairs[i].self) << "sample " << k;
+  }
+  EXPECT_EQ(a.chains, b.chains) << "sample " << k;
+  EXPECT_EQ(a.base_colliding, b.base_colliding) << "sample " << k;
+}
+
+TEST(CollisionChecker, ThePlacementsOverloadGivesTheSameVerdictsAndReports) {
+  test::TempDir dir;
+  const Environment env = corridor(dir);
+  CollisionChecker checker(robot(), env);
+  const Stance stance = wheelStance(balanced());
+  RobotData d(robot());
+  int free = 0, colliding = 0;
+  int k = 0;
+  for (const auto& q : posturesAbout(balanced(), 60, 21)) {
+    CollisionReport from_q, from_data;
+    const bool f = checker.isFree(q, stance, &from_q);
+    EXPECT_EQ(checker.isFree(q, stance), f) << "sample " << k;
+    // Each kinematics function leaves placements the check can use.
+    switch (k % 3) {
+      case 0:
+        forwardKinematics(robot(), d, q);
+        break;
+      case 1:
+        computeKinematics(robot(), d, q);
+        break;
+      default:
+        computeFrameJacobians(robot(), d, q);
+        break;
+    }
+    EXPECT_EQ(checker.isFree(d, stance, &from_data), f) << "sample " << k;
+    EXPECT_EQ(checker.isFree(d, stance), f) << "sample " << k;
+    expectSameReport(from_q, from_data, k);
+    (f ? free : colliding) += 1;
+    ++k;
+  }
+  EXPECT_GE(free, 5);
+  EXPECT_GE(colliding, 5);
+  // The data of another robot is refused.
+  const RobotModel walker(test::walkerSource());
+  RobotData other(walker);
+  forwardKinematics(walker, other, walker.defaultPosture());
+  test::expectError([&] { checker.isFree(other, Stance{}); }, {"robot data", robot().name()});
 }
 
 TEST(CollisionChecker, ABoxAtThePelvisOnlyIsBaseColliding) {
@@ -707,12 +795,12 @@ TEST(CollisionChecker, CloudDistanceIsTheDistanceToItsCells) {
 }
 
 // ---------------------------------------------------------------------------------------
-// The boolean GJK test against Coal's distances
+// The narrow phase's boolean test and support points against Coal's distances and the hulls
 
-TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
+TEST(NarrowPhase, WithinMarginAgreesWithCoalDistance) {
   const auto& r = robot().impl();
-  // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a point.
-  std::vector<std::shared_ptr<coal::CollisionGeometry>> shapes;
+  // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a capsule, a point.
+  std::vector<std::shared_ptr<coal::ShapeBase>> shapes;
   for (const char* link : {"pelvis", "ankle2_1", "arm1_4", "ball1"})
     for (std::size_t g = 0; g < r.geom.ngeoms; ++g)
       if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] == link) {
@@ -722,40 +810,51 @@ TEST(Gjk, WithinMarginAgreesWithCoalDistance) {
         auto pts = std::make_shared<std::vector<coal::Vec3s>>(*c->points);
         shapes.emplace_back(exactHullOf(pts, c->num_points));
       }
+  const std::size_t hulls = shapes.size();
   shapes.push_back(std::make_shared<coal::Box>(0.3, 0.05, 0.2));
   shapes.push_back(std::make_shared<coal::Cylinder>(0.124, 0.03));
   shapes.push_back(std::make_shared<coal::Sphere>(0.07));
   shapes.push_back(std::make_shared<coal::Capsule>(0.05, 0.2));
-  std::vector<gjk::Support> supports(shapes.size() + 1);
-  for (std::size_t i = 0; i < shapes.size(); ++i) {
-    shapes[i]->computeLocalAABB();
-    ASSERT_TRUE(supports[i].set(*shapes[i]));
-  }
-  supports.back().setPoint();
-  coal::Sphere tiny(1e-9);  // Coal's stand-in for the point
+  for (auto& sh : shapes) sh->computeLocalAABB();
+  coal::Sphere point(0.0);  // the point of the touch tests
+  coal::Sphere tiny(1e-9);  // its stand-in for coal::distance
+  NarrowPhase narrow;
   std::mt19937 rng(5);
   std::uniform_real_distribution<double> u(-1, 1);
   int within = 0, apart = 0;
   for (int k = 0; k < 4000; ++k) {
-    const std::size_t a = static_cast<std::size_t>(rng() % supports.size());
+    const std::size_t a = static_cast<std::size_t>(rng() % (shapes.size() + 1));
     const std::size_t b = static_cast<std::size_t>(rng() % shapes.size());
     const Eigen::Matrix3d Ra = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
     const Eigen::Matrix3d Rb = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
     const Vec3 ta(0.3 * u(rng), 0.3 * u(rng), 0.3 * u(rng)), tb = Vec3::Zero();
     const double margin = k % 2 ? 0.0 : 0.03 * (u(rng) + 1);
+    const coal::ShapeBase& sa = a < shapes.size() ? *shapes[a] : point;
     const coal::CollisionGeometry* ga = a < shapes.size() ? shapes[a].get() : &tiny;
+    const coal::Transform3s Ta(Ra, ta), Tb(Rb, tb);
     coal::DistanceRequest request(false, true);
     coal::DistanceResult result;
-    const double dist = coal::distance(ga, coal::Transform3s(Ra, ta), shapes[b].get(),
-                                       coal::Transform3s(Rb, tb), request, result);
+    const double dist = coal::distance(ga, Ta, shapes[b].get(), Tb, request, result);
     if (std::abs(dist - margin) < 1e-6) continue;
-    const bool got = gjk::within({&supports[a], Ra, ta}, {&supports[b], Rb, tb}, margin, ta - tb);
+    const bool got = narrow.within(sa, Ta, *shapes[b], Tb, margin, ta - tb);
     EXPECT_EQ(got, dist <= margin)
         << "shapes " << a << ", " << b << ": distance " << dist << ", margin " << margin;
     (got ? within : apart) += 1;
   }
   EXPECT_GT(within, 500);
   EXPECT_GT(apart, 500);
+  // Support points of the hulls: the farthest vertex along the direction.
+  for (int k = 0; k < 2000; ++k) {
+    const std::size_t h = static_cast<std::size_t>(rng() % hulls);
+    const auto& c = static_cast<const coal::ConvexBase&>(*shapes[h]);
+    const Eigen::Matrix3d R = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const coal::Transform3s T(R, Vec3(u(rng), u(rng), u(rng)));
+    const Vec3 d = Vec3(u(rng), u(rng), u(rng)).normalized();
+    double best = -1e300;
+    for (unsigned i = 0; i < c.num_points; ++i)
+      best = std::max(best, d.dot(T.transform((*c.points)[i])));
+    EXPECT_NEAR(d.dot(narrow.support(c, T, d)), best, 1e-9) << "hull " << h;
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -832,6 +931,21 @@ TEST(CollisionChecker, PerStanceWorkIsCachedAndIsFreeDoesNotAllocate) {
   EXPECT_TRUE(free);
   EXPECT_FALSE(hit_left);
   EXPECT_FALSE(hit_right);
+  // On placements computed by the caller.
+  RobotData at_q(robot()), at_left(robot());
+  forwardKinematics(robot(), at_q, q);
+  computeKinematics(robot(), at_left, left);
+  g_allocations = 0;
+  g_counting = true;
+  bool free_data = false, hit_data = true;
+  for (int i = 0; i < 20; ++i) {
+    free_data = checker.isFree(at_q, stance);
+    hit_data = checker.isFree(at_left, stance);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(free_data);
+  EXPECT_FALSE(hit_data);
   EXPECT_EQ(checker.stats().stance_updates, 1u);  // same contact positions: cached
   Stance moved = stance;
   moved.contacts[0].position.x() += 0.01;
