@@ -10,10 +10,10 @@
 #include "commands.hpp"
 #include "nspg/error.hpp"
 #include "nspg/io/atomic_file.hpp"
+#include "nspg/io/input_limits.hpp"
 #include "nspg/run/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/viewer/viewer_page.hpp"
-#include "nspg/io/input_limits.hpp"
 #include "progress.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
@@ -53,18 +53,26 @@ void printSummary(const RunResult& r, std::size_t stances) {
 }
 
 int run(const RunCommandOptions& o) {
-  const LoadedScenario sc =
-      loadScenario(o.scenario, static_cast<std::size_t>(std::max(o.limit, 0)));
-  for (const auto& w : sc.robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+  // Every option is checked, and the output folder found writable, before any work.
+  RunOptions options;
+  options.method = methodFromString(o.method);
+  options.repetitions = positiveInt(o.repetitions, "--repetitions");
+  options.seed = o.search.seedValue();
+  options.timeout = o.search.timeoutValue();
+  options.max_iterations = o.search.maxIterationsValue();
+  ScenarioReadOptions read;
+  if (const auto k = positiveInt(o.limit, "--limit"))
+    read.stance_limit = static_cast<std::size_t>(*k);
+  if (const auto m = positiveInt(o.max_stances, "--max-stances"))
+    read.max_stances = static_cast<std::size_t>(*m);
   const fs::path out_dir(o.out);
   checkWritableFolder(o.out);
 
-  RunOptions options;
-  options.method = methodFromString(o.method);
-  if (o.repetitions > 0) options.repetitions = o.repetitions;
-  if (o.seed >= 0) options.seed = static_cast<std::uint64_t>(o.seed);
-  if (o.max_iterations > -2) options.max_iterations = o.max_iterations;
-  if (o.timeout >= 0) options.timeout = o.timeout;
+  const LoadedScenario sc = loadScenario(o.scenario, read);
+  for (const auto& w : sc.robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+  const NSPGParameters params = runParameters(sc.scenario, options);
+  if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))
+    std::cerr << "nspg: warning: " << *w << " (Ctrl-C stops it)\n";
 
   const int repetitions = options.repetitions.value_or(sc.scenario.repetitions);
   Progress progress(sc.scenario.stances.size() * static_cast<std::size_t>(repetitions), o.quiet);

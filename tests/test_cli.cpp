@@ -109,7 +109,7 @@ TEST(Cli, ProjectMeetsTheContacts) {
 TEST(Cli, CheckExplainsARejectedPosture) {
   // q as it is (base at the origin): contacts 0.79 m off, statically stable on the stance.
   CliRun r = run("check " + example("centauro_wheels.yaml") + " --json");
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(r.status, 1) << r.out;  // not feasible (docs/cli.md, exit codes)
   auto j = nlohmann::json::parse(r.out);
   ASSERT_EQ(j["contacts"].size(), 4u);
   for (const auto& c : j["contacts"]) {
@@ -124,8 +124,8 @@ TEST(Cli, CheckExplainsARejectedPosture) {
   EXPECT_NEAR(fz, 117.118 * 9.81, 1.0);
   // Talos: surface wrenches have 6 numbers.
   r = run("check " + example("talos_feet.yaml") + " --json");
-  ASSERT_EQ(r.status, 0) << r.out;
   j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(r.status, j["feasible"].get<bool>() ? 0 : 1) << r.out;
   EXPECT_EQ(j["contacts"][0]["wrench"].size(), 6u);
   for (const char* k : {"joint_limit_margin", "statics_residual", "stable", "joint_limits_ok"})
     EXPECT_TRUE(j.contains(k)) << k;
@@ -178,7 +178,7 @@ TEST(Cli, GenerateFindsAFeasiblePostureAndRepeats) {
 
 TEST(Cli, CheckListsTheCollidingPairs) {
   const CliRun r = run("check " + example("centauro_corridor.yaml") + " --json");
-  ASSERT_EQ(r.status, 0) << r.out;
+  ASSERT_EQ(r.status, 1) << r.out;
   const auto j = nlohmann::json::parse(r.out);
   EXPECT_FALSE(j["collision_free"].get<bool>());
   EXPECT_FALSE(j["feasible"].get<bool>());

@@ -45,10 +45,10 @@ PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability
   PostureCheck c;
   std::ostringstream why;
   if (q.size() != s.robot.nq() || !q.allFinite()) {
-    c.reasons = q.size() != s.robot.nq() ? "q has " + std::to_string(q.size()) +
-                                               " entries, the robot nq = " +
-                                               std::to_string(s.robot.nq())
-                                         : "q has a non-finite entry";
+    c.reasons = q.size() != s.robot.nq()
+                    ? "q has " + std::to_string(q.size()) +
+                          " entries, the robot nq = " + std::to_string(s.robot.nq())
+                    : "q has a non-finite entry";
     c.worst_position = c.worst_orientation = std::numeric_limits<double>::infinity();
     c.statics.force_residual = c.statics.moment_residual = std::numeric_limits<double>::infinity();
     return c;

@@ -111,11 +111,10 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
   if (out.repetitions < 1)
     throw Error("run option repetitions: must be at least 1, got " +
                 std::to_string(out.repetitions));
-  if (out.seed > std::numeric_limits<std::uint64_t>::max() -
-                     static_cast<std::uint64_t>(out.repetitions - 1))
+  if (out.seed >
+      std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(out.repetitions - 1))
     throw Error("run option seed: " + std::to_string(out.seed) + " + " +
-                std::to_string(out.repetitions - 1) +
-                " repetitions overflows a 64-bit seed");
+                std::to_string(out.repetitions - 1) + " repetitions overflows a 64-bit seed");
 
   const std::size_t n = sc.stances.size();
   std::mutex progress_lock;

@@ -3,7 +3,7 @@
 /// Self-collisions and collisions with the environment on the links' convex hulls, with the
 /// colliding kinematic chains of the paper (§5.2.1).
 ///
-/// Contact exemption (DESIGN.md Conventions): a link and an obstacle that both touch an active
+/// Contact exemption (docs/collision.md): a link and an obstacle that both touch an active
 /// contact point (each within ε_touch of it) are not a collision — CENTAURO's wheel on the
 /// floor under contact_i, a sole on its step. For a point cloud only its points within the
 /// link's bounding radius of the contact point are exempt for that link. Every other pair is
