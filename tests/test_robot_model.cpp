@@ -1,12 +1,19 @@
 // RobotModel on real robots (CENTAURO, Talos, COMAN+) and on the small test robot.
 
+#include <coal/shape/geometric_shapes.h>
 #include <tinyxml2.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <filesystem>
+#include <fstream>
 #include <set>
+#include <typeinfo>
 
+#include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
+#include "util/file_cache.hpp"
 
 namespace nspg {
 namespace {
@@ -194,6 +201,107 @@ TEST(Catalog, OtherRobotsLoadByName) {
     EXPECT_FALSE(m.chains().empty()) << n;
     EXPECT_FALSE(m.collisionPairs().empty()) << n;
   }
+}
+
+// The convex hulls are cached by the vertices they are computed from (src/util/file_cache.*).
+std::vector<std::string> hullEntries(const std::string& dir) {
+  std::vector<std::string> out;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.path().filename().string().rfind("hull-", 0) == 0) out.push_back(f.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+/// The same collision geometry, bit for bit: Coal's own comparison (points, neighbours,
+/// normals, offsets, support warm starts, centre), the dynamic type and the bounding boxes.
+void expectSameGeometry(const RobotModel& a, const RobotModel& b) {
+  const auto& ga = a.impl().geom.geometryObjects;
+  const auto& gb = b.impl().geom.geometryObjects;
+  ASSERT_EQ(ga.size(), gb.size());
+  int hulls = 0;
+  for (std::size_t i = 0; i < ga.size(); ++i) {
+    const coal::CollisionGeometry &x = *ga[i].geometry, &y = *gb[i].geometry;
+    EXPECT_EQ(typeid(x), typeid(y)) << ga[i].name;
+    EXPECT_TRUE(x == y) << ga[i].name;
+    EXPECT_EQ(x.aabb_local.min_, y.aabb_local.min_) << ga[i].name;
+    EXPECT_EQ(x.aabb_local.max_, y.aabb_local.max_) << ga[i].name;
+    EXPECT_EQ(x.aabb_radius, y.aabb_radius) << ga[i].name;
+    if (const auto* cx = dynamic_cast<const coal::ConvexBase*>(&x)) {
+      const auto* cy = dynamic_cast<const coal::ConvexBase*>(&y);
+      ASSERT_TRUE(cy);
+      ASSERT_EQ(cx->num_points, cy->num_points);
+      EXPECT_EQ(
+          std::memcmp(cx->points->data(), cy->points->data(), cx->num_points * sizeof(coal::Vec3s)),
+          0);
+      ++hulls;
+    }
+  }
+  EXPECT_GT(hulls, 0);
+}
+
+RobotModelOptions cacheIn(const std::string& dir) {
+  RobotModelOptions o;
+  o.self_collision.cache_dir = dir;
+  o.self_collision.samples = 0;  // the matrix's "default" rule only: quick
+  return o;
+}
+
+TEST(HullCache, ColdAndWarmLoadsGiveTheSameHulls) {
+  test::TempDir tmp;
+  const auto o = cacheIn(tmp.path() + "/cache");
+  const RobotModel cold(robotSource("centauro"), o);
+  const auto entries = hullEntries(o.self_collision.cache_dir);
+  EXPECT_GT(entries.size(), 20u);
+  std::vector<std::filesystem::file_time_type> times;
+  for (const auto& e : entries) times.push_back(std::filesystem::last_write_time(e));
+  const RobotModel warm(robotSource("centauro"), o);
+  expectSameGeometry(cold, warm);
+  EXPECT_EQ(hullEntries(o.self_collision.cache_dir), entries);
+  for (std::size_t i = 0; i < entries.size(); ++i)  // read, not rewritten
+    EXPECT_EQ(std::filesystem::last_write_time(entries[i]), times[i]);
+  // Without the cache: computed, and the same again.
+  RobotModelOptions none = o;
+  none.self_collision.use_cache = false;
+  expectSameGeometry(cold, RobotModel(robotSource("centauro"), none));
+}
+
+TEST(HullCache, DamagedEntriesAreComputedAgain) {
+  test::TempDir tmp;
+  const auto o = cacheIn(tmp.path() + "/cache");
+  const RobotModel cold(robotSource("centauro"), o);
+  const auto entries = hullEntries(o.self_collision.cache_dir);
+  ASSERT_GE(entries.size(), 3u);
+  const auto original = test::readFile(entries[0]);
+  // One truncated, one with a byte changed, one a valid cache file but not a hull.
+  const auto cut = test::readFile(entries[0]);
+  std::ofstream(entries[0], std::ios::binary | std::ios::trunc) << cut.substr(0, cut.size() / 2);
+  auto flipped = test::readFile(entries[1]);
+  flipped[flipped.size() - 9] ^= 0x01;
+  std::ofstream(entries[1], std::ios::binary | std::ios::trunc) << flipped;
+  const std::string name2 = std::filesystem::path(entries[2]).filename().string();
+  ASSERT_TRUE(FileCache(o.self_collision.cache_dir).write(name2, "not a hull"));
+  const RobotModel again(robotSource("centauro"), o);
+  expectSameGeometry(cold, again);
+  // ...and rewritten whole.
+  EXPECT_EQ(test::readFile(entries[0]), original);
+  for (const auto& e : entries)
+    EXPECT_TRUE(
+        FileCache(o.self_collision.cache_dir).read(std::filesystem::path(e).filename().string()))
+        << e;
+  EXPECT_GT(FileCache(o.self_collision.cache_dir).read(name2).value_or("").size(), 100u);
+}
+
+TEST(HullCache, UnwritableFolderLoadsTheSameWithAWarning) {
+  test::TempDir tmp;
+  const RobotModel reference(robotSource("centauro"), cacheIn(tmp.path() + "/cache"));
+  const std::string blocked = tmp.write("a-file", "x") + "/cache";  // can't be created
+  testing::internal::CaptureStderr();
+  const RobotModel model(robotSource("centauro"), cacheIn(blocked));
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("warning: cache folder " + blocked), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), err.rfind("warning")) << "more than one warning:\n" << err;
+  expectSameGeometry(reference, model);
+  EXPECT_EQ(model.disabledPairs().size(), reference.disabledPairs().size());
 }
 
 }  // namespace

@@ -1,8 +1,5 @@
 #include "robot/self_collision_matrix.hpp"
 
-#include <cstdlib>
-#include <filesystem>
-#include <fstream>
 #include <map>
 #include <random>
 #include <set>
@@ -11,11 +8,8 @@
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
 #include "robot/collision_detail.hpp"
+#include "util/file_cache.hpp"
 #include "util/hash.hpp"
-
-#include <unistd.h>
-
-namespace fs = std::filesystem;
 
 namespace nspg {
 namespace {
@@ -43,9 +37,9 @@ std::string cacheKey(const std::vector<std::string>& files, const SelfCollisionM
 
 using PairReasons = std::map<std::pair<int, int>, std::string>;
 
-bool readCache(const std::string& path, const RobotModel::Impl& r, PairReasons& out) {
-  std::ifstream in(path);
-  if (!in) return false;
+/// The pairs of a cache entry, false when it names links this robot doesn't have.
+bool parseCache(const std::string& text, const RobotModel::Impl& r, PairReasons& out) {
+  std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line != kCacheHeader) return false;
   std::map<std::string, int> index;
@@ -64,22 +58,13 @@ bool readCache(const std::string& path, const RobotModel::Impl& r, PairReasons& 
   return true;
 }
 
-void writeCache(const std::string& path, const RobotModel::Impl& r, const PairReasons& pairs) {
-  std::error_code ec;
-  fs::create_directories(fs::path(path).parent_path(), ec);
-  if (ec) return;  // caching is an optimisation: an unwritable cache only costs time
-  const std::string tmp = path + ".tmp" + std::to_string(::getpid());
-  {
-    std::ofstream out(tmp);
-    if (!out) return;
-    out << kCacheHeader << "\n";
-    for (const auto& [p, reason] : pairs)
-      out << r.collision_links[p.first] << "\t" << r.collision_links[p.second] << "\t" << reason
-          << "\n";
-    if (!out) return;
-  }
-  fs::rename(tmp, path, ec);
-  if (ec) fs::remove(tmp, ec);
+std::string formatCache(const RobotModel::Impl& r, const PairReasons& pairs) {
+  std::ostringstream out;
+  out << kCacheHeader << "\n";
+  for (const auto& [p, reason] : pairs)
+    out << r.collision_links[p.first] << "\t" << r.collision_links[p.second] << "\t" << reason
+        << "\n";
+  return out.str();
 }
 
 /// MoveIt's "default" rule (in collision at the reference posture) and "always" rule (in
@@ -116,11 +101,7 @@ PairReasons computeDisabled(const RobotModel::Impl& r, const std::vector<std::pa
 }  // namespace
 
 std::string selfCollisionCacheDir(const SelfCollisionMatrixOptions& o) {
-  if (!o.cache_dir.empty()) return o.cache_dir;
-  if (const char* d = std::getenv("NSPG_CACHE_DIR"); d && *d) return d;
-  if (const char* d = std::getenv("XDG_CACHE_HOME"); d && *d) return std::string(d) + "/nspg";
-  if (const char* d = std::getenv("HOME"); d && *d) return std::string(d) + "/.cache/nspg";
-  return {};
+  return o.cache_dir.empty() ? defaultCacheDir() : o.cache_dir;
 }
 
 void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
@@ -151,18 +132,18 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
         disabled[key] = "srdf" + (d.reason.empty() ? std::string() : ": " + d.reason);
     }
   } else {
-    const std::string dir = selfCollisionCacheDir(o);
-    const std::string path =
-        dir.empty() ? std::string() : dir + "/self-collision-" + cacheKey(model_files, o) + ".tsv";
+    const FileCache cache(o.use_cache ? selfCollisionCacheDir(o) : std::string());
+    const std::string entry = "self-collision-" + cacheKey(model_files, o) + ".tsv";
     PairReasons computed;
-    if (o.use_cache && !path.empty() && readCache(path, r, computed)) {
+    const auto text = cache.read(entry);
+    if (text && parseCache(*text, r, computed)) {
       r.disabled_source = "cache";
     } else {
       const Eigen::VectorXd reference =
           r.postures.empty() ? Eigen::VectorXd(pinocchio::neutral(r.model)) : r.postures.front().q;
       computed = computeDisabled(r, candidates, reference, o);
       r.disabled_source = "computed";
-      if (o.use_cache && !path.empty()) writeCache(path, r, computed);
+      cache.write(entry, formatCache(r, computed));
     }
     for (const auto& [p, reason] : computed) disabled[p] = reason;
   }
