@@ -26,6 +26,11 @@ find_package(CLI11 REQUIRED)
 find_package(qpOASES 3.2 REQUIRED)
 find_package(proxsuite 0.8 REQUIRED COMPONENTS proxsuite)
 find_package(eiquadprog 1.3 REQUIRED)
+# Debian's meshoptimizer (viewer mesh simplification) and cpp-httplib (`nspg view --serve`); the
+# latter is a compiled library whose header must see the same CPPHTTPLIB_* options: pkg-config.
+find_package(meshoptimizer REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(CPP_HTTPLIB REQUIRED IMPORTED_TARGET cpp-httplib)
 add_library(nspg_qpoases INTERFACE)
 target_include_directories(nspg_qpoases SYSTEM INTERFACE ${qpOASES_INCLUDE_DIR})
 target_link_libraries(nspg_qpoases INTERFACE ${qpOASES_LIBRARY})
@@ -69,7 +74,8 @@ target_include_directories(nspg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
-  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp)
+  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp meshoptimizer::meshoptimizer
+  PkgConfig::CPP_HTTPLIB)
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}")
 # Installed binaries find the wheels' libraries in the venv they were built against.

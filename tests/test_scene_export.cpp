@@ -6,6 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/geometry.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -182,15 +185,67 @@ TEST(SceneExport, SimplificationKeepsWithinTheBudget) {
     for (const std::uint32_t i : g.shape.triangles) ASSERT_LT(3 * i + 2, g.shape.vertices.size());
 }
 
-TEST(SceneExport, ClusteringMergesCloseVertices) {
-  viewer::Shape quad;
-  quad.type = ShapeType::Mesh;
-  quad.vertices = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1.001f, 1.001f, 0};
-  quad.triangles = {0, 1, 2, 0, 2, 3, 1, 4, 2};  // the last one is a sliver at (1, 1)
-  const auto s = viewer::clusterVertices(quad, 0.01);
-  EXPECT_EQ(s.vertices.size(), 12u);
-  EXPECT_EQ(s.triangles.size(), 6u);
-  EXPECT_EQ(viewer::simplifyMesh(quad, 10).triangles.size(), quad.triangles.size());
+/// A UV sphere of radius `r` as an STL file has it: every triangle with its own 3 vertices.
+viewer::Shape sphereSoup(float r, int rings, int segments) {
+  viewer::Shape s;
+  s.type = ShapeType::Mesh;
+  const auto point = [&](int i, int j) {
+    const double theta = M_PI * i / rings, phi = 2 * M_PI * j / segments;
+    return Eigen::Vector3f(static_cast<float>(r * std::sin(theta) * std::cos(phi)),
+                           static_cast<float>(r * std::sin(theta) * std::sin(phi)),
+                           static_cast<float>(r * std::cos(theta)));
+  };
+  const auto triangle = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                            const Eigen::Vector3f& c) {
+    for (const auto* p : {&a, &b, &c}) {
+      s.triangles.push_back(static_cast<std::uint32_t>(s.vertices.size() / 3));
+      s.vertices.insert(s.vertices.end(), {p->x(), p->y(), p->z()});
+    }
+  };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      if (i > 0) triangle(point(i, j), point(i + 1, j), point(i, j + 1));
+      if (i + 1 < rings) triangle(point(i, j + 1), point(i + 1, j), point(i + 1, j + 1));
+    }
+  return s;
+}
+
+Eigen::AlignedBox3f boundingBox(const viewer::Shape& s) {
+  Eigen::AlignedBox3f box;
+  for (std::size_t i = 0; i + 2 < s.vertices.size(); i += 3)
+    box.extend(Eigen::Vector3f(s.vertices[i], s.vertices[i + 1], s.vertices[i + 2]));
+  return box;
+}
+
+TEST(SceneExport, SimplifiedMeshKeepsItsBudgetAndShape) {
+  const viewer::Shape sphere = sphereSoup(0.25f, 64, 128);
+  ASSERT_EQ(sphere.triangles.size() / 3, 2u * 64 * 128 - 2 * 128);
+  for (const std::size_t budget : {4000u, 800u, 100u}) {
+    const viewer::Shape s = viewer::simplifyMesh(sphere, budget);
+    EXPECT_EQ(s.type, ShapeType::Mesh);
+    EXPECT_LE(s.triangles.size() / 3, budget);
+    EXPECT_GE(s.triangles.size() / 3, budget / 2) << "far below the budget";
+    // The welded vertices are shared (an STL soup has 3 per triangle); none unused.
+    EXPECT_LT(s.vertices.size() / 3, s.triangles.size()) << budget;
+    std::vector<bool> used(s.vertices.size() / 3, false);
+    for (const std::uint32_t i : s.triangles) {
+      ASSERT_LT(i, used.size());
+      used[i] = true;
+    }
+    EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << budget;
+    // Vertices are kept from the mesh: all on the sphere; the bounding box within 5 %.
+    for (std::size_t i = 0; i + 2 < s.vertices.size(); i += 3)
+      EXPECT_NEAR(Eigen::Vector3f(s.vertices[i], s.vertices[i + 1], s.vertices[i + 2]).norm(),
+                  0.25f, 1e-5f);
+    const auto a = boundingBox(sphere), b = boundingBox(s);
+    EXPECT_LT((a.min() - b.min()).cwiseAbs().maxCoeff(), 0.05f * 0.5f) << budget;
+    EXPECT_LT((a.max() - b.max()).cwiseAbs().maxCoeff(), 0.05f * 0.5f) << budget;
+    EXPECT_EQ(viewer::simplifyMesh(sphere, budget).triangles, s.triangles);  // deterministic
+  }
+  // A mesh within its budget is kept as it is.
+  const viewer::Shape same = viewer::simplifyMesh(sphere, sphere.triangles.size() / 3);
+  EXPECT_EQ(same.vertices, sphere.vertices);
+  EXPECT_EQ(same.triangles, sphere.triangles);
 }
 
 TEST(SceneExport, UnknownFrameAndWrongSizeAreErrors) {

@@ -1,5 +1,5 @@
 #pragma once
-// Private: reducing a triangle mesh for display.
+// Private: reducing a triangle mesh for display (meshoptimizer).
 
 #include <cstddef>
 
@@ -7,12 +7,11 @@
 
 namespace nspg::viewer {
 
-/// Vertex clustering on a grid of edge `cell`: the vertices of each cell merge into their
-/// mean; the triangles that collapse, and repeated ones, are dropped.
-Shape clusterVertices(const Shape& mesh, double cell);
-
-/// The mesh with at most `max_triangles` triangles: the finest clustering grid (a bisection
-/// on the edge, in log scale) that fits; the mesh itself when it already fits.
+/// The mesh with at most `max_triangles` triangles, the mesh itself when it already fits.
+/// Coincident vertices are welded, then meshoptimizer's edge-collapse simplifier
+/// (meshopt_simplify, which keeps the topology) reduces it; where that stops short of the
+/// budget (borders, non-manifold parts), its grid-clustering simplifier
+/// (meshopt_simplifySloppy) goes on from there. Unused vertices are dropped. Deterministic.
 Shape simplifyMesh(const Shape& mesh, std::size_t max_triangles);
 
 }  // namespace nspg::viewer

@@ -1,17 +1,15 @@
 #include "nspg/viewer/static_server.hpp"
 
-#include <arpa/inet.h>
-#include <netinet/in.h>
-#include <poll.h>
-#include <sys/socket.h>
-#include <unistd.h>
+#include <httplib.h>
 
 #include <cctype>
 #include <cerrno>
+#include <chrono>
 #include <cstring>
 #include <filesystem>
 #include <fstream>
-#include <sstream>
+#include <iterator>
+#include <thread>
 
 #include "nspg/error.hpp"
 
@@ -19,16 +17,6 @@ namespace fs = std::filesystem;
 
 namespace nspg::viewer {
 namespace {
-
-constexpr std::size_t kMaxRequest = 16 * 1024;
-
-/// Closes a file descriptor at scope exit.
-struct Fd {
-  int fd = -1;
-  ~Fd() {
-    if (fd >= 0) ::close(fd);
-  }
-};
 
 std::string contentType(const fs::path& p) {
   const std::string ext = p.extension().string();
@@ -57,52 +45,28 @@ bool percentDecode(const std::string& in, std::string& out) {
   return true;
 }
 
-void sendAll(int fd, const std::string& data) {
-  std::size_t sent = 0;
-  while (sent < data.size()) {
-    const ssize_t n = ::send(fd, data.data() + sent, data.size() - sent, MSG_NOSIGNAL);
-    if (n <= 0) return;  // the client went away
-    sent += static_cast<std::size_t>(n);
+/// Answers every request itself (cpp-httplib's routing and file serving are not used: the
+/// request target is checked by resolveRequestPath, undecoded by the library).
+httplib::Server::HandlerResponse answer(const std::string& root, const httplib::Request& req,
+                                        httplib::Response& res) {
+  res.set_header("Cache-Control", "no-store");
+  const auto text = [&](int status, const char* body) {
+    res.status = status;
+    res.set_content(body, "text/plain");
+    return httplib::Server::HandlerResponse::Handled;
+  };
+  if (req.method != "GET" && req.method != "HEAD") {
+    res.set_header("Allow", "GET, HEAD");
+    return text(405, "GET and HEAD only\n");
   }
-}
-
-void respond(int fd, int status, const std::string& reason, const std::string& type,
-             const std::string& body, bool head = false, const std::string& extra = "") {
-  std::ostringstream h;
-  h << "HTTP/1.0 " << status << " " << reason << "\r\nContent-Type: " << type
-    << "\r\nContent-Length: " << body.size() << "\r\nCache-Control: no-store\r\n"
-    << extra << "Connection: close\r\n\r\n";
-  sendAll(fd, h.str() + (head ? std::string() : body));
-}
-
-/// Reads one request, answers it.
-void handle(int fd, const std::string& root) {
-  timeval tv{2, 0};
-  ::setsockopt(fd, SOL_SOCKET, SO_RCVTIMEO, &tv, sizeof tv);
-  std::string req;
-  char buf[4096];
-  while (req.find("\r\n\r\n") == std::string::npos && req.size() < kMaxRequest) {
-    const ssize_t n = ::recv(fd, buf, sizeof buf, 0);
-    if (n <= 0) break;
-    req.append(buf, static_cast<std::size_t>(n));
-  }
-  std::istringstream line(req.substr(0, req.find("\r\n")));
-  std::string method, target, version;
-  line >> method >> target >> version;
-  if (method.empty() || target.empty())
-    return respond(fd, 400, "Bad Request", "text/plain", "bad request\n");
-  if (method != "GET" && method != "HEAD")
-    return respond(fd, 405, "Method Not Allowed", "text/plain", "GET and HEAD only\n", false,
-                   "Allow: GET, HEAD\r\n");
-  const bool head = method == "HEAD";
-  const std::string path = resolveRequestPath(root, target);
-  if (path.empty()) return respond(fd, 403, "Forbidden", "text/plain", "forbidden\n", head);
+  const std::string path = resolveRequestPath(root, req.target);
+  if (path.empty()) return text(403, "forbidden\n");
   std::ifstream in(path, std::ios::binary);
-  if (!fs::is_regular_file(path) || !in)
-    return respond(fd, 404, "Not Found", "text/plain", "not found\n", head);
-  std::ostringstream body;
-  body << in.rdbuf();
-  respond(fd, 200, "OK", contentType(path), body.str(), head);
+  if (!fs::is_regular_file(path) || !in) return text(404, "not found\n");
+  std::string body((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  res.status = 200;
+  res.set_content(std::move(body), contentType(path).c_str());
+  return httplib::Server::HandlerResponse::Handled;
 }
 
 }  // namespace
@@ -128,27 +92,31 @@ std::string resolveRequestPath(const std::string& root, const std::string& targe
 void serveDirectory(const std::string& root, int port, const std::atomic<bool>& stop,
                     const std::function<void(int)>& on_ready) {
   if (!fs::is_directory(root)) throw Error(root + ": not a folder");
-  Fd server{::socket(AF_INET, SOCK_STREAM, 0)};
-  if (server.fd < 0) throw Error(std::string("socket: ") + std::strerror(errno));
-  const int one = 1;
-  ::setsockopt(server.fd, SOL_SOCKET, SO_REUSEADDR, &one, sizeof one);
-  sockaddr_in addr{};
-  addr.sin_family = AF_INET;
-  addr.sin_port = htons(static_cast<std::uint16_t>(port));
-  addr.sin_addr.s_addr = htonl(INADDR_LOOPBACK);
-  if (::bind(server.fd, reinterpret_cast<sockaddr*>(&addr), sizeof addr) != 0)
-    throw Error("127.0.0.1:" + std::to_string(port) + ": cannot listen: " + std::strerror(errno));
-  if (::listen(server.fd, 16) != 0) throw Error(std::string("listen: ") + std::strerror(errno));
-  socklen_t len = sizeof addr;
-  ::getsockname(server.fd, reinterpret_cast<sockaddr*>(&addr), &len);
-  if (on_ready) on_ready(ntohs(addr.sin_port));
-  while (!stop) {
-    pollfd p{server.fd, POLLIN, 0};
-    const int ready = ::poll(&p, 1, 200);
-    if (ready <= 0) continue;  // timeout, or a signal: look at `stop` again
-    Fd client{::accept(server.fd, nullptr, nullptr)};
-    if (client.fd >= 0) handle(client.fd, root);
-  }
+  httplib::Server server;
+  server.set_pre_routing_handler([root](const httplib::Request& req, httplib::Response& res) {
+    return answer(root, req, res);
+  });
+  // Loopback only; the library sets SO_REUSEADDR.
+  errno = 0;
+  const int bound = port == 0 ? server.bind_to_any_port("127.0.0.1")
+                              : (server.bind_to_port("127.0.0.1", port) ? port : -1);
+  if (bound < 0)
+    throw Error("127.0.0.1:" + std::to_string(port) + ": cannot listen" +
+                (errno ? std::string(": ") + std::strerror(errno) : std::string()));
+  if (on_ready) on_ready(bound);
+  // `stop` is set from a signal handler: a watcher polls it and stops the server, once,
+  // after it has started (a stop() before listen_after_bind() runs would be lost).
+  std::atomic<bool> done{false};
+  std::thread watcher([&] {
+    using namespace std::chrono_literals;
+    while (!stop && !done) std::this_thread::sleep_for(100ms);
+    while (!done && !server.is_running()) std::this_thread::sleep_for(10ms);
+    if (!done) server.stop();
+  });
+  const bool ok = server.listen_after_bind();
+  done = true;
+  watcher.join();
+  if (!ok && !stop) throw Error("127.0.0.1:" + std::to_string(bound) + ": the server failed");
 }
 
 }  // namespace nspg::viewer
