@@ -2,6 +2,7 @@
 
 #include <coal/BVH/BVH_model.h>
 #include <coal/shape/geometric_shapes.h>
+#include <meshoptimizer.h>
 
 #include <algorithm>
 #include <pinocchio/algorithm/frames.hpp>
@@ -10,6 +11,8 @@
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
 #include "robot/robot_model_impl.hpp"
+#include "util/file_cache.hpp"
+#include "util/hash.hpp"
 #include "viewer/mesh_simplify.hpp"
 #include "viewer/visual_geometry.hpp"
 
@@ -65,17 +68,34 @@ std::size_t triangleCount(const std::vector<viewer::VisualGeometry>& visuals) {
   return n;
 }
 
-/// Shares the triangle budget among the meshes in proportion to their sizes.
-void fitTriangleBudget(std::vector<viewer::VisualGeometry>& visuals, std::size_t budget) {
+/// Shares the triangle budget among the meshes in proportion to their sizes. A mesh's
+/// simplification is read from `cache` when it holds that of the same mesh to the same
+/// number of triangles (entries "simplified-mesh-KEY.bin"), and stored there otherwise.
+void fitTriangleBudget(std::vector<viewer::VisualGeometry>& visuals, std::size_t budget,
+                       const FileCache& cache) {
   const std::size_t total = triangleCount(visuals);
   if (total <= budget) return;
   const double ratio = static_cast<double>(budget) / static_cast<double>(total);
   for (auto& v : visuals) {
     Shape& s = v.geometry.shape;
     if (s.type != ShapeType::Mesh) continue;
-    const auto target =
-        static_cast<std::size_t>(static_cast<double>(s.triangles.size() / 3) * ratio);
-    s = simplifyMesh(s, std::max<std::size_t>(target, 12));
+    const auto target = std::max<std::size_t>(
+        static_cast<std::size_t>(static_cast<double>(s.triangles.size() / 3) * ratio), 12);
+    if (s.triangles.size() / 3 <= target) continue;
+    std::string entry;
+    if (!v.mesh_key.empty()) {
+      Fnv1a h;
+      h.add("nspg-simplified-mesh 1 meshoptimizer " + std::to_string(MESHOPTIMIZER_VERSION));
+      h.add(v.mesh_key + " " + std::to_string(target));
+      entry = "simplified-mesh-" + h.hex() + ".bin";
+      Shape cached;
+      if (const auto bytes = cache.read(entry); bytes && decodeMesh(*bytes, cached)) {
+        s = std::move(cached);
+        continue;
+      }
+    }
+    s = simplifyMesh(s, target);
+    if (!entry.empty()) cache.write(entry, encodeMesh(s));
   }
 }
 
@@ -127,9 +147,11 @@ RobotScene exportRobotScene(const RobotModel& robot, const std::vector<SceneKeyf
   scene.frames = options.frames;
   for (std::size_t k = 0; k < keyframes.size(); ++k)
     validateConfiguration(robot, keyframes[k].q, "keyframe " + std::to_string(k));
-  std::vector<VisualGeometry> visuals = loadVisualGeometry(r, scene.missing_meshes);
+  // The meshes depend on the robot's files only: cached in the cache folder.
+  const FileCache cache(defaultCacheDir());
+  std::vector<VisualGeometry> visuals = loadVisualGeometry(r, scene.missing_meshes, cache);
   scene.visual_triangles_loaded = triangleCount(visuals);
-  fitTriangleBudget(visuals, options.max_triangles);
+  fitTriangleBudget(visuals, options.max_triangles, cache);
   scene.visual_triangles = triangleCount(visuals);
   for (const auto& v : visuals) scene.visual.push_back(v.geometry);
   for (const auto& go : r.geom.geometryObjects) {

@@ -2,6 +2,7 @@
 
 #include <coal/BVH/BVH_model.h>
 #include <coal/mesh_loader/loader.h>
+#include <coal/config.hh>
 
 #include <urdf_model/model.h>
 #include <exception>
@@ -9,6 +10,7 @@
 #include <string>
 
 #include "robot/urdf_resources.hpp"
+#include "util/hash.hpp"
 
 namespace fs = std::filesystem;
 
@@ -28,7 +30,8 @@ Eigen::Isometry3d toIsometry(const urdf::Pose& p) {
 
 /// The triangles of a mesh file, scale applied; throws on a file Coal can't read.
 Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
-  coal::MeshLoader loader(coal::BV_OBBRSS);
+  // Coal's loader builds a bounding-volume tree too: axis-aligned boxes are the cheapest.
+  coal::MeshLoader loader(coal::BV_AABB);
   const coal::BVHModelPtr_t bvh = loader.load(path, scale);
   if (!bvh || bvh->num_tris == 0 || !bvh->vertices || !bvh->tri_indices)
     throw std::runtime_error("no triangles");
@@ -44,6 +47,26 @@ Shape loadMesh(const std::string& path, const Eigen::Vector3d& scale) {
   return s;
 }
 
+/// The mesh of a file through the cache, keyed by the file's bytes and the scale; `key` gets
+/// that key ("" when the file can't be read).
+Shape loadMeshCached(const std::string& path, const Eigen::Vector3d& scale, const FileCache& cache,
+                     std::string& key) {
+  key.clear();
+  if (cache.enabled()) {
+    Fnv1a h;
+    h.add("nspg-visual-mesh 1 coal " COAL_VERSION);
+    h.add(scale.data(), 3 * sizeof(double));
+    if (h.addFile(path)) key = h.hex();
+  }
+  const std::string entry = "visual-mesh-" + key + ".bin";
+  Shape s;
+  if (!key.empty())
+    if (const auto bytes = cache.read(entry); bytes && decodeMesh(*bytes, s)) return s;
+  s = loadMesh(path, scale);
+  if (!key.empty()) cache.write(entry, encodeMesh(s));
+  return s;
+}
+
 Shape primitive(ShapeType type, const Eigen::Vector3d& size) {
   Shape s;
   s.type = type;
@@ -53,8 +76,8 @@ Shape primitive(ShapeType type, const Eigen::Vector3d& size) {
 
 /// The shape of one <visual> (a placeholder box, with `missing` filled, for a mesh not found).
 Shape visualShape(const urdf::Geometry& g, const std::string& urdf_dir,
-                  const std::vector<std::string>& package_dirs, SceneGeometry& out,
-                  MissingMesh& missing) {
+                  const std::vector<std::string>& package_dirs, const FileCache& cache,
+                  SceneGeometry& out, std::string& mesh_key, MissingMesh& missing) {
   switch (g.type) {
     case urdf::Geometry::BOX: {
       const auto& b = static_cast<const urdf::Box&>(g).dim;
@@ -82,7 +105,7 @@ Shape visualShape(const urdf::Geometry& g, const std::string& urdf_dir,
   const std::string path = resolveMeshUri(m.filename, urdf_dir, package_dirs, &tried);
   if (!path.empty()) {
     try {
-      return loadMesh(path, scale);
+      return loadMeshCached(path, scale, cache, mesh_key);
     } catch (const std::exception& e) {
       tried.push_back(path + " (unreadable: " + e.what() + ")");
     }
@@ -95,8 +118,35 @@ Shape visualShape(const urdf::Geometry& g, const std::string& urdf_dir,
 
 }  // namespace
 
+std::string encodeMesh(const Shape& mesh) {
+  PayloadWriter w;
+  w.put(static_cast<std::uint64_t>(mesh.vertices.size()));
+  w.putArray(mesh.vertices.data(), mesh.vertices.size());
+  w.put(static_cast<std::uint64_t>(mesh.triangles.size()));
+  w.putArray(mesh.triangles.data(), mesh.triangles.size());
+  return w.bytes();
+}
+
+bool decodeMesh(const std::string& bytes, Shape& mesh) {
+  PayloadReader in(bytes);
+  std::uint64_t nv = 0, nt = 0;
+  if (!in.get(nv) || nv % 3 != 0 || nv > in.remaining() / sizeof(float)) return false;
+  Shape s;
+  s.type = ShapeType::Mesh;
+  s.vertices.resize(nv);
+  in.getArray(s.vertices.data(), nv);
+  if (!in.get(nt) || nt % 3 != 0 || nt > in.remaining() / sizeof(std::uint32_t)) return false;
+  s.triangles.resize(nt);
+  if (!in.getArray(s.triangles.data(), nt) || !in.done()) return false;
+  for (const std::uint32_t i : s.triangles)
+    if (i >= nv / 3) return false;
+  mesh = std::move(s);
+  return true;
+}
+
 std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
-                                               std::vector<MissingMesh>& missing) {
+                                               std::vector<MissingMesh>& missing,
+                                               const FileCache& cache) {
   const auto urdf = readUrdf(robot.urdf);
   const std::string urdf_dir = fs::path(robot.urdf).parent_path().string();
   std::vector<VisualGeometry> out;
@@ -122,7 +172,7 @@ std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
       }
       MissingMesh miss;
       miss.link = link->name;
-      g.shape = visualShape(*v.geometry, urdf_dir, robot.package_dirs, g, miss);
+      g.shape = visualShape(*v.geometry, urdf_dir, robot.package_dirs, cache, g, vg.mesh_key, miss);
       if (g.missing) missing.push_back(miss);
       out.push_back(std::move(vg));
     }

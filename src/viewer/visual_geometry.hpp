@@ -7,6 +7,7 @@
 
 #include "nspg/viewer/scene_export.hpp"
 #include "robot/robot_model_impl.hpp"
+#include "util/file_cache.hpp"
 
 namespace nspg::viewer {
 
@@ -14,6 +15,8 @@ namespace nspg::viewer {
 /// (the link's Pinocchio BODY frame).
 struct VisualGeometry {
   SceneGeometry geometry;
+  /// A loaded mesh's content key (a hash of its file's bytes and the scale); "" otherwise.
+  std::string mesh_key;
   int frame_id = 0;
   Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
 };
@@ -21,8 +24,15 @@ struct VisualGeometry {
 /// Every <visual> of every link, in Pinocchio's frame order and named as Pinocchio names
 /// them (`LINK_i`, i counting the link's visuals from 0). Meshes are loaded with Coal's
 /// loader, scale applied; one that can't be found or read becomes a placeholder box and is
-/// appended to `missing`.
+/// appended to `missing`. A mesh is read from `cache` when it holds the same file's triangles
+/// (entries "visual-mesh-KEY.bin"), and stored there after loading otherwise.
 std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
-                                               std::vector<MissingMesh>& missing);
+                                               std::vector<MissingMesh>& missing,
+                                               const FileCache& cache);
+
+/// A mesh's vertices and triangles as a cache payload (floats as their raw bytes).
+std::string encodeMesh(const Shape& mesh);
+/// The mesh encodeMesh wrote; false when the bytes are not a consistent mesh.
+bool decodeMesh(const std::string& bytes, Shape& mesh);
 
 }  // namespace nspg::viewer

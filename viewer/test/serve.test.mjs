@@ -15,11 +15,16 @@ if (!port || !dir) {
   process.exit(2);
 }
 
-/** Sends a raw request line (no URL normalisation); resolves the status and the body. */
+/**
+ * Sends a raw request line (no URL normalisation); resolves the status and the body. The
+ * socket is not half-closed after the request (cpp-httplib 0.11 takes a half-closed client for
+ * gone and answers nothing): the server closes it after the answer (HTTP/1.0, Connection: close).
+ */
 function request(method, target) {
   return new Promise((ok, fail) => {
     const chunks = [];
-    const s = connect(Number(port), '127.0.0.1', () => s.end(`${method} ${target} HTTP/1.0\r\nHost: x\r\n\r\n`));
+    const s = connect(Number(port), '127.0.0.1', () =>
+      s.write(`${method} ${target} HTTP/1.0\r\nHost: x\r\nConnection: close\r\n\r\n`));
     s.setTimeout(10000, () => { s.destroy(); fail(new Error('timeout')); });
     s.on('data', (c) => chunks.push(c));
     s.on('error', fail);
