@@ -8,6 +8,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
 
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/geometry.hpp>
@@ -17,6 +20,7 @@
 #include "nspg/viewer/static_server.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
+#include "util/file_cache.hpp"
 #include "viewer/mesh_simplify.hpp"
 
 namespace nspg::test {
@@ -246,6 +250,82 @@ TEST(SceneExport, SimplifiedMeshKeepsItsBudgetAndShape) {
   const viewer::Shape same = viewer::simplifyMesh(sphere, sphere.triangles.size() / 3);
   EXPECT_EQ(same.vertices, sphere.vertices);
   EXPECT_EQ(same.triangles, sphere.triangles);
+}
+
+/// Sets NSPG_CACHE_DIR for a scope (the scene export uses the default cache folder).
+class CacheDirScope {
+ public:
+  explicit CacheDirScope(const std::string& dir) {
+    if (const char* d = std::getenv("NSPG_CACHE_DIR")) old_ = d;
+    ::setenv("NSPG_CACHE_DIR", dir.c_str(), 1);
+  }
+  ~CacheDirScope() { ::setenv("NSPG_CACHE_DIR", old_.c_str(), 1); }
+
+ private:
+  std::string old_;
+};
+
+std::vector<std::string> entriesNamed(const std::string& dir, const std::string& prefix) {
+  std::vector<std::string> out;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.path().filename().string().rfind(prefix, 0) == 0) out.push_back(f.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void expectSameVisuals(const viewer::RobotScene& a, const viewer::RobotScene& b) {
+  EXPECT_EQ(a.visual_triangles_loaded, b.visual_triangles_loaded);
+  EXPECT_EQ(a.visual_triangles, b.visual_triangles);
+  ASSERT_EQ(a.visual.size(), b.visual.size());
+  for (std::size_t i = 0; i < a.visual.size(); ++i) {
+    EXPECT_EQ(a.visual[i].shape.vertices, b.visual[i].shape.vertices) << a.visual[i].name;
+    EXPECT_EQ(a.visual[i].shape.triangles, b.visual[i].shape.triangles) << a.visual[i].name;
+  }
+}
+
+TEST(SceneExport, CachedMeshesAreTheComputedOnes) {
+  TempDir tmp;
+  const std::string dir = tmp.path() + "/cache";
+  const CacheDirScope scope(dir);
+  const RobotModel& robot = centauro();
+  SceneOptions options;
+  options.max_triangles = 20000;
+  const std::vector<SceneKeyframe> keys = {{robot.defaultPosture(), false}};
+  const auto cold = exportRobotScene(robot, keys, options);
+  const auto loaded = entriesNamed(dir, "visual-mesh-");
+  const auto simplified = entriesNamed(dir, "simplified-mesh-");
+  EXPECT_GT(loaded.size(), 20u);
+  EXPECT_GT(simplified.size(), 20u);
+  const auto warm = exportRobotScene(robot, keys, options);
+  expectSameVisuals(cold, warm);
+  // Damaged entries (cut short, or valid cache files that are not meshes) are computed again.
+  for (const auto& e : {loaded[0], simplified[0]}) {
+    const std::string bytes = readFile(e);
+    std::ofstream(e, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 3);
+  }
+  for (const auto& e : {loaded[1], simplified[1]})
+    ASSERT_TRUE(FileCache(dir).write(std::filesystem::path(e).filename().string(), "no mesh"));
+  expectSameVisuals(cold, exportRobotScene(robot, keys, options));
+  for (const auto& e : {loaded[0], loaded[1], simplified[0], simplified[1]})
+    EXPECT_GT(FileCache(dir).read(std::filesystem::path(e).filename().string()).value_or("").size(),
+              100u)
+        << e;
+  // Another budget: other simplifications, the same loaded meshes.
+  options.max_triangles = 30000;
+  const auto other = exportRobotScene(robot, keys, options);
+  EXPECT_LE(other.visual_triangles, options.max_triangles);
+  EXPECT_EQ(entriesNamed(dir, "visual-mesh-"), loaded);
+  EXPECT_GT(entriesNamed(dir, "simplified-mesh-").size(), simplified.size());
+  // A folder that can't be written: the same scene, one warning.
+  const std::string blocked = tmp.write("a-file", "x") + "/cache";
+  const CacheDirScope no_cache(blocked);
+  options.max_triangles = 20000;
+  testing::internal::CaptureStderr();
+  const auto uncached = exportRobotScene(robot, keys, options);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("warning: cache folder " + blocked), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), err.rfind("warning")) << err;
+  expectSameVisuals(cold, uncached);
 }
 
 TEST(SceneExport, UnknownFrameAndWrongSizeAreErrors) {
