@@ -1,7 +1,7 @@
 #pragma once
 /// \file viewer/static_server.hpp
-/// A tiny HTTP server for the viewer's files: GET and HEAD only, on the loopback interface,
-/// one request at a time, nothing outside its folder.
+/// An HTTP server for the viewer's files: GET and HEAD only, on the loopback interface, nothing
+/// outside its folder. The library behind it (cpp-httplib) stays out of this header.
 
 #include <atomic>
 #include <functional>
