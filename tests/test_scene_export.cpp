@@ -6,6 +6,12 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/geometry.hpp>
 #include <pinocchio/parsers/urdf.hpp>
@@ -14,6 +20,7 @@
 #include "nspg/viewer/static_server.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
+#include "util/file_cache.hpp"
 #include "viewer/mesh_simplify.hpp"
 
 namespace nspg::test {
@@ -182,15 +189,143 @@ TEST(SceneExport, SimplificationKeepsWithinTheBudget) {
     for (const std::uint32_t i : g.shape.triangles) ASSERT_LT(3 * i + 2, g.shape.vertices.size());
 }
 
-TEST(SceneExport, ClusteringMergesCloseVertices) {
-  viewer::Shape quad;
-  quad.type = ShapeType::Mesh;
-  quad.vertices = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 1.001f, 1.001f, 0};
-  quad.triangles = {0, 1, 2, 0, 2, 3, 1, 4, 2};  // the last one is a sliver at (1, 1)
-  const auto s = viewer::clusterVertices(quad, 0.01);
-  EXPECT_EQ(s.vertices.size(), 12u);
-  EXPECT_EQ(s.triangles.size(), 6u);
-  EXPECT_EQ(viewer::simplifyMesh(quad, 10).triangles.size(), quad.triangles.size());
+/// A UV sphere of radius `r` as an STL file has it: every triangle with its own 3 vertices.
+viewer::Shape sphereSoup(float r, int rings, int segments) {
+  viewer::Shape s;
+  s.type = ShapeType::Mesh;
+  const auto point = [&](int i, int j) {
+    const double theta = M_PI * i / rings, phi = 2 * M_PI * j / segments;
+    return Eigen::Vector3f(static_cast<float>(r * std::sin(theta) * std::cos(phi)),
+                           static_cast<float>(r * std::sin(theta) * std::sin(phi)),
+                           static_cast<float>(r * std::cos(theta)));
+  };
+  const auto triangle = [&](const Eigen::Vector3f& a, const Eigen::Vector3f& b,
+                            const Eigen::Vector3f& c) {
+    for (const auto* p : {&a, &b, &c}) {
+      s.triangles.push_back(static_cast<std::uint32_t>(s.vertices.size() / 3));
+      s.vertices.insert(s.vertices.end(), {p->x(), p->y(), p->z()});
+    }
+  };
+  for (int i = 0; i < rings; ++i)
+    for (int j = 0; j < segments; ++j) {
+      if (i > 0) triangle(point(i, j), point(i + 1, j), point(i, j + 1));
+      if (i + 1 < rings) triangle(point(i, j + 1), point(i + 1, j), point(i + 1, j + 1));
+    }
+  return s;
+}
+
+Eigen::AlignedBox3f boundingBox(const viewer::Shape& s) {
+  Eigen::AlignedBox3f box;
+  for (std::size_t i = 0; i + 2 < s.vertices.size(); i += 3)
+    box.extend(Eigen::Vector3f(s.vertices[i], s.vertices[i + 1], s.vertices[i + 2]));
+  return box;
+}
+
+TEST(SceneExport, SimplifiedMeshKeepsItsBudgetAndShape) {
+  const viewer::Shape sphere = sphereSoup(0.25f, 64, 128);
+  ASSERT_EQ(sphere.triangles.size() / 3, 2u * 64 * 128 - 2 * 128);
+  for (const std::size_t budget : {4000u, 800u, 100u}) {
+    const viewer::Shape s = viewer::simplifyMesh(sphere, budget);
+    EXPECT_EQ(s.type, ShapeType::Mesh);
+    EXPECT_LE(s.triangles.size() / 3, budget);
+    EXPECT_GE(s.triangles.size() / 3, budget / 2) << "far below the budget";
+    // The welded vertices are shared (an STL soup has 3 per triangle); none unused.
+    EXPECT_LT(s.vertices.size() / 3, s.triangles.size()) << budget;
+    std::vector<bool> used(s.vertices.size() / 3, false);
+    for (const std::uint32_t i : s.triangles) {
+      ASSERT_LT(i, used.size());
+      used[i] = true;
+    }
+    EXPECT_EQ(std::count(used.begin(), used.end(), false), 0) << budget;
+    // Vertices are kept from the mesh: all on the sphere; the bounding box within 5 %.
+    for (std::size_t i = 0; i + 2 < s.vertices.size(); i += 3)
+      EXPECT_NEAR(Eigen::Vector3f(s.vertices[i], s.vertices[i + 1], s.vertices[i + 2]).norm(),
+                  0.25f, 1e-5f);
+    const auto a = boundingBox(sphere), b = boundingBox(s);
+    EXPECT_LT((a.min() - b.min()).cwiseAbs().maxCoeff(), 0.05f * 0.5f) << budget;
+    EXPECT_LT((a.max() - b.max()).cwiseAbs().maxCoeff(), 0.05f * 0.5f) << budget;
+    EXPECT_EQ(viewer::simplifyMesh(sphere, budget).triangles, s.triangles);  // deterministic
+  }
+  // A mesh within its budget is kept as it is.
+  const viewer::Shape same = viewer::simplifyMesh(sphere, sphere.triangles.size() / 3);
+  EXPECT_EQ(same.vertices, sphere.vertices);
+  EXPECT_EQ(same.triangles, sphere.triangles);
+}
+
+/// Sets NSPG_CACHE_DIR for a scope (the scene export uses the default cache folder).
+class CacheDirScope {
+ public:
+  explicit CacheDirScope(const std::string& dir) {
+    if (const char* d = std::getenv("NSPG_CACHE_DIR")) old_ = d;
+    ::setenv("NSPG_CACHE_DIR", dir.c_str(), 1);
+  }
+  ~CacheDirScope() { ::setenv("NSPG_CACHE_DIR", old_.c_str(), 1); }
+
+ private:
+  std::string old_;
+};
+
+std::vector<std::string> entriesNamed(const std::string& dir, const std::string& prefix) {
+  std::vector<std::string> out;
+  for (const auto& f : std::filesystem::directory_iterator(dir))
+    if (f.path().filename().string().rfind(prefix, 0) == 0) out.push_back(f.path().string());
+  std::sort(out.begin(), out.end());
+  return out;
+}
+
+void expectSameVisuals(const viewer::RobotScene& a, const viewer::RobotScene& b) {
+  EXPECT_EQ(a.visual_triangles_loaded, b.visual_triangles_loaded);
+  EXPECT_EQ(a.visual_triangles, b.visual_triangles);
+  ASSERT_EQ(a.visual.size(), b.visual.size());
+  for (std::size_t i = 0; i < a.visual.size(); ++i) {
+    EXPECT_EQ(a.visual[i].shape.vertices, b.visual[i].shape.vertices) << a.visual[i].name;
+    EXPECT_EQ(a.visual[i].shape.triangles, b.visual[i].shape.triangles) << a.visual[i].name;
+  }
+}
+
+TEST(SceneExport, CachedMeshesAreTheComputedOnes) {
+  TempDir tmp;
+  const std::string dir = tmp.path() + "/cache";
+  const CacheDirScope scope(dir);
+  const RobotModel& robot = centauro();
+  SceneOptions options;
+  options.max_triangles = 20000;
+  const std::vector<SceneKeyframe> keys = {{robot.defaultPosture(), false}};
+  const auto cold = exportRobotScene(robot, keys, options);
+  const auto loaded = entriesNamed(dir, "visual-mesh-");
+  const auto simplified = entriesNamed(dir, "simplified-mesh-");
+  EXPECT_GT(loaded.size(), 20u);
+  EXPECT_GT(simplified.size(), 20u);
+  const auto warm = exportRobotScene(robot, keys, options);
+  expectSameVisuals(cold, warm);
+  // Damaged entries (cut short, or valid cache files that are not meshes) are computed again.
+  for (const auto& e : {loaded[0], simplified[0]}) {
+    const std::string bytes = readFile(e);
+    std::ofstream(e, std::ios::binary | std::ios::trunc) << bytes.substr(0, bytes.size() - 3);
+  }
+  for (const auto& e : {loaded[1], simplified[1]})
+    ASSERT_TRUE(FileCache(dir).write(std::filesystem::path(e).filename().string(), "no mesh"));
+  expectSameVisuals(cold, exportRobotScene(robot, keys, options));
+  for (const auto& e : {loaded[0], loaded[1], simplified[0], simplified[1]})
+    EXPECT_GT(FileCache(dir).read(std::filesystem::path(e).filename().string()).value_or("").size(),
+              100u)
+        << e;
+  // Another budget: other simplifications, the same loaded meshes.
+  options.max_triangles = 30000;
+  const auto other = exportRobotScene(robot, keys, options);
+  EXPECT_LE(other.visual_triangles, options.max_triangles);
+  EXPECT_EQ(entriesNamed(dir, "visual-mesh-"), loaded);
+  EXPECT_GT(entriesNamed(dir, "simplified-mesh-").size(), simplified.size());
+  // A folder that can't be written: the same scene, one warning.
+  const std::string blocked = tmp.write("a-file", "x") + "/cache";
+  const CacheDirScope no_cache(blocked);
+  options.max_triangles = 20000;
+  testing::internal::CaptureStderr();
+  const auto uncached = exportRobotScene(robot, keys, options);
+  const std::string err = testing::internal::GetCapturedStderr();
+  EXPECT_NE(err.find("warning: cache folder " + blocked), std::string::npos) << err;
+  EXPECT_EQ(err.find("warning"), err.rfind("warning")) << err;
+  expectSameVisuals(cold, uncached);
 }
 
 TEST(SceneExport, UnknownFrameAndWrongSizeAreErrors) {
