@@ -74,12 +74,8 @@ target_include_directories(nspg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
-<<<<<<< HEAD
-  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp nlohmann_json::nlohmann_json)
-=======
-  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp meshoptimizer::meshoptimizer
-  PkgConfig::CPP_HTTPLIB)
->>>>>>> cachelibs
+  nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp nlohmann_json::nlohmann_json
+  meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB)
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}"
                                         NSPG_VERSION="${PROJECT_VERSION}")
