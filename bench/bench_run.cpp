@@ -84,7 +84,8 @@ int main(int argc, char** argv) {
     }
     command.push_back(since(t0));
   }
-  std::cout << "\n" << fs::path(scenario).filename().string() << ", " << reps
+  std::cout << "\n"
+            << fs::path(scenario).filename().string() << ", " << reps
             << " repetitions, caches warm, medians [s]\n\n"
             << "| phase | time [s] |\n|---|---|\n"
             << std::fixed << std::setprecision(3) << "| load (scenario, robot, environment) | "

@@ -580,6 +580,13 @@ TEST(CollisionChecker, ThePlacementsOverloadGivesTheSameVerdictsAndReports) {
     EXPECT_EQ(checker.isFree(d, stance, &from_data), f) << "sample " << k;
     EXPECT_EQ(checker.isFree(d, stance), f) << "sample " << k;
     expectSameReport(from_q, from_data, k);
+    // Without pairs (the search's report): the same chains and base flag, no pairs.
+    CollisionReport chains_only;
+    chains_only.with_pairs = false;
+    EXPECT_EQ(checker.isFree(d, stance, &chains_only), f) << "sample " << k;
+    EXPECT_EQ(chains_only.chains, from_q.chains) << "sample " << k;
+    EXPECT_EQ(chains_only.base_colliding, from_q.base_colliding) << "sample " << k;
+    EXPECT_TRUE(chains_only.pairs.empty());
     (f ? free : colliding) += 1;
     ++k;
   }
@@ -946,6 +953,17 @@ TEST(CollisionChecker, PerStanceWorkIsCachedAndIsFreeDoesNotAllocate) {
   EXPECT_EQ(g_allocations.load(), 0);
   EXPECT_TRUE(free_data);
   EXPECT_FALSE(hit_data);
+  // The search's report (chains, no pairs) allocates nothing either, once warm.
+  CollisionReport chains;
+  chains.with_pairs = false;
+  checker.isFree(at_left, stance, &chains);
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 20; ++i) checker.isFree(at_left, stance, &chains);
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_FALSE(chains.free);
+  EXPECT_FALSE(chains.chains.empty());
   EXPECT_EQ(checker.stats().stance_updates, 1u);  // same contact positions: cached
   Stance moved = stance;
   moved.contacts[0].position.x() += 0.01;

@@ -70,10 +70,11 @@ class Mutator {
   /// A number of line i (or of the nearest line with one) replaced by an edge value.
   std::vector<std::string> withNumber(std::vector<std::string> ls, std::size_t i) {
     static const std::regex number(R"(-?\d+(\.\d+)?([eE][-+]?\d+)?)");
-    static const char* const kEdges[] = {"0",     "-1",    "-5",    "1e308", "-1e308", ".nan",
-                                         ".inf",  "-.inf", "1e-320", "99999999999999999999",
-                                         "1e4",   "10001", "-0",    "2147483648", "1e12",
-                                         "0.0000001"};
+    static const char* const kEdges[] = {
+        "0",        "-1",    "-5",    "1e308",      "-1e308",
+        ".nan",     ".inf",  "-.inf", "1e-320",     "99999999999999999999",
+        "1e4",      "10001", "-0",    "2147483648", "1e12",
+        "0.0000001"};
     for (std::size_t k = 0; k < ls.size(); ++k) {
       std::string& l = ls[(i + k) % ls.size()];
       std::vector<std::smatch> found;
@@ -92,7 +93,7 @@ class Mutator {
 
   /// The value after the first ':' of line i replaced by one of another type.
   std::vector<std::string> withType(std::vector<std::string> ls, std::size_t i) {
-    static const char* const kValues[] = {"[1, 2]", "{a: 1}", "\"text\"", "true", "~",
+    static const char* const kValues[] = {"[1, 2]", "{a: 1}", "\"text\"", "true",        "~",
                                           "[]",     "{}",     "-1",       "[.nan, 0, 0]"};
     const std::size_t colon = ls[i].find(':');
     if (colon != std::string::npos)
@@ -152,8 +153,8 @@ TEST(Fuzz, MutatedScenariosAndProblemsAreReadOrRefusedNeverWorse) {
     bool scenario;
   };
   std::vector<Source> sources;
-  for (const char* name : {"centauro_corridor", "talos_corridor", "talos_stairs",
-                           "centauro_corridor_cloud"})
+  for (const char* name :
+       {"centauro_corridor", "talos_corridor", "talos_stairs", "centauro_corridor_cloud"})
     sources.push_back({test::sourceDir() + "/scenarios/" + name + ".yaml", true});
   for (const char* name : {"centauro_wheels", "talos_feet", "centauro_corridor"})
     sources.push_back({test::sourceDir() + "/examples/" + name + ".yaml", false});

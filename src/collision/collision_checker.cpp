@@ -218,23 +218,27 @@ bool CollisionChecker::Impl::check(const Stance& stance, CollisionReport* report
   exemption.beginCheck(stance);
   bool free = true;
   if (options.check_self) {
-    const auto mode =
-        report ? SelfCollisionPairs::Mode::AllPairs : SelfCollisionPairs::Mode::FirstHit;
+    const auto mode = !report              ? SelfCollisionPairs::Mode::FirstHit
+                      : report->with_pairs ? SelfCollisionPairs::Mode::AllPairs
+                                           : SelfCollisionPairs::Mode::CollidingLinks;
     if (self.collide(narrow, options.security_margin, mode, stats.self_narrow)) {
       if (!report) return false;
       free = false;
       const auto& hits = self.hits();
       for (std::size_t lp = 0; lp < hits.size(); ++lp) {
         if (!hits[lp]) continue;
-        report->pairs.push_back({rm.pairs[lp].first, rm.pairs[lp].second, true});
+        if (report->with_pairs)
+          report->pairs.push_back({rm.pairs[lp].first, rm.pairs[lp].second, true});
         link_hit[static_cast<std::size_t>(self.firstLink(static_cast<int>(lp)))] = 1;
         link_hit[static_cast<std::size_t>(self.secondLink(static_cast<int>(lp)))] = 1;
       }
     }
   }
   if (options.check_environment) {
+    const bool links_only = report && !report->with_pairs;
     for (int g = 0; g < geometry.size(); ++g) {
       const int link = geometry.link(g);
+      if (links_only && link_hit[static_cast<std::size_t>(link)]) continue;
       for (int o = 0; o < nobst; ++o) {
         char& hit = env_pair_hit[static_cast<std::size_t>(link * nobst + o)];
         if (report && hit) continue;
@@ -243,6 +247,7 @@ bool CollisionChecker::Impl::check(const Stance& stance, CollisionReport* report
         free = false;
         hit = 1;
         link_hit[static_cast<std::size_t>(link)] = 1;
+        if (links_only) break;
         report->pairs.push_back({rm.collision_links[static_cast<std::size_t>(link)],
                                  em.obstacles[static_cast<std::size_t>(o)].name, false});
       }

@@ -21,6 +21,9 @@ SelfCollisionPairs::SelfCollisionPairs(const RobotGeometry& robot,
          robot.prepared(gp.first).sphere_radius + robot.prepared(gp.second).sphere_radius});
     first_link_[static_cast<std::size_t>(gp.link_pair)] = robot.link(gp.first);
     second_link_[static_cast<std::size_t>(gp.link_pair)] = robot.link(gp.second);
+    const auto most =
+        static_cast<std::size_t>(std::max(robot.link(gp.first), robot.link(gp.second)));
+    if (link_hits_.size() <= most) link_hits_.resize(most + 1, 0);
   }
 }
 
@@ -36,8 +39,11 @@ bool SelfCollisionPairs::pairCollides(NarrowPhase& narrow, int a, int b, double 
 
 bool SelfCollisionPairs::collide(NarrowPhase& narrow, double margin, Mode mode,
                                  std::size_t& narrow_tests) {
-  const bool all = mode == Mode::AllPairs;
-  if (all) std::fill(hits_.begin(), hits_.end(), 0);
+  const bool all = mode != Mode::FirstHit, links = mode == Mode::CollidingLinks;
+  if (all) {
+    std::fill(hits_.begin(), hits_.end(), 0);
+    std::fill(link_hits_.begin(), link_hits_.end(), 0);
+  }
   first_hit_ = -1;
   const auto& centres = robot_.centres();
   bool any = false;
@@ -47,6 +53,9 @@ bool SelfCollisionPairs::collide(NarrowPhase& narrow, double margin, Mode mode,
                         centres[static_cast<std::size_t>(p.second)], p.radii, margin))
       continue;
     if (all && hits_[static_cast<std::size_t>(p.link_pair)]) continue;
+    const auto la = static_cast<std::size_t>(first_link_[static_cast<std::size_t>(p.link_pair)]);
+    const auto lb = static_cast<std::size_t>(second_link_[static_cast<std::size_t>(p.link_pair)]);
+    if (links && link_hits_[la] && link_hits_[lb]) continue;
     if (!obbOverlap(robot_.world(p.first).obb, robot_.world(p.second).obb, margin)) continue;
     ++narrow_tests;
     if (!pairCollides(narrow, p.first, p.second, margin)) continue;
@@ -56,6 +65,7 @@ bool SelfCollisionPairs::collide(NarrowPhase& narrow, double margin, Mode mode,
     }
     any = true;
     hits_[static_cast<std::size_t>(p.link_pair)] = 1;
+    link_hits_[la] = link_hits_[lb] = 1;
   }
   return any;
 }

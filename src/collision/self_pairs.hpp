@@ -14,7 +14,10 @@ namespace nspg {
 
 class SelfCollisionPairs {
  public:
-  enum class Mode { FirstHit, AllPairs };
+  /// FirstHit: stop at the first colliding pair. AllPairs: every colliding link pair.
+  /// CollidingLinks: every link that collides, a pair skipped once both of its links are
+  /// known to (what the search's colliding chains need, and cheaper in deep collision).
+  enum class Mode { FirstHit, AllPairs, CollidingLinks };
 
   /// `pairs`: geometry pairs, each with its link pair's index in [0, link_pairs).
   SelfCollisionPairs(const RobotGeometry& robot, const std::vector<GeometryPair>& pairs,
@@ -26,8 +29,11 @@ class SelfCollisionPairs {
   /// the pairs that reached the narrow phase. Allocation-free.
   bool collide(NarrowPhase& narrow, double margin, Mode mode, std::size_t& narrow_tests);
 
-  /// Per link pair: collided in the last AllPairs call.
+  /// Per link pair: collided in the last AllPairs call (in a CollidingLinks call: the pairs
+  /// found, not all of them).
   const std::vector<char>& hits() const { return hits_; }
+  /// Per collision link: collided in the last AllPairs or CollidingLinks call.
+  const std::vector<char>& linkHits() const { return link_hits_; }
   /// The link pair of the last FirstHit call's hit (-1: none).
   int firstHit() const { return first_hit_; }
   /// The two collision links of a link pair (indices in RobotModel::collisionLinks()).
@@ -43,7 +49,7 @@ class SelfCollisionPairs {
   };
   const RobotGeometry& robot_;
   std::vector<Pair> pairs_;
-  std::vector<char> hits_;
+  std::vector<char> hits_, link_hits_;
   std::vector<int> first_link_, second_link_;
   int first_hit_ = -1;
 };

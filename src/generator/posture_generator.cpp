@@ -8,7 +8,9 @@ using search::CandidateState;
 
 struct PostureGenerator::Impl : search::SearchCore {
   Impl(const RobotModel& r, const Environment* e, const NSPGParameters& p)
-      : SearchCore(r, e, p, p.ik) {}
+      : SearchCore(r, e, p, p.ik) {
+    report.with_pairs = false;  // the colliding chains are what ν needs
+  }
 
   const std::vector<char>& constrained() const { return stance->constrainedChains(); }
 

@@ -36,6 +36,10 @@ struct CollidingPair {
 };
 
 struct CollisionReport {
+  /// Set by the caller: list the colliding pairs (true), or only the colliding chains and the
+  /// base flag (false: `pairs` stays empty, a link known to collide is not tested again, and
+  /// nothing is allocated; what the search needs, §5.2.1).
+  bool with_pairs = true;
   bool free = true;
   std::vector<CollidingPair> pairs;
   /// Indices in RobotModel::chains() of the chains whose links collide (§5.2.1).
