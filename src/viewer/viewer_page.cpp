@@ -8,9 +8,9 @@
 #include <sstream>
 
 #include "nspg/error.hpp"
+#include "nspg/io/atomic_file.hpp"
 #include "nspg/viewer/scene_export.hpp"
 #include "run/result_json.hpp"
-#include "nspg/io/atomic_file.hpp"
 
 namespace fs = std::filesystem;
 
@@ -136,13 +136,13 @@ void checkDrawable(const RunResult& result) {
   auto check = [](const Eigen::VectorXd& q, const std::string& what) {
     for (Eigen::Index i = 0; i < q.size(); ++i)
       if (!std::isfinite(q[i]) || std::abs(q[i]) > 1e6)
-        throw Error("viewer: " + what + " q[" + std::to_string(i) + "] = " +
-                    std::to_string(q[i]) + " cannot be drawn (beyond ±1e6)");
+        throw Error("viewer: " + what + " q[" + std::to_string(i) + "] = " + std::to_string(q[i]) +
+                    " cannot be drawn (beyond ±1e6)");
   };
   check(result.start, "the start posture's");
   for (std::size_t k = 0; k < result.postures.size(); ++k)
-    check(result.postures[k].result.q, "posture " + std::to_string(k) + " (postures[" +
-                                           std::to_string(k) + "].q):");
+    check(result.postures[k].result.q,
+          "posture " + std::to_string(k) + " (postures[" + std::to_string(k) + "].q):");
 }
 
 std::string htmlEscape(const std::string& s) {

@@ -8,7 +8,8 @@
 ///   s.t.  −F_max ≤ F ≤ F_max                                                 (14b)
 ///         every contact wrench inside its contact wrench cone                (14c–e)
 ///
-/// The balance G F + m g = 0 (Eq. 15, with the sign corrected as in docs/design.md, Centroidal statics) is
+/// The balance G F + m g = 0 (Eq. 15, with the sign corrected as in docs/design.md, Centroidal
+/// statics) is
 ///   Σ f_i + m g = 0   and   Σ (p_i − p_CoM) × f_i + Σ τ_i = 0,   g = (0, 0, −9.81),
 /// moments about the CoM. The cone of a contact (frame R_i, z = normal into the robot) is, in
 /// its own frame, the square pyramid inscribed in the friction cone, μ' = μ/√2:
@@ -40,8 +41,8 @@ struct StaticsOptions {
   QpSettings qp;
   /// |g|, m/s² (gravity is −gravity along world z).
   double gravity = 9.81;
-  /// Stability thresholds (docs/design.md, Centroidal statics): stable when ‖Σf + m g‖/(m|g|) ≤ eps_force
-  /// (dimensionless) and ‖Σ(p − c)×f + Στ‖/(m|g|) ≤ eps_moment (metres: an equivalent CoM
+  /// Stability thresholds (docs/design.md, Centroidal statics): stable when ‖Σf + m g‖/(m|g|) ≤
+  /// eps_force (dimensionless) and ‖Σ(p − c)×f + Στ‖/(m|g|) ≤ eps_moment (metres: an equivalent CoM
   /// offset). 1e-3 = 0.1 % of the weight and 1 mm, far above the solvers' accuracy and below
   /// any physically meaningful imbalance.
   double eps_force = 1e-3;
