@@ -30,7 +30,7 @@ int makeTemporary(const fs::path& dir, const std::string& stem, std::string& tmp
 
 }  // namespace
 
-void writeFileAtomically(const std::string& path_text, const std::string& content) {
+void writeFileAtomically(const std::string& path_text, const std::string& content, bool durable) {
   const fs::path path(path_text);
   const fs::path dir = path.has_parent_path() ? path.parent_path() : fs::path(".");
   std::string tmp;
@@ -53,7 +53,7 @@ void writeFileAtomically(const std::string& path_text, const std::string& conten
     p += n;
     left -= static_cast<std::size_t>(n);
   }
-  if (::fsync(fd) != 0 || ::close(fd) != 0) {
+  if ((durable && ::fsync(fd) != 0) || ::close(fd) != 0) {
     const std::string why = std::strerror(errno);
     std::remove(tmp.c_str());
     throw Error(path_text + ": write failed: " + why);

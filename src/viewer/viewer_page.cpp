@@ -260,9 +260,9 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
       "window.NSPG_SCENE = " + s.dump(-1, ' ', false, Json::error_handler_t::replace) + ";\n";
   const std::string bundle = viewerBundle();
   const std::string html = indexHtml(title);
-  writeFileAtomically((dir / "scene.js").string(), scene_js);
-  writeFileAtomically((dir / "nspg-viewer.js").string(), bundle);
-  writeFileAtomically((dir / "index.html").string(), html);
+  writeFileAtomically((dir / "scene.js").string(), scene_js, false);
+  writeFileAtomically((dir / "nspg-viewer.js").string(), bundle, false);
+  writeFileAtomically((dir / "index.html").string(), html, false);
   files.index = fs::absolute(dir / "index.html").lexically_normal();
   files.bytes = scene_js.size() + bundle.size() + html.size();
   files.visual_triangles = scene.visual_triangles;
