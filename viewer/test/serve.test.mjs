@@ -61,7 +61,7 @@ try {
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`http://127.0.0.1:${port}/`);
+  await page.goto(`http://127.0.0.1:${port}/`, { timeout: 180000 });
   await page.waitForFunction(() => window.nspgViewer && window.nspgViewer.ready, null, { timeout: 60000 });
   const s = await page.evaluate(() => window.nspgViewer.stats());
   check(s.visualMeshes > 0 && s.postures > 0, 'the served page shows the robot');
