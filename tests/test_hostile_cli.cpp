@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <chrono>
+#include <iostream>
 #include <filesystem>
 #include <nlohmann/json.hpp>
 #include <sstream>
@@ -18,18 +19,6 @@ namespace {
 using test::runCli;
 using test::TempDir;
 using Json = nlohmann::json;
-
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
 
 /// One stance CENTAURO can't reach (a wheel 3 m ahead), and no timeout and no budget: a
 /// search that only a signal ends.
@@ -76,11 +65,13 @@ Interrupted interrupt(const TempDir& tmp, const std::string& args, const char* s
   in >> out.status >> us;
   out.latency_s = static_cast<double>(us) * 1e-6;
   out.log = test::readFile(log);
+  std::cout << args.substr(0, args.find(' ')) << ": SIG" << signal << " to exit "
+            << 1e3 * out.latency_s << " ms\n";
   return out;
 }
 
 // The bound is 0.1 s; a sanitized process's exit (leak check) takes longer.
-const double kLatencyBound = kSanitized ? 3.0 : 0.5;
+const double kLatencyBound = test::kSanitized ? 3.0 : 0.5;
 
 TEST(Interrupt, SigintEndsARunWithNoTimeoutAtOnceAndKeepsTheOldResult) {
   TempDir tmp;
@@ -178,7 +169,7 @@ TEST(Options, AnUnwritableOutputFolderFailsBeforeAnyWork) {
   EXPECT_EQ(r.status, 2) << r.out;
   EXPECT_NE(r.out.find("/proc/version/out"), std::string::npos) << r.out;
   EXPECT_EQ(r.out.find("stance"), std::string::npos) << r.out;  // no posture was generated
-  EXPECT_LT(s, kSanitized ? 20.0 : 5.0);
+  EXPECT_LT(s, test::kSanitized ? 20.0 : 5.0);
 }
 
 TEST(ExitCodes, InfeasibleIsOneAndAnEmptyStanceIsBadInput) {

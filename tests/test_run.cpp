@@ -16,18 +16,6 @@ using test::runCli;
 using test::TempDir;
 using Json = nlohmann::json;
 
-#if defined(__SANITIZE_ADDRESS__)
-constexpr bool kSanitized = true;
-#elif defined(__has_feature)
-#if __has_feature(address_sanitizer)
-constexpr bool kSanitized = true;
-#else
-constexpr bool kSanitized = false;
-#endif
-#else
-constexpr bool kSanitized = false;
-#endif
-
 std::string scenarios() { return test::sourceDir() + "/scenarios"; }
 
 /// scripts/validate_json.py SCHEMA FILE: "ok" or the errors, with its status.
@@ -141,7 +129,7 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     TempDir out;
     // Deterministic (an iteration budget, no timeout), so that the run does not depend on
     // the machine's speed; shorter under the sanitizers.
-    const std::string budget = kSanitized ? " --timeout 0 --max-iterations 3000 --limit 4"
+    const std::string budget = test::kSanitized ? " --timeout 0 --max-iterations 3000 --limit 4"
                                           : " --timeout 0 --max-iterations 20000";
     const test::CliRun r = runCli("run " + file + " --out " + out.path() + budget + " --strict");
     EXPECT_EQ(r.status, 0) << r.out;

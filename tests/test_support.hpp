@@ -19,6 +19,19 @@
 
 namespace nspg::test {
 
+/// Built with AddressSanitizer (slower: time bounds are wider there).
+#if defined(__SANITIZE_ADDRESS__)
+constexpr bool kSanitized = true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+constexpr bool kSanitized = true;
+#else
+constexpr bool kSanitized = false;
+#endif
+#else
+constexpr bool kSanitized = false;
+#endif
+
 inline const RobotModel& centauro() {
   static const RobotModel m(robotSource("centauro"));
   return m;
