@@ -51,6 +51,19 @@ if(NOT NSPG_ROBOT_DATA_DIR)
 endif()
 message(STATUS "nspg: example-robot-data package directory: ${NSPG_ROBOT_DATA_DIR}")
 
+# CoACD (convex decomposition of concave collision meshes): the C library of the pinned PyPI
+# wheel `coacd` beside the cmeel prefix, loaded at run time (dlopen; the wheel has no header).
+find_file(NSPG_COACD_LIBRARY lib_coacd.so PATHS ${CMAKE_PREFIX_PATH} PATH_SUFFIXES ../coacd
+  NO_DEFAULT_PATH)
+if(NOT NSPG_COACD_LIBRARY)
+  message(FATAL_ERROR "nspg: coacd's lib_coacd.so not found beside CMAKE_PREFIX_PATH (pip coacd)")
+endif()
+get_filename_component(NSPG_COACD_DIR "${NSPG_COACD_LIBRARY}" DIRECTORY)
+file(GLOB NSPG_COACD_DIST_INFO "${NSPG_COACD_DIR}/../coacd-*.dist-info")
+string(REGEX MATCH "coacd-([0-9.]+)\\.dist-info" _ "${NSPG_COACD_DIST_INFO}")
+set(NSPG_COACD_VERSION "${CMAKE_MATCH_1}")
+message(STATUS "nspg: CoACD ${NSPG_COACD_VERSION}: ${NSPG_COACD_LIBRARY}")
+
 set(NSPG_WARNINGS -Wall -Wextra)
 if(NSPG_SANITIZE)
   set(NSPG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
@@ -75,10 +88,12 @@ target_include_directories(nspg
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
   nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp nlohmann_json::nlohmann_json
-  meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB)
+  meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB ${CMAKE_DL_LIBS})
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}"
-                                        NSPG_VERSION="${PROJECT_VERSION}")
+                                        NSPG_VERSION="${PROJECT_VERSION}"
+                                        NSPG_COACD_LIBRARY="${NSPG_COACD_LIBRARY}"
+                                        NSPG_COACD_VERSION="${NSPG_COACD_VERSION}")
 # Installed binaries find the wheels' libraries in the venv they were built against.
 get_filename_component(NSPG_WHEEL_LIBDIR "${pinocchio_DIR}/../.." ABSOLUTE)
 set_target_properties(nspg PROPERTIES INSTALL_RPATH "$ORIGIN;${NSPG_WHEEL_LIBDIR}")

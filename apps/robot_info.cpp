@@ -19,7 +19,12 @@ struct RobotInfoOptions {
   std::vector<std::string> package_dirs;
   bool json = false;
   bool no_cache = false;
+  std::vector<std::string> collision;  ///< LINK=hull|decomposition|mesh
 };
+
+nlohmann::ordered_json volumeJson(double v) {
+  return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
+}
 
 nlohmann::ordered_json infoJson(const RobotModel& m) {
   nlohmann::ordered_json j;
@@ -56,6 +61,24 @@ nlohmann::ordered_json infoJson(const RobotModel& m) {
     disabled.push_back({{"links", {d.links.first, d.links.second}}, {"reason", d.reason}});
   j["disabled_pairs"] = disabled;
   j["disabled_pairs_source"] = m.disabledPairsSource();
+  auto geometry = nlohmann::ordered_json::array();
+  for (const auto& g : m.collisionGeometry())
+    geometry.push_back({{"link", g.link},
+                        {"mesh", g.mesh},
+                        {"kind", toString(g.kind)},
+                        {"parts", g.parts},
+                        {"reason", g.reason},
+                        {"mesh_volume", volumeJson(g.mesh_volume)},
+                        {"hull_volume", volumeJson(g.hull_volume)}});
+  j["collision_geometry"] = geometry;
+  auto collisions = nlohmann::ordered_json::array();
+  for (const auto& c : m.referencePostureCollisions())
+    collisions.push_back({{"posture", c.posture},
+                          {"links", {c.links.first, c.links.second}},
+                          {"meshes_collide", c.meshes_collide},
+                          {"checked", c.checked},
+                          {"resolution", c.resolution}});
+  j["reference_posture_collisions"] = collisions;
   j["warnings"] = m.warnings();
   return j;
 }
@@ -91,7 +114,7 @@ void printText(const RobotModel& m) {
     ++n_reason;
   }
   std::cout << "collision    " << m.collisionLinks().size() << " links with geometry, "
-            << m.numCollisionGeometries() << " convex shapes\n"
+            << m.numCollisionGeometries() << " shapes\n"
             << "  pairs checked   " << m.collisionPairs().size() << "\n"
             << "  pairs disabled  " << n_reason << " (";
   bool first = true;
@@ -100,6 +123,26 @@ void printText(const RobotModel& m) {
     first = false;
   }
   std::cout << "; source: " << m.disabledPairsSource() << ")\n";
+  std::map<std::string, int> kinds;
+  for (const auto& g : m.collisionGeometry()) ++kinds[toString(g.kind)];
+  std::cout << "geometry    ";
+  for (const auto& [k, n] : kinds) std::cout << " " << k << " " << n;
+  std::cout << " (collision elements)\n";
+  for (const auto& g : m.collisionGeometry()) {
+    if (g.kind == CollisionGeometryKind::Primitive) continue;
+    std::cout << "  " << std::left << std::setw(24) << g.link << " " << toString(g.kind);
+    if (g.kind == CollisionGeometryKind::Decomposition) std::cout << " (" << g.parts << " parts)";
+    std::cout << ": " << g.reason << "\n";
+  }
+  if (!m.referencePostureCollisions().empty()) {
+    std::cout << "reference postures in collision (adjacent pairs left out)\n";
+    for (const auto& c : m.referencePostureCollisions())
+      std::cout << "  " << c.posture << ": " << c.links.first << " / " << c.links.second
+                << (c.meshes_collide ? " (meshes too)" : " (not the meshes)") << ": "
+                << c.resolution << "\n";
+  }
+  std::cout << "warnings     " << m.warnings().size() << (m.warnings().empty() ? "" : " (on stderr)")
+            << "\n";
 }
 
 }  // namespace
@@ -114,7 +157,10 @@ void addRobotCommand(CLI::App& app) {
   info->add_option("--srdf", opts->srdf, "SRDF file");
   info->add_option("--package-dir", opts->package_dirs, "directory resolving package:// URIs");
   info->add_flag("--json", opts->json, "print one JSON object");
-  info->add_flag("--no-cache", opts->no_cache, "recompute the self-collision matrix");
+  info->add_flag("--no-cache", opts->no_cache,
+                 "recompute the self-collision matrix, hulls and decompositions");
+  info->add_option("--collision", opts->collision,
+                   "LINK=hull|decomposition|mesh: a link's collision geometry (repeatable)");
   info->callback([opts]() {
     RobotSource src;
     if (!opts->urdf.empty()) {
@@ -128,6 +174,16 @@ void addRobotCommand(CLI::App& app) {
       for (const auto& d : opts->package_dirs) src.package_dirs.push_back(d);
     } else {
       throw CLI::ValidationError("robot info", "give a robot NAME or --urdf");
+    }
+    for (const auto& c : opts->collision) {
+      const auto eq = c.find('=');
+      if (eq == std::string::npos || eq == 0)
+        throw CLI::ValidationError("--collision", "expected LINK=hull|decomposition|mesh, got '" + c + "'");
+      try {
+        src.collision[c.substr(0, eq)] = collisionGeometryKindFromString(c.substr(eq + 1));
+      } catch (const std::exception& e) {
+        throw CLI::ValidationError("--collision", e.what());
+      }
     }
     RobotModelOptions mo;
     mo.self_collision.use_cache = !opts->no_cache;

@@ -165,9 +165,16 @@ TEST(SelfCollisionMatrix, SrdfPairsOfTheWalker) {
                     {"nolink", "no collision geometry"});
 }
 
-TEST(SelfCollision, MeshesBecomeConvexHulls) {
+TEST(SelfCollision, MeshesBecomeConvexHullsOrDecompositions) {
   const auto& m = test::centauro();
-  EXPECT_EQ(m.numCollisionGeometries(), static_cast<int>(m.collisionLinks().size()));
+  // One shape per collision element, or one per part of a decomposition.
+  int shapes = 0;
+  for (const auto& g : m.collisionGeometry()) {
+    EXPECT_NE(g.kind, CollisionGeometryKind::Mesh) << g.link;
+    shapes += g.parts;
+  }
+  EXPECT_EQ(m.numCollisionGeometries(), shapes);
+  EXPECT_EQ(m.collisionGeometry().size(), m.collisionLinks().size());
   // Same verdicts at the same configuration twice (no state leaks between queries).
   RobotData d(m);
   std::mt19937 rng(3);

@@ -1,16 +1,27 @@
 #pragma once
 /// \file robot_model.hpp
 /// A floating-base robot loaded from URDF + SRDF: kinematic tree (Pinocchio), collision
-/// geometry as convex hulls (Coal), kinematic chains, reference postures, joint limits and
+/// geometry (Coal: convex hulls, convex decompositions where a hull is not faithful), kinematic chains, reference postures, joint limits and
 /// the self-collision pairs. The model is constant once loaded; scratch space lives in
 /// RobotData (kinematics.hpp), as Pinocchio keeps Model and Data apart.
 
 #include <Eigen/Core>
+#include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace nspg {
+
+/// How a collision element (a URDF `<collision>`) is represented in the checks: a primitive
+/// shape as it is; a mesh by its exact convex hull, by a convex decomposition (several hulls,
+/// CoACD), or as the triangle mesh itself (Coal's BVH, slower).
+enum class CollisionGeometryKind { Primitive, Hull, Decomposition, Mesh };
+
+const char* toString(CollisionGeometryKind kind);
+/// "hull", "decomposition" or "mesh" (what an override may say); throws nspg::Error otherwise.
+CollisionGeometryKind collisionGeometryKindFromString(const std::string& s);
 
 /// Where a robot comes from. `urdf` is required; `srdf` is optional (no chains, postures or
 /// disabled pairs then). `package_dirs` resolve `package://NAME/...` as DIR/NAME/....
@@ -23,6 +34,9 @@ struct RobotSource {
   /// warning instead (example-robot-data shares SRDFs between model variants, e.g. Solo 8
   /// and Solo 12, so its robots load leniently).
   bool lenient_srdf = false;
+  /// Per link, the representation of its collision meshes, overriding the automatic rule
+  /// (docs/robots.md): Hull, Decomposition or Mesh. A link unknown to the URDF is an error.
+  std::map<std::string, CollisionGeometryKind> collision;
 };
 
 /// How the self-collision matrix is computed when the SRDF disables no pair (MoveIt's
@@ -38,9 +52,24 @@ struct SelfCollisionMatrixOptions {
 struct RobotModelOptions {
   SelfCollisionMatrixOptions self_collision;
   double convex_hull_tolerance = 0.0;  ///< reserved; hulls are exact (qhull "Qt")
+  /// The automatic rule's threshold: a closed mesh whose convex hull has more than this
+  /// times its volume is decomposed (docs/robots.md).
+  double max_hull_volume_ratio = 2.0;
 };
 
 enum class RootJoint { FreeFlyer, Urdf };
+
+/// What loading chose for one collision element of a link, and why.
+struct CollisionGeometryInfo {
+  std::string link;
+  std::string mesh;  ///< the mesh file; empty for a primitive shape
+  CollisionGeometryKind kind = CollisionGeometryKind::Primitive;
+  int parts = 1;       ///< convex shapes in the checks (a decomposition's parts; 1 otherwise)
+  std::string reason;  ///< why this representation (the rule that chose it, or the override)
+  /// Volumes (m³) of the mesh (NaN when it is not closed) and of its convex hull (NaN: none).
+  double mesh_volume = std::numeric_limits<double>::quiet_NaN();
+  double hull_volume = std::numeric_limits<double>::quiet_NaN();
+};
 
 /// A kinematic chain (SRDF `<chain base_link tip_link>`, or one branch of the tree).
 struct Chain {
@@ -66,11 +95,21 @@ struct LinkPair {
 };
 
 /// A pair excluded from self-collision checking and why: "adjacent" (joined by one joint or
-/// rigidly attached), "srdf: <reason>" (the SRDF's disable_collisions), "default" (in
-/// collision at the reference posture), "always" (in collision in nearly all samples).
+/// rigidly attached), "srdf: <reason>" (the SRDF's disable_collisions), "default" (meshes in
+/// collision at the reference posture), "always" (meshes in collision in nearly all samples).
+/// The "default" and "always" rules are decided on the URDF's meshes, never on hulls.
 struct DisabledPair {
   LinkPair links;
   std::string reason;
+};
+
+/// Two links in collision at a reference posture, in the geometry the checks use.
+struct PostureCollision {
+  std::string posture;
+  LinkPair links;
+  bool meshes_collide = false;  ///< the meshes (primitives as they are) collide too
+  bool checked = false;         ///< the pair is checked: the checks find the posture colliding
+  std::string resolution;       ///< how it is resolved, or what to write to resolve it
 };
 
 class RobotModel {
@@ -145,7 +184,16 @@ class RobotModel {
   /// Where the disabled pairs came from: "srdf", "computed", or "cache" (computed earlier).
   const std::string& disabledPairsSource() const;
 
-  /// What loading skipped or adapted (lenient SRDF names, unbounded revolute joints).
+  /// Per collision element (URDF `<collision>`, in URDF order): the representation chosen
+  /// and why (docs/robots.md, "Collision geometry").
+  const std::vector<CollisionGeometryInfo>& collisionGeometry() const;
+  /// Link pairs in collision at the reference postures (adjacent pairs left out), in the
+  /// geometry the checks use, each with its resolution.
+  const std::vector<PostureCollision>& referencePostureCollisions() const;
+
+  /// What loading skipped, adapted or suspects, each naming the link, posture or file: lenient
+  /// SRDF names, unbounded revolute joints, links without collision geometry, flat meshes,
+  /// meshes that could not be decomposed, reference postures in self-collision.
   const std::vector<std::string>& warnings() const;
 
   struct Impl;

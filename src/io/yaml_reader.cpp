@@ -207,14 +207,34 @@ RobotSource readRobot(const Field& f) {
       f.fail(e.what());
     }
   }
-  f.requireMap({"name", "urdf", "srdf", "package_dirs"});
+  f.requireMap({"name", "urdf", "srdf", "package_dirs", "collision"});
   RobotSource s;
-  s.urdf = pathFrom(dir, f.child("urdf").string());
-  if (f.has("srdf")) s.srdf = pathFrom(dir, f.child("srdf").string());
-  if (f.has("package_dirs"))
-    for (const auto& d : f.child("package_dirs").strings())
-      s.package_dirs.push_back(pathFrom(dir, d));
-  if (f.has("name")) s.name = f.child("name").string();
+  if (!f.has("urdf") && f.has("name")) {  // {name: NAME, collision: ...}: a robot by name
+    try {
+      s = robotSource(f.child("name").string());
+    } catch (const Error& e) {
+      f.child("name").fail(e.what());
+    }
+  } else {
+    s.urdf = pathFrom(dir, f.child("urdf").string());
+    if (f.has("srdf")) s.srdf = pathFrom(dir, f.child("srdf").string());
+    if (f.has("package_dirs"))
+      for (const auto& d : f.child("package_dirs").strings())
+        s.package_dirs.push_back(pathFrom(dir, d));
+    if (f.has("name")) s.name = f.child("name").string();
+  }
+  if (f.has("collision")) {  // {LINK: hull | decomposition | mesh}, per link
+    const Field c = f.child("collision");
+    if (!c.node.IsMap()) c.fail("expected a mapping {LINK: hull | decomposition | mesh}");
+    for (const auto& kv : c.node) {
+      const Field k = c.child(kv.first.as<std::string>());
+      try {
+        s.collision[kv.first.as<std::string>()] = collisionGeometryKindFromString(k.string());
+      } catch (const Error& e) {
+        k.fail(e.what());
+      }
+    }
+  }
   return s;
 }
 

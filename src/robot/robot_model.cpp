@@ -1,9 +1,5 @@
 #include "nspg/robot_model.hpp"
 
-#include <coal/BVH/BVH_model.h>
-#include <coal/shape/geometric_shapes.h>
-#include <coal/config.hh>
-
 #include <urdf_model/model.h>
 #include <algorithm>
 #include <cmath>
@@ -18,12 +14,12 @@
 #include <sstream>
 
 #include "nspg/error.hpp"
+#include "robot/collision_geometry.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "robot/self_collision_matrix.hpp"
 #include "robot/srdf.hpp"
 #include "robot/urdf_resources.hpp"
 #include "util/file_cache.hpp"
-#include "util/hash.hpp"
 
 namespace fs = std::filesystem;
 
@@ -73,157 +69,6 @@ bool urdfHasFloatingRoot(const urdf::ModelInterface& urdf) {
   if (!root) return false;
   if (root->child_joints.size() != 1) return false;
   return root->child_joints[0]->type == urdf::Joint::FLOATING;
-}
-
-/// Coal's convex hull with its protected members reachable, to rebuild one from the cache.
-struct HullAccess : coal::ConvexBase {
-  using coal::ConvexBase::nneighbors_;
-};
-
-constexpr const char* kHullOptions[] = {"Qt", "Qx"};
-
-/// The cache entry of the hull of these vertices: a hash of the vertices as Coal loaded them
-/// from the mesh file (scale applied), the qhull options and Coal's version.
-std::string hullEntryName(const coal::BVHModelBase& bvh) {
-  Fnv1a h;
-  h.add("nspg-convex-hull 1 coal " COAL_VERSION);
-  for (const char* o : kHullOptions) h.add(std::string(" ") + o);
-  const unsigned n = bvh.num_vertices;
-  h.add(&n, sizeof n);
-  h.add(bvh.vertices->data(), n * sizeof(coal::Vec3s));
-  return "hull-" + h.hex() + ".bin";
-}
-
-/// Everything the hull holds, doubles as their raw bytes (reads back bit for bit).
-std::string encodeHull(const coal::ConvexBase& hull) {
-  PayloadWriter w;
-  w.put(hull.num_points);
-  w.putArray(hull.points->data()->data(), 3 * std::size_t{hull.num_points});
-  w.put(hull.num_normals_and_offsets);
-  if (hull.num_normals_and_offsets > 0) {
-    w.putArray(hull.normals->data()->data(), 3 * std::size_t{hull.num_normals_and_offsets});
-    w.putArray(hull.offsets->data(), hull.num_normals_and_offsets);
-  }
-  const std::uint8_t has_neighbors = hull.neighbors != nullptr;
-  w.put(has_neighbors);
-  for (unsigned i = 0; has_neighbors && i < hull.num_points; ++i) {
-    const auto& nb = (*hull.neighbors)[i];
-    w.put(nb.count());
-    for (int k = 0; k < nb.count(); ++k) w.put(nb[k]);
-  }
-  w.putArray(hull.center.data(), 3);
-  w.put(hull.getSweptSphereRadius());
-  const auto warm = static_cast<std::uint32_t>(hull.support_warm_starts.points.size());
-  w.put(warm);
-  for (const auto& p : hull.support_warm_starts.points) w.putArray(p.data(), 3);
-  w.putArray(hull.support_warm_starts.indices.data(), warm);
-  return w.bytes();
-}
-
-/// The hull encodeHull wrote, or null when the bytes are not a consistent hull.
-std::shared_ptr<coal::ConvexBase> decodeHull(const std::string& bytes) {
-  PayloadReader in(bytes);
-  HullAccess h;
-  unsigned n = 0, nn = 0;
-  // 24 bytes per point: a count larger than the payload is corrupt, not an allocation.
-  if (!in.get(n) || n < 4 || n > in.remaining() / 24) return nullptr;
-  h.num_points = n;
-  h.points = std::make_shared<std::vector<coal::Vec3s>>(n);
-  in.getArray(h.points->data()->data(), 3 * std::size_t{n});
-  if (!in.get(nn) || nn > in.remaining() / 32) return nullptr;
-  h.num_normals_and_offsets = nn;
-  if (nn > 0) {
-    h.normals = std::make_shared<std::vector<coal::Vec3s>>(nn);
-    h.offsets = std::make_shared<std::vector<double>>(nn);
-    in.getArray(h.normals->data()->data(), 3 * std::size_t{nn});
-    in.getArray(h.offsets->data(), nn);
-  }
-  std::uint8_t has_neighbors = 0;
-  in.get(has_neighbors);
-  if (has_neighbors) {
-    std::vector<unsigned char> counts(n);
-    std::vector<unsigned> flat;
-    for (unsigned i = 0; i < n; ++i) {
-      in.get(counts[i]);
-      for (int k = 0; k < counts[i]; ++k) {
-        unsigned j = n;
-        if (!in.get(j) || j >= n) return nullptr;
-        flat.push_back(j);
-      }
-    }
-    h.nneighbors_ = std::make_shared<std::vector<unsigned>>(std::move(flat));
-    h.neighbors = std::make_shared<std::vector<coal::ConvexBase::Neighbors>>(n);
-    unsigned* next = h.nneighbors_->data();
-    for (unsigned i = 0; i < n; ++i) {
-      (*h.neighbors)[i].count_ = counts[i];
-      (*h.neighbors)[i].n_ = next;
-      next += counts[i];
-    }
-  }
-  double radius = 0;
-  std::uint32_t warm = 0;
-  in.getArray(h.center.data(), 3);
-  in.get(radius);
-  if (!in.get(warm) || warm > in.remaining() / 28) return nullptr;
-  h.setSweptSphereRadius(radius);
-  h.support_warm_starts.points.resize(warm);
-  h.support_warm_starts.indices.resize(warm);
-  for (auto& p : h.support_warm_starts.points) in.getArray(p.data(), 3);
-  in.getArray(h.support_warm_starts.indices.data(), warm);
-  if (!in.done()) return nullptr;
-  for (const int i : h.support_warm_starts.indices)
-    if (i < 0 || static_cast<unsigned>(i) >= n) return nullptr;
-  // A plain ConvexBase, as Coal's convexHull() returns (its copy constructor keeps all).
-  return std::shared_ptr<coal::ConvexBase>(h.clone());
-}
-
-/// The exact hull of a collision mesh, from qhull.
-std::shared_ptr<coal::ConvexBase> computeHull(const RobotModel::Impl& r,
-                                              const pinocchio::GeometryObject& go,
-                                              coal::BVHModelBase& bvh) {
-  // Exact hulls: qhull "Qt" (triangulated); a hull with a vertex of more than the 255
-  // neighbours Coal can store is retried with "Qx" (exact pre-merges, merged facets).
-  // Merged approximations ("C-0.001") were measured 4 mm inside the exact hull and broke
-  // Coal's support hill-climbing: speed comes from the checker's broad phase instead.
-  std::string failure;
-  for (const char* options : kHullOptions) {
-    try {
-      bvh.buildConvexHull(false, options);
-      failure.clear();
-      break;
-    } catch (const std::exception& e) {
-      failure = e.what();
-      const auto at = failure.find("message: ");
-      if (at != std::string::npos) failure = failure.substr(at + 9);
-    }
-  }
-  if (!failure.empty())
-    throw Error(r.urdf + ": convex hull of collision mesh '" + go.meshPath + "' of link '" +
-                r.model.frames[go.parentFrame].name + "' failed: " + failure);
-  if (!bvh.convex)
-    throw Error(r.urdf + ": convex hull of collision mesh '" + go.meshPath + "' failed");
-  return bvh.convex;
-}
-
-/// Replaces every collision mesh by its convex hull, read from the cache when it holds the
-/// hull of the same vertices (an entry that doesn't decode is computed again and rewritten).
-void replaceMeshesByConvexHulls(RobotModel::Impl& r, const FileCache& cache) {
-  for (auto& go : r.geom.geometryObjects) {
-    auto* bvh = dynamic_cast<coal::BVHModelBase*>(go.geometry.get());
-    if (!bvh) continue;  // primitive shapes are convex already
-    if (bvh->num_vertices < 4 || !bvh->vertices)
-      throw Error(r.urdf + ": collision mesh '" + go.meshPath + "' of link '" +
-                  r.model.frames[go.parentFrame].name + "' has fewer than 4 vertices");
-    const std::string entry = cache.enabled() ? hullEntryName(*bvh) : std::string();
-    std::shared_ptr<coal::ConvexBase> hull;
-    if (const auto bytes = cache.enabled() ? cache.read(entry) : std::nullopt)
-      hull = decodeHull(*bytes);
-    if (!hull) {
-      hull = computeHull(r, go, *bvh);
-      if (cache.enabled()) cache.write(entry, encodeHull(*hull));
-    }
-    go.geometry = hull;
-  }
 }
 
 void readJoints(RobotModel::Impl& r) {
@@ -405,21 +250,13 @@ void readPostures(RobotModel::Impl& r, const SrdfDocument& srdf) {
   }
 }
 
-void readCollisionLinks(RobotModel::Impl& r) {
-  std::map<std::string, int> index;
-  for (const auto& go : r.geom.geometryObjects) {
-    const std::string& link = r.model.frames[go.parentFrame].name;
-    auto it = index.find(link);
-    if (it == index.end()) {
-      it = index.emplace(link, static_cast<int>(r.collision_links.size())).first;
-      r.collision_links.push_back(link);
-      r.link_joint.push_back(static_cast<int>(go.parentJoint));
-    }
-    r.geom_link.push_back(it->second);
-    go.geometry->computeLocalAABB();
-    r.geom_center.push_back(go.geometry->aabb_center);
-    r.geom_radius.push_back(go.geometry->aabb_radius);
-  }
+/// Links with mass but no collision geometry: the checks can't see them.
+void warnLinksWithoutGeometry(RobotModel::Impl& r) {
+  std::set<std::string> with(r.collision_links.begin(), r.collision_links.end());
+  for (const auto& f : r.model.frames)
+    if (f.type == pinocchio::BODY && !with.count(f.name) && f.inertia.mass() > 0)
+      r.warnings.push_back(r.urdf + ": link '" + f.name + "' (" + std::to_string(f.inertia.mass()) +
+                           " kg) has no collision geometry: the checks don't see it");
 }
 
 }  // namespace
@@ -463,16 +300,18 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
   } catch (const std::exception& e) {
     throw Error(r.urdf + ": loading the collision geometry failed: " + e.what());
   }
-  replaceMeshesByConvexHulls(
-      r, FileCache(options.self_collision.use_cache ? selfCollisionCacheDir(options.self_collision)
-                                                    : std::string()));
+  const FileCache cache(options.self_collision.use_cache
+                            ? selfCollisionCacheDir(options.self_collision)
+                            : std::string());
+  auto elements =
+      chooseCollisionGeometry(r, source.collision, options.max_hull_volume_ratio, cache);
 
   r.mass = pinocchio::computeTotalMass(r.model);
   readJoints(r);
   for (const auto& j : r.unbounded_revolute)
     r.warnings.push_back(r.urdf + ": revolute joint '" + j +
                          "' has no position limits (lower = upper): treated as unbounded");
-  readCollisionLinks(r);
+  warnLinksWithoutGeometry(r);
 
   SrdfDocument srdf;
   if (!r.srdf.empty()) {
@@ -495,6 +334,8 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
   if (!r.srdf.empty()) model_files.push_back(r.srdf);
   for (const auto& mesh : meshes) model_files.push_back(mesh.path);
   buildSelfCollisionPairs(r, srdf, model_files, options.self_collision);
+  applyReferencePostureRule(r, elements, cache);
+  buildGeometryPairs(r);
 }
 
 RobotModel::~RobotModel() = default;
@@ -607,5 +448,28 @@ const std::vector<LinkPair>& RobotModel::collisionPairs() const { return impl_->
 const std::vector<DisabledPair>& RobotModel::disabledPairs() const { return impl_->disabled; }
 const std::string& RobotModel::disabledPairsSource() const { return impl_->disabled_source; }
 const std::vector<std::string>& RobotModel::warnings() const { return impl_->warnings; }
+const std::vector<CollisionGeometryInfo>& RobotModel::collisionGeometry() const {
+  return impl_->geometry_info;
+}
+const std::vector<PostureCollision>& RobotModel::referencePostureCollisions() const {
+  return impl_->posture_collisions;
+}
+
+bool adjacentLinks(const RobotModel::Impl& r, int la, int lb) {
+  const int ja = r.link_joint[static_cast<std::size_t>(la)];
+  const int jb = r.link_joint[static_cast<std::size_t>(lb)];
+  return ja == jb || static_cast<int>(r.model.parents[static_cast<std::size_t>(ja)]) == jb ||
+         static_cast<int>(r.model.parents[static_cast<std::size_t>(jb)]) == ja;
+}
+
+RobotModel::Impl meshView(const RobotModel::Impl& r) {
+  RobotModel::Impl v = r;
+  v.geom = r.mesh_geom;
+  v.geom_source.resize(v.geom.geometryObjects.size());
+  for (std::size_t g = 0; g < v.geom_source.size(); ++g) v.geom_source[g] = static_cast<int>(g);
+  computeGeometryBounds(v);
+  v.geom_pairs.clear();
+  return v;
+}
 
 }  // namespace nspg

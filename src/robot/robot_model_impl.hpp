@@ -27,7 +27,15 @@ struct RobotModel::Impl {
   std::string root_link;
 
   pinocchio::Model model;
-  pinocchio::GeometryModel geom;  ///< convex hulls (and primitive shapes) of the links
+  pinocchio::GeometryModel geom;  ///< the checks' geometry: hulls, decomposition parts, meshes
+  /// The links' collision elements as the URDF gives them (meshes as triangle meshes,
+  /// primitives as they are): the truth the self-collision matrix and the geometry rule are
+  /// decided on. One object per URDF <collision>; geom_source maps geom onto it.
+  pinocchio::GeometryModel mesh_geom;
+  std::vector<int> mesh_geom_link;  ///< mesh_geom index -> index in collision_links
+  std::vector<int> geom_source;     ///< geom index -> mesh_geom index
+  std::vector<CollisionGeometryInfo> geometry_info;  ///< per mesh_geom object
+  std::vector<PostureCollision> posture_collisions;
 
   double mass = 0;
   std::vector<std::string> joint_names;
@@ -63,6 +71,14 @@ struct RobotData::Impl {
 
 /// q uniform within the position limits from nq uniform [0,1) numbers u (unbounded joints
 /// in [-π, π], the free-flyer at the origin with identity orientation).
+/// The same robot with its geometry replaced by the URDF's own collision elements
+/// (mesh_geom), for the self-collision matrix.
+RobotModel::Impl meshView(const RobotModel::Impl& robot);
+
+/// Are links la and lb (indices in collision_links) adjacent: rigidly attached or joined by
+/// one joint?
+bool adjacentLinks(const RobotModel::Impl& robot, int la, int lb);
+
 void randomConfigurationFromUniform(const RobotModel::Impl& robot, const double* u,
                                     Eigen::VectorXd& q);
 

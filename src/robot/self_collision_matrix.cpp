@@ -17,13 +17,8 @@
 namespace nspg {
 namespace {
 
-constexpr const char* kCacheHeader = "nspg-self-collision-matrix 2 (exact hulls)";
-
-bool adjacent(const RobotModel::Impl& r, int la, int lb) {
-  const int ja = r.link_joint[la], jb = r.link_joint[lb];
-  return ja == jb || static_cast<int>(r.model.parents[ja]) == jb ||
-         static_cast<int>(r.model.parents[jb]) == ja;
-}
+// Version 3: the rules are decided on the URDF's meshes (version 2: on their hulls).
+constexpr const char* kCacheHeader = "nspg-self-collision-matrix 3 (meshes)";
 
 std::string cacheKey(const std::vector<std::string>& files, const SelfCollisionMatrixOptions& o) {
   Fnv1a h;
@@ -83,9 +78,12 @@ std::vector<GeometryPair> geometryPairs(const RobotGeometry& geometry,
 
 /// MoveIt's "default" rule (in collision at the reference posture) and "always" rule (in
 /// collision in at least `always_fraction` of random configurations), tested as the
-/// collision checker tests self pairs.
-PairReasons computeDisabled(const RobotModel::Impl& r, const std::vector<std::pair<int, int>>& cand,
+/// collision checker tests self pairs, on the URDF's meshes (`mesh_view`): a pair whose hulls
+/// overlap where its meshes don't stays checked.
+PairReasons computeDisabled(const RobotModel::Impl& mesh_view,
+                            const std::vector<std::pair<int, int>>& cand,
                             const Eigen::VectorXd& reference, const SelfCollisionMatrixOptions& o) {
+  const RobotModel::Impl& r = mesh_view;
   RobotData::Impl data(r);
   RobotGeometry geometry(r);
   NarrowPhase narrow;
@@ -138,7 +136,7 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
   std::vector<std::pair<int, int>> candidates;
   for (int a = 0; a < nl; ++a)
     for (int b = a + 1; b < nl; ++b) {
-      if (adjacent(r, a, b))
+      if (adjacentLinks(r, a, b))
         disabled[{a, b}] = "adjacent";
       else
         candidates.emplace_back(a, b);
@@ -164,7 +162,7 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
     } else {
       const Eigen::VectorXd reference =
           r.postures.empty() ? Eigen::VectorXd(pinocchio::neutral(r.model)) : r.postures.front().q;
-      computed = computeDisabled(r, candidates, reference, o);
+      computed = computeDisabled(meshView(r), candidates, reference, o);
       r.disabled_source = "computed";
       cache.write(entry, formatCache(r, computed));
     }
@@ -173,14 +171,20 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
 
   for (const auto& [p, reason] : disabled)
     r.disabled.push_back({{r.collision_links[p.first], r.collision_links[p.second]}, reason});
-  for (const auto& p : candidates) {
-    if (disabled.count(p)) continue;
-    const int pair_index = static_cast<int>(r.pairs.size());
-    r.pairs.push_back({r.collision_links[p.first], r.collision_links[p.second]});
+  for (const auto& p : candidates)
+    if (!disabled.count(p)) r.pairs.push_back({r.collision_links[p.first], r.collision_links[p.second]});
+}
+
+void buildGeometryPairs(RobotModel::Impl& r) {
+  std::map<std::string, int> index;
+  for (std::size_t i = 0; i < r.collision_links.size(); ++i) index[r.collision_links[i]] = static_cast<int>(i);
+  r.geom_pairs.clear();
+  for (std::size_t k = 0; k < r.pairs.size(); ++k) {
+    const int la = index[r.pairs[k].first], lb = index[r.pairs[k].second];
     for (std::size_t ga = 0; ga < r.geom_link.size(); ++ga)
       for (std::size_t gb = 0; gb < r.geom_link.size(); ++gb)
-        if (r.geom_link[ga] == p.first && r.geom_link[gb] == p.second)
-          r.geom_pairs.push_back({static_cast<int>(ga), static_cast<int>(gb), pair_index});
+        if (r.geom_link[ga] == la && r.geom_link[gb] == lb)
+          r.geom_pairs.push_back({static_cast<int>(ga), static_cast<int>(gb), static_cast<int>(k)});
   }
 }
 

@@ -15,6 +15,9 @@ void buildSelfCollisionPairs(RobotModel::Impl& robot, const SrdfDocument& srdf,
                              const std::vector<std::string>& model_files,
                              const SelfCollisionMatrixOptions& options);
 
+/// The geometry pairs of robot.pairs on robot.geom (after the geometry is final).
+void buildGeometryPairs(RobotModel::Impl& robot);
+
 /// The cache directory in use for `options` (may not exist yet).
 std::string selfCollisionCacheDir(const SelfCollisionMatrixOptions& options);
 
