@@ -572,7 +572,21 @@ void applyReferencePostureRule(RobotModel::Impl& r, std::vector<CollisionElement
                     r.mesh_geom.geometryObjects[static_cast<std::size_t>(j)],
                     tf_mesh[static_cast<std::size_t>(j)]))
           continue;
-        for (const auto& [k, other] : {std::pair{i, pair.second}, std::pair{j, pair.first}}) {
+        // Blame the hull that reaches into the other link's mesh; both when only the two
+        // hulls overlap.
+        const auto& gi = r.geom.geometryObjects[static_cast<std::size_t>(g)];
+        const auto& gj = r.geom.geometryObjects[static_cast<std::size_t>(h)];
+        const auto& mi = r.mesh_geom.geometryObjects[static_cast<std::size_t>(i)];
+        const auto& mj = r.mesh_geom.geometryObjects[static_cast<std::size_t>(j)];
+        const bool i_reaches = collide(gi, tf_geom[static_cast<std::size_t>(g)], mj,
+                                       tf_mesh[static_cast<std::size_t>(j)]);
+        const bool j_reaches = collide(mi, tf_mesh[static_cast<std::size_t>(i)], gj,
+                                       tf_geom[static_cast<std::size_t>(h)]);
+        const bool both = !i_reaches && !j_reaches;
+        const std::pair<int, std::string> blamed[] = {{i_reaches || both ? i : -1, pair.second},
+                                                      {j_reaches || both ? j : -1, pair.first}};
+        for (const auto& [k, other] : blamed) {
+          if (k < 0) continue;
           const auto& info = r.geometry_info[static_cast<std::size_t>(k)];
           if (info.kind != CollisionGeometryKind::Hull ||
               elements[static_cast<std::size_t>(k)].overridden)

@@ -250,12 +250,13 @@ void readPostures(RobotModel::Impl& r, const SrdfDocument& srdf) {
   }
 }
 
-/// Links with mass but no collision geometry: the checks can't see them.
-void warnLinksWithoutGeometry(RobotModel::Impl& r) {
-  std::set<std::string> with(r.collision_links.begin(), r.collision_links.end());
-  for (const auto& f : r.model.frames)
-    if (f.type == pinocchio::BODY && !with.count(f.name) && f.inertia.mass() > 0)
-      r.warnings.push_back(r.urdf + ": link '" + f.name + "' (" + std::to_string(f.inertia.mass()) +
+/// Links with mass but no collision geometry (in the URDF): the checks can't see them.
+void warnLinksWithoutGeometry(RobotModel::Impl& r, const urdf::ModelInterface& urdf) {
+  for (const auto& [name, link] : urdf.links_)
+    if (link && link->collision_array.empty() && !link->collision && link->inertial &&
+        link->inertial->mass > 0)
+      r.warnings.push_back(r.urdf + ": link '" + name + "' (" +
+                           std::to_string(link->inertial->mass) +
                            " kg) has no collision geometry: the checks don't see it");
 }
 
@@ -311,7 +312,7 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
   for (const auto& j : r.unbounded_revolute)
     r.warnings.push_back(r.urdf + ": revolute joint '" + j +
                          "' has no position limits (lower = upper): treated as unbounded");
-  warnLinksWithoutGeometry(r);
+  warnLinksWithoutGeometry(r, *urdf);
 
   SrdfDocument srdf;
   if (!r.srdf.empty()) {
