@@ -141,8 +141,8 @@ void printText(const RobotModel& m) {
                 << (c.meshes_collide ? " (meshes too)" : " (not the meshes)") << ": "
                 << c.resolution << "\n";
   }
-  std::cout << "warnings     " << m.warnings().size() << (m.warnings().empty() ? "" : " (on stderr)")
-            << "\n";
+  std::cout << "warnings     " << m.warnings().size()
+            << (m.warnings().empty() ? "" : " (on stderr)") << "\n";
 }
 
 }  // namespace
@@ -178,7 +178,8 @@ void addRobotCommand(CLI::App& app) {
     for (const auto& c : opts->collision) {
       const auto eq = c.find('=');
       if (eq == std::string::npos || eq == 0)
-        throw CLI::ValidationError("--collision", "expected LINK=hull|decomposition|mesh, got '" + c + "'");
+        throw CLI::ValidationError("--collision",
+                                   "expected LINK=hull|decomposition|mesh, got '" + c + "'");
       try {
         src.collision[c.substr(0, eq)] = collisionGeometryKindFromString(c.substr(eq + 1));
       } catch (const std::exception& e) {

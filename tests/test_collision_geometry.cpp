@@ -15,6 +15,7 @@
 
 #include <pinocchio/algorithm/geometry.hpp>
 
+#include "nspg/io/problem.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/self_collision.hpp"
 #include "robot/robot_model_impl.hpp"
@@ -60,7 +61,8 @@ struct TestRobot {
   explicit TestRobot(const std::vector<Box>& base_shape, bool with_srdf = true) {
     dir.write("mesh_files/base.obj", boxesObj(base_shape));
     dir.write("mesh_files/rod.obj", boxesObj({{{-0.02, -0.02, -0.05}, {0.02, 0.02, 0.05}}}));
-    dir.write("mesh_files/flat.obj", "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0.1 0.1 0\nf 1 2 3\nf 2 4 3\n");
+    dir.write("mesh_files/flat.obj",
+              "v 0 0 0\nv 0.1 0 0\nv 0 0.1 0\nv 0.1 0.1 0\nf 1 2 3\nf 2 4 3\n");
     std::string urdf = R"(<robot name="u">
   <link name="base"><inertial><mass value="1"/><inertia ixx="1" iyy="1" izz="1" ixy="0" ixz="0" iyz="0"/></inertial>
     <collision><geometry><mesh filename="meshes/base.obj"/></geometry></collision></link>
@@ -128,8 +130,8 @@ TEST(CollisionGeometry, RuleTakesTheHullOfAConvexMeshAndDecomposesAConcaveOne) {
   for (std::size_t g = 0; g < m.impl().geom.geometryObjects.size(); ++g)
     if (m.collisionLinks()[static_cast<std::size_t>(m.impl().geom_link[g])] == "base") {
       ++base_objects;
-      EXPECT_TRUE(dynamic_cast<const coal::ConvexBase*>(
-          m.impl().geom.geometryObjects[g].geometry.get()));
+      EXPECT_TRUE(
+          dynamic_cast<const coal::ConvexBase*>(m.impl().geom.geometryObjects[g].geometry.get()));
     }
   EXPECT_EQ(base_objects, base.parts);
   // The rod between the U's arms: free with the decomposition (its hull would swallow it).
@@ -232,6 +234,30 @@ TEST(CollisionGeometry, HyqStandsFreeOnceItsTrunkIsDecomposed) {
   EXPECT_TRUE(hasWarning(h, {"standing", "trunk", "upperleg", "collision: {"}));
 }
 
+TEST(CollisionGeometry, ProblemFilesTakeACollisionMapping) {
+  test::TempDir tmp;
+  const std::string stance =
+      "stance:\n  - frame: left_sole_link\n    type: point\n    position: [0, 0.1, 0]\n"
+      "    quaternion: [0, 0, 0, 1]\n    friction: 0.8\n";
+  const auto p = readProblemFile(
+      tmp.write("a.yaml",
+                "robot:\n  name: talos\n  collision: {torso_2_link: mesh, base_link: hull}\n"
+                "q: half_sitting\n" +
+                    stance));
+  EXPECT_EQ(p.robot.urdf, robotSource("talos").urdf);
+  ASSERT_EQ(p.robot.collision.size(), 2u);
+  EXPECT_EQ(p.robot.collision.at("torso_2_link"), CollisionGeometryKind::Mesh);
+  EXPECT_EQ(p.robot.collision.at("base_link"), CollisionGeometryKind::Hull);
+  test::expectError(
+      [&] {
+        readProblemFile(tmp.write("b.yaml",
+                                  "robot:\n  name: talos\n  collision: {torso_2_link: convex}\n"
+                                  "q: half_sitting\n" +
+                                      stance));
+      },
+      {"b.yaml:3", "collision", "convex", "hull, decomposition or mesh"});
+}
+
 /// No pair is disabled ("default" or "always") that the meshes show apart at the reference
 /// posture and colliding in some sampled posture.
 void expectNoWronglyDisabledPair(const RobotModel& m, int samples) {
@@ -291,6 +317,16 @@ TEST(SelfCollisionMatrixOnMeshes, NoPairDisabledThatTheMeshesShowApart) {
     EXPECT_NE(m.disabledPairsSource(), "srdf") << source.name;
     expectNoWronglyDisabledPair(m, 300);
   }
+  // iCub's pelvis and chest: their hulls overlap at half_sitting, their meshes don't (and
+  // collide in other postures): the pair stays checked, and half_sitting is free in the
+  // checks' geometry.
+  const RobotModel icub(robotSource("icub"));
+  const auto& pairs = icub.collisionPairs();
+  EXPECT_NE(std::find(pairs.begin(), pairs.end(), LinkPair{"root_link", "chest"}), pairs.end());
+  RobotData d(icub);
+  const auto c = selfCollisions(icub, d, icub.defaultPosture());
+  EXPECT_TRUE(c.empty()) << c[0].first << "-" << c[0].second;
+  for (const auto& pc : icub.referencePostureCollisions()) EXPECT_FALSE(pc.checked);
 }
 
 }  // namespace

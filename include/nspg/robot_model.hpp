@@ -1,9 +1,10 @@
 #pragma once
 /// \file robot_model.hpp
 /// A floating-base robot loaded from URDF + SRDF: kinematic tree (Pinocchio), collision
-/// geometry (Coal: convex hulls, convex decompositions where a hull is not faithful), kinematic chains, reference postures, joint limits and
-/// the self-collision pairs. The model is constant once loaded; scratch space lives in
-/// RobotData (kinematics.hpp), as Pinocchio keeps Model and Data apart.
+/// geometry (Coal: convex hulls, convex decompositions where a hull is not faithful), kinematic
+/// chains, reference postures, joint limits and the self-collision pairs. The model is constant
+/// once loaded; scratch space lives in RobotData (kinematics.hpp), as Pinocchio keeps Model and
+/// Data apart.
 
 #include <Eigen/Core>
 #include <limits>

@@ -226,10 +226,11 @@ RobotSource readRobot(const Field& f) {
   if (f.has("collision")) {  // {LINK: hull | decomposition | mesh}, per link
     const Field c = f.child("collision");
     if (!c.node.IsMap()) c.fail("expected a mapping {LINK: hull | decomposition | mesh}");
+    c.requireUniqueKeys();
     for (const auto& kv : c.node) {
-      const Field k = c.child(kv.first.as<std::string>());
+      const Field k = c.child(kv.first.Scalar());
       try {
-        s.collision[kv.first.as<std::string>()] = collisionGeometryKindFromString(k.string());
+        s.collision[kv.first.Scalar()] = collisionGeometryKindFromString(k.string());
       } catch (const Error& e) {
         k.fail(e.what());
       }

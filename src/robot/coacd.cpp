@@ -32,13 +32,12 @@ struct CoacdMeshArray {
   CoacdMesh* meshes_ptr;
   std::uint64_t meshes_count;
 };
-using CoacdRun = CoacdMeshArray (*)(const CoacdMesh* input, double threshold,
-                                    int max_convex_hull, int preprocess_mode,
-                                    int preprocess_resolution, int sample_resolution,
-                                    int mcts_nodes, int mcts_iteration, int mcts_max_depth,
-                                    bool pca, bool merge, bool decimate, int max_ch_vertex,
-                                    bool extrude, double extrude_margin, int apx_mode,
-                                    unsigned seed, bool real_metric);
+using CoacdRun = CoacdMeshArray (*)(const CoacdMesh* input, double threshold, int max_convex_hull,
+                                    int preprocess_mode, int preprocess_resolution,
+                                    int sample_resolution, int mcts_nodes, int mcts_iteration,
+                                    int mcts_max_depth, bool pca, bool merge, bool decimate,
+                                    int max_ch_vertex, bool extrude, double extrude_margin,
+                                    int apx_mode, unsigned seed, bool real_metric);
 using CoacdFree = void (*)(CoacdMeshArray);
 using CoacdSetLogLevel = void (*)(const char*);
 }
@@ -109,11 +108,10 @@ std::vector<std::vector<Eigen::Vector3d>> coacdDecompose(
   static std::mutex mutex;
   std::lock_guard<std::mutex> lock(mutex);
   const int preprocess_auto = 0, apx_convex_hull = 0;
-  const CoacdMeshArray out = l.run(&in, p.threshold, p.max_convex_hulls, preprocess_auto,
-                                   p.preprocess_resolution, p.resolution, p.mcts_nodes,
-                                   p.mcts_iterations, p.mcts_max_depth, false, p.merge, false,
-                                   p.max_hull_vertices, false, 0.01, apx_convex_hull, p.seed,
-                                   false);
+  const CoacdMeshArray out =
+      l.run(&in, p.threshold, p.max_convex_hulls, preprocess_auto, p.preprocess_resolution,
+            p.resolution, p.mcts_nodes, p.mcts_iterations, p.mcts_max_depth, false, p.merge, false,
+            p.max_hull_vertices, false, 0.01, apx_convex_hull, p.seed, false);
   std::vector<std::vector<Eigen::Vector3d>> parts;
   for (std::uint64_t i = 0; i < out.meshes_count; ++i) {
     const CoacdMesh& m = out.meshes_ptr[i];

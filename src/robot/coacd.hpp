@@ -35,8 +35,8 @@ bool coacdAvailable(std::string* why);
 
 /// The convex parts of a triangle mesh: each part's vertices. Throws std::runtime_error when
 /// the library can't be loaded or returns nothing.
-std::vector<std::vector<Eigen::Vector3d>> coacdDecompose(const std::vector<Eigen::Vector3d>& vertices,
-                                                         const std::vector<Eigen::Vector3i>& triangles,
-                                                         const CoacdParameters& parameters);
+std::vector<std::vector<Eigen::Vector3d>> coacdDecompose(
+    const std::vector<Eigen::Vector3d>& vertices, const std::vector<Eigen::Vector3i>& triangles,
+    const CoacdParameters& parameters);
 
 }  // namespace nspg

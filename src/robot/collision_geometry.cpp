@@ -8,13 +8,15 @@
 #include <coal/shape/convex.h>
 #include <coal/shape/geometric_shapes.h>
 
-#include <Eigen/SVD>
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <coal/config.hh>
+#include <cstdint>
 #include <limits>
-#include <pinocchio/algorithm/kinematics.hpp>
+#include <map>
 #include <pinocchio/algorithm/joint-configuration.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
 #include <set>
 #include <sstream>
 
@@ -171,40 +173,53 @@ std::shared_ptr<coal::ConvexBase> exactHull(std::shared_ptr<std::vector<coal::Ve
 /// Then the volume by the divergence theorem; NaN otherwise.
 double closedMeshVolume(const coal::BVHModelBase& bvh) {
   if (!bvh.tri_indices || bvh.num_tris == 0) return kNaN;
-  std::map<std::array<double, 3>, unsigned> weld;
+  const auto& v = *bvh.vertices;
+  std::vector<unsigned> order(bvh.num_vertices);
+  for (unsigned i = 0; i < bvh.num_vertices; ++i) order[i] = i;
+  const auto less = [&](unsigned a, unsigned b) {
+    return std::lexicographical_compare(v[a].data(), v[a].data() + 3, v[b].data(), v[b].data() + 3);
+  };
+  std::sort(order.begin(), order.end(), less);
   std::vector<unsigned> id(bvh.num_vertices);
-  for (unsigned i = 0; i < bvh.num_vertices; ++i) {
-    const auto& v = (*bvh.vertices)[i];
-    id[i] = weld.emplace(std::array<double, 3>{v.x(), v.y(), v.z()},
-                         static_cast<unsigned>(weld.size()))
-                .first->second;
+  for (std::size_t k = 0, next = 0; k < order.size(); ++k) {
+    if (k > 0 && v[order[k]] != v[order[k - 1]]) ++next;
+    id[order[k]] = static_cast<unsigned>(next);
   }
-  std::map<std::pair<unsigned, unsigned>, int> edges;
+  std::vector<std::uint64_t> edges;
+  edges.reserve(3 * std::size_t{bvh.num_tris});
   double six_v = 0;
   for (unsigned t = 0; t < bvh.num_tris; ++t) {
     const auto& tri = (*bvh.tri_indices)[t];
-    const auto &a = (*bvh.vertices)[tri[0]], &b = (*bvh.vertices)[tri[1]],
-               &c = (*bvh.vertices)[tri[2]];
-    six_v += a.dot(b.cross(c));
+    six_v += v[tri[0]].dot(v[tri[1]].cross(v[tri[2]]));
     for (int k = 0; k < 3; ++k) {
-      const unsigned u = id[tri[k]], w = id[tri[(k + 1) % 3]];
-      if (u == w) continue;
-      ++edges[std::minmax(u, w)];
+      const std::uint64_t a = id[tri[k]], b = id[tri[(k + 1) % 3]];
+      if (a != b) edges.push_back(std::min(a, b) << 32 | std::max(a, b));
     }
   }
-  for (const auto& [e, count] : edges)
-    if (count != 2) return kNaN;
+  std::sort(edges.begin(), edges.end());
+  for (std::size_t k = 0; k < edges.size();) {
+    std::size_t n = 1;
+    while (k + n < edges.size() && edges[k + n] == edges[k]) ++n;
+    if (n != 2) return kNaN;
+    k += n;
+  }
   return std::abs(six_v) / 6;
 }
 
 /// All vertices on one plane (or line): no solid, no hull.
 bool isFlat(const coal::BVHModelBase& bvh) {
   if (bvh.num_vertices < 4) return true;
-  Eigen::MatrixXd x(bvh.num_vertices, 3);
-  for (unsigned i = 0; i < bvh.num_vertices; ++i) x.row(i) = (*bvh.vertices)[i].transpose();
-  x.rowwise() -= x.colwise().mean();
-  const Eigen::Vector3d s = Eigen::JacobiSVD<Eigen::MatrixXd>(x).singularValues();
-  return !(s[2] > 1e-9 * s[0]);
+  Eigen::Vector3d mean = Eigen::Vector3d::Zero();
+  for (unsigned i = 0; i < bvh.num_vertices; ++i) mean += (*bvh.vertices)[i];
+  mean /= bvh.num_vertices;
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (unsigned i = 0; i < bvh.num_vertices; ++i) {
+    const Eigen::Vector3d d = (*bvh.vertices)[i] - mean;
+    cov += d * d.transpose();
+  }
+  // Eigenvalues ascending: the spread across the thinnest direction against the widest.
+  const Eigen::Vector3d e = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(cov).eigenvalues();
+  return !(e[0] > 1e-18 * e[2]);
 }
 
 CoacdParameters decompositionParameters() {
@@ -343,7 +358,6 @@ void rebuildGeometry(RobotModel::Impl& r, const std::vector<Element>& elements) 
   computeGeometryBounds(r);
 }
 
-
 /// World placements of every object of gm at q.
 std::vector<coal::Transform3s> placements(const RobotModel::Impl& r, pinocchio::Data& data,
                                           const pinocchio::GeometryModel& gm,
@@ -444,9 +458,9 @@ void computeGeometryBounds(RobotModel::Impl& r) {
   }
 }
 
-std::vector<CollisionElement> chooseCollisionGeometry(RobotModel::Impl& r,
-                             const std::map<std::string, CollisionGeometryKind>& overrides,
-                             double max_ratio, const FileCache& cache) {
+std::vector<CollisionElement> chooseCollisionGeometry(
+    RobotModel::Impl& r, const std::map<std::string, CollisionGeometryKind>& overrides,
+    double max_ratio, const FileCache& cache) {
   for (const auto& [link, kind] : overrides) {
     if (!r.model.existFrame(link, pinocchio::BODY))
       throw Error(r.urdf + ": collision override: '" + link + "' is not a link of the URDF");
@@ -469,8 +483,7 @@ std::vector<CollisionElement> chooseCollisionGeometry(RobotModel::Impl& r,
       info.reason = "a primitive shape, convex as it is";
       if (overrides.count(info.link))
         r.warnings.push_back(r.urdf + ": link '" + info.link + "': collision override '" +
-                             toString(overrides.at(info.link)) +
-                             "' ignored for a primitive shape");
+                             toString(overrides.at(info.link)) + "' ignored for a primitive shape");
       continue;
     }
     info.mesh = go.meshPath;
@@ -520,28 +533,27 @@ std::vector<CollisionElement> chooseCollisionGeometry(RobotModel::Impl& r,
     const double ratio = info.hull_volume / info.mesh_volume;
     if (e.overridden) {
       info.kind = ov->second;
-      info.reason = std::string("override (collision: ") + info.link + ": " +
-                    toString(ov->second) + ")";
+      info.reason =
+          std::string("override (collision: ") + info.link + ": " + toString(ov->second) + ")";
     } else if (ratio > max_ratio) {
       info.kind = CollisionGeometryKind::Decomposition;
       info.reason = "its hull has " + fmt(ratio) + "x the mesh's volume (> " + fmt(max_ratio) + ")";
     } else {
       info.kind = CollisionGeometryKind::Hull;
-      info.reason = std::isnan(ratio)
-                        ? std::string(std::isnan(info.mesh_volume) ? "mesh not closed"
-                                                                   : "hull volume unknown") +
-                              ": volume rule not applicable; hull"
-                        : "its hull has " + fmt(ratio) + "x the mesh's volume (<= " +
-                              fmt(max_ratio) + ")";
+      info.reason =
+          std::isnan(ratio)
+              ? std::string(std::isnan(info.mesh_volume) ? "mesh not closed"
+                                                         : "hull volume unknown") +
+                    ": volume rule not applicable; hull"
+              : "its hull has " + fmt(ratio) + "x the mesh's volume (<= " + fmt(max_ratio) + ")";
     }
     if (info.kind == CollisionGeometryKind::Decomposition &&
         !decompose(r, static_cast<int>(i), e, cache)) {
       info.kind = CollisionGeometryKind::Hull;
       info.reason += "; decomposition failed, hull";
     }
-    info.parts = info.kind == CollisionGeometryKind::Decomposition
-                     ? static_cast<int>(e.parts.size())
-                     : 1;
+    info.parts =
+        info.kind == CollisionGeometryKind::Decomposition ? static_cast<int>(e.parts.size()) : 1;
   }
   rebuildGeometry(r, elements);
   return elements;
@@ -554,58 +566,65 @@ void applyReferencePostureRule(RobotModel::Impl& r, std::vector<CollisionElement
     index[r.collision_links[i]] = static_cast<int>(i);
   const auto postures = referencePostures(r);
   pinocchio::Data data(r.model);
-  // 1. Hulls colliding where the meshes don't, in checked pairs: decompose them.
-  std::set<int> to_decompose;
-  std::map<int, std::string> why;
-  for (const auto& p : postures) {
-    const auto tf_geom = placements(r, data, r.geom, p.q);
-    const auto tf_mesh = placements(r, data, r.mesh_geom, p.q);
-    for (const auto& pair : r.pairs) {
-      const int la = index[pair.first], lb = index[pair.second];
-      std::vector<std::pair<int, int>> hits;
-      if (!linksCollide(r.geom, r.geom_link, tf_geom, la, lb, &hits)) continue;
-      for (const auto& [g, h] : hits) {
-        const int i = r.geom_source[static_cast<std::size_t>(g)];
-        const int j = r.geom_source[static_cast<std::size_t>(h)];
-        if (collide(r.mesh_geom.geometryObjects[static_cast<std::size_t>(i)],
-                    tf_mesh[static_cast<std::size_t>(i)],
-                    r.mesh_geom.geometryObjects[static_cast<std::size_t>(j)],
-                    tf_mesh[static_cast<std::size_t>(j)]))
-          continue;
-        // Blame the hull that reaches into the other link's mesh; both when only the two
-        // hulls overlap.
-        const auto& gi = r.geom.geometryObjects[static_cast<std::size_t>(g)];
-        const auto& gj = r.geom.geometryObjects[static_cast<std::size_t>(h)];
-        const auto& mi = r.mesh_geom.geometryObjects[static_cast<std::size_t>(i)];
-        const auto& mj = r.mesh_geom.geometryObjects[static_cast<std::size_t>(j)];
-        const bool i_reaches = collide(gi, tf_geom[static_cast<std::size_t>(g)], mj,
-                                       tf_mesh[static_cast<std::size_t>(j)]);
-        const bool j_reaches = collide(mi, tf_mesh[static_cast<std::size_t>(i)], gj,
-                                       tf_geom[static_cast<std::size_t>(h)]);
-        const bool both = !i_reaches && !j_reaches;
-        const std::pair<int, std::string> blamed[] = {{i_reaches || both ? i : -1, pair.second},
-                                                      {j_reaches || both ? j : -1, pair.first}};
-        for (const auto& [k, other] : blamed) {
-          if (k < 0) continue;
-          const auto& info = r.geometry_info[static_cast<std::size_t>(k)];
-          if (info.kind != CollisionGeometryKind::Hull ||
-              elements[static_cast<std::size_t>(k)].overridden)
-            continue;
-          if (to_decompose.insert(k).second)
-            why[k] = "its hull collides with link '" + other + "' at reference posture '" +
-                     p.name + "' where the meshes don't";
+  // 1. Hulls colliding where the meshes don't, in checked pairs: decompose them; a
+  // decomposition (made by the rule) that still does: the mesh itself. At most two rounds.
+  for (int round = 0; round < 2; ++round) {
+    std::map<int, std::string> blamed_why;
+    for (const auto& p : postures) {
+      const auto tf_geom = placements(r, data, r.geom, p.q);
+      const auto tf_mesh = placements(r, data, r.mesh_geom, p.q);
+      for (const auto& pair : r.pairs) {
+        const int la = index[pair.first], lb = index[pair.second];
+        std::vector<std::pair<int, int>> hits;
+        if (!linksCollide(r.geom, r.geom_link, tf_geom, la, lb, &hits)) continue;
+        for (const auto& [g, h] : hits) {
+          const auto gs = static_cast<std::size_t>(g), hs = static_cast<std::size_t>(h);
+          const int i = r.geom_source[gs], j = r.geom_source[hs];
+          const auto& mi = r.mesh_geom.geometryObjects[static_cast<std::size_t>(i)];
+          const auto& mj = r.mesh_geom.geometryObjects[static_cast<std::size_t>(j)];
+          const auto& ti = tf_mesh[static_cast<std::size_t>(i)];
+          const auto& tj = tf_mesh[static_cast<std::size_t>(j)];
+          if (collide(mi, ti, mj, tj)) continue;
+          // Blame the shape that reaches into the other link's mesh; both when only the
+          // two shapes overlap.
+          const bool i_reaches = collide(r.geom.geometryObjects[gs], tf_geom[gs], mj, tj);
+          const bool j_reaches = collide(mi, ti, r.geom.geometryObjects[hs], tf_geom[hs]);
+          const bool both = !i_reaches && !j_reaches;
+          const std::pair<int, std::string> blamed[] = {{i_reaches || both ? i : -1, pair.second},
+                                                        {j_reaches || both ? j : -1, pair.first}};
+          for (const auto& [k, other] : blamed) {
+            if (k < 0 || elements[static_cast<std::size_t>(k)].overridden) continue;
+            const auto kind = r.geometry_info[static_cast<std::size_t>(k)].kind;
+            if (kind != CollisionGeometryKind::Hull && kind != CollisionGeometryKind::Decomposition)
+              continue;
+            blamed_why.emplace(
+                k, std::string(kind == CollisionGeometryKind::Hull ? "its hull"
+                                                                   : "its decomposition still") +
+                       " collides with link '" + other + "' at reference posture '" + p.name +
+                       "' where the meshes don't");
+          }
         }
       }
     }
+    bool changed = false;
+    for (const auto& [k, why] : blamed_why) {
+      auto& info = r.geometry_info[static_cast<std::size_t>(k)];
+      auto& e = elements[static_cast<std::size_t>(k)];
+      if (info.kind == CollisionGeometryKind::Hull) {
+        if (!decompose(r, k, e, cache)) continue;
+        info.kind = CollisionGeometryKind::Decomposition;
+        info.parts = static_cast<int>(e.parts.size());
+        info.reason = why;
+      } else {
+        info.kind = CollisionGeometryKind::Mesh;
+        info.parts = 1;
+        info.reason = why + ": checked as the mesh";
+      }
+      changed = true;
+    }
+    if (!changed) break;
+    rebuildGeometry(r, elements);
   }
-  for (const int k : to_decompose) {
-    auto& info = r.geometry_info[static_cast<std::size_t>(k)];
-    if (!decompose(r, k, elements[static_cast<std::size_t>(k)], cache)) continue;
-    info.kind = CollisionGeometryKind::Decomposition;
-    info.reason = why[k];
-    info.parts = static_cast<int>(elements[static_cast<std::size_t>(k)].parts.size());
-  }
-  if (!to_decompose.empty()) rebuildGeometry(r, elements);
 
   // 2. What still collides at the reference postures, and its resolution.
   std::map<std::pair<std::string, std::string>, std::string> disabled;
@@ -628,10 +647,10 @@ void applyReferencePostureRule(RobotModel::Impl& r, std::vector<CollisionElement
         if (!c.checked) {
           c.resolution = "resolved: the pair is disabled (" + d->second + ")";
         } else if (c.meshes_collide) {
-          c.resolution = "the meshes collide: if the posture is meant so, disable the pair in the "
-                         "SRDF (<disable_collisions link1=\"" +
-                         c.links.first + "\" link2=\"" + c.links.second +
-                         "\" reason=\"Default\"/>)";
+          c.resolution =
+              "the meshes collide: if the posture is meant so, disable the pair in the "
+              "SRDF (<disable_collisions link1=\"" +
+              c.links.first + "\" link2=\"" + c.links.second + "\" reason=\"Default\"/>)";
         } else {
           c.resolution = "the meshes don't collide: override the geometry, e.g. collision: {" +
                          c.links.first + ": mesh, " + c.links.second + ": mesh}";

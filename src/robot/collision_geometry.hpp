@@ -28,9 +28,9 @@ struct CollisionElement {
 /// Keeps the URDF's elements in robot.mesh_geom, analyses each mesh (hull, volumes, flatness)
 /// and applies the volume rule and the overrides: robot.geom holds the result, one object
 /// per element, or per part of a decomposition. Needs robot.collision_links (computeLinks).
-std::vector<CollisionElement> chooseCollisionGeometry(RobotModel::Impl& robot,
-                             const std::map<std::string, CollisionGeometryKind>& overrides,
-                             double max_hull_volume_ratio, const FileCache& cache);
+std::vector<CollisionElement> chooseCollisionGeometry(
+    RobotModel::Impl& robot, const std::map<std::string, CollisionGeometryKind>& overrides,
+    double max_hull_volume_ratio, const FileCache& cache);
 
 /// The reference-posture rule: an element kept as a hull whose hull collides, at a reference
 /// posture, with the geometry of a link it is checked against where their meshes don't, is

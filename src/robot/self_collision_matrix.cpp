@@ -172,12 +172,14 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
   for (const auto& [p, reason] : disabled)
     r.disabled.push_back({{r.collision_links[p.first], r.collision_links[p.second]}, reason});
   for (const auto& p : candidates)
-    if (!disabled.count(p)) r.pairs.push_back({r.collision_links[p.first], r.collision_links[p.second]});
+    if (!disabled.count(p))
+      r.pairs.push_back({r.collision_links[p.first], r.collision_links[p.second]});
 }
 
 void buildGeometryPairs(RobotModel::Impl& r) {
   std::map<std::string, int> index;
-  for (std::size_t i = 0; i < r.collision_links.size(); ++i) index[r.collision_links[i]] = static_cast<int>(i);
+  for (std::size_t i = 0; i < r.collision_links.size(); ++i)
+    index[r.collision_links[i]] = static_cast<int>(i);
   r.geom_pairs.clear();
   for (std::size_t k = 0; k < r.pairs.size(); ++k) {
     const int la = index[r.pairs[k].first], lb = index[r.pairs[k].second];
