@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Creates the project-local virtual environment .venv with the pinned C++ wheels
-# (Pinocchio, Coal, qpOASES, ProxSuite, eiquadprog, example-robot-data, Eigen, Boost).
+# (Pinocchio, Coal, qpOASES, ProxSuite, eiquadprog, example-robot-data, Eigen, Boost) and
+# CoACD (its C library lib_coacd.so, loaded by nspg for convex decompositions).
 set -euo pipefail
 cd "$(dirname "$0")/.."
 VENV=.venv
