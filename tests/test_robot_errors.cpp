@@ -117,6 +117,125 @@ TEST(RobotErrors, SrdfMalformedValue) {
   expectError([&] { RobotModel m(s); }, {s.srdf + ":5", "base_link"});
 }
 
+/// An SRDF for the walker with these groups (one a line, from line 3).
+std::string srdfWithGroups(const std::string& groups) {
+  return "<?xml version=\"1.0\"?>\n<robot name=\"walker\">\n" + groups + "</robot>\n";
+}
+
+/// The warnings that contain every one of `parts`.
+int warningsWith(const RobotModel& m, std::initializer_list<std::string> parts) {
+  int n = 0;
+  for (const auto& w : m.warnings()) {
+    bool all = true;
+    for (const auto& p : parts) all = all && w.find(p) != std::string::npos;
+    n += all;
+  }
+  return n;
+}
+
+std::string allWarnings(const RobotModel& m) {
+  std::string out;
+  for (const auto& w : m.warnings()) out += w + "\n";
+  return out;
+}
+
+const Chain* chainNamed(const RobotModel& m, const std::string& name) {
+  for (const auto& c : m.chains())
+    if (c.name == name) return &c;
+  return nullptr;
+}
+
+TEST(RobotErrors, SrdfGroupWhoseJointsAndChainDisagreeUsesTheJoints) {
+  // As hyq.srdf's rh_leg: the right leg's joints, the left foot as the chain's tip.
+  TempDir tmp;
+  RobotSource s = walkerSource();
+  s.srdf = tmp.write(
+      "g.srdf",
+      srdfWithGroups("  <group name=\"left_leg\"><chain base_link=\"body\" tip_link=\"l_foot\"/>"
+                     "<joint name=\"l_hip\"/><joint name=\"l_knee\"/></group>\n"
+                     "  <group name=\"right_leg\">\n"
+                     "    <chain base_link=\"body\" tip_link=\"l_foot\"/>\n"
+                     "    <joint name=\"r_hip\"/><joint name=\"r_knee\"/>\n"
+                     "  </group>\n"));
+  const RobotModel m(s);
+  EXPECT_EQ(warningsWith(m, {s.srdf + ":4", "group 'right_leg'", "body -> l_foot", "l_hip, l_knee",
+                             "r_hip, r_knee", "connected path", "chain body -> r_foot"}),
+            1)
+      << allWarnings(m);
+  const Chain* right = chainNamed(m, "right_leg");
+  ASSERT_NE(right, nullptr);
+  EXPECT_EQ(right->tip, "r_foot");  // the fixed foot beyond r_knee's shin
+  EXPECT_EQ(right->joints, (std::vector<std::string>{"r_hip", "r_knee"}));
+  EXPECT_EQ(chainNamed(m, "left_leg")->joints, (std::vector<std::string>{"l_hip", "l_knee"}));
+  // Resolved, the two chains no longer share a tip: no warning about it.
+  EXPECT_EQ(warningsWith(m, {"share a tip"}), 0) << allWarnings(m);
+}
+
+TEST(RobotErrors, SrdfChainsSharingATipAreWarned) {
+  TempDir tmp;
+  RobotSource s = walkerSource();
+  s.srdf = tmp.write(
+      "g.srdf",
+      srdfWithGroups(
+          "  <group name=\"a\"><chain base_link=\"body\" tip_link=\"l_foot\"/></group>\n"
+          "  <group name=\"b\"><chain base_link=\"body\" tip_link=\"l_foot\"/></group>\n"));
+  const RobotModel m(s);
+  EXPECT_EQ(warningsWith(
+                m, {s.srdf + ":4", "group 'b'", "'l_foot'", "group 'a' (line 3)", "share a tip"}),
+            1)
+      << allWarnings(m);
+}
+
+TEST(RobotErrors, SrdfGroupJointsOnTheChainOrDisconnectedKeepTheChain) {
+  TempDir tmp;
+  RobotSource s = walkerSource();
+  s.srdf = tmp.write(
+      "g.srdf",
+      srdfWithGroups(
+          // Only part of the chain's joints (and a fixed joint, which is no joint to move).
+          "  <group name=\"short\"><chain base_link=\"body\" tip_link=\"l_foot\"/>"
+          "<joint name=\"l_knee\"/><joint name=\"l_ankle\"/></group>\n"
+          // Joints of two legs: no single path.
+          "  <group name=\"mixed\"><chain base_link=\"body\" tip_link=\"r_foot\"/>"
+          "<joint name=\"l_hip\"/><joint name=\"r_knee\"/></group>\n"
+          // Agreeing: silent.
+          "  <group name=\"arm\"><chain base_link=\"body\" tip_link=\"wheel\"/>"
+          "<joint name=\"shoulder\"/><joint name=\"wheel_joint\"/></group>\n"));
+  const RobotModel m(s);
+  EXPECT_EQ(
+      warningsWith(m, {s.srdf + ":3", "group 'short'", "lie on the chain", "the chain is used"}), 1)
+      << allWarnings(m);
+  EXPECT_EQ(warningsWith(m, {s.srdf + ":4", "group 'mixed'", "not form one connected path",
+                             "the chain is used"}),
+            1)
+      << allWarnings(m);
+  EXPECT_EQ(warningsWith(m, {"group 'arm'"}), 0) << allWarnings(m);
+  EXPECT_EQ(chainNamed(m, "short")->joints, (std::vector<std::string>{"l_hip", "l_knee"}));
+  EXPECT_EQ(chainNamed(m, "mixed")->joints, (std::vector<std::string>{"r_hip", "r_knee"}));
+}
+
+TEST(RobotErrors, SrdfGroupNamesTheUrdfLacksAreWarned) {
+  TempDir tmp;
+  RobotSource s = walkerSource();
+  s.srdf = tmp.write("g.srdf", srdfWithGroups("  <group name=\"legs\">\n"
+                                              "    <link name=\"l_thigh\"/>\n"
+                                              "    <link name=\"l_tigh\"/>\n"
+                                              "    <joint name=\"r_kne\"/>\n"
+                                              "    <joint name=\"l_hip\"/><joint name=\"l_hip\"/>\n"
+                                              "  </group>\n"));
+  const RobotModel m(s);
+  EXPECT_EQ(warningsWith(m, {s.srdf + ":5", "group 'legs'", "link 'l_tigh'",
+                             "not a link of the URDF", "ignored"}),
+            1)
+      << allWarnings(m);
+  EXPECT_EQ(
+      warningsWith(m, {s.srdf + ":6", "group 'legs'", "joint 'r_kne'", "not a joint of the URDF"}),
+      1)
+      << allWarnings(m);
+  EXPECT_EQ(warningsWith(m, {s.srdf + ":7", "joint 'l_hip'", "listed twice"}), 1) << allWarnings(m);
+  EXPECT_EQ(warningsWith(m, {"l_thigh"}), 0) << allWarnings(m);
+}
+
 TEST(RobotErrors, UnknownRobotNameListsKnownOnes) {
   expectError([] { robotSource("centaur"); },
               {"unknown robot 'centaur'", "centauro", "talos", "go2"});

@@ -477,6 +477,7 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
   SrdfDocument srdf;
   if (!r.srdf.empty()) {
     srdf = readSrdf(r.srdf);
+    reconcileSrdfGroups(srdf, r);  // group <joint>s against <chain>s, shared tips: warnings
     readSrdfChains(r, srdf);
     readPostures(r, srdf);
     for (const auto& d : srdf.disabled)
