@@ -1,6 +1,7 @@
 // `nspg check FILE [--json]`: checks the problem's q as it is against its stance: contact
 // errors, joint limits, centroidal statics, collisions. Answers "why is this posture rejected?".
 
+#include <cmath>
 #include <iomanip>
 #include <iostream>
 
@@ -27,6 +28,7 @@ void addCheckCommand(CLI::App& app) {
     if (*json) {
       Json j;
       addCheckJson(j, problem.stance, problem.stance, c);
+      addTorqueJson(j, c, problem.parameters.check.statics.torque_limits);
       std::cout << j.dump(2) << "\n";
       if (!c.feasible) throw CLI::RuntimeError(1);
       return;
@@ -50,6 +52,18 @@ void addCheckCommand(CLI::App& app) {
               << ", residual force " << c.statics.force_residual << ", moment "
               << c.statics.moment_residual << " m"
               << (c.statics.reason.empty() ? "" : " (" + c.statics.reason + ")") << "\n"
+              << "torques      ";
+    if (!std::isfinite(c.torque_ratio))
+      std::cout << "not computed (statics QP not solved)";
+    else if (c.torque_joint.empty())
+      std::cout << "no joint has an effort limit";
+    else
+      std::cout << "worst |tau|/tau_max " << std::fixed << std::setprecision(3) << c.torque_ratio
+                << " (" << c.torque_joint << ")" << std::scientific << std::setprecision(2);
+    std::cout << (problem.parameters.check.statics.torque_limits
+                      ? ", effort limits enforced"
+                      : ", effort limits not enforced (parameters.torque_limits: false)")
+              << "\n"
               << "collisions   " << (c.collision_free ? "none" : "");
     for (const auto& p : c.collisions.pairs) std::cout << " " << p.first << "-" << p.second;
     std::cout << "\n";

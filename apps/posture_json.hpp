@@ -20,6 +20,16 @@ inline Json collisionsJson(const CollisionReport& report) {
   return list;
 }
 
+/// The worst actuated joint's |τ_j|/τ_max,j under the statics' wrenches (null when the QP was
+/// not solved), its joint (null when none has an effort limit) and whether the limits are
+/// constraints (parameters.torque_limits). `nspg check` only: the result formats do not carry
+/// it yet.
+inline void addTorqueJson(Json& j, const PostureCheck& c, bool constraint) {
+  j["torque_ratio"] = number(c.torque_ratio);
+  j["torque_ratio_joint"] = c.torque_joint.empty() ? Json(nullptr) : Json(c.torque_joint);
+  j["torque_limits"] = constraint;
+}
+
 /// `contacts` (errors, and the wrench where the contact is in the stability stance),
 /// limits, statics and collisions.
 inline void addCheckJson(Json& j, const Stance& stance, const Stance& stability_stance,

@@ -64,6 +64,18 @@ stance:
   EXPECT_EQ(p.contact_lines, std::vector<int>{6});
 }
 
+TEST(ProblemFile, TorqueLimitsOptionIsOffByDefaultAndParsed) {
+  TempDir tmp;
+  EXPECT_FALSE(
+      readProblemFile(tmp.write("a.yaml", kWheels)).parameters.check.statics.torque_limits);
+  const ProblemFile p =
+      readProblemFile(tmp.write("b.yaml", kWheels + "parameters:\n  torque_limits: true\n"));
+  EXPECT_TRUE(p.parameters.check.statics.torque_limits);
+  const ProblemFile off =
+      readProblemFile(tmp.write("c.yaml", kWheels + "parameters:\n  torque_limits: false\n"));
+  EXPECT_FALSE(off.parameters.check.statics.torque_limits);
+}
+
 struct BadCase {
   const char* name;
   std::string replace, with;  // applied to kWheels (replace empty: `with` is the whole file)
@@ -111,6 +123,14 @@ TEST(ProblemFile, MalformedFilesNameFileLineAndKey) {
        "robot: centauro\nq: homing_balanced\nstance: 3\n",
        {":3", "'stance'", "expected a list"}},
       {"yaml syntax", "q: homing_balanced", "q: [homing", {"YAML syntax error"}},
+      {"torque_limits not a boolean",
+       "",
+       kWheels + "parameters:\n  dt: 0.01\n  torque_limits: maybe\n",
+       {":8", "parameters.torque_limits", "'maybe' is not true or false"}},
+      {"torque_limits a list",
+       "",
+       kWheels + "parameters:\n  torque_limits: [true]\n",
+       {":7", "parameters.torque_limits", "expected true or false"}},
   };
   for (const auto& c : cases) {
     SCOPED_TRACE(c.name);

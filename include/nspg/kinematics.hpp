@@ -60,6 +60,17 @@ Eigen::Vector3d updateCenterOfMass(const RobotModel& model, RobotData& data);
 /// p_CoM at q, computing only what it needs.
 Eigen::Vector3d centerOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q);
 
+/// g(q) (size nv): the generalized gravity, Pinocchio's computeGeneralizedGravity (RNEA
+/// with v = a = 0; the root joint's entries in its local frame). It rewrites only the RNEA's
+/// buffers of `data`: the placements, frames and Jacobians it held stay valid. No allocation
+/// once `g` has size nv.
+void generalizedGravity(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                        Eigen::VectorXd& g);
+
+/// The URDF's effort limits per tangent index (size nv, Pinocchio's upperEffortLimit): 0 or
+/// +∞ where the URDF gives none; the root joint's entries are whatever Pinocchio sets.
+Eigen::VectorXd effortLimits(const RobotModel& model);
+
 /// q_out = I(q, v, dt): q ⊕ (v dt) on the configuration manifold (Eq. 6). The free-flyer
 /// tangent is Pinocchio's: linear and angular velocity in the base frame.
 void integrate(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,

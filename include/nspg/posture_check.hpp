@@ -1,11 +1,14 @@
 #pragma once
 /// \file posture_check.hpp
 /// Every check a posture must pass, computed afresh: contacts met (ε_IK), joint limits,
-/// quasi-static stability on the stability stance (centroidal statics), collision-free.
+/// quasi-static stability on the stability stance (centroidal statics; the joint torques of
+/// its wrenches against the URDF's effort limits, a constraint with
+/// StaticsOptions::torque_limits), collision-free.
 /// PostureGenerator runs it on a candidate before it reports a success, and `nspg check`
 /// prints it.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -25,7 +28,12 @@ struct PostureCheck {
   double joint_limit_margin = 0;
   std::string worst_joint;
   Eigen::Vector3d com = Eigen::Vector3d::Zero();
-  StaticsResult statics;  ///< on the stability stance
+  StaticsResult statics;  ///< on the stability stance, with the joint torques
+  /// The worst actuated joint's |τ_j|/τ_max,j under the statics' wrenches (computed whether
+  /// or not StaticsOptions::torque_limits makes it a constraint; NaN when the statics QP was
+  /// not solved, 0 when no joint has an effort limit) and its name (empty then).
+  double torque_ratio = std::numeric_limits<double>::quiet_NaN();
+  std::string torque_joint;
   bool collision_free = false;
   CollisionReport collisions;
   std::string reasons;  ///< why not feasible, one clause per failed check

@@ -70,7 +70,13 @@ PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability
   if (!c.joint_limits_ok) why << "joint '" << c.worst_joint << "' beyond its limits; ";
 
   c.com = centerOfMass(s.robot, s.data, q);
-  c.statics = s.statics.solve(stability_stance, c.com);
+  // The IK's data holds the joint Jacobians at q (evaluate): the joint torques come from it.
+  c.statics = s.statics.solve(stability_stance, c.com, s.robot, s.ik.data(), q);
+  if (c.statics.torques_computed) {
+    c.torque_ratio = c.statics.worst_torque_ratio;
+    if (c.statics.worst_torque_joint >= 0)
+      c.torque_joint = s.robot.jointNames()[static_cast<std::size_t>(c.statics.worst_torque_joint)];
+  }
   if (!c.statics.stable) why << "not statically stable: " << c.statics.reason << "; ";
 
   c.collision_free = s.checker.isFree(q, stance, &c.collisions);

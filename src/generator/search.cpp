@@ -47,7 +47,13 @@ void SearchCore::evaluate(bool met, CollisionReport* report, CandidateState& s,
     for (int c : report->chains) s.chain_colliding[static_cast<std::size_t>(c)] = 1;
     s.base_colliding = report->base_colliding;
   }
-  s.stable = statics.solve(*stab, updateCenterOfMass(robot, ik.data())).stable;
+  // With the effort limits on, the joint torques come from the IK's kinematics too, at
+  // q_pose (the candidate run() took from the IK just before).
+  const Eigen::Vector3d com = updateCenterOfMass(robot, ik.data());
+  s.stable =
+      (statics.options().torque_limits ? statics.solve(*stab, com, robot, ik.data(), q_pose)
+                                       : statics.solve(*stab, com))
+          .stable;
   const auto t2 = Clock::now();
   out.cc_time_s += seconds(t0, t1);
   out.cs_time_s += seconds(t1, t2);

@@ -7,6 +7,7 @@
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
+#include <pinocchio/algorithm/rnea.hpp>
 
 #include "nspg/error.hpp"
 #include "robot/robot_model_impl.hpp"
@@ -71,6 +72,18 @@ Eigen::Vector3d updateCenterOfMass(const RobotModel& model, RobotData& data) {
 
 Eigen::Vector3d centerOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
   return pinocchio::centerOfMass(model.impl().model, data.impl().data, q, false);
+}
+
+void generalizedGravity(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+                        Eigen::VectorXd& g) {
+  if (q.size() != model.nq())
+    throw Error("generalizedGravity: q has " + std::to_string(q.size()) +
+                " entries, nq = " + std::to_string(model.nq()));
+  g = pinocchio::computeGeneralizedGravity(model.impl().model, data.impl().data, q);
+}
+
+Eigen::VectorXd effortLimits(const RobotModel& model) {
+  return model.impl().model.upperEffortLimit;
 }
 
 void integrate(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,

@@ -168,13 +168,14 @@ struct CentroidalStatics::Workspace {
   std::vector<ContactType> layout;
   std::vector<int> col, row;  // first variable / constraint row of each contact
   int n = 0, m = 0;
+  int torque_row = 0, torque_rows = 0;  // the effort-limit rows, after the cone rows
   Eigen::MatrixXd G, WG, H, A;
   Eigen::VectorXd g, lbA, ubA, lb, ub, x;
   std::unique_ptr<QpSolver> solver;
   StaticsResult result;
   std::string why;  // scratch for wrenchSatisfiesContact
 
-  Workspace(const Stance& stance, const StaticsOptions& o) {
+  Workspace(const Stance& stance, int t_rows, const StaticsOptions& o) {
     for (const Contact& c : stance.contacts) {
       layout.push_back(c.type);
       col.push_back(n);
@@ -182,6 +183,9 @@ struct CentroidalStatics::Workspace {
       n += colsOf(c.type);
       m += rowsOf(c.type);
     }
+    torque_row = m;
+    torque_rows = t_rows;
+    m += t_rows;
     G.setZero(6, n);
     WG.setZero(6, n);
     H.setZero(n, n);
@@ -199,8 +203,8 @@ struct CentroidalStatics::Workspace {
     why.reserve(512);
   }
 
-  bool matches(const Stance& stance) const {
-    if (static_cast<int>(layout.size()) != stance.size()) return false;
+  bool matches(const Stance& stance, int t_rows) const {
+    if (static_cast<int>(layout.size()) != stance.size() || torque_rows != t_rows) return false;
     for (std::size_t i = 0; i < layout.size(); ++i)
       if (layout[i] != stance.contacts[i].type) return false;
     return true;
@@ -238,15 +242,16 @@ CentroidalStatics::~CentroidalStatics() = default;
 CentroidalStatics::CentroidalStatics(CentroidalStatics&&) noexcept = default;
 CentroidalStatics& CentroidalStatics::operator=(CentroidalStatics&&) noexcept = default;
 
-CentroidalStatics::Workspace& CentroidalStatics::workspaceFor(const Stance& stance) {
-  if (last_ >= 0 && workspaces_[static_cast<std::size_t>(last_)]->matches(stance))
+CentroidalStatics::Workspace& CentroidalStatics::workspaceFor(const Stance& stance,
+                                                              int torque_rows) {
+  if (last_ >= 0 && workspaces_[static_cast<std::size_t>(last_)]->matches(stance, torque_rows))
     return *workspaces_[static_cast<std::size_t>(last_)];
   for (std::size_t i = 0; i < workspaces_.size(); ++i)
-    if (workspaces_[i]->matches(stance)) {
+    if (workspaces_[i]->matches(stance, torque_rows)) {
       last_ = static_cast<int>(i);
       return *workspaces_[i];
     }
-  workspaces_.push_back(std::make_unique<Workspace>(stance, options_));
+  workspaces_.push_back(std::make_unique<Workspace>(stance, torque_rows, options_));
   last_ = static_cast<int>(workspaces_.size()) - 1;
   return *workspaces_.back();
 }
@@ -255,21 +260,69 @@ CentroidalStatics::Workspace& CentroidalStatics::workspaceFor(const Stance& stan
 /// solved by the layout's QP; then the wrenches are checked in their cones and the residuals
 /// of Eq. 15 decide stability.
 const StaticsResult& CentroidalStatics::solve(const Stance& stance, const Eigen::Vector3d& com) {
-  validateStance(stance);
-  return solveValid(stance, com);
+  return solve(stance, com, static_cast<const JointTorques*>(nullptr));
 }
 
 const StaticsResult& CentroidalStatics::solve(const BoundStance& stance,
                                               const Eigen::Vector3d& com) {
-  return solveValid(stance.stance(), com);
+  return solveValid(stance.stance(), com, nullptr);
 }
 
-const StaticsResult& CentroidalStatics::solveValid(const Stance& stance,
-                                                   const Eigen::Vector3d& com) {
+const StaticsResult& CentroidalStatics::solve(const Stance& stance, const Eigen::Vector3d& com,
+                                              const JointTorques* torques) {
+  validateStance(stance);
+  return solveValid(stance, com, torques);
+}
+
+const StaticsResult& CentroidalStatics::solve(const BoundStance& stance, const Eigen::Vector3d& com,
+                                              const JointTorques* torques) {
+  return solveValid(stance.stance(), com, torques);
+}
+
+JointTorques& CentroidalStatics::ownTorques(const RobotModel& robot) {
+  if (!own_torques_ || &own_torques_->robot() != &robot)
+    own_torques_ = std::make_unique<JointTorques>(robot);
+  return *own_torques_;
+}
+
+const StaticsResult& CentroidalStatics::solve(const BoundStance& stance, const Eigen::Vector3d& com,
+                                              const RobotModel& robot, RobotData& data,
+                                              const Eigen::VectorXd& q) {
+  JointTorques& t = ownTorques(robot);
+  t.update(data, q, stance);
+  return solveValid(stance.stance(), com, &t);
+}
+
+const StaticsResult& CentroidalStatics::solve(const Stance& stance, const Eigen::Vector3d& com,
+                                              const RobotModel& robot, RobotData& data,
+                                              const Eigen::VectorXd& q) {
+  validateStance(stance, robot);
+  JointTorques& t = ownTorques(robot);
+  t.update(data, q, stance);
+  return solveValid(stance, com, &t);
+}
+
+const StaticsResult& CentroidalStatics::solveValid(const Stance& stance, const Eigen::Vector3d& com,
+                                                   const JointTorques* torques) {
   if (!com.allFinite()) throw Error("CentroidalStatics::solve: the CoM position is not finite");
+  if (options_.torque_limits && torques == nullptr)
+    throw Error(
+        "CentroidalStatics::solve: torque_limits is on but no joint torques were given (use "
+        "a solve() taking a JointTorques or a RobotData)");
+  if (torques) {
+    bool same = torques->numContacts() == stance.size();
+    for (int i = 0; same && i < stance.size(); ++i)
+      same = torques->wrenchSize(i) == stance.contacts[static_cast<std::size_t>(i)].wrenchSize();
+    if (!same)
+      throw Error(
+          "CentroidalStatics::solve: the joint torques were updated for another stance "
+          "(JointTorques::update with this one first)");
+  }
   if (stance.size() == 0) return empty_result_;
 
-  Workspace& ws = workspaceFor(stance);
+  const int torque_rows =
+      options_.torque_limits ? static_cast<int>(torques->limitedIndices().size()) : 0;
+  Workspace& ws = workspaceFor(stance, torque_rows);
   StaticsResult& res = ws.result;
   const double weight = mass_ * options_.gravity;  // the unit of the QP's wrenches
 
@@ -307,18 +360,36 @@ const StaticsResult& CentroidalStatics::solveValid(const Stance& stance,
     ws.ubA[r + 4] = c.max_normal_force / weight;  // +inf stays +inf
   }
 
+  // The effort limits: |τ_v| ≤ τ_max,v with τ = g − Σ J_cᵀ w_c, in units of the weight
+  // (metres): (−τ_max − g)/(m|g|) ≤ −Σ J_cᵀ x_c ≤ (τ_max − g)/(m|g|).
+  for (int k = 0; k < ws.torque_rows; ++k) {
+    const int v = torques->limitedIndices()[static_cast<std::size_t>(k)];
+    const int r = ws.torque_row + k;
+    for (int i = 0; i < stance.size(); ++i) {
+      const int j = ws.col[static_cast<std::size_t>(i)], size = torques->wrenchSize(i);
+      ws.A.block(r, j, 1, size) = -torques->contactJacobian(i).block(0, v, size, 1).transpose();
+    }
+    const double g = torques->gravityTorques()[v], limit = torques->effortLimits()[v];
+    ws.lbA[r] = (-limit - g) / weight;
+    ws.ubA[r] = (limit - g) / weight;
+  }
+
   const QpStatus status = ws.solver->solve(ws.H, ws.g, ws.A, ws.lbA, ws.ubA, ws.lb, ws.ub, ws.x);
   res.qp_status = status;
   res.solved = status == QpStatus::Solved;
   res.stable = false;
   res.reason.clear();
+  res.torques_computed = false;
+  res.worst_torque_ratio = kNaN;
+  res.worst_torque_joint = -1;
   char buf[640];
   if (!res.solved) {
     res.F.setZero();
     for (auto& w : res.wrenches) w.setZero();
     res.force_residual = res.moment_residual = kNaN;
-    std::snprintf(buf, sizeof buf, "statics QP not solved (%s: %s)", toString(options_.backend),
-                  toString(status));
+    std::snprintf(buf, sizeof buf, "statics QP not solved (%s: %s)%s", toString(options_.backend),
+                  toString(status),
+                  ws.torque_rows > 0 ? " with the joint effort limits as constraints" : "");
     res.reason.assign(buf);
     return res;
   }
@@ -358,15 +429,51 @@ const StaticsResult& CentroidalStatics::solveValid(const Stance& stance,
   }
   res.force_residual = force.norm() / weight;
   res.moment_residual = moment.norm() / weight;
+
+  // The joint torques of these wrenches, and the worst limited joint.
+  int worst_v = -1;
+  if (torques) {
+    torques->torques(res.wrenches, res.tau);
+    res.worst_torque_ratio = torques->worstRatio(res.tau, &worst_v);
+    res.worst_torque_joint = worst_v >= 0 ? torques->jointOfTangent(worst_v) : -1;
+    res.torques_computed = true;
+  }
+  auto jointName = [&](int v) {
+    return torques->robot()
+        .jointNames()[static_cast<std::size_t>(torques->jointOfTangent(v))]
+        .c_str();
+  };
   if (!res.reason.empty()) return res;  // a wrench outside its cone
 
   if (res.force_residual > options_.eps_force || res.moment_residual > options_.eps_moment) {
-    std::snprintf(buf, sizeof buf,
-                  "not balanced: force residual %.3g (eps %.3g), moment residual %.3g m (eps "
-                  "%.3g m)",
-                  res.force_residual, options_.eps_force, res.moment_residual, options_.eps_moment);
+    const int len = std::snprintf(
+        buf, sizeof buf,
+        "not balanced: force residual %.3g (eps %.3g), moment residual %.3g m (eps %.3g m)",
+        res.force_residual, options_.eps_force, res.moment_residual, options_.eps_moment);
+    // With the effort limits as rows, the joint whose limit is binding is the likely cause.
+    if (ws.torque_rows > 0 && worst_v >= 0 && res.worst_torque_ratio >= 1.0 - 1e-3 && len > 0)
+      std::snprintf(buf + len, sizeof buf - static_cast<std::size_t>(len),
+                    " within the joint effort limits: joint '%.100s' at its limit (|tau| = %.4g "
+                    "of %.4g N m)",
+                    jointName(worst_v), std::abs(res.tau[worst_v]),
+                    torques->effortLimits()[worst_v]);
     res.reason.assign(buf);
     return res;
+  }
+  if (ws.torque_rows > 0) {
+    // The QP meets its rows only to its tolerance, and the cone clamping moves the wrenches
+    // by up to constraint_tolerance·m|g|: each limit may be exceeded by that much.
+    for (int v : torques->limitedIndices()) {
+      const double limit = torques->effortLimits()[v];
+      if (std::abs(res.tau[v]) <= limit + options_.constraint_tolerance * (weight + limit))
+        continue;
+      std::snprintf(buf, sizeof buf,
+                    "joint '%.100s' torque |tau| = %.4g N m beyond its effort limit %.4g N m "
+                    "(ratio %.4g)",
+                    jointName(v), std::abs(res.tau[v]), limit, std::abs(res.tau[v]) / limit);
+      res.reason.assign(buf);
+      return res;
+    }
   }
   res.stable = true;
   return res;

@@ -23,8 +23,15 @@
 ///
 /// Internally the QP is solved in the wrenches divided by the weight m·|g| (forces
 /// dimensionless, torques in metres), so its numbers are of order one for any robot.
+///
+/// Joint torques (beyond the paper, statics/joint_torques.hpp): given a JointTorques at the
+/// posture, the result carries τ = g(q) − Σ J_cᵀ w_c of its wrenches and the worst joint's
+/// |τ_j|/τ_max,j; with `torque_limits` the bounds |τ_j| ≤ τ_max,j of the limited actuated
+/// joints are rows of the QP, (−τ_max − g)/(m|g|) ≤ −Σ J_cᵀ x_c ≤ (τ_max − g)/(m|g|) in the
+/// scaled wrenches x, and a posture is stable only if its wrenches meet them.
 
 #include <Eigen/Core>
+#include <limits>
 #include <memory>
 #include <string>
 #include <vector>
@@ -33,6 +40,7 @@
 #include "nspg/contact.hpp"
 #include "nspg/qp/qp_solver.hpp"
 #include "nspg/stance.hpp"
+#include "nspg/statics/joint_torques.hpp"
 
 namespace nspg {
 
@@ -65,6 +73,13 @@ struct StaticsOptions {
   /// the rows to about 1e-7 of the weight (eiquadprog's stopping rule is the loosest);
   /// 1e-6·m|g| (0.6 mN for 60 kg) is physically nothing and still catches a wrong answer.
   double constraint_tolerance = 1e-6;
+  /// The URDF's effort limits as rows of the QP, |τ_j| ≤ τ_max,j for every actuated joint
+  /// with a limit (statics/joint_torques.hpp): a posture whose balance asks more torque of
+  /// a joint than its actuator has is not stable. Needs the joint torques at the posture
+  /// (the solve() overloads taking a JointTorques or a RobotData). Off by default (the
+  /// paper has no such rows). A returned τ may exceed τ_max,j by constraint_tolerance·(m|g|·1 m
+  /// + τ_max,j).
+  bool torque_limits = false;
 };
 
 struct StaticsResult {
@@ -82,6 +97,14 @@ struct StaticsResult {
   std::vector<Eigen::VectorXd> wrenches;
   Eigen::VectorXd F;   ///< the wrenches stacked
   std::string reason;  ///< why not stable (empty when stable)
+  /// With a JointTorques (option on or off) and solved: τ = g(q) − Σ J_cᵀ w_c of `wrenches`
+  /// (size nv; the floating base's six entries are the residual of the balance), and the
+  /// worst limited joint's |τ_j|/τ_max,j with its index in RobotModel::jointNames() (0 and −1
+  /// when no joint is limited). Otherwise torques_computed is false, the ratio NaN.
+  bool torques_computed = false;
+  Eigen::VectorXd tau;
+  double worst_torque_ratio = std::numeric_limits<double>::quiet_NaN();
+  int worst_torque_joint = -1;
 };
 
 class CentroidalStatics {
@@ -101,19 +124,39 @@ class CentroidalStatics {
   /// The same on a stance validated when it was bound.
   const StaticsResult& solve(const BoundStance& stance, const Eigen::Vector3d& com);
 
+  /// The same with the joint torques: `torques` updated at the posture for this stance
+  /// (JointTorques::update; null: none, allowed only with torque_limits off). Throws
+  /// nspg::Error when it was updated for another number or type of contacts. The result
+  /// carries τ and the worst torque ratio; with torque_limits the effort limits are rows of
+  /// the QP. Allocation-free after the first call as above.
+  const StaticsResult& solve(const Stance& stance, const Eigen::Vector3d& com,
+                             const JointTorques* torques);
+  const StaticsResult& solve(const BoundStance& stance, const Eigen::Vector3d& com,
+                             const JointTorques* torques);
+  /// The same, the statics keeping a JointTorques of `robot` (built on the first such call)
+  /// and updating it from `data`, which holds the placements and joint Jacobians at q
+  /// (JointTorques::update).
+  const StaticsResult& solve(const BoundStance& stance, const Eigen::Vector3d& com,
+                             const RobotModel& robot, RobotData& data, const Eigen::VectorXd& q);
+  const StaticsResult& solve(const Stance& stance, const Eigen::Vector3d& com,
+                             const RobotModel& robot, RobotData& data, const Eigen::VectorXd& q);
+
   double mass() const { return mass_; }
   const StaticsOptions& options() const { return options_; }
 
  private:
   struct Workspace;
-  Workspace& workspaceFor(const Stance& stance);
-  const StaticsResult& solveValid(const Stance& stance, const Eigen::Vector3d& com);
+  Workspace& workspaceFor(const Stance& stance, int torque_rows);
+  const StaticsResult& solveValid(const Stance& stance, const Eigen::Vector3d& com,
+                                  const JointTorques* torques);
+  JointTorques& ownTorques(const RobotModel& robot);
 
   double mass_;
   StaticsOptions options_;
   std::vector<std::unique_ptr<Workspace>> workspaces_;  // one per contact-type layout
   int last_ = -1;
-  StaticsResult empty_result_;  // for a stance with no contact
+  StaticsResult empty_result_;                 // for a stance with no contact
+  std::unique_ptr<JointTorques> own_torques_;  // for the overloads taking a RobotData
 };
 
 /// Whether a world-frame wrench (size 3 for a point contact, 6 for a surface, at the contact
