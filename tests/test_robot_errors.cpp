@@ -186,31 +186,34 @@ TEST(RobotErrors, SrdfChainsSharingATipAreWarned) {
       << allWarnings(m);
 }
 
-TEST(RobotErrors, SrdfGroupJointsOnTheChainOrDisconnectedKeepTheChain) {
+TEST(RobotErrors, SrdfGroupJointsShortOfTheChainOrDisconnected) {
   TempDir tmp;
   RobotSource s = walkerSource();
   s.srdf = tmp.write(
-      "g.srdf",
-      srdfWithGroups(
-          // Only part of the chain's joints (and a fixed joint, which is no joint to move).
-          "  <group name=\"short\"><chain base_link=\"body\" tip_link=\"l_foot\"/>"
-          "<joint name=\"l_knee\"/><joint name=\"l_ankle\"/></group>\n"
-          // Joints of two legs: no single path.
-          "  <group name=\"mixed\"><chain base_link=\"body\" tip_link=\"r_foot\"/>"
-          "<joint name=\"l_hip\"/><joint name=\"r_knee\"/></group>\n"
-          // Agreeing: silent.
-          "  <group name=\"arm\"><chain base_link=\"body\" tip_link=\"wheel\"/>"
-          "<joint name=\"shoulder\"/><joint name=\"wheel_joint\"/></group>\n"));
+      "g.srdf", srdfWithGroups(
+                    // Only part of the chain's joints (as iCub's legs, whose chain starts at the
+                    // chest above the torso joints; and a fixed joint, which moves nothing): a
+                    // connected path, used, the chain's tip kept as the last joint moves it.
+                    "  <group name=\"short\"><chain base_link=\"body\" tip_link=\"l_foot\"/>"
+                    "<joint name=\"l_knee\"/><joint name=\"l_ankle\"/></group>\n"
+                    // Joints of two legs: no single path, the chain is used.
+                    "  <group name=\"mixed\"><chain base_link=\"body\" tip_link=\"r_foot\"/>"
+                    "<joint name=\"l_hip\"/><joint name=\"r_knee\"/></group>\n"
+                    // Agreeing: silent.
+                    "  <group name=\"arm\"><chain base_link=\"body\" tip_link=\"wheel\"/>"
+                    "<joint name=\"shoulder\"/><joint name=\"wheel_joint\"/></group>\n"));
   const RobotModel m(s);
-  EXPECT_EQ(
-      warningsWith(m, {s.srdf + ":3", "group 'short'", "lie on the chain", "the chain is used"}), 1)
+  EXPECT_EQ(warningsWith(m, {s.srdf + ":3", "group 'short'", "moves l_hip, l_knee",
+                             "<joint>s are l_knee:", "so they are used: chain l_thigh -> l_foot"}),
+            1)
       << allWarnings(m);
   EXPECT_EQ(warningsWith(m, {s.srdf + ":4", "group 'mixed'", "not form one connected path",
                              "the chain is used"}),
             1)
       << allWarnings(m);
   EXPECT_EQ(warningsWith(m, {"group 'arm'"}), 0) << allWarnings(m);
-  EXPECT_EQ(chainNamed(m, "short")->joints, (std::vector<std::string>{"l_hip", "l_knee"}));
+  EXPECT_EQ(chainNamed(m, "short")->joints, (std::vector<std::string>{"l_knee"}));
+  EXPECT_EQ(chainNamed(m, "short")->tip, "l_foot");
   EXPECT_EQ(chainNamed(m, "mixed")->joints, (std::vector<std::string>{"r_hip", "r_knee"}));
 }
 

@@ -203,23 +203,18 @@ void reconcileSrdfGroups(SrdfDocument& srdf, RobotModel::Impl& r) {
     std::vector<int> a = listed, b = moved;
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
-    if (a == b) continue;
+    if (a == b) continue;  // the two descriptions agree
     const std::string head = where(g.line) + g.name + "': its <chain> " + c.base_link + " -> " +
                              c.tip_link + " moves " + names(m, moved) + " but its <joint>s are " +
                              names(m, listed) + ": ";
-    if (std::includes(b.begin(), b.end(), a.begin(), a.end())) {
-      r.warnings.push_back(head +
-                           "the joints all lie on the chain (the list is short): the chain is "
-                           "used");
-      continue;
-    }
     std::vector<int> path = listed;
     if (!connectedPath(m, path)) {
       r.warnings.push_back(head + "the joints do not form one connected path: the chain is used");
       continue;
     }
-    // Base: the link the first joint hangs on (the chain's own base link when rigidly attached
-    // to it); tip: the last joint's link farthest from it through fixed joints.
+    // Base: the link the first joint hangs on (the chain's own base link when rigidly
+    // attached to it); tip: the chain's own tip link when the last joint moves it, else the
+    // last joint's link farthest from it through fixed joints.
     const int first = path.front(), last = path.back();
     std::string base = c.base_link;
     if (jointOfBody(m, base) != static_cast<int>(m.parents[first])) {
@@ -229,17 +224,19 @@ void reconcileSrdfGroups(SrdfDocument& srdf, RobotModel::Impl& r) {
         f = m.frames[f].parentFrame;
       base = m.frames[f].name;
     }
-    std::string tip;
-    int tip_depth = -1;
-    for (std::size_t f = 0; f < m.frames.size(); ++f)
-      if (m.frames[f].type == pinocchio::BODY &&
-          static_cast<int>(m.frames[f].parentJoint) == last) {
-        const int d = fixedDepth(m, f);
-        if (d > tip_depth) {
-          tip_depth = d;
-          tip = m.frames[f].name;
+    std::string tip = c.tip_link;
+    if (jointOfBody(m, tip) != last) {
+      int tip_depth = -1;
+      for (std::size_t f = 0; f < m.frames.size(); ++f)
+        if (m.frames[f].type == pinocchio::BODY &&
+            static_cast<int>(m.frames[f].parentJoint) == last) {
+          const int d = fixedDepth(m, f);
+          if (d > tip_depth) {
+            tip_depth = d;
+            tip = m.frames[f].name;
+          }
         }
-      }
+    }
     r.warnings.push_back(head + "the joints form one connected path, so they are used: chain " +
                          base + " -> " + tip);
     c.base_link = base;

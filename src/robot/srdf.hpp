@@ -56,12 +56,12 @@ SrdfDocument readSrdf(const std::string& path);
 /// of one <chain> stands for, appending a warning "FILE:LINE: group 'NAME': ..." to
 /// r.warnings for each finding (docs/robots.md, "SRDF groups: chain or joints"):
 ///  - a group <link> or <joint> the URDF lacks is ignored (fixed joints are known);
-///  - a group whose moving <joint>s are not the joints its <chain> moves: the chain is kept
-///    when the joints all lie on it (the list is only short); otherwise, when the joints
-///    form one connected path (each the parent of the next), the chain is rewritten to
-///    them: base the link the first joint hangs on (the chain's base_link when it is that
-///    link or rigidly attached to it), tip the link of the last joint farthest from it
-///    through fixed joints (the first in URDF order on a tie); otherwise the chain is kept;
+///  - a group whose moving <joint>s are not the joints its <chain> moves: when the joints
+///    form one connected path (each the parent of the next), the chain is rewritten to them:
+///    base the link the first joint hangs on (the chain's base_link when it is that link or
+///    rigidly attached to it), tip the chain's tip_link when the last joint moves it, else the
+///    last joint's link farthest from it through fixed joints (the first in URDF order on a
+///    tie); otherwise the chain is kept;
 ///  - two groups whose chains end at the same tip link.
 /// Groups whose chain names a link the URDF lacks are left to the chain reader (an error, or
 /// a warning when lenient).
