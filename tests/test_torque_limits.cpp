@@ -16,6 +16,7 @@
 #include "nspg/bound_stance.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/posture_check.hpp"
+#include "nspg/posture_generator.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 #include "nspg/statics/joint_torques.hpp"
 #include "robot/robot_model_impl.hpp"
@@ -295,6 +296,41 @@ TEST(JointTorques, PostureCheckReportsTheRatioAndEnforcesItWhenAsked) {
   EXPECT_FALSE(on.feasible);
   EXPECT_FALSE(on.statics.stable);
   EXPECT_NE(on.reasons.find("_knee'"), std::string::npos) << on.reasons;
+}
+
+TEST(JointTorques, TheSearchFindsAPostureWithinTheLimits) {
+  // Knees of 7 N·m on a crouch of 0.5 rad that needs about 8.8 (the soles pitched with the
+  // shins, so the shins keep their pitch): without the option the crouch itself is returned
+  // at once (ratio 1.25); with it the search moves on (the base's random velocity, Eq. 20)
+  // to a posture whose contact wrenches the knees can hold.
+  TempDir tmp;
+  const RobotModel r(walkerWithKneeEffort(tmp, "7"));
+  RobotData d(r);
+  const Eigen::VectorXd q = crouch(r, 0.5);
+  const Stance s = feetAt(r, d, q);
+  Stance soles = s;  // the soles as they are (pitched by θ), as in the check above
+  for (auto& c : soles.contacts) {
+    c.orientation = Eigen::Quaterniond(framePlacement(r, d, r.frameId(c.frame)).linear());
+    c.friction = 1.5;
+  }
+  NSPGParameters p;
+  p.timeout = 0;
+  p.max_iterations = 3000;
+  p.seed = 3;
+  PostureGenerator off(r, nullptr, p);
+  const PostureResult a = off.generate(soles, q);
+  p.check.statics.torque_limits = true;
+  PostureGenerator on(r, nullptr, p);
+  const PostureResult b = on.generate(soles, q);
+  ASSERT_TRUE(b.success) << b.message;
+  EXPECT_TRUE(b.check.feasible) << b.check.reasons;
+  // At most the limit, give or take the tolerance (constraint_tolerance·(m|g|·1 m + τ_max)).
+  EXPECT_LE(b.check.torque_ratio, 1.0 + 1e-4);
+  EXPECT_TRUE(b.check.statics.stable);
+  EXPECT_GT(b.iterations, 0);
+  ASSERT_TRUE(a.success) << a.message;
+  EXPECT_EQ(a.iterations, 0);
+  EXPECT_GT(a.check.torque_ratio, 1.2);
 }
 
 std::string yamlVector(const Eigen::VectorXd& v) {
