@@ -50,10 +50,9 @@ void SearchCore::evaluate(bool met, CollisionReport* report, CandidateState& s,
   // With the effort limits on, the joint torques come from the IK's kinematics too, at
   // q_pose (the candidate run() took from the IK just before).
   const Eigen::Vector3d com = updateCenterOfMass(robot, ik.data());
-  s.stable =
-      (statics.options().torque_limits ? statics.solve(*stab, com, robot, ik.data(), q_pose)
-                                       : statics.solve(*stab, com))
-          .stable;
+  s.stable = (statics.options().torque_limits ? statics.solve(*stab, com, robot, ik.data(), q_pose)
+                                              : statics.solve(*stab, com))
+                 .stable;
   const auto t2 = Clock::now();
   out.cc_time_s += seconds(t0, t1);
   out.cs_time_s += seconds(t1, t2);
