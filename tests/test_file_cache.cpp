@@ -188,7 +188,7 @@ TEST(FileCache, TwoRobotInfoRunsFillingTheCacheAtOnce) {
                           walker.urdf + " --package-dir " + walker.package_dirs[0] + " --json";
   const std::string out = tmp.path() + "/out";
   const std::string both =
-      "(" + cmd + " > " + out + "1) & (" + cmd + " > " + out + "2) & wait %1 && wait %2";
+      cmd + " > " + out + "1 & p1=$!; " + cmd + " > " + out + "2 & p2=$!; wait $p1 && wait $p2";
   ASSERT_EQ(std::system(("bash -c '" + both + "'").c_str()), 0);
   for (const char* run : {"1", "2"})
     EXPECT_NE(test::readFile(out + run).find("\"disabled_pairs_source\""), std::string::npos);
