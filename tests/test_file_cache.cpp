@@ -110,7 +110,8 @@ TEST(FileCache, PayloadReaderStopsAtTheEnd) {
   double extra = 0;
   EXPECT_FALSE(r.get(extra));
   EXPECT_FALSE(r.done());
-  PayloadReader short_read(w.bytes().substr(0, 10));
+  const std::string truncated = w.bytes().substr(0, 10);
+  PayloadReader short_read(truncated);
   EXPECT_TRUE(short_read.get(n));
   EXPECT_FALSE(short_read.getArray(back, 1));
   EXPECT_FALSE(short_read.get(n));  // stays failed

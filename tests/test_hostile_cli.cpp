@@ -70,8 +70,9 @@ Interrupted interrupt(const TempDir& tmp, const std::string& args, const char* s
   return out;
 }
 
-// The bound is 0.1 s; a sanitized process's exit (leak check) takes longer.
-const double kLatencyBound = test::kSanitized ? 3.0 : 0.5;
+// The bound is 0.1 s (Release: 12-60 ms measured); a sanitized process's exit runs the
+// leak check over its whole heap, seconds on a loaded machine.
+const double kLatencyBound = test::kSanitized ? 15.0 : 0.5;
 
 TEST(Interrupt, SigintEndsARunWithNoTimeoutAtOnceAndKeepsTheOldResult) {
   TempDir tmp;

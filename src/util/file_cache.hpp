@@ -49,7 +49,7 @@ class PayloadWriter {
   template <typename T>
   void putArray(const T* v, std::size_t n) {
     static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(v), n * sizeof(T));
+    if (n > 0) out_.append(reinterpret_cast<const char*>(v), n * sizeof(T));
   }
   const std::string& bytes() const { return out_; }
 
@@ -60,7 +60,9 @@ class PayloadWriter {
 /// Reads what PayloadWriter wrote; every read past the end fails (and so do all after it).
 class PayloadReader {
  public:
+  /// `bytes` is referenced, not copied: it must outlive the reader (a temporary is refused).
   explicit PayloadReader(const std::string& bytes) : data_(bytes) {}
+  explicit PayloadReader(std::string&&) = delete;
   template <typename T>
   bool get(T& v) {
     return getArray(&v, 1);
@@ -69,6 +71,7 @@ class PayloadReader {
   bool getArray(T* v, std::size_t n) {
     static_assert(std::is_trivially_copyable_v<T>);
     if (!ok_ || n > (data_.size() - pos_) / sizeof(T)) return ok_ = false;
+    if (n == 0) return true;  // v may be null (an empty vector's data())
     std::memcpy(static_cast<void*>(v), data_.data() + pos_, n * sizeof(T));
     pos_ += n * sizeof(T);
     return true;
