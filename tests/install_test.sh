@@ -6,5 +6,5 @@ prefix="$build_dir/install-test"
 rm -rf "$prefix"
 cmake --install "$build_dir" --prefix "$prefix" > /dev/null
 out="$("$prefix/bin/nspg" robot info centauro --json)"
-echo "$out" | grep -q '"nq": 46'
+grep -q '"nq": 46' <<< "$out"
 echo "installed nspg runs"
