@@ -310,23 +310,25 @@ TEST(SelfCollisionMatrixOnMeshes, NoPairDisabledThatTheMeshesShowApart) {
   for (std::string line; std::getline(in, line);)
     if (line.find("disable_collisions") == std::string::npos) kept << line << "\n";
   talos.srdf = tmp.write("talos_no_pairs.srdf", kept.str());
+  // 150 samples for the matrix and 150 for the check keep this test to minutes under the
+  // sanitizers (the meshes' narrow phase is Coal's BVH test).
   for (const auto& source : {robotSource("icub"), talos}) {
     RobotModelOptions o;
-    o.self_collision.samples = 300;
+    o.self_collision.samples = 150;
     const RobotModel m(source, o);
     EXPECT_NE(m.disabledPairsSource(), "srdf") << source.name;
-    expectNoWronglyDisabledPair(m, 300);
+    expectNoWronglyDisabledPair(m, 150);
+    if (source.name != "icub") continue;
+    // iCub's pelvis and chest: their hulls overlap at half_sitting, their meshes don't (and
+    // collide in other postures): the pair stays checked, and half_sitting is free in the
+    // checks' geometry.
+    const auto& pairs = m.collisionPairs();
+    EXPECT_NE(std::find(pairs.begin(), pairs.end(), LinkPair{"root_link", "chest"}), pairs.end());
+    RobotData d(m);
+    const auto c = selfCollisions(m, d, m.defaultPosture());
+    EXPECT_TRUE(c.empty()) << c[0].first << "-" << c[0].second;
+    for (const auto& pc : m.referencePostureCollisions()) EXPECT_FALSE(pc.checked);
   }
-  // iCub's pelvis and chest: their hulls overlap at half_sitting, their meshes don't (and
-  // collide in other postures): the pair stays checked, and half_sitting is free in the
-  // checks' geometry.
-  const RobotModel icub(robotSource("icub"));
-  const auto& pairs = icub.collisionPairs();
-  EXPECT_NE(std::find(pairs.begin(), pairs.end(), LinkPair{"root_link", "chest"}), pairs.end());
-  RobotData d(icub);
-  const auto c = selfCollisions(icub, d, icub.defaultPosture());
-  EXPECT_TRUE(c.empty()) << c[0].first << "-" << c[0].second;
-  for (const auto& pc : icub.referencePostureCollisions()) EXPECT_FALSE(pc.checked);
 }
 
 }  // namespace
