@@ -130,7 +130,7 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     // Deterministic (an iteration budget, no timeout), so that the run does not depend on
     // the machine's speed; shorter under the sanitizers.
     const std::string budget = test::kSanitized ? " --timeout 0 --max-iterations 3000 --limit 4"
-                                          : " --timeout 0 --max-iterations 20000";
+                                                : " --timeout 0 --max-iterations 20000";
     const test::CliRun r = runCli("run " + file + " --out " + out.path() + budget + " --strict");
     EXPECT_EQ(r.status, 0) << r.out;
     const std::string result = out.path() + "/result.json";
