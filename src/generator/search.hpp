@@ -93,7 +93,6 @@ struct SearchCore {
   /// counted into `out`.
   void evaluate(bool met, CollisionReport* report, CandidateState& s, PostureResult& out);
 
-  double uniform(double lo, double hi) { return search::uniform(rng, lo, hi); }
   void integrate(const Eigen::VectorXd& from, Eigen::VectorXd& to) {
     integrateVelocity(robot, nu, params.dt, from, v, to);
   }
