@@ -11,8 +11,9 @@ description: >-
   the right one (legs turned in, arms raised in; collision-free by nspg check), moved to x = -1.0;
   the wheel positions are that posture's contact_1..4 points. Feasible by construction: every
   stance's posture was found by nspg (T = 0.5 s, from the previous one) and passed every check;
-  measured over seeds 1-10: 99.7% of 390 calls (one stance of one seed timed out). touch_tolerance
-  0.05 m: the ring-sampled scan floor need not touch a wheel's contact point within 0.01 m.
+  measured over seeds 1-10: 99.7% of 390 calls (one stance of one seed timed out), with
+  touch_tolerance 0.05 m; at the default parameters (the scan's floor exempt in the wheels'
+  support regions, docs/collision.md), seed 1 x 3 repetitions: 100% of 117 calls.
 robot: centauro
 start: [-0.995669381, 0.000374506619, 0.789184759, -0.000242358078, 0.00287933164, -1.25837704e-05, 0.999995825,
          0.199809948, -1.36900157, -1.33898936, -0.0306465387, -0.1, 0,
@@ -36,6 +37,6 @@ stances:
       path: [[-1.0, 0.0, 0.0], [2.8, 0.0, 0.0]]
       step_length: 0.1
       include_start: true
-parameters: {dt: 0.005, reset_every: 10, timeout: 0.5, touch_tolerance: 0.05}
+parameters: {dt: 0.005, reset_every: 10, timeout: 0.5}
 seed: 1
 repetitions: 1

@@ -3,10 +3,11 @@ name: coman_corridor_cloud
 description: >-
   The coman_corridor walk (53 stances, torso turned 67 deg, arms folded) with the walls given as
   the simulated noisy Lidar scan data/corridor_lidar.ply (walls and floor, 5 mm range noise,
-  octree leaf 0.02 m), the floor half-space kept, T = 1 s, touch_tolerance 0.05 m (the ring-sampled
-  scan floor need not touch a sole's contact point within 0.01 m). Feasible by
-  construction: every stance's posture was found by nspg run from the previous one and passed
-  every check; measured over seeds 1-10: 100% of 530 calls.
+  octree leaf 0.02 m), the floor half-space kept, T = 1 s, default parameters (the scan's floor
+  exempt in the soles' support regions, docs/collision.md). Feasible by construction: every
+  stance's posture was found by nspg run from the previous one and passed every check; measured
+  over seeds 1-10: 100% of 530 calls with touch_tolerance 0.05 m; at the default parameters,
+  seed 1 x 3 repetitions: 98.7% of 159 calls (2-core VM shared with other builds).
 robot: 
   urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
   srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf
@@ -29,6 +30,6 @@ stances:
       step_width: 0.2063
       first: left
       include_start: true
-parameters: {dt: 0.005, reset_every: 10, timeout: 1, touch_tolerance: 0.05}
+parameters: {dt: 0.005, reset_every: 10, timeout: 1}
 seed: 1
 repetitions: 1

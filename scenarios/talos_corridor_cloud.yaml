@@ -3,11 +3,13 @@ name: talos_corridor_cloud
 description: >-
   The talos_corridor walk (53 stances, torso turned 75 deg, arms folded) with the walls given as
   the simulated noisy Lidar scan data/corridor_lidar.ply (walls and floor, 5 mm range noise,
-  octree leaf 0.02 m), the floor half-space kept, T = 1 s, touch_tolerance 0.05 m (the ring-sampled
-  scan floor need not touch a sole's contact point within 0.01 m). Feasible by
+  octree leaf 0.02 m), the floor half-space kept, T = 1 s, default parameters (the scan's floor
+  exempt in the soles' support regions, docs/collision.md). Feasible by
   construction: every stance's posture was found by nspg run from the previous one and passed
   every check (each stance in at least 9 of 10 seeds); measured over seeds 1-10: 99.2% of 530
-  calls (4 calls timed out near the noisy walls).
+  calls (4 calls timed out near the noisy walls) with touch_tolerance 0.05 m; at the default
+  parameters, seed 1 x 3 repetitions: 95.6% of 159 calls (2-core VM shared with other builds,
+  where the same run with touch_tolerance 0.05 m and the former rule gave 51.6%).
 robot: talos
 start: [-1.49115305, 0.000182755911, 1.01927202, 0, 0, 0, 1,
          0, 0, -0.411354, 0.859395, -0.448041, -0.001708,
@@ -28,6 +30,6 @@ stances:
       step_width: 0.17
       first: left
       include_start: true
-parameters: {dt: 0.005, reset_every: 10, timeout: 1, touch_tolerance: 0.05}
+parameters: {dt: 0.005, reset_every: 10, timeout: 1}
 seed: 1
 repetitions: 1

@@ -4,7 +4,9 @@
 /// world, the friction coefficient μ and, for a surface, the half-sizes of its rectangle.
 /// The contact normal is the z axis of `orientation`, pointing from the environment into
 /// the robot. A point contact constrains the frame's position only (3-D force); a surface
-/// contact constrains its pose (6-D wrench).
+/// contact constrains its pose (6-D wrench). An upright point contact (a wheel) also holds the
+/// frame's z axis along the normal, its rotation about the normal free: CENTAURO's contact_i
+/// frames have the steering axis as z and the wheel's rolling axis as y.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -25,6 +27,8 @@ struct Contact {
   /// Bounds on the normal force f_z (contact frame), N; and on |f_x|, |f_y|, |τ|.
   double min_normal_force = 0.0;
   double max_normal_force = std::numeric_limits<double>::infinity();
+  /// Point contact only: hold the frame's z axis along the normal (two more IK rows).
+  bool upright = false;
 
   /// ^wR_c.
   Eigen::Matrix3d rotation() const { return orientation.toRotationMatrix(); }

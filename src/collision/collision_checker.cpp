@@ -67,10 +67,16 @@ CollisionChecker::Impl::Impl(const RobotModel& r, const Environment& e, const Co
       data(r),
       geometry(r.impl()),
       self(geometry, r.impl().geom_pairs, static_cast<int>(r.impl().pairs.size())),
-      exemption(e.impl(), geometry, narrow, o.touch_tolerance, stats) {
+      exemption(e.impl(), geometry, narrow, o, stats) {
   if (!std::isfinite(o.touch_tolerance) || o.touch_tolerance <= 0)
     throw Error("collision options: touch_tolerance " + std::to_string(o.touch_tolerance) +
                 " must be positive");
+  if (!std::isfinite(o.support_band) || o.support_band <= 0)
+    throw Error("collision options: support_band " + std::to_string(o.support_band) +
+                " must be positive");
+  if (!std::isfinite(o.sink_tolerance) || o.sink_tolerance < 0)
+    throw Error("collision options: sink_tolerance " + std::to_string(o.sink_tolerance) +
+                " must be >= 0");
   if (!std::isfinite(o.security_margin))
     throw Error("collision options: security_margin must be finite");
   nlinks = static_cast<int>(rm.collision_links.size());
@@ -180,24 +186,25 @@ bool CollisionChecker::Impl::environmentCollides(int g, int o) {
     }
     case ObstacleType::PointCloud: {
       if (pointBoxDistance2(w.sphere, og.aabb_min, og.aabb_max) > r * r) return false;
-      exemption.collectBalls(link, o);
+      exemption.prepareRegions();
       coal::Box& box = cell_box[static_cast<std::size_t>(o)];
       const Vec3 lo = w.aabb_min.array() - m, hi = w.aabb_max.array() + m;
       const auto enter = [&](const NodeRef& node) {
         ++stats.octree_nodes;
         return boxesOverlap(node.lo, node.hi, lo, hi) &&
                !separatedAlongAxes(w.obb, node.lo, node.hi, m) &&
-               !(exemption.hasBalls() && exemption.insideBall(node.lo, node.hi));
+               !(exemption.hasRegions() && exemption.nodeExempt(node.lo, node.hi, og.resolution));
       };
       const auto leaf = [&](const NodeRef& node) {
         const Obb cell{0.5 * (node.lo + node.hi), Mat3::Identity(), 0.5 * (node.hi - node.lo)};
-        return obbOverlap(w.obb, cell, m) &&
-               !exemption.cellExempt(og, cellOf(og, node), node.lo, node.hi) &&
+        return obbOverlap(w.obb, cell, m) && !exemption.cellExempt(node.lo, node.hi) &&
                cellCollides(g, node, m, box);
       };
-      return forGridNodes(og, lo, hi, [&](const NodeRef& node) {
-        return anyLeaf(og, node, w.sphere, r, enter, leaf);
-      });
+      if (forGridNodes(og, lo, hi, [&](const NodeRef& node) {
+            return anyLeaf(og, node, w.sphere, r, enter, leaf);
+          }))
+        return true;
+      return exemption.hasRegions() && exemption.sinksIntoCloud(g, o);
     }
   }
   ++stats.environment_narrow;
@@ -308,7 +315,7 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Eigen
       const bool cloud =
           s.em.obstacles[static_cast<std::size_t>(o)].type == ObstacleType::PointCloud;
       if (cloud)
-        s.exemption.collectBalls(l, o);
+        s.exemption.prepareRegions();
       else if (s.exemption.pairExempt(l, o))
         continue;
       LinkObstacleDistance best;
@@ -342,8 +349,7 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Eigen
           coal::Box& box = s.cell_box[static_cast<std::size_t>(o)];
           nearestLeaves(og, rootOf(og), w.sphere, b.sphere_radius, w.aabb_min, w.aabb_max, d,
                         [&](const NodeRef& leaf) {
-                          if (s.exemption.cellExempt(og, cellOf(og, leaf), leaf.lo, leaf.hi))
-                            return;
+                          if (s.exemption.cellExempt(leaf.lo, leaf.hi)) return;
                           box.halfSide = 0.5 * (leaf.hi - leaf.lo);
                           coal::Transform3s tc = coal::Transform3s::Identity();
                           tc.setTranslation(0.5 * (leaf.lo + leaf.hi));

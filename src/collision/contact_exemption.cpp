@@ -1,10 +1,12 @@
-// The contact exemption: which links and obstacles touch the stance's contact points, and
-// the exemption balls of point clouds.
+// The contact exemption: which links and obstacles touch the stance's contact points, how far
+// a link sinks below a contact's plane, and the support regions of point clouds.
 
 #include "collision/contact_exemption.hpp"
 
+#include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "collision/bounding_volumes.hpp"
@@ -16,17 +18,21 @@ namespace nspg {
 using Vec3 = Eigen::Vector3d;
 
 ContactExemption::ContactExemption(const Environment::Impl& environment, const RobotGeometry& robot,
-                                   NarrowPhase& narrow, double touch_tolerance,
+                                   NarrowPhase& narrow, const CollisionOptions& options,
                                    CollisionStats& stats)
     : env_(environment),
       robot_(robot),
       narrow_(narrow),
-      eps_(touch_tolerance),
+      eps_(options.touch_tolerance),
+      band_(options.support_band),
+      sink_(options.sink_tolerance),
       stats_(stats),
-      touch_sphere_(touch_tolerance),
-      point_(0.0) {
+      touch_sphere_(options.touch_tolerance),
+      point_(0.0),
+      underside_(0.1, 0.1) {
   touch_sphere_.computeLocalAABB();
   point_.computeLocalAABB();
+  underside_.computeLocalAABB();
 }
 
 void ContactExemption::beginCheck(const Stance& stance) {
@@ -37,6 +43,7 @@ void ContactExemption::beginCheck(const Stance& stance) {
                stance.contacts[static_cast<std::size_t>(c)].position &&
            normals_[static_cast<std::size_t>(c)] ==
                stance.contacts[static_cast<std::size_t>(c)].rotation().col(2);
+  const int nobst = static_cast<int>(env_.obstacles.size());
   if (!same) {
     ++stats_.stance_updates;
     contacts_.resize(static_cast<std::size_t>(n));
@@ -51,17 +58,19 @@ void ContactExemption::beginCheck(const Stance& stance) {
       normals_[static_cast<std::size_t>(c)] =
           stance.contacts[static_cast<std::size_t>(c)].rotation().col(2);
     }
-    const int nobst = static_cast<int>(env_.obstacles.size());
     obstacle_touches_.assign(static_cast<std::size_t>(nobst * n), 0);
     for (int o = 0; o < nobst; ++o)
       for (int c = 0; c < n; ++c)
         obstacle_touches_[static_cast<std::size_t>(o * n + c)] =
             obstacleTouches(o, contacts_[static_cast<std::size_t>(c)]);
     link_touches_.resize(robot_.robot().collision_links.size() * static_cast<std::size_t>(n));
-    balls_.reserve(static_cast<std::size_t>(n));
+    radius_.resize(static_cast<std::size_t>(n));
+    cloud_supports_.resize(static_cast<std::size_t>(nobst * n));
     stance_known_ = true;
   }
   std::fill(link_touches_.begin(), link_touches_.end(), static_cast<signed char>(-1));
+  std::fill(cloud_supports_.begin(), cloud_supports_.end(), static_cast<signed char>(-1));
+  regions_ready_ = false;
 }
 
 /// Is the obstacle within ε_touch of p (p inside the solid counts)?
@@ -114,69 +123,151 @@ bool ContactExemption::linkTouches(int link, int c) {
   return memo;
 }
 
+double ContactExemption::linkHeight(int link, int c) {
+  const Vec3& p = contacts_[static_cast<std::size_t>(c)];
+  const Vec3& n = normals_[static_cast<std::size_t>(c)];
+  double low = std::numeric_limits<double>::infinity();
+  for (int g : robot_.linkGeometries(link)) {
+    const PreparedGeometry& b = robot_.prepared(g);
+    const GeometryWorld& w = robot_.world(g);
+    const double h = b.convex
+                         ? n.dot(narrow_.support(*b.convex, w.tf, -n) - p)
+                         : n.dot(w.obb.c - p) - (w.obb.R.transpose() * n).cwiseAbs().dot(w.obb.h);
+    low = std::min(low, h);
+  }
+  return low;
+}
+
 bool ContactExemption::pairExempt(int link, int o) {
   const int n = nc();
   for (int c = 0; c < n; ++c)
-    if (obstacle_touches_[static_cast<std::size_t>(o * n + c)] && linkTouches(link, c)) return true;
+    if (obstacle_touches_[static_cast<std::size_t>(o * n + c)] && linkTouches(link, c) &&
+        linkHeight(link, c) >= -sink_)
+      return true;
   return false;
 }
 
-void ContactExemption::collectBalls(int link, int o) {
-  balls_.clear();
-  const int n = nc();
-  for (int c = 0; c < n; ++c)
-    if (obstacle_touches_[static_cast<std::size_t>(o * n + c)] && linkTouches(link, c))
-      balls_.push_back(c);
-  // Ball radius: the link's reach from p_c along the contact's surface — the tangential
-  // distance to its bounding sphere's centre plus that sphere's radius (a sole's frame off
-  // the foot's centre still covers the toe; a wheel's, above its contact, gives its radius
-  // alone) — plus a cell diagonal (a cell the link reaches may stick out of its sphere).
-  const auto& gs = robot_.linkGeometries(link);
-  Vec3 centre = Vec3::Zero();
-  for (int g : gs) centre += robot_.world(g).sphere;
-  centre /= static_cast<double>(std::max<std::size_t>(gs.size(), 1));
-  double radius = 0;
-  for (int g : gs)
-    radius = std::max(radius,
-                      (robot_.world(g).sphere - centre).norm() + robot_.prepared(g).sphere_radius);
-  const double cell = std::sqrt(3.0) * env_.obstacles[static_cast<std::size_t>(o)].resolution;
-  ball_radius_ = 0;
-  for (int c : balls_) {
-    const Vec3 d = centre - contacts_[static_cast<std::size_t>(c)];
-    const Vec3& nz = normals_[static_cast<std::size_t>(c)];
-    ball_radius_ = std::max(ball_radius_, (d - nz.dot(d) * nz).norm() + radius + cell);
-  }
-}
-
-bool ContactExemption::insideBall(const Vec3& lo, const Vec3& hi) const {
-  const double r2 = ball_radius_ * ball_radius_;
-  for (int c : balls_) {
+void ContactExemption::prepareRegions() {
+  if (regions_ready_) return;
+  regions_ready_ = true;
+  const int nlinks = static_cast<int>(robot_.robot().collision_links.size());
+  for (int c = 0; c < nc(); ++c) {
+    // R: the extent along the surface of the links touching the contact (the corners of
+    // their geometries' boxes), plus the band.
     const Vec3& p = contacts_[static_cast<std::size_t>(c)];
-    if ((p - lo).cwiseAbs().cwiseMax((hi - p).cwiseAbs()).squaredNorm() <= r2) return true;
+    const Vec3& n = normals_[static_cast<std::size_t>(c)];
+    double extent2 = 0;
+    for (int link = 0; link < nlinks; ++link) {
+      bool near = false;
+      for (int g : robot_.linkGeometries(link))
+        near =
+            near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + eps_;
+      if (!near || !linkTouches(link, c)) continue;
+      for (int g : robot_.linkGeometries(link)) {
+        const Obb& b = robot_.world(g).obb;
+        for (int k = 0; k < 8; ++k) {
+          const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+          const Vec3 d = b.c + b.R * s.cwiseProduct(b.h) - p;
+          extent2 = std::max(extent2, d.squaredNorm() - n.dot(d) * n.dot(d));
+        }
+      }
+    }
+    radius_[static_cast<std::size_t>(c)] = std::sqrt(extent2) + band_;
+  }
+}
+
+/// A cell (centre, side) is in contact c's support region when its centre lies within the
+/// band plus half a cell of the contact's plane and within R of its point along the surface.
+bool ContactExemption::cellInRegion(const Vec3& centre, double cell, int c) const {
+  const Vec3 d = centre - contacts_[static_cast<std::size_t>(c)];
+  const double dn = normals_[static_cast<std::size_t>(c)].dot(d);
+  const double r = radius_[static_cast<std::size_t>(c)];
+  return std::abs(dn) <= band_ + 0.5 * cell && d.squaredNorm() - dn * dn <= r * r;
+}
+
+bool ContactExemption::cellExempt(const Vec3& lo, const Vec3& hi) const {
+  const Vec3 centre = 0.5 * (lo + hi);
+  const double cell = hi.x() - lo.x();
+  for (int c = 0; c < nc(); ++c)
+    if (cellInRegion(centre, cell, c)) return true;
+  return false;
+}
+
+bool ContactExemption::nodeExempt(const Vec3& lo, const Vec3& hi, double cell) const {
+  // The box of the centres of the cells the node may hold.
+  const Vec3 m = 0.5 * (lo + hi);
+  const Vec3 e = (0.5 * (hi - lo)).array() - 0.5 * cell;
+  for (int c = 0; c < nc(); ++c) {
+    const Vec3& n = normals_[static_cast<std::size_t>(c)];
+    const Vec3 d = m - contacts_[static_cast<std::size_t>(c)];
+    if (std::abs(n.dot(d)) + n.cwiseAbs().dot(e) > band_ + 0.5 * cell) continue;
+    const double r2 = radius_[static_cast<std::size_t>(c)] * radius_[static_cast<std::size_t>(c)];
+    bool inside = true;
+    for (int k = 0; inside && k < 8; ++k) {
+      const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+      const Vec3 x = d + s.cwiseProduct(e);
+      const double xn = n.dot(x);
+      inside = x.squaredNorm() - xn * xn <= r2;
+    }
+    if (inside) return true;
   }
   return false;
 }
 
-bool ContactExemption::cellExempt(const ObstacleGeometry& og, const CloudCell& cell, const Vec3& lo,
-                                  const Vec3& hi) const {
-  if (balls_.empty()) return false;
-  if (insideBall(lo, hi)) return true;
-  const double r2 = ball_radius_ * ball_radius_;
-  bool straddles = false;
-  for (int c : balls_)
-    straddles =
-        straddles || pointBoxDistance2(contacts_[static_cast<std::size_t>(c)], lo, hi) <= r2;
-  if (!straddles) return false;
-  for (std::uint32_t k = cell.begin; k < cell.end; ++k) {
-    bool inside = false;
-    for (int c : balls_)
-      if ((og.points[k] - contacts_[static_cast<std::size_t>(c)]).squaredNorm() <= r2) {
-        inside = true;
-        break;
-      }
-    if (!inside) return false;
+namespace {
+
+/// Does the subtree of `node` hold a cell in contact c's support region? `reach` bounds the
+/// distance from the contact point to such a cell's box.
+template <class InRegion>
+bool anyCellIn(const ObstacleGeometry& og, const NodeRef& node, const Vec3& p, double reach2,
+               InRegion& in_region) {
+  if (pointBoxDistance2(p, node.lo, node.hi) > reach2) return false;
+  if (node.leaf()) return in_region(0.5 * (node.lo + node.hi));
+  return forChildren(og, node,
+                     [&](const NodeRef& ch) { return anyCellIn(og, ch, p, reach2, in_region); });
+}
+
+}  // namespace
+
+bool ContactExemption::cloudSupports(int o, int c) {
+  signed char& memo = cloud_supports_[static_cast<std::size_t>(o * nc() + c)];
+  if (memo >= 0) return memo;
+  const auto& og = env_.geometry[static_cast<std::size_t>(o)];
+  const double cell = og.resolution;
+  const double reach = radius_[static_cast<std::size_t>(c)] + band_ + 2 * cell;
+  auto in_region = [&](const Vec3& centre) { return cellInRegion(centre, cell, c); };
+  memo =
+      anyCellIn(og, rootOf(og), contacts_[static_cast<std::size_t>(c)], reach * reach, in_region);
+  return memo;
+}
+
+bool ContactExemption::sinksIntoCloud(int g, int o) {
+  const PreparedGeometry& b = robot_.prepared(g);
+  const GeometryWorld& w = robot_.world(g);
+  for (int c = 0; c < nc(); ++c) {
+    const Vec3& p = contacts_[static_cast<std::size_t>(c)];
+    const Vec3& n = normals_[static_cast<std::size_t>(c)];
+    const double r = radius_[static_cast<std::size_t>(c)];
+    // The underside: a cylinder of radius R, R deep, under the plane lowered by the sink
+    // tolerance.
+    const Vec3 d = w.sphere - p;
+    const double dn = n.dot(d);
+    if (dn - b.sphere_radius > -sink_ || dn + b.sphere_radius < -sink_ - r) continue;
+    if (std::sqrt(std::max(d.squaredNorm() - dn * dn, 0.0)) - b.sphere_radius > r) continue;
+    underside_.radius = r;
+    underside_.halfLength = 0.5 * r;
+    underside_.computeLocalAABB();
+    coal::Transform3s tc = coal::Transform3s::Identity();
+    tc.setQuatRotation(Eigen::Quaterniond::FromTwoVectors(Vec3::UnitZ(), n));
+    const Vec3 centre = p - (sink_ + 0.5 * r) * n;
+    tc.setTranslation(centre);
+    ++stats_.environment_narrow;
+    const bool hit = b.convex
+                         ? narrow_.within(*b.convex, w.tf, underside_, tc, 0, w.sphere - centre)
+                         : narrow_.collide(b.geometry, w.tf, &underside_, tc, 0);
+    if (hit && cloudSupports(o, c)) return true;
   }
-  return true;
+  return false;
 }
 
 }  // namespace nspg

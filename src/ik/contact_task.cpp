@@ -1,6 +1,7 @@
 #include "nspg/ik/contact_task.hpp"
 
 #include <Eigen/Geometry>
+#include <cmath>
 
 namespace nspg {
 namespace {
@@ -11,11 +12,21 @@ Eigen::Vector3d log3(const Eigen::Matrix3d& R) {
   return aa.axis() * aa.angle();
 }
 
+/// The angle between unit vectors a and b.
+double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
+  return std::atan2(a.cross(b).norm(), a.dot(b));
+}
+
 }  // namespace
+
+int ContactTask::rowsOf(const Contact& contact) {
+  if (contact.type == ContactType::Surface) return 6;
+  return contact.upright ? 5 : 3;
+}
 
 ContactTask::ContactTask(const RobotModel& model, const Contact& contact)
     : frame_(model.frameId(contact.frame)),
-      rows_(contact.type == ContactType::Point ? 3 : 6),
+      rows_(rowsOf(contact)),
       p_d_(contact.position),
       R_d_(contact.rotation()),
       J6_(6, model.nv()) {}
@@ -30,15 +41,30 @@ void ContactTask::compute(const RobotModel& model, RobotData& data, Eigen::Ref<E
   const Eigen::Isometry3d T = framePlacement(model, data, frame_);
   frameJacobian(model, data, frame_, J6_);
   e.head<3>() = p_d_ - T.translation();
-  if (rows_ == 6) e.tail<3>() = log3(R_d_ * T.linear().transpose());  // ω with R_d = exp(ω) R
-  J = J6_.topRows(rows_);
+  if (rows_ == 6) {
+    e.tail<3>() = log3(R_d_ * T.linear().transpose());  // ω with R_d = exp(ω) R
+    J = J6_;
+    return;
+  }
+  J.topRows<3>() = J6_.topRows<3>();
+  if (rows_ == 5) {
+    // d(n·x)/dt = n·(ω × x) = (x × n)·ω.
+    const Eigen::Vector3d n = R_d_.col(2), x = T.linear().col(0), y = T.linear().col(1);
+    e[3] = -n.dot(x);
+    e[4] = -n.dot(y);
+    J.row(3).noalias() = x.cross(n).transpose() * J6_.bottomRows<3>();
+    J.row(4).noalias() = y.cross(n).transpose() * J6_.bottomRows<3>();
+    tilt_ = angleBetween(T.linear().col(2), n);
+  }
 }
 
 void ContactTask::residual(const RobotModel& model, const RobotData& data, double* position,
                            double* orientation) const {
   const Eigen::Isometry3d T = framePlacement(model, data, frame_);
   *position = (p_d_ - T.translation()).norm();
-  *orientation = rows_ == 6 ? Eigen::AngleAxisd(R_d_ * T.linear().transpose()).angle() : 0.0;
+  *orientation = rows_ == 6   ? Eigen::AngleAxisd(R_d_ * T.linear().transpose()).angle()
+                 : rows_ == 5 ? angleBetween(T.linear().col(2), R_d_.col(2))
+                              : 0.0;
 }
 
 }  // namespace nspg

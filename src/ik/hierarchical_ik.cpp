@@ -37,7 +37,7 @@ void HierarchicalIK::setStance(const Stance& stance) {
   bool same = static_cast<int>(tasks_.size()) == stance.size();
   for (int i = 0; same && i < stance.size(); ++i)
     same = task_frames_[i] == stance.contacts[i].frame &&
-           tasks_[i].rows() == stance.contacts[i].wrenchSize();
+           tasks_[i].rows() == ContactTask::rowsOf(stance.contacts[i]);
   if (same) {
     for (int i = 0; i < stance.size(); ++i) tasks_[i].setTarget(stance.contacts[i]);
     return;
@@ -117,7 +117,9 @@ void HierarchicalIK::measureResiduals() {
   for (std::size_t i = 0; i < tasks_.size(); ++i) {
     auto& r = result_.residuals[i];
     r.position = e_.segment<3>(row).norm();
-    r.orientation = tasks_[i].rows() == 6 ? e_.segment<3>(row + 3).norm() : 0.0;
+    r.orientation = tasks_[i].rows() == 6   ? e_.segment<3>(row + 3).norm()
+                    : tasks_[i].rows() == 5 ? tasks_[i].tilt()
+                                            : 0.0;
     result_.worst_position = std::max(result_.worst_position, r.position);
     result_.worst_orientation = std::max(result_.worst_orientation, r.orientation);
     row += tasks_[i].rows();

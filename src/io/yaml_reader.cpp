@@ -361,10 +361,10 @@ std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParam
 Contact readContact(const Field& f, bool with_position) {
   if (with_position)
     f.requireMap({"frame", "type", "position", "quaternion", "friction", "half_size",
-                  "min_normal_force", "max_normal_force"});
+                  "min_normal_force", "max_normal_force", "upright"});
   else
     f.requireMap({"frame", "type", "quaternion", "friction", "half_size", "min_normal_force",
-                  "max_normal_force"});
+                  "max_normal_force", "upright"});
   Contact c;
   c.frame = f.child("frame").string();
   const Field type = f.child("type");
@@ -393,6 +393,12 @@ Contact readContact(const Field& f, bool with_position) {
   // null: unbounded (as result.json writes it)
   if (f.has("max_normal_force") && !f.child("max_normal_force").node.IsNull())
     c.max_normal_force = f.child("max_normal_force").positiveNumber();
+  if (f.has("upright")) {
+    const Field u = f.child("upright");
+    c.upright = u.boolean();
+    if (c.upright && c.type != ContactType::Point)
+      u.fail("only a point contact can be upright (a surface contact holds its whole orientation)");
+  }
   return c;
 }
 

@@ -19,7 +19,7 @@ Json pose(const Eigen::Isometry3d& T) {
 
 Json stance(const Stance& s) {
   auto a = Json::array();
-  for (const auto& c : s.contacts)
+  for (const auto& c : s.contacts) {
     a.push_back({{"frame", c.frame},
                  {"type", toString(c.type)},
                  {"position", vector(c.position)},
@@ -28,6 +28,8 @@ Json stance(const Stance& s) {
                  {"half_size", vector(c.half_size)},
                  {"min_normal_force", c.min_normal_force},
                  {"max_normal_force", number(c.max_normal_force)}});
+    if (c.upright) a.back()["upright"] = true;
+  }
   return a;
 }
 
@@ -283,6 +285,7 @@ class Reader {
       ct.half_size = vec(c, "half_size", k, 2);
       ct.min_normal_force = num(c, "min_normal_force", k);
       ct.max_normal_force = num(c, "max_normal_force", k, std::numeric_limits<double>::infinity());
+      if (c.contains("upright")) ct.upright = boolean(c, "upright", k);
       s.contacts.push_back(std::move(ct));
     }
     try {

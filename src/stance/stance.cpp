@@ -62,6 +62,10 @@ void checkContact(const Stance& stance, int i) {
     fail(i, c,
          "half_size: a surface contact needs positive half-sizes (X, Y), got (" +
              num(c.half_size.x()) + ", " + num(c.half_size.y()) + ")");
+  if (c.upright && c.type != ContactType::Point)
+    fail(i, c,
+         "upright: only a point contact can be upright (a surface contact holds its whole "
+         "orientation)");
   if (!(c.min_normal_force >= 0.0) || !std::isfinite(c.min_normal_force))
     fail(i, c, "min_normal_force: must be finite and >= 0 N, got " + num(c.min_normal_force));
   if (std::isnan(c.max_normal_force))

@@ -3,11 +3,14 @@
 /// Self-collisions and collisions with the environment on the links' convex hulls, with the
 /// colliding kinematic chains of the paper (§5.2.1).
 ///
-/// Contact exemption (docs/collision.md): a link and an obstacle that both touch an active
-/// contact point (each within ε_touch of it) are not a collision — CENTAURO's wheel on the
-/// floor under contact_i, a sole on its step. For a point cloud only its points within the
-/// link's bounding radius of the contact point are exempt for that link. Every other pair is
-/// checked.
+/// Contact exemption (docs/collision.md): a link and a box, half-space or mesh that both touch
+/// an active contact point (each within ε_touch of it) are not a collision — CENTAURO's wheel
+/// on the floor under contact_i, a sole on its step — unless the link sinks below the
+/// contact's plane by more than the sink tolerance. A point cloud: the support region of each
+/// contact (its cells within the support band plus half a cell of the contact's plane and
+/// within R of the contact point along it, R the extent of the links touching the contact plus
+/// the band) is exempt for every link, and the region's underside (below the plane lowered by
+/// the sink tolerance) collides. Every other pair is checked.
 
 #include <Eigen/Core>
 #include <memory>
@@ -23,7 +26,12 @@ namespace nspg {
 
 struct CollisionOptions {
   double touch_tolerance = 0.01;  ///< ε_touch, m
-  double security_margin = 0.0;   ///< m: pairs closer than this count as colliding
+  /// Support regions: the band about a contact's plane (a cloud adds half a cell) and the
+  /// margin added to the touching links' extent along it, m.
+  double support_band = 0.015;
+  /// How far a link touching a contact may reach below the contact's plane, m.
+  double sink_tolerance = 0.005;
+  double security_margin = 0.0;  ///< m: pairs closer than this count as colliding
   bool check_self = true;
   bool check_environment = true;
 };
@@ -75,9 +83,9 @@ struct CollisionStats {
 /// by hill climbing are exact. Point clouds: the octree is entered from a grid of its ~0.25 m nodes
 /// under the link's box and traversed down to the occupied cells the link's box reaches; each is a
 /// box tested with GJK. Contact exemption as above: the touching tests run only for a pair that
-/// collides; for a point cloud, a cell (or a whole node) is skipped when all of its points
-/// lie within the link's bounding radius of a contact point both touch. The per-stance work
-/// (which obstacles touch which contact) is cached, keyed by the contact positions.
+/// collides; for a point cloud, a cell (or a whole node) in a support region is skipped, for
+/// every link. The per-stance work (which obstacles touch which contact) is cached, keyed by
+/// the contact positions and normals.
 ///
 /// The checker keeps references to the robot and the environment: both must outlive it.
 /// Not thread-safe (one checker per thread).
@@ -117,7 +125,7 @@ class CollisionChecker {
   int chainOfLink(int link) const;
 
   /// The link's bounding radius: the radius of a sphere holding all of its collision
-  /// geometry, centred on it (the exemption radius for point clouds), m.
+  /// geometry, centred on it, m.
   double linkBoundingRadius(int link) const;
 
   const CollisionStats& stats() const;

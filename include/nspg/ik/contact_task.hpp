@@ -4,8 +4,11 @@
 ///
 /// Surface contact (6 rows): e = [p_d − p ; log(R_d Rᵀ)], J = ^wJ_f (world-aligned, at the
 /// frame origin, linear rows first). Point contact (3 rows): e = p_d − p, J = the linear rows
-/// of ^wJ_f; the frame's orientation is free. The IK asks J Δq = λ_c e of one step Δq:
-/// position errors in metres, orientation errors in radians.
+/// of ^wJ_f; the frame's orientation is free. Upright point contact (5 rows, a wheel): also
+/// e = −[n·x ; n·y] with x, y the frame's axes and n the contact normal (zero when the frame's
+/// z axis is along n), J = [(x × n)ᵀ ; (y × n)ᵀ] J_ω (J_ω: the angular rows of ^wJ_f), the
+/// exact derivative; the rotation about the normal stays free. The IK asks J Δq = λ_c e of one
+/// step Δq: position errors in metres, orientation errors in radians.
 
 #include <Eigen/Core>
 
@@ -18,7 +21,10 @@ class ContactTask {
  public:
   ContactTask(const RobotModel& model, const Contact& contact);
 
-  /// Takes a new target pose (same frame and type).
+  /// The rows of a contact's task: 3 (point), 5 (upright point), 6 (surface).
+  static int rowsOf(const Contact& contact);
+
+  /// Takes a new target pose (same frame, type and rows).
   void setTarget(const Contact& contact);
 
   int rows() const { return rows_; }
@@ -29,7 +35,12 @@ class ContactTask {
   void compute(const RobotModel& model, RobotData& data, Eigen::Ref<Eigen::VectorXd> e,
                Eigen::Ref<Eigen::MatrixXd> J);
 
-  /// ‖p_d − p‖ (m) and, for a surface, the angle of R_d Rᵀ (rad; 0 for a point contact).
+  /// Upright contact: the angle between the frame's z axis and the normal at the last
+  /// compute(), rad (0 for other contacts).
+  double tilt() const { return tilt_; }
+
+  /// ‖p_d − p‖ (m) and, for a surface, the angle of R_d Rᵀ; for an upright point contact, the
+  /// angle between the frame's z axis and the normal (rad; 0 for a point contact).
   void residual(const RobotModel& model, const RobotData& data, double* position,
                 double* orientation) const;
 
@@ -39,6 +50,7 @@ class ContactTask {
   Eigen::Vector3d p_d_;
   Eigen::Matrix3d R_d_;
   Matrix6Xd J6_;
+  double tilt_ = 0;
 };
 
 }  // namespace nspg
