@@ -337,13 +337,13 @@ TEST(CollisionChecker, NoisyScannedFloorUnderOffCentreSolesIsExempt) {
   EXPECT_TRUE(hasPair(report, "LFoot", "scan")) << describe(report);
 }
 
-TEST(CollisionChecker, PointCloudExemptionIsLimitedToTheLinkBoundingRadius) {
+TEST(CollisionChecker, ACloudWallThroughAContactCollidesAboveTheSupportBand) {
   test::TempDir dir;
   const Eigen::VectorXd q = balanced();
   const Vec3 c1 = framePosition(q, "contact_1");
-  // A cloud wall through contact_1 (the plane y = c1.y). Its points near c_1 are exempt for
-  // the wheel, but the wheel (radius 0.124 m) also cuts the wall up to 0.25 m above c_1,
-  // beyond its bounding radius: still a collision; so is the ankle.
+  // A cloud wall through contact_1 (the plane y = c1.y). Only its cells within the support
+  // band (1.5 cm plus half a cell) of the contact's plane are exempt: the wheel, which cuts
+  // the wall up to 0.25 m above c_1, collides with it, and so does the ankle.
   Obstacle wall = cloud(dir, "wall", planeY(-0.3, 0.3, 0, 0.5, 0.01), 0.02);
   wall.pose.translation() << c1.x(), c1.y(), 0;
   Environment env;
@@ -359,17 +359,27 @@ TEST(CollisionChecker, PointCloudExemptionIsLimitedToTheLinkBoundingRadius) {
   EXPECT_TRUE(hasPair(report, "ankle2_1", "wall")) << describe(report);
   EXPECT_TRUE(hasPair(report, "wheel_1", "wall")) << describe(report);
   EXPECT_FALSE(hasPair(report, "wheel_1", "floor"));
-  // A low ledge of the same cloud, only 3 cm high: all of its cells the wheel reaches lie
-  // within the wheel's bounding radius of c_1, so the wheel is exempt; the ankle is above.
-  Obstacle ledge = cloud(dir, "ledge", planeY(-0.05, 0.05, 0, 0.03, 0.005), 0.01);
-  ledge.pose.translation() << c1.x(), c1.y(), 0;
-  Environment env2;
-  env2.add(floorPlane());
-  env2.add(ledge);
-  CollisionChecker checker2(robot(), env2);
-  EXPECT_TRUE(checker2.isFree(q, wheelStance(q), &report)) << describe(report);
-  EXPECT_FALSE(checker2.isFree(q, Stance{}, &report));
-  EXPECT_TRUE(hasPair(report, "wheel_1", "ledge")) << describe(report);
+  // A ledge of the same cloud (1 cm cells: a band of 2 cm), through the wheel. 1.5 cm high:
+  // all its cells are in the support region, exempt for every link. 3 cm high: its top
+  // cells (centres 2.5 cm up) are not, and the wheel's rim cuts them.
+  for (const double height : {0.015, 0.03}) {
+    Obstacle ledge = cloud(dir, "ledge", planeY(-0.05, 0.05, 0, height, 0.005), 0.01);
+    ledge.pose.translation() << c1.x(), c1.y(), 0;
+    Environment env2;
+    env2.add(floorPlane());
+    env2.add(ledge);
+    CollisionChecker checker2(robot(), env2);
+    const bool free = checker2.isFree(q, wheelStance(q), &report);
+    if (height < 0.02) {
+      EXPECT_TRUE(free) << describe(report);
+    } else {
+      EXPECT_FALSE(free);
+      EXPECT_EQ(linksHitting(report, "ledge"), (std::set<std::string>{"wheel_1"}))
+          << describe(report);
+    }
+    EXPECT_FALSE(checker2.isFree(q, Stance{}, &report));
+    EXPECT_TRUE(hasPair(report, "wheel_1", "ledge")) << describe(report);
+  }
 }
 
 // ---------------------------------------------------------------------------------------
@@ -986,6 +996,12 @@ TEST(CollisionChecker, BadInputThrows) {
   CollisionOptions bad;
   bad.touch_tolerance = 0;
   test::expectError([&] { CollisionChecker(robot(), env, bad); }, {"touch_tolerance"});
+  bad = CollisionOptions();
+  bad.support_band = 0;
+  test::expectError([&] { CollisionChecker(robot(), env, bad); }, {"support_band"});
+  bad = CollisionOptions();
+  bad.sink_tolerance = -0.001;
+  test::expectError([&] { CollisionChecker(robot(), env, bad); }, {"sink_tolerance"});
   test::expectError([&] { checker.distances(balanced(), Stance{}, 0); }, {"max_distance"});
 }
 

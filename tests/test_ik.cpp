@@ -2,8 +2,11 @@
 // strict priority of the contacts over the postural task, joint limits never crossed.
 
 #include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
 #include <functional>
 
+#include "nspg/ik/contact_task.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
 #include "test_support.hpp"
 
@@ -150,6 +153,93 @@ TEST(IK, SeedMeetingTheContactsStillMovesTowardTheReference) {
   expectReached(r);
   EXPECT_GE(r.iterations, 1);
   EXPECT_NEAR(r.q[arm], ref[arm], 1e-4);
+}
+
+// ---------------------------------------------------------------------------------------
+// Upright point contacts (wheels)
+
+/// q0 with the ankle of CENTAURO's front-left leg pitched and its hip yawed: contact_1's z
+/// axis leaves the vertical.
+Eigen::VectorXd tiltedWheel(const RobotModel& m, const Eigen::VectorXd& q0) {
+  Eigen::VectorXd q = q0;
+  q[m.jointIdxQ()[m.jointIndex("ankle_pitch_1")]] += 0.35;
+  q[m.jointIdxQ()[m.jointIndex("hip_yaw_1")]] += 0.2;
+  return q;
+}
+
+TEST(ContactTask, UprightRowsAreTheDerivativeOfTheirError) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q = tiltedWheel(m, m.referencePosture("homing_balanced"));
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Contact c = contactAt(m, d, "contact_1", ContactType::Point);
+  c.upright = true;
+  // A normal away from both the world's z and the frame's.
+  c.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.3, Eigen::Vector3d(1, 2, 0).normalized()));
+  ContactTask task(m, c);
+  ASSERT_EQ(task.rows(), 5);
+  EXPECT_EQ(ContactTask::rowsOf(c), 5);
+  Eigen::VectorXd e(5), ep(5), em(5);
+  Eigen::MatrixXd J(5, m.nv()), Jt(5, m.nv());
+  computeFrameJacobians(m, d, q);
+  task.compute(m, d, e, J);
+  EXPECT_GT(task.tilt(), 0.1);
+  EXPECT_GT(e.tail<2>().norm(), 0.1);
+  // e = target − value: de/dq = −J, by central differences on the manifold.
+  const double h = 1e-6;
+  Eigen::VectorXd qp, qm;
+  for (int k = 0; k < m.nv(); ++k) {
+    const Eigen::VectorXd v = Eigen::VectorXd::Unit(m.nv(), k);
+    integrate(m, q, v, h, qp);
+    integrate(m, q, v, -h, qm);
+    computeFrameJacobians(m, d, qp);
+    task.compute(m, d, ep, Jt);
+    computeFrameJacobians(m, d, qm);
+    task.compute(m, d, em, Jt);
+    const Eigen::VectorXd fd = -(ep - em) / (2 * h);
+    EXPECT_LT((fd - J.col(k)).norm(), 1e-6)
+        << "column " << k << ": " << fd.transpose() << " vs " << J.col(k).transpose();
+  }
+  // The residual is the angle between the frame's z axis and the normal.
+  computeFrameJacobians(m, d, q);
+  double pos = 0, rot = 0;
+  task.residual(m, d, &pos, &rot);
+  task.compute(m, d, e, J);
+  EXPECT_NEAR(rot, task.tilt(), 1e-12);
+  const Eigen::Vector3d z = framePlacement(m, d, task.frameId()).linear().col(2);
+  EXPECT_NEAR(rot, std::acos(std::clamp(z.dot(c.rotation().col(2)), -1.0, 1.0)), 1e-9);
+}
+
+TEST(IK, UprightWheelsAreStoodUpOnTheirContacts) {
+  const auto& m = test::centauro();
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  Stance s = stanceAt(m, q0, centauroWheels());
+  const Eigen::VectorXd seed = tiltedWheel(m, q0);
+  HierarchicalIK ik(m);
+  // A point contact: the tilt of the seed, which is also the postural reference, stays.
+  const IKResult free_tilt = ik.solve(s, seed, seed);
+  expectReached(free_tilt);
+  RobotData d(m);
+  forwardKinematics(m, d, free_tilt.q);
+  const int f1 = m.frameId("contact_1");
+  EXPECT_GT(std::acos(framePlacement(m, d, f1).linear()(2, 2)), 0.1);
+  EXPECT_EQ(free_tilt.residuals[0].orientation, 0.0);
+  // Upright: the same solve stands every wheel up, and the tilt is counted in "contacts met".
+  for (auto& c : s.contacts) c.upright = true;
+  ASSERT_FALSE(ik.evaluate(s, seed).contacts_met);
+  EXPECT_GT(ik.evaluate(s, seed).worst_orientation, 0.1);
+  const IKResult& r = ik.solve(s, seed, seed);
+  expectReached(r, 1e-4, 1e-4);
+  EXPECT_TRUE(r.contacts_met);
+  forwardKinematics(m, d, r.q);
+  for (const auto& c : s.contacts) {
+    const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(c.frame));
+    EXPECT_LT(std::acos(std::min(T.linear()(2, 2), 1.0)), 1e-4) << c.frame;
+    EXPECT_LT((T.translation() - c.position).norm(), 1e-4) << c.frame;
+    // The wheel's rolling axis (contact frame y) lies in the floor's plane.
+    EXPECT_LT(std::abs(T.linear()(2, 1)), 1e-4) << c.frame;
+  }
+  EXPECT_LT(worstError(m, s, r.q), 1e-4);
 }
 
 class IKLimits : public ::testing::TestWithParam<QpBackend> {};
