@@ -11,11 +11,13 @@
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "alloc_counter.hpp"
 #include "collision/environment_impl.hpp"
 #include "collision/narrow_phase.hpp"
 #include "nspg/collision/collision_checker.hpp"
+#include "nspg/ik/hierarchical_ik.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/self_collision.hpp"
 #include "robot/collision_detail.hpp"
@@ -44,10 +46,31 @@ using Vec3 = Eigen::Vector3d;
 
 const RobotModel& robot() { return test::centauro(); }
 
-/// homing_balanced with the base raised so that the wheels rest on a floor at z = 0.
+/// homing_balanced stood on a floor at z = 0. homing_balanced itself is not level (with the
+/// base at 0.780628 m its front contact frames are 4.8 and 5.6 mm below z = 0, its rear ones
+/// 11.6 mm, and wheel_1 is tilted): the IK puts every wheel upright (its lowest point at its
+/// contact frame) with its contact 1 mm under the floor, so that the wheels collide with the
+/// floor without their contacts and are well within the sink tolerance (5 mm) with them.
 Eigen::VectorXd balanced() {
-  Eigen::VectorXd q = robot().referencePosture("homing_balanced");
-  q[2] = 0.780628;
+  static const Eigen::VectorXd q = [] {
+    Eigen::VectorXd q0 = robot().referencePosture("homing_balanced");
+    q0[2] = 0.780628;
+    RobotData d(robot());
+    forwardKinematics(robot(), d, q0);
+    Stance s;
+    for (int i = 1; i <= 4; ++i) {
+      Contact c;
+      c.frame = "contact_" + std::to_string(i);
+      c.position = framePlacement(robot(), d, robot().frameId(c.frame)).translation();
+      c.position.z() = -0.001;
+      c.upright = true;
+      s.contacts.push_back(c);
+    }
+    HierarchicalIK ik(robot());
+    const IKResult& r = ik.solve(s, q0, q0);
+    if (!r.contacts_met) throw std::runtime_error("balanced(): " + r.message);
+    return r.q;
+  }();
   return q;
 }
 
@@ -201,9 +224,9 @@ TEST(CollisionChecker, WheelsOnTheFloorWithTheirContactsAreFree) {
   env.add(floorPlane());
   CollisionChecker checker(robot(), env);
   const Eigen::VectorXd q = balanced();
-  // Ground truth: each wheel rim is at or below the floor (its contact frame at z <= 0).
+  // Ground truth: each wheel rim is 1 mm into the floor (its contact frame at z = -1 mm).
   for (int i = 1; i <= 4; ++i)
-    EXPECT_LE(framePosition(q, "contact_" + std::to_string(i)).z(), 1e-4);
+    EXPECT_NEAR(framePosition(q, "contact_" + std::to_string(i)).z(), -0.001, 1e-5);
   CollisionReport report;
   EXPECT_TRUE(checker.isFree(q, wheelStance(q), &report)) << describe(report);
   EXPECT_TRUE(report.free);
@@ -246,12 +269,13 @@ TEST(CollisionChecker, TheFloorMustTouchTheContactPoint) {
   CollisionReport report;
   EXPECT_FALSE(checker.isFree(q, wheelStance(q, 0.02), &report));
   EXPECT_EQ(linksHitting(report, "floor").size(), 4u) << describe(report);
-  // 5 mm above: within ε_touch of both the floor and the wheel rims (which dip below z = 0).
-  EXPECT_TRUE(checker.isFree(q, wheelStance(q, 0.005), &report)) << describe(report);
+  // 3 mm above: within ε_touch of both the floor and the wheel rims (1 mm below z = 0; the
+  // rims reach 4 mm below the contacts' plane, within the sink tolerance).
+  EXPECT_TRUE(checker.isFree(q, wheelStance(q, 0.003), &report)) << describe(report);
   CollisionOptions tight;
   tight.touch_tolerance = 0.002;
   CollisionChecker strict(robot(), env, tight);
-  EXPECT_FALSE(strict.isFree(q, wheelStance(q, 0.005)));
+  EXPECT_FALSE(strict.isFree(q, wheelStance(q, 0.003)));
 }
 
 TEST(CollisionChecker, AnAnkleHittingAWallThroughAContactIsStillCaught) {

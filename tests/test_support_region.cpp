@@ -5,12 +5,14 @@
 // IK, and a tilted wheel dipping into its floor caught.
 
 #include <coal/shape/convex.h>
+#include <coal/shape/geometric_shapes.h>
 
 #include <algorithm>
-#include <iostream>
+#include <cmath>
 #include <random>
 #include <set>
 #include <sstream>
+#include <stdexcept>
 
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
@@ -27,10 +29,44 @@ using Vec3 = Eigen::Vector3d;
 
 const RobotModel& centauro() { return test::centauro(); }
 
-/// homing_balanced with the base raised so that the wheels rest on a floor at z = 0.
+/// The four wheel point contacts under homing_balanced's contact frames, at z = -depth.
+Stance floorStance(double depth, bool upright) {
+  const auto& m = centauro();
+  Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  q0[2] = 0.780628;
+  RobotData d(m);
+  forwardKinematics(m, d, q0);
+  Stance s;
+  for (int i = 1; i <= 4; ++i) {
+    Contact c;
+    c.frame = "contact_" + std::to_string(i);
+    c.position = framePlacement(m, d, m.frameId(c.frame)).translation();
+    c.position.z() = -depth;
+    c.friction = 0.7;
+    c.upright = upright;
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+/// homing_balanced stood on a floor at z = 0. homing_balanced itself is not level (with the
+/// base at 0.780628 m its front contact frames are 4.8 and 5.6 mm below z = 0, its rear ones
+/// 11.6 mm): the IK puts every wheel upright (its lowest point at its contact frame) with its
+/// contact `depth` under the floor.
+Eigen::VectorXd onTheFloor(double depth) {
+  const auto& m = centauro();
+  Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  q0[2] = 0.780628;
+  HierarchicalIK ik(m);
+  const IKResult& r = ik.solve(floorStance(depth, true), q0, q0);
+  if (!r.contacts_met) throw std::runtime_error("onTheFloor: " + r.message);
+  return r.q;
+}
+
+/// The wheels 1 mm into the floor: colliding with it without their contacts, well within the
+/// sink tolerance (5 mm) with them.
 Eigen::VectorXd balanced() {
-  Eigen::VectorXd q = centauro().referencePosture("homing_balanced");
-  q[2] = 0.780628;
+  static const Eigen::VectorXd q = onTheFloor(0.001);
   return q;
 }
 
@@ -149,27 +185,25 @@ Vec3 hullMax(const std::vector<Vec3>& v) {
   return m;
 }
 
-TEST(SupportRegion, Probe) {
-  const Eigen::VectorXd q = balanced();
-  for (const char* l : {"wheel_1", "ankle2_1", "ankle1_1", "knee_1", "hip2_1"}) {
-    const auto v = hullVertices(centauro(), q, l);
-    if (v.empty()) continue;
-    std::cout << l << " min " << hullMin(v).transpose() << " max " << hullMax(v).transpose()
-              << "\n";
+/// The lowest z of a link's geometries at q (its cylinders exactly, its hulls by their
+/// vertices).
+double lowestZ(const RobotModel& m, const Eigen::VectorXd& q, const std::string& link) {
+  const auto& r = m.impl();
+  RobotData d(m);
+  updateGeometryPlacements(r, d.impl(), q);
+  double low = 1e9;
+  for (std::size_t g = 0; g < r.geom.ngeoms; ++g) {
+    if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] != link) continue;
+    const auto& T = d.impl().geom_data.oMg[g];
+    const auto* cy = dynamic_cast<const coal::Cylinder*>(r.geom.geometryObjects[g].geometry.get());
+    if (cy) {
+      const double az = T.rotation()(2, 2);
+      low = std::min(low, T.translation().z() - cy->radius * std::sqrt(std::max(0.0, 1 - az * az)) -
+                              cy->halfLength * std::abs(az));
+    }
   }
-  std::cout << "contact_1 " << framePose(centauro(), q, "contact_1").translation().transpose()
-            << "\n";
-  const auto& t = test::talos();
-  const Eigen::VectorXd qt = t.referencePosture("half_sitting");
-  const Eigen::Isometry3d sole = framePose(t, qt, "left_sole_link");
-  std::cout << "talos sole " << sole.translation().transpose() << "\n";
-  for (const auto& l : t.collisionLinks()) {
-    const auto v = hullVertices(t, qt, l);
-    if (v.empty()) continue;
-    const Vec3 lo = hullMin(v), hi = hullMax(v);
-    if (lo.z() - sole.translation().z() < 0.3 && lo.y() > 0)
-      std::cout << l << " min " << lo.transpose() << " max " << hi.transpose() << "\n";
-  }
+  for (const auto& v : hullVertices(m, q, link)) low = std::min(low, v.z());
+  return low;
 }
 
 /// Talos's feet as surface contacts where half_sitting puts them.
@@ -231,28 +265,29 @@ TEST(SupportRegion, AWheelSunkIntoTheScannedFloorCollides) {
   test::TempDir dir;
   Environment env;
   env.add(cloud(dir, "scan", scannedFloor(0, -1, 1, -0.7, 0.7)));
-  CollisionChecker checker(centauro(), env);
-  const Eigen::VectorXd q = balanced();
-  const Stance stance = wheelStance(q);  // the contacts on the floor
-  CollisionReport report;
-  // 3 mm down: within the sink tolerance; 3 cm down: every wheel is in the floor.
-  Eigen::VectorXd q_low = q;
-  q_low[2] -= 0.003;
-  EXPECT_TRUE(checker.isFree(q_low, stance, &report)) << describe(report);
-  q_low[2] = q[2] - 0.03;
-  EXPECT_FALSE(checker.isFree(q_low, stance, &report));
-  EXPECT_EQ(linksHitting(report, "scan"),
-            (std::set<std::string>{"wheel_1", "wheel_2", "wheel_3", "wheel_4"}))
-      << describe(report);
-  EXPECT_FALSE(checker.isFree(q_low, stance));
-  // A floor half-space instead: the same.
   Environment flat;
-  flat.add(test::floorPlane());
-  CollisionChecker on_flat(centauro(), flat);
-  EXPECT_FALSE(on_flat.isFree(q_low, stance, &report));
-  EXPECT_EQ(linksHitting(report, "floor").size(), 4u) << describe(report);
-  q_low[2] = q[2] - 0.003;
-  EXPECT_TRUE(on_flat.isFree(q_low, stance, &report)) << describe(report);
+  flat.add(test::floorPlane());  // a floor half-space instead: the same verdicts
+  CollisionChecker checker(centauro(), env), on_flat(centauro(), flat);
+  const Stance stance = wheelStance(balanced());  // the contacts on the floor
+  const std::set<std::string> wheels{"wheel_1", "wheel_2", "wheel_3", "wheel_4"};
+  CollisionReport report;
+  // The wheels upright, their rims `depth` below the contacts' plane (the floor): within the
+  // sink tolerance (5 mm) at 1 and 4 mm, beyond it at 6 mm and 3 cm.
+  for (const double depth : {0.001, 0.004, 0.006, 0.03}) {
+    const Eigen::VectorXd q = onTheFloor(depth);
+    for (int i = 1; i <= 4; ++i)
+      ASSERT_NEAR(lowestZ(centauro(), q, "wheel_" + std::to_string(i)), -depth, 1e-5);
+    if (depth < 0.005) {
+      EXPECT_TRUE(checker.isFree(q, stance, &report)) << depth << describe(report);
+      EXPECT_TRUE(on_flat.isFree(q, stance, &report)) << depth << describe(report);
+    } else {
+      EXPECT_FALSE(checker.isFree(q, stance, &report)) << depth;
+      EXPECT_EQ(linksHitting(report, "scan"), wheels) << depth << describe(report);
+      EXPECT_FALSE(checker.isFree(q, stance)) << depth;
+      EXPECT_FALSE(on_flat.isFree(q, stance, &report)) << depth;
+      EXPECT_EQ(linksHitting(report, "floor"), wheels) << depth << describe(report);
+    }
+  }
 }
 
 TEST(SupportRegion, AnAnkleAgainstAScannedWallBesideTheWheelCollides) {
@@ -313,13 +348,31 @@ TEST(SupportRegion, AKneeOnAScannedStepEdgeCollides) {
 
 TEST(SupportRegion, ATiltedWheelDippingIntoItsFloorCollidesAndUprightStandsItUp) {
   const auto& m = centauro();
-  const Eigen::VectorXd q0 = balanced();
-  Stance s = wheelStance(q0);
-  Eigen::VectorXd seed = q0;
-  seed[m.jointIdxQ()[m.jointIndex("ankle_pitch_1")]] += 0.35;
+  const Eigen::VectorXd q0 = onTheFloor(0);
+  const Stance s = floorStance(0, false);  // point contacts on the floor, met by q0
+  ASSERT_TRUE(HierarchicalIK(m).evaluate(s, q0).contacts_met);
+  // wheel_1 pitched 0.4 rad about its ankle's pitch axis (the wheel's rolling axis), its
+  // contact point kept: a surface contact at contact_1 holds the tilted frame while the IK
+  // moves the leg. The point contact is still met, but the rim's lowest point, under the
+  // wheel's centre, is r (1 - cos 0.4) = 9.7 mm below the floor.
+  const int pitch = m.jointIdxQ()[m.jointIndex("ankle_pitch_1")];
+  Eigen::VectorXd qp = q0;
+  qp[pitch] += 1e-6;
+  const Eigen::Matrix3d R0 = framePose(m, q0, "contact_1").linear();
+  const Eigen::AngleAxisd step(framePose(m, qp, "contact_1").linear() * R0.transpose());
+  const Eigen::Vector3d axis = step.axis() * (step.angle() > 0 ? 1.0 : -1.0);
+  Stance hold = s;
+  Contact& c1 = hold.contacts[0];
+  c1.type = ContactType::Surface;
+  c1.half_size = {0.01, 0.01};
+  c1.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, axis).toRotationMatrix() * R0);
   HierarchicalIK ik(m);
-  const Eigen::VectorXd tilted = ik.solve(s, seed, seed).q;
+  const Eigen::VectorXd tilted = ik.solve(hold, q0, q0).q;
+  ASSERT_TRUE(ik.evaluate(hold, tilted).contacts_met);
   ASSERT_TRUE(ik.evaluate(s, tilted).contacts_met);
+  const double tilt = std::acos(std::min(framePose(m, tilted, "contact_1").linear()(2, 2), 1.0));
+  EXPECT_NEAR(tilt, 0.4, 0.05);
+  EXPECT_LT(lowestZ(m, tilted, "wheel_1"), -0.008);
   test::TempDir dir;
   Environment flat, scan;
   flat.add(test::floorPlane());
@@ -331,12 +384,18 @@ TEST(SupportRegion, ATiltedWheelDippingIntoItsFloorCollidesAndUprightStandsItUp)
   EXPECT_EQ(linksHitting(report, "floor"), (std::set<std::string>{"wheel_1"})) << describe(report);
   EXPECT_FALSE(on_scan.isFree(tilted, s, &report));
   EXPECT_EQ(linksHitting(report, "scan"), (std::set<std::string>{"wheel_1"})) << describe(report);
-  // Upright: the IK stands it up, and it is free.
-  for (auto& c : s.contacts) c.upright = true;
-  const IKResult& r = ik.solve(s, seed, seed);
+  // Upright: the IK, from the tilted posture (seed and reference), stands the wheel up, and
+  // it is free.
+  Stance up = s;
+  for (auto& c : up.contacts) c.upright = true;
+  ASSERT_FALSE(ik.evaluate(up, tilted).contacts_met);
+  const IKResult& r = ik.solve(up, tilted, tilted);
   EXPECT_TRUE(r.contacts_met) << r.message;
+  EXPECT_LT(std::acos(std::min(framePose(m, r.q, "contact_1").linear()(2, 2), 1.0)), 1e-4);
+  EXPECT_GT(lowestZ(m, r.q, "wheel_1"), -1e-4);
+  EXPECT_TRUE(on_flat.isFree(r.q, up, &report)) << describe(report);
+  EXPECT_TRUE(on_scan.isFree(r.q, up, &report)) << describe(report);
   EXPECT_TRUE(on_flat.isFree(r.q, s, &report)) << describe(report);
-  EXPECT_TRUE(on_scan.isFree(r.q, s, &report)) << describe(report);
 }
 
 }  // namespace
