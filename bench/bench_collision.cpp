@@ -12,9 +12,11 @@
 #include <filesystem>
 #include <fstream>
 #include <random>
+#include <stdexcept>
 #include <string>
 
 #include "nspg/collision/collision_checker.hpp"
+#include "nspg/ik/hierarchical_ik.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/robot_catalog.hpp"
 
@@ -42,16 +44,42 @@ double joint(const Eigen::VectorXd& q, const std::string& joint) {
   return q[m.jointIdxQ()[m.jointIndex(joint)]];
 }
 
+/// q stood on the floor: the IK puts each wheel upright (its lowest point at its contact
+/// frame) with its contact frame where q has it in x and y, 1 mm under the floor (z = 0).
+/// homing_balanced is not level: with the base at 0.780628 m its front contact frames are
+/// 4.8 and 5.6 mm below z = 0, its rear ones 11.6 mm, beyond the sink tolerance (5 mm).
+Eigen::VectorXd onTheFloor(const Eigen::VectorXd& q) {
+  const auto& m = centauro();
+  nspg::RobotData d(m);
+  nspg::forwardKinematics(m, d, q);
+  Stance s;
+  for (int i = 1; i <= 4; ++i) {
+    nspg::Contact c;
+    c.frame = "contact_" + std::to_string(i);
+    c.position = nspg::framePlacement(m, d, m.frameId(c.frame)).translation();
+    c.position.z() = -0.001;
+    c.upright = true;
+    s.contacts.push_back(c);
+  }
+  nspg::HierarchicalIK ik(m);
+  const nspg::IKResult& r = ik.solve(s, q, q);
+  if (!r.contacts_met) throw std::runtime_error("onTheFloor: " + r.message);
+  return r.q;
+}
+
 /// homing_balanced with the base raised onto the floor: the colliding posture.
 Eigen::VectorXd homing() {
-  Eigen::VectorXd q = centauro().referencePosture("homing_balanced");
-  q[2] = 0.780628;
+  static const Eigen::VectorXd q = [] {
+    Eigen::VectorXd q0 = centauro().referencePosture("homing_balanced");
+    q0[2] = 0.780628;
+    return onTheFloor(q0);
+  }();
   return q;
 }
 
 /// A posture that fits the corridor (about 6 cm from the walls): legs turned to point
 /// forward and back (hip yaw ±0.2 rad, the wheels kept rolling along x), arms raised in.
-Eigen::VectorXd narrow() {
+Eigen::VectorXd narrowedHoming() {
   Eigen::VectorXd q = homing();
   const double yaw[4] = {0.2, -0.2, -0.2, 0.2};
   for (int i = 0; i < 4; ++i) {
@@ -65,6 +93,12 @@ Eigen::VectorXd narrow() {
     setJoint(q, "j_arm1_" + std::to_string(j + 1), arm[j]);
     setJoint(q, "j_arm2_" + std::to_string(j + 1), mirror[j] * arm[j]);
   }
+  return q;
+}
+
+/// The narrowed posture stood on the floor.
+Eigen::VectorXd narrow() {
+  static const Eigen::VectorXd q = onTheFloor(narrowedHoming());
   return q;
 }
 
