@@ -47,7 +47,7 @@ double joint(const Eigen::VectorXd& q, const std::string& joint) {
 /// q stood on the floor: the IK puts each wheel upright (its lowest point at its contact
 /// frame) with its contact frame where q has it in x and y, 1 mm under the floor (z = 0).
 /// homing_balanced is not level: with the base at 0.780628 m its front contact frames are
-/// 4.8 and 5.6 mm below z = 0, its rear ones 11.6 mm, beyond the sink tolerance (5 mm).
+/// 4.8 and 5.6 mm below z = 0, its rear ones 11.6 mm, beyond the sink tolerance (1 cm).
 Eigen::VectorXd onTheFloor(const Eigen::VectorXd& q) {
   const auto& m = centauro();
   nspg::RobotData d(m);

@@ -50,7 +50,7 @@ const RobotModel& robot() { return test::centauro(); }
 /// base at 0.780628 m its front contact frames are 4.8 and 5.6 mm below z = 0, its rear ones
 /// 11.6 mm, and wheel_1 is tilted): the IK puts every wheel upright (its lowest point at its
 /// contact frame) with its contact 1 mm under the floor, so that the wheels collide with the
-/// floor without their contacts and are well within the sink tolerance (5 mm) with them.
+/// floor without their contacts and are well within the sink tolerance (1 cm) with them.
 Eigen::VectorXd balanced() {
   static const Eigen::VectorXd q = [] {
     Eigen::VectorXd q0 = robot().referencePosture("homing_balanced");

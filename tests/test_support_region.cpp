@@ -64,7 +64,7 @@ Eigen::VectorXd onTheFloor(double depth) {
 }
 
 /// The wheels 1 mm into the floor: colliding with it without their contacts, well within the
-/// sink tolerance (5 mm) with them.
+/// sink tolerance (1 cm) with them.
 Eigen::VectorXd balanced() {
   static const Eigen::VectorXd q = onTheFloor(0.001);
   return q;
@@ -272,12 +272,12 @@ TEST(SupportRegion, AWheelSunkIntoTheScannedFloorCollides) {
   const std::set<std::string> wheels{"wheel_1", "wheel_2", "wheel_3", "wheel_4"};
   CollisionReport report;
   // The wheels upright, their rims `depth` below the contacts' plane (the floor): within the
-  // sink tolerance (5 mm) at 1 and 4 mm, beyond it at 6 mm and 3 cm.
-  for (const double depth : {0.001, 0.004, 0.006, 0.03}) {
+  // sink tolerance (1 cm) at 1 and 8 mm, beyond it at 12 mm and 3 cm.
+  for (const double depth : {0.001, 0.008, 0.012, 0.03}) {
     const Eigen::VectorXd q = onTheFloor(depth);
     for (int i = 1; i <= 4; ++i)
       ASSERT_NEAR(lowestZ(centauro(), q, "wheel_" + std::to_string(i)), -depth, 1e-5);
-    if (depth < 0.005) {
+    if (depth < 0.01) {
       EXPECT_TRUE(checker.isFree(q, stance, &report)) << depth << describe(report);
       EXPECT_TRUE(on_flat.isFree(q, stance, &report)) << depth << describe(report);
     } else {
@@ -351,10 +351,10 @@ TEST(SupportRegion, ATiltedWheelDippingIntoItsFloorCollidesAndUprightStandsItUp)
   const Eigen::VectorXd q0 = onTheFloor(0);
   const Stance s = floorStance(0, false);  // point contacts on the floor, met by q0
   ASSERT_TRUE(HierarchicalIK(m).evaluate(s, q0).contacts_met);
-  // wheel_1 pitched 0.4 rad about its ankle's pitch axis (the wheel's rolling axis), its
+  // wheel_1 pitched 0.5 rad about its ankle's pitch axis (the wheel's rolling axis), its
   // contact point kept: a surface contact at contact_1 holds the tilted frame while the IK
   // moves the leg. The point contact is still met, but the rim's lowest point, under the
-  // wheel's centre, is r (1 - cos 0.4) = 9.7 mm below the floor.
+  // wheel's centre, is r (1 - cos 0.5) = 15 mm below the floor.
   const int pitch = m.jointIdxQ()[m.jointIndex("ankle_pitch_1")];
   Eigen::VectorXd qp = q0;
   qp[pitch] += 1e-6;
@@ -365,21 +365,21 @@ TEST(SupportRegion, ATiltedWheelDippingIntoItsFloorCollidesAndUprightStandsItUp)
   Contact& c1 = hold.contacts[0];
   c1.type = ContactType::Surface;
   c1.half_size = {0.01, 0.01};
-  c1.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.4, axis).toRotationMatrix() * R0);
+  c1.orientation = Eigen::Quaterniond(Eigen::AngleAxisd(0.5, axis).toRotationMatrix() * R0);
   HierarchicalIK ik(m);
   const Eigen::VectorXd tilted = ik.solve(hold, q0, q0).q;
   ASSERT_TRUE(ik.evaluate(hold, tilted).contacts_met);
   ASSERT_TRUE(ik.evaluate(s, tilted).contacts_met);
   const double tilt = std::acos(std::min(framePose(m, tilted, "contact_1").linear()(2, 2), 1.0));
-  EXPECT_NEAR(tilt, 0.4, 0.05);
-  EXPECT_LT(lowestZ(m, tilted, "wheel_1"), -0.008);
+  EXPECT_NEAR(tilt, 0.5, 0.05);
+  EXPECT_LT(lowestZ(m, tilted, "wheel_1"), -0.013);
   test::TempDir dir;
   Environment flat, scan;
   flat.add(test::floorPlane());
   scan.add(cloud(dir, "scan", scannedFloor(0, -1, 1, -0.7, 0.7)));
   CollisionChecker on_flat(m, flat), on_scan(m, scan);
   CollisionReport report;
-  // The point contact is met, but the wheel's rim dips below the floor (> 5 mm).
+  // The point contact is met, but the wheel's rim dips below the floor (> 1 cm).
   EXPECT_FALSE(on_flat.isFree(tilted, s, &report));
   EXPECT_EQ(linksHitting(report, "floor"), (std::set<std::string>{"wheel_1"})) << describe(report);
   EXPECT_FALSE(on_scan.isFree(tilted, s, &report));

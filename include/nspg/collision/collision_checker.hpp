@@ -29,8 +29,10 @@ struct CollisionOptions {
   /// Support regions: the band about a contact's plane (a cloud adds half a cell) and the
   /// margin added to the touching links' extent along it, m.
   double support_band = 0.015;
-  /// How far a link touching a contact may reach below the contact's plane, m.
-  double sink_tolerance = 0.005;
+  /// How far a link touching a contact may reach below the contact's plane, m. As ε_touch:
+  /// a contact link's geometry may reach that far beyond its contact frame (COMAN+'s ball
+  /// hand 9 mm beyond its tip frame, Talos's fingertip 5 mm).
+  double sink_tolerance = 0.01;
   double security_margin = 0.0;  ///< m: pairs closer than this count as colliding
   bool check_self = true;
   bool check_environment = true;
