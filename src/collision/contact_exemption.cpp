@@ -140,9 +140,12 @@ double ContactExemption::linkHeight(int link, int c) {
 
 bool ContactExemption::pairExempt(int link, int o) {
   const int n = nc();
+  // Only below a half-space's plane is the link's lowest point its depth in the obstacle;
+  // beside a box or a mesh (a gripper around a bar, a ball hand on a hold) it is not.
+  const bool floor = env_.obstacles[static_cast<std::size_t>(o)].type == ObstacleType::HalfSpace;
   for (int c = 0; c < n; ++c)
     if (obstacle_touches_[static_cast<std::size_t>(o * n + c)] && linkTouches(link, c) &&
-        linkHeight(link, c) >= -sink_)
+        (!floor || linkHeight(link, c) >= -sink_))
       return true;
   return false;
 }

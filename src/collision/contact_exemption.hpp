@@ -1,8 +1,8 @@
 #pragma once
 // Private: the contact exemption (docs/collision.md). Boxes, half-spaces and meshes: a link
-// and an obstacle that both touch an active contact point do not collide, unless the link
-// sinks below the contact's plane by more than the sink tolerance. Point clouds: the support
-// region of each contact (the cells near its plane and near its point) is exempt for every
+// and an obstacle that both touch an active contact point do not collide, unless (half-spaces)
+// the link sinks below the contact's plane by more than the sink tolerance. Point clouds: the
+// support region of each contact (the cells near its plane and near its point) is exempt for every
 // link, and the region's underside (below the plane lowered by the sink tolerance) is solid.
 
 #include <coal/shape/geometric_shapes.h>
@@ -29,8 +29,9 @@ class ContactExemption {
   /// a non-finite contact position.
   void beginCheck(const Stance& stance);
 
-  /// Box, half-space or mesh o: do the link and o both touch a contact point whose plane the
-  /// link does not sink below by more than the sink tolerance?
+  /// Box, half-space or mesh o: do the link and o both touch a contact point (for a
+  /// half-space, one whose plane the link does not sink below by more than the sink
+  /// tolerance)?
   bool pairExempt(int link, int o);
 
   /// The support regions of this check (computed once per check, on the first call): for
