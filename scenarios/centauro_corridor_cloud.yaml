@@ -13,7 +13,7 @@ description: >-
   stance's posture was found by nspg (T = 0.5 s, from the previous one) and passed every check;
   measured over seeds 1-10: 99.7% of 390 calls (one stance of one seed timed out), with
   touch_tolerance 0.05 m; at the default parameters (the scan's floor exempt in the wheels'
-  support regions, docs/collision.md), seed 1 x 3 repetitions: 100% of 117 calls, t 5.7 ms
+  support regions, docs/collision.md), seed 1 x 3 repetitions: 100% of 117 calls, t 3.3 ms
   on average (2-core VM shared with other builds).
 robot: centauro
 start: [-0.995669381, 0.000374506619, 0.789184759, -0.000242358078, 0.00287933164, -1.25837704e-05, 0.999995825,

@@ -7,8 +7,8 @@ description: >-
   exempt in the soles' support regions, docs/collision.md). Feasible by construction: every
   stance's posture was found by nspg run from the previous one and passed every check; measured
   over seeds 1-10: 100% of 530 calls with touch_tolerance 0.05 m; at the default parameters,
-  seed 1 x 3 repetitions: 100% of 159 calls, t 0.031 s on average (2-core VM shared with other
-  builds; 98.7% in an earlier run of the same code, the misses time-outs).
+  seed 1 x 3 repetitions: 100% of 159 calls, t 0.010 s on average (2-core VM shared with other
+  builds; 98.7% and 100% in earlier runs, the misses time-outs).
 robot: 
   urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
   srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf

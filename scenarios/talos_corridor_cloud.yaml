@@ -8,8 +8,8 @@ description: >-
   construction: every stance's posture was found by nspg run from the previous one and passed
   every check (each stance in at least 9 of 10 seeds); measured over seeds 1-10: 99.2% of 530
   calls (4 calls timed out near the noisy walls) with touch_tolerance 0.05 m; at the default
-  parameters, seed 1 x 3 repetitions: 96.2% of 159 calls, t 0.12 s on average (2-core VM shared
-  with other builds; 95.6% in an earlier run of the same code; there the same run with
+  parameters, seed 1 x 3 repetitions: 97.5% of 159 calls (4 time-outs), t 0.059 s on average
+  (2-core VM shared with other builds; 95.6% and 96.2% in earlier runs; there the same run with
   touch_tolerance 0.05 m and the former rule gave 51.6%).
 robot: talos
 start: [-1.49115305, 0.000182755911, 1.01927202, 0, 0, 0, 1,
