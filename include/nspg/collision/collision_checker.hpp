@@ -5,11 +5,11 @@
 ///
 /// Contact exemption (docs/collision.md): a link and a box, half-space or mesh that both touch
 /// an active contact point (each within ε_touch of it) are not a collision — CENTAURO's wheel
-/// on the floor under contact_i, a sole on its step — unless the link sinks below the
-/// contact's plane by more than the sink tolerance. A point cloud: the support region of each
-/// contact (its cells within the support band plus half a cell of the contact's plane and
-/// within R of the contact point along it, R the extent of the links touching the contact plus
-/// the band) is exempt for every link, and the region's underside (below the plane lowered by
+/// on the floor under contact_i, a sole on its step — unless, for a half-space, the link
+/// sinks below the contact's plane by more than the sink tolerance. A point cloud: the support
+/// region of each contact (its cells within the support band plus half a cell of the contact's
+/// plane and within R of the contact point along it, R the extent of the links touching the contact
+/// plus the band) is exempt for every link, and the region's underside (below the plane lowered by
 /// the sink tolerance) collides. Every other pair is checked.
 
 #include <Eigen/Core>
@@ -29,9 +29,9 @@ struct CollisionOptions {
   /// Support regions: the band about a contact's plane (a cloud adds half a cell) and the
   /// margin added to the touching links' extent along it, m.
   double support_band = 0.015;
-  /// How far a link touching a contact may reach below the contact's plane, m. As ε_touch:
-  /// a contact link's geometry may reach that far beyond its contact frame (COMAN+'s ball
-  /// hand 9 mm beyond its tip frame, Talos's fingertip 5 mm).
+  /// How far a link touching a contact may reach below the contact's plane (half-spaces, and
+  /// the undersides of point clouds' support regions), m; as ε_touch: a wheel touching within
+  /// ε_touch is not called sunk.
   double sink_tolerance = 0.01;
   double security_margin = 0.0;  ///< m: pairs closer than this count as colliding
   bool check_self = true;
