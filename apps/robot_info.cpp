@@ -8,6 +8,7 @@
 
 #include "commands.hpp"
 #include "json_output.hpp"
+#include "nspg/contact_candidates.hpp"
 #include "nspg/robot_catalog.hpp"
 #include "nspg/robot_model.hpp"
 
@@ -26,7 +27,22 @@ nlohmann::ordered_json volumeJson(double v) {
   return std::isfinite(v) ? nlohmann::ordered_json(v) : nlohmann::ordered_json(nullptr);
 }
 
-nlohmann::ordered_json infoJson(const RobotModel& m) {
+/// The contact frames at the default posture, and the warnings about them.
+struct Candidates {
+  std::string posture;
+  std::vector<ContactCandidate> list;
+  std::vector<std::string> warnings;
+};
+
+Candidates findCandidates(const RobotModel& m) {
+  Candidates c;
+  c.posture = m.referencePostures().empty() ? "neutral" : m.referencePostures().front().name;
+  c.list = contactCandidates(m, m.defaultPosture());
+  c.warnings = contactCandidateWarnings(m, c.list, c.posture);
+  return c;
+}
+
+nlohmann::ordered_json infoJson(const RobotModel& m, const Candidates& cand) {
   nlohmann::ordered_json j;
   j["name"] = m.name();
   j["urdf"] = m.urdfPath();
@@ -79,11 +95,25 @@ nlohmann::ordered_json infoJson(const RobotModel& m) {
                           {"checked", c.checked},
                           {"resolution", c.resolution}});
   j["reference_posture_collisions"] = collisions;
-  j["warnings"] = m.warnings();
+  auto candidates = nlohmann::ordered_json::array();
+  for (const auto& c : cand.list)
+    candidates.push_back({{"frame", c.frame},
+                          {"link", c.link},
+                          {"chain", m.chains()[static_cast<std::size_t>(c.chain)].name},
+                          {"kind", toString(c.kind)},
+                          {"type", toString(c.type)},
+                          {"upright", c.upright},
+                          {"half_size", vectorJson(c.half_size)},
+                          {"position", vectorJson(c.position)},
+                          {"clearance", c.clearance}});
+  j["contact_candidates"] = {{"posture", cand.posture}, {"frames", candidates}};
+  auto warnings = nlohmann::ordered_json(m.warnings());
+  for (const auto& w : cand.warnings) warnings.push_back(w);
+  j["warnings"] = warnings;
   return j;
 }
 
-void printText(const RobotModel& m) {
+void printText(const RobotModel& m, const Candidates& cand) {
   std::cout << "robot        " << m.name() << "\n"
             << "urdf         " << m.urdfPath() << "\n"
             << "srdf         " << (m.srdfPath().empty() ? "(none)" : m.srdfPath()) << "\n"
@@ -141,8 +171,19 @@ void printText(const RobotModel& m) {
                 << (c.meshes_collide ? " (meshes too)" : " (not the meshes)") << ": "
                 << c.resolution << "\n";
   }
-  std::cout << "warnings     " << m.warnings().size()
-            << (m.warnings().empty() ? "" : " (on stderr)") << "\n";
+  std::cout << "contacts     " << cand.list.size() << " candidate frames at " << cand.posture
+            << "\n";
+  for (const auto& c : cand.list) {
+    std::cout << "  " << std::left << std::setw(18) << c.frame << " " << std::setw(5)
+              << toString(c.kind) << " " << toString(c.type) << (c.upright ? " upright" : "");
+    if (c.type == ContactType::Surface)
+      std::cout << " " << std::setprecision(3) << 2 * c.half_size.x() << " x "
+                << 2 * c.half_size.y() << " m";
+    std::cout << ", link " << c.link << ", " << std::setprecision(1) << 1000 * c.clearance
+              << " mm above its lowest point\n";
+  }
+  const std::size_t nw = m.warnings().size() + cand.warnings.size();
+  std::cout << "warnings     " << nw << (nw == 0 ? "" : " (on stderr)") << "\n";
 }
 
 }  // namespace
@@ -189,12 +230,15 @@ void addRobotCommand(CLI::App& app) {
     RobotModelOptions mo;
     mo.self_collision.use_cache = !opts->no_cache;
     const RobotModel model(src, mo);
-    if (!opts->json)
+    const Candidates candidates = findCandidates(model);
+    if (!opts->json) {
       for (const auto& w : model.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+      for (const auto& w : candidates.warnings) std::cerr << "nspg: warning: " << w << "\n";
+    }
     if (opts->json)
-      std::cout << infoJson(model).dump(2) << "\n";
+      std::cout << infoJson(model, candidates).dump(2) << "\n";
     else
-      printText(model);
+      printText(model, candidates);
   });
 }
 

@@ -193,5 +193,33 @@ stance:
   EXPECT_TRUE(p.stance.contacts[0].half_size.isZero());
 }
 
+TEST(ProblemFile, RobotFramesAreRead) {
+  TempDir tmp;
+  const std::string path = tmp.write("p.yaml", R"(robot:
+  name: go1
+  frames:
+    FL_ground: {parent: FL_foot, position: [0, 0, -0.02]}
+    FR_ground: {parent: FR_foot, position: [0, 0, -0.02], quaternion: [0, 0, 0, 1]}
+q: standing
+stance:
+  - {frame: FL_ground, type: point, position: [0.2, 0.1, 0], friction: 0.6}
+)");
+  const ProblemFile p = readProblemFile(path);
+  ASSERT_EQ(p.robot.frames.size(), 2u);
+  EXPECT_EQ(p.robot.frames[0].name, "FL_ground");
+  EXPECT_EQ(p.robot.frames[1].parent, "FR_foot");
+  EXPECT_EQ(p.robot.frames[0].placement.translation(), Eigen::Vector3d(0, 0, -0.02));
+
+  const std::string bad = tmp.write("bad.yaml", R"(robot:
+  name: go1
+  frames:
+    FL_ground: {parent: FL_foot, xyz: [0, 0, -0.02]}
+q: standing
+stance:
+  - {frame: FL_ground, type: point, position: [0.2, 0.1, 0], friction: 0.6}
+)");
+  expectError([&] { readProblemFile(bad); }, {bad + ":4", "xyz"});
+}
+
 }  // namespace
 }  // namespace nspg

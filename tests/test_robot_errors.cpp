@@ -1,5 +1,6 @@
 // Every error path of loading a robot names the file and the element at fault.
 
+#include "nspg/kinematics.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
@@ -242,6 +243,31 @@ TEST(RobotErrors, SrdfGroupNamesTheUrdfLacksAreWarned) {
 TEST(RobotErrors, UnknownRobotNameListsKnownOnes) {
   expectError([] { robotSource("centaur"); },
               {"unknown robot 'centaur'", "centauro", "talos", "go2"});
+}
+
+TEST(RobotErrors, AddedFramesAreCheckedAndPlaced) {
+  RobotSource s = robotSource("go1");
+  FrameSpec f;
+  f.name = "FL_ground";
+  f.parent = "FL_foot";
+  f.placement.translation() = Eigen::Vector3d(0, 0, -0.02);
+  s.frames = {f};
+  const RobotModel m(s);
+  ASSERT_TRUE(m.hasFrame("FL_ground"));
+  RobotData d(m);
+  forwardKinematics(m, d, m.defaultPosture());
+  const Eigen::Isometry3d foot = framePlacement(m, d, m.frameId("FL_foot"));
+  const Eigen::Isometry3d ground = framePlacement(m, d, m.frameId("FL_ground"));
+  EXPECT_LT((ground.translation() - foot * Eigen::Vector3d(0, 0, -0.02)).norm(), 1e-12);
+  EXPECT_EQ(m.frameLink(m.frameId("FL_ground")), "FL_foot");
+
+  RobotSource unknown = s;
+  unknown.frames[0].parent = "FL_fot";
+  expectError([&] { RobotModel bad(unknown); },
+              {"added frame 'FL_ground'", "parent 'FL_fot'", "not a link or frame"});
+  RobotSource twice = s;
+  twice.frames[0].name = "FL_foot";
+  expectError([&] { RobotModel bad(twice); }, {"added frame 'FL_foot'", "already has a frame"});
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 /// Data apart.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <limits>
 #include <map>
 #include <memory>
@@ -26,6 +27,14 @@ CollisionGeometryKind collisionGeometryKindFromString(const std::string& s);
 
 /// Where a robot comes from. `urdf` is required; `srdf` is optional (no chains, postures or
 /// disabled pairs then). `package_dirs` resolve `package://NAME/...` as DIR/NAME/....
+/// A frame added to the URDF's (a contact point at the bottom of a ball foot): its placement
+/// relative to the frame or link `parent`.
+struct FrameSpec {
+  std::string name;
+  std::string parent;
+  Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
+};
+
 struct RobotSource {
   std::string name;  ///< shown in messages and outputs; defaults to the URDF's robot name
   std::string urdf;
@@ -38,6 +47,9 @@ struct RobotSource {
   /// Per link, the representation of its collision meshes, overriding the automatic rule
   /// (docs/robots.md): Hull, Decomposition or Mesh. A link unknown to the URDF is an error.
   std::map<std::string, CollisionGeometryKind> collision;
+  /// Frames added to the model, in order (a later one may name an earlier one as parent). A
+  /// name the model already has, or a parent it lacks, is an error naming the frame.
+  std::vector<FrameSpec> frames;
 };
 
 /// How the self-collision matrix is computed when the SRDF disables no pair (MoveIt's

@@ -29,7 +29,9 @@ ContactExemption::ContactExemption(const Environment::Impl& environment, const R
       stats_(stats),
       touch_sphere_(options.touch_tolerance),
       point_(0.0),
-      underside_(0.1, 0.1) {
+      underside_(0.1, 0.1),
+      rectangle_(0.1, 0.1, 0.0),
+      touch_box_(0.1, 0.1, 0.1) {
   touch_sphere_.computeLocalAABB();
   point_.computeLocalAABB();
   underside_.computeLocalAABB();
@@ -38,16 +40,20 @@ ContactExemption::ContactExemption(const Environment::Impl& environment, const R
 void ContactExemption::beginCheck(const Stance& stance) {
   const int n = stance.size();
   bool same = stance_known_ && n == nc();
-  for (int c = 0; same && c < n; ++c)
-    same = contacts_[static_cast<std::size_t>(c)] ==
-               stance.contacts[static_cast<std::size_t>(c)].position &&
-           normals_[static_cast<std::size_t>(c)] ==
-               stance.contacts[static_cast<std::size_t>(c)].rotation().col(2);
+  for (int c = 0; same && c < n; ++c) {
+    const Contact& k = stance.contacts[static_cast<std::size_t>(c)];
+    same = contacts_[static_cast<std::size_t>(c)] == k.position &&
+           rotations_[static_cast<std::size_t>(c)] == k.rotation() &&
+           halves_[static_cast<std::size_t>(c)] ==
+               (k.type == ContactType::Surface ? k.half_size : Eigen::Vector2d::Zero());
+  }
   const int nobst = static_cast<int>(env_.obstacles.size());
   if (!same) {
     ++stats_.stance_updates;
     contacts_.resize(static_cast<std::size_t>(n));
     normals_.resize(static_cast<std::size_t>(n));
+    rotations_.resize(static_cast<std::size_t>(n));
+    halves_.resize(static_cast<std::size_t>(n));
     for (int c = 0; c < n; ++c) {
       const Vec3& p = stance.contacts[static_cast<std::size_t>(c)].position;
       if (!p.allFinite())
@@ -55,8 +61,11 @@ void ContactExemption::beginCheck(const Stance& stance) {
                     stance.contacts[static_cast<std::size_t>(c)].frame +
                     "') has a non-finite position");
       contacts_[static_cast<std::size_t>(c)] = p;
-      normals_[static_cast<std::size_t>(c)] =
-          stance.contacts[static_cast<std::size_t>(c)].rotation().col(2);
+      const Contact& k = stance.contacts[static_cast<std::size_t>(c)];
+      rotations_[static_cast<std::size_t>(c)] = k.rotation();
+      normals_[static_cast<std::size_t>(c)] = k.rotation().col(2);
+      halves_[static_cast<std::size_t>(c)] =
+          k.type == ContactType::Surface ? k.half_size : Eigen::Vector2d::Zero();
     }
     obstacle_touches_.assign(static_cast<std::size_t>(nobst * n), 0);
     for (int o = 0; o < nobst; ++o)
@@ -93,28 +102,39 @@ bool ContactExemption::obstacleTouches(int o, const Vec3& p) {
   return false;
 }
 
-/// Is the link within ε_touch of contact c's point (computed once per check)?
+/// Is the link within ε_touch of contact c (its point; a surface contact's rectangle), computed
+/// once per check? A sole resting on corner spheres (Unitree G1) touches its rectangle there.
 bool ContactExemption::linkTouches(int link, int c) {
   signed char& memo = link_touches_[static_cast<std::size_t>(link * nc() + c)];
   if (memo >= 0) return memo;
   const Vec3& p = contacts_[static_cast<std::size_t>(c)];
+  const Eigen::Vector2d& half = halves_[static_cast<std::size_t>(c)];
+  const bool surface = half.maxCoeff() > 0;
+  const double reach = eps_ + half.norm();
+  coal::Transform3s tp = coal::Transform3s::Identity();
+  tp.setTranslation(p);
+  if (surface) {
+    tp.setRotation(rotations_[static_cast<std::size_t>(c)]);
+    rectangle_.halfSide << half.x(), half.y(), 0.0;
+    rectangle_.computeLocalAABB();
+    touch_box_.halfSide << half.x() + eps_, half.y() + eps_, eps_;
+    touch_box_.computeLocalAABB();
+  }
   memo = 0;
   for (int g : robot_.linkGeometries(link)) {
     const PreparedGeometry& b = robot_.prepared(g);
     const GeometryWorld& w = robot_.world(g);
-    if ((p - w.sphere).norm() > b.sphere_radius + eps_) continue;
-    if (pointObbDistance2(p, w.obb) > eps_ * eps_) continue;
+    if ((p - w.sphere).norm() > b.sphere_radius + reach) continue;
+    if (pointObbDistance2(p, w.obb) > reach * reach) continue;
     ++stats_.touch_tests;
     bool touches;
-    if (b.convex) {
-      coal::Transform3s tp = coal::Transform3s::Identity();
-      tp.setTranslation(p);
-      touches = narrow_.within(*b.convex, w.tf, point_, tp, eps_, w.sphere - p);
-    } else {
-      coal::Transform3s tp = coal::Transform3s::Identity();
-      tp.setTranslation(p);
-      touches = narrow_.collide(&touch_sphere_, tp, b.geometry, w.tf, 0);
-    }
+    if (b.convex)
+      touches = surface ? narrow_.within(*b.convex, w.tf, rectangle_, tp, eps_, w.sphere - p)
+                        : narrow_.within(*b.convex, w.tf, point_, tp, eps_, w.sphere - p);
+    else
+      touches = narrow_.collide(
+          surface ? static_cast<const coal::CollisionGeometry*>(&touch_box_) : &touch_sphere_, tp,
+          b.geometry, w.tf, 0);
     if (touches) {
       memo = 1;
       break;
@@ -162,9 +182,10 @@ void ContactExemption::prepareRegions() {
     double extent2 = 0;
     for (int link = 0; link < nlinks; ++link) {
       bool near = false;
+      const double reach = eps_ + halves_[static_cast<std::size_t>(c)].norm();
       for (int g : robot_.linkGeometries(link))
         near =
-            near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + eps_;
+            near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + reach;
       if (!near || !linkTouches(link, c)) continue;
       for (int g : robot_.linkGeometries(link)) {
         const Obb& b = robot_.world(g).obb;

@@ -68,12 +68,16 @@ class ContactExemption {
   coal::Sphere touch_sphere_;  ///< radius ε_touch, for Coal's collide
   coal::Sphere point_;         ///< a point, for the boolean GJK
   coal::Cylinder underside_;   ///< a support region's underside, resized per contact
+  coal::Box rectangle_;        ///< a surface contact's rectangle (flat), for the boolean GJK
+  coal::Box touch_box_;        ///< the rectangle grown by ε_touch, for Coal's collide
 
   bool stance_known_ = false;
   std::vector<Eigen::Vector3d> contacts_;
-  std::vector<Eigen::Vector3d> normals_;   ///< z axes of the contact frames
-  std::vector<char> obstacle_touches_;     ///< [obstacle * nc + contact]
-  std::vector<signed char> link_touches_;  ///< [link * nc + contact]: -1 not yet computed
+  std::vector<Eigen::Vector3d> normals_;    ///< z axes of the contact frames
+  std::vector<Eigen::Matrix3d> rotations_;  ///< ^wR_c
+  std::vector<Eigen::Vector2d> halves_;     ///< a surface contact's half-sizes; 0 for a point
+  std::vector<char> obstacle_touches_;      ///< [obstacle * nc + contact]
+  std::vector<signed char> link_touches_;   ///< [link * nc + contact]: -1 not yet computed
   bool regions_ready_ = false;
   std::vector<double> radius_;               ///< per contact: R of its support region
   std::vector<signed char> cloud_supports_;  ///< [obstacle * nc + contact]: -1 not yet known

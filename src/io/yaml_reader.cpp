@@ -207,7 +207,7 @@ RobotSource readRobot(const Field& f) {
       f.fail(e.what());
     }
   }
-  f.requireMap({"name", "urdf", "srdf", "package_dirs", "collision"});
+  f.requireMap({"name", "urdf", "srdf", "package_dirs", "collision", "frames"});
   RobotSource s;
   if (!f.has("urdf") && f.has("name")) {  // {name: NAME, collision: ...}: a robot by name
     try {
@@ -236,10 +236,22 @@ RobotSource readRobot(const Field& f) {
       }
     }
   }
+  if (f.has("frames")) {  // {NAME: {parent: LINK, position: [x, y, z], quaternion: [...]}}
+    const Field fr = f.child("frames");
+    if (!fr.node.IsMap()) fr.fail("expected a mapping {NAME: {parent: LINK, position: ...}}");
+    fr.requireUniqueKeys();
+    for (const auto& kv : fr.node) {
+      const Field k = fr.child(kv.first.Scalar());
+      k.requireMap({"parent", "position", "quaternion"});
+      FrameSpec spec;
+      spec.name = kv.first.Scalar();
+      spec.parent = k.child("parent").string();
+      spec.placement = readPose(k);
+      s.frames.push_back(spec);
+    }
+  }
   return s;
 }
-
-namespace {
 
 Eigen::Isometry3d readPose(const Field& f) {
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
@@ -247,8 +259,6 @@ Eigen::Isometry3d readPose(const Field& f) {
   if (f.has("quaternion")) T.linear() = f.child("quaternion").quaternion().toRotationMatrix();
   return T;
 }
-
-}  // namespace
 
 Obstacle readObstacle(const Field& f, const std::string& base_dir) {
   if (!f.node.IsDefined() || !f.node.IsMap()) f.fail("expected an obstacle mapping");

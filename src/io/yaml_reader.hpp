@@ -74,7 +74,11 @@ Field loadFile(const std::string& path, std::string* storage);
 /// `p` against `base_dir` unless absolute.
 std::string pathFrom(const std::string& base_dir, const std::string& p);
 
-/// `robot`: a name, or {urdf, srdf, package_dirs, name}; paths relative to the file.
+/// A pose mapping {position: [x, y, z], quaternion: [x, y, z, w]}, each optional.
+Eigen::Isometry3d readPose(const Field& f);
+
+/// `robot`: a name, or {urdf, srdf, package_dirs, name}, and {collision, frames}; paths
+/// relative to the file.
 RobotSource readRobot(const Field& f);
 
 /// One obstacle of an `environment` list; files relative to `base_dir`.

@@ -59,6 +59,19 @@ bool scanned(const fs::path& folder, const std::string& stem, Entry& e) {
   return !e.urdf.empty();
 }
 
+/// The folder's other URDFs, each a robot named by its file's stem (`solo12`, `anymal`,
+/// `anymal-kinova`) unless a robot has that name: its SRDF is `srdf/<stem>.srdf`, else the
+/// folder's.
+void addVariants(const fs::path& folder, const Entry& main, std::map<std::string, Entry>& out) {
+  for (const std::string sub : {"urdf", "robots"})
+    for (const auto& urdf : filesIn(folder / sub, ".urdf")) {
+      const std::string stem = urdf.stem().string();
+      if (urdf.string() == main.urdf || out.count(stem) != 0) continue;
+      const fs::path srdf = folder / "srdf" / (stem + ".srdf");
+      out[stem] = {urdf.string(), fs::is_regular_file(srdf) ? srdf.string() : main.srdf};
+    }
+}
+
 std::map<std::string, Entry> catalog() {
   std::map<std::string, Entry> out;
   std::error_code ec;
@@ -70,7 +83,13 @@ std::map<std::string, Entry> catalog() {
           folder.compare(folder.size() - suffix.size(), suffix.size(), suffix) == 0) {
         const std::string stem = folder.substr(0, folder.size() - suffix.size());
         Entry e;
-        if (scanned(d.path(), stem, e)) out[stem] = e;
+        if (!scanned(d.path(), stem, e)) {
+          // several URDFs, none named after the folder (anymal_b_simple: anymal, anymal-kinova)
+          addVariants(d.path(), Entry{}, out);
+          continue;
+        }
+        out[stem] = e;
+        addVariants(d.path(), e, out);
       }
     }
   }

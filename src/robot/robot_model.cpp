@@ -264,6 +264,26 @@ void warnLinksWithoutGeometry(RobotModel::Impl& r, const urdf::ModelInterface& u
 
 const char* toString(RootJoint root) { return root == RootJoint::FreeFlyer ? "freeflyer" : "urdf"; }
 
+/// The source's extra frames, as operational frames on their parent's joint.
+void addFrames(RobotModel::Impl& r, const std::vector<FrameSpec>& frames) {
+  for (const auto& f : frames) {
+    if (f.name.empty()) throw Error(r.urdf + ": an added frame has no name");
+    if (r.model.existFrame(f.name))
+      throw Error(r.urdf + ": added frame '" + f.name +
+                  "': the model already has a frame of that name");
+    if (!r.model.existFrame(f.parent))
+      throw Error(r.urdf + ": added frame '" + f.name + "': its parent '" + f.parent +
+                  "' is not a link or frame of the model");
+    if (!f.placement.matrix().allFinite())
+      throw Error(r.urdf + ": added frame '" + f.name + "': its placement is not finite");
+    const auto parent = r.model.getFrameId(f.parent);
+    const auto& pf = r.model.frames[parent];
+    const pinocchio::SE3 local(f.placement.linear(), f.placement.translation());
+    r.model.addFrame(pinocchio::Frame(f.name, pf.parentJoint, parent, pf.placement * local,
+                                      pinocchio::OP_FRAME));
+  }
+}
+
 RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& options)
     : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
@@ -295,6 +315,8 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
     throw Error(r.urdf + ": the model has no floating base");
   r.root_link = urdf->getRoot()->name;
   if (r.root == RootJoint::Urdf) r.root_link = urdf->getRoot()->child_links[0]->name;
+
+  addFrames(r, source.frames);
 
   try {
     pinocchio::urdf::buildGeom(r.model, r.urdf, pinocchio::COLLISION, r.geom, r.package_dirs);

@@ -1,0 +1,134 @@
+// Every legged robot example-robot-data ships, and COMAN+: its own default posture on flat
+// ground, the contacts at its candidate contact frames (contact_candidates.hpp), gives a
+// posture at default parameters within an iteration budget, on a half-space floor and on a
+// scanned floor (a point cloud: random samples, 3 mm noise, 2 cm cells). A foot whose frame is
+// off the ground gets the frame `nspg robot info` tells the user to add.
+
+#include <gtest/gtest.h>
+
+#include "legged_robots.hpp"
+#include "nspg/contact_candidates.hpp"
+#include "nspg/posture_generator.hpp"
+#include "test_scenes.hpp"
+#include "test_support.hpp"
+
+namespace nspg::test {
+namespace {
+
+/// The robot as a user gets it working: candidate frames off the ground get the frame that
+/// `nspg robot info` asks for (groundFrames).
+RobotSource standingSource(const RobotSource& source) {
+  RobotSource s = source;
+  const RobotModel m(source);
+  for (const auto& f : groundFrames(contactCandidates(m, m.defaultPosture())))
+    s.frames.push_back(f);
+  return s;
+}
+
+void expectStands(const RobotSource& source, bool cloud) {
+  const RobotModel m(standingSource(source));
+  const FlatGroundStance s = flatGroundStance(contactCandidates(m, m.defaultPosture()));
+  ASSERT_GE(s.stance.size(), 2) << m.name() << ": fewer than two candidate contact frames";
+  Environment env;
+  TempDir dir;
+  if (cloud) {
+    // The contacts' extent ±0.6 m.
+    Eigen::Vector2d lo = s.stance.contacts[0].position.head<2>(), hi = lo;
+    for (const auto& c : s.stance.contacts) {
+      lo = lo.cwiseMin(c.position.head<2>());
+      hi = hi.cwiseMax(c.position.head<2>());
+    }
+    Obstacle o;
+    o.name = "scan";
+    o.type = ObstacleType::PointCloud;
+    o.file = writeScannedFloor(dir.path() + "/floor.xyz", lo.array() - 0.6, hi.array() + 0.6,
+                               s.floor_height, 7);
+    o.resolution = 0.02;
+    env.add(o);
+  } else {
+    Obstacle o = floorPlane();
+    o.pose.translation().z() = s.floor_height;
+    env.add(o);
+  }
+  NSPGParameters p = budget(3000);
+  PostureGenerator gen(m, &env, p);
+  const PostureResult r = gen.generate(s.stance, m.defaultPosture());
+  SCOPED_TRACE(m.name() + (cloud ? " on a scanned floor" : " on a half-space floor"));
+  expectFeasibleOnItsOwn(m, env, s.stance, r);
+}
+
+class EveryRobot : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(EveryRobot, StandsOnAHalfSpaceFloor) { expectStands(robotSource(GetParam()), false); }
+TEST_P(EveryRobot, StandsOnAScannedFloor) { expectStands(robotSource(GetParam()), true); }
+
+INSTANTIATE_TEST_SUITE_P(ExampleRobotData, EveryRobot, ::testing::ValuesIn(kLeggedRobots),
+                         [](const auto& info) {
+                           std::string n = info.param;
+                           for (auto& ch : n)
+                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+                           return n;
+                         });
+
+TEST(EveryRobotLimits, ARobotWithoutLegGeometryIsToldWhy) {
+  const RobotModel m(robotSource("simple_humanoid"));
+  const auto candidates = contactCandidates(m, m.defaultPosture());
+  EXPECT_TRUE(candidates.empty());
+  const auto warnings = contactCandidateWarnings(m, candidates, "half_sitting");
+  ASSERT_EQ(warnings.size(), 1u);
+  EXPECT_NE(warnings[0].find("no contact frames found at posture 'half_sitting'"),
+            std::string::npos);
+}
+
+TEST(EveryRobotLimits, AFootFrameOffTheGroundIsToldTheFrameToAdd) {
+  // Go1's foot frames sit at the centres of its 2 cm foot spheres.
+  const RobotModel m(robotSource("go1"));
+  const auto candidates = contactCandidates(m, m.defaultPosture());
+  ASSERT_EQ(candidates.size(), 4u);
+  for (const auto& c : candidates) {
+    EXPECT_EQ(c.kind, ContactCandidateKind::Foot);
+    EXPECT_NEAR(c.clearance, 0.02, 1e-3) << c.frame;
+    EXPECT_NEAR(c.ground_point.norm(), 0.02, 1e-3) << c.frame;
+  }
+  const auto warnings = contactCandidateWarnings(m, candidates, "standing");
+  ASSERT_EQ(warnings.size(), 4u);
+  EXPECT_NE(warnings[0].find("frames: {" + candidates[0].frame +
+                             "_ground: {parent: " + candidates[0].frame + ", position: ["),
+            std::string::npos)
+      << warnings[0];
+  // With the frame the warning gives, the candidate is on the ground.
+  const RobotModel fixed(standingSource(robotSource("go1")));
+  for (const auto& c : contactCandidates(fixed, fixed.defaultPosture())) {
+    EXPECT_EQ(c.frame.substr(c.frame.size() - 7), "_ground");
+    EXPECT_LT(std::abs(c.clearance), 1e-3);
+  }
+}
+
+TEST(EveryRobotLimits, CandidatesOfKnownRobots) {
+  const auto talos = contactCandidates(test::talos(), test::talos().defaultPosture());
+  ASSERT_EQ(talos.size(), 2u);
+  for (const auto& c : talos) {
+    EXPECT_EQ(c.kind, ContactCandidateKind::Sole);
+    EXPECT_EQ(c.type, ContactType::Surface);
+    EXPECT_TRUE(c.frame == "left_sole_link" || c.frame == "right_sole_link") << c.frame;
+    EXPECT_GT(c.half_size.x(), 0.05);
+    EXPECT_GT(c.half_size.y(), 0.03);
+  }
+  const auto centauro = contactCandidates(test::centauro(), test::centauro().defaultPosture());
+  ASSERT_EQ(centauro.size(), 4u);
+  for (const auto& c : centauro) {
+    EXPECT_EQ(c.kind, ContactCandidateKind::Wheel);
+    EXPECT_TRUE(c.upright);
+    EXPECT_EQ(c.frame.substr(0, 8), "contact_");
+    EXPECT_LT(std::abs(c.clearance), 1e-3);
+  }
+}
+
+TEST(EveryRobotComan, StandsOnBothFloors) {
+  if (cogimonDir().empty()) GTEST_SKIP() << "../shared/robots/cogimon is absent";
+  expectStands(comanSource(cogimonDir()), false);
+  expectStands(comanSource(cogimonDir()), true);
+}
+
+}  // namespace
+}  // namespace nspg::test
