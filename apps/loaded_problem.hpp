@@ -2,9 +2,11 @@
 // A problem file read, its robot loaded, its q and stance checked against the robot: what
 // `project`, `check` and `generate` start from.
 
+#include <iostream>
 #include <string>
 
 #include "nspg/io/problem.hpp"
+#include "nspg/stance.hpp"
 
 namespace nspg::cli {
 
@@ -12,6 +14,8 @@ struct LoadedProblem {
   explicit LoadedProblem(const std::string& path)
       : file(readProblemFile(path)), robot(file.robot), q(problemConfiguration(file, robot)) {
     validateProblemStance(file, robot);
+    for (const auto& w : stanceWarnings(file.stance, robot))
+      std::cerr << "nspg: warning: " << path << ": " << w << "\n";
   }
 
   ProblemFile file;

@@ -70,6 +70,7 @@ int run(const RunCommandOptions& o) {
 
   const LoadedScenario sc = loadScenario(o.scenario, read);
   for (const auto& w : sc.robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+  for (const auto& w : sc.warnings) std::cerr << "nspg: warning: " << w << "\n";
   const NSPGParameters params = runParameters(sc.scenario, options);
   if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))
     std::cerr << "nspg: warning: " << *w << " (Ctrl-C stops it)\n";

@@ -183,5 +183,27 @@ TEST_F(StanceWithRobot, UnknownFrameIsNamedWithCloseMatches) {
   EXPECT_NO_THROW(validateStance(s));
 }
 
+TEST(Stance, AContactOnALinkWithoutGeometryIsWarned) {
+  // Talos's sole frames have no geometry of their own, but move with leg_*_6_link's.
+  Stance talos;
+  Contact sole;
+  sole.frame = "left_sole_link";
+  sole.type = ContactType::Surface;
+  sole.half_size = {0.1, 0.05};
+  talos.contacts = {sole};
+  const RobotModel talos_model(robotSource("talos"));
+  EXPECT_TRUE(stanceWarnings(talos, talos_model).empty());
+  // simple_humanoid's legs carry no collision geometry at all.
+  const RobotModel bare(robotSource("simple_humanoid"));
+  Stance feet;
+  Contact ankle;
+  ankle.frame = "l_ankle";
+  feet.contacts = {ankle};
+  const auto w = stanceWarnings(feet, bare);
+  ASSERT_EQ(w.size(), 1u);
+  EXPECT_NE(w[0].find("contact 0 (frame 'l_ankle')"), std::string::npos) << w[0];
+  EXPECT_NE(w[0].find("no link moving with it has collision geometry"), std::string::npos);
+}
+
 }  // namespace
 }  // namespace nspg

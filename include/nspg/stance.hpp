@@ -27,4 +27,9 @@ void validateStance(const Stance& stance, const RobotModel& robot);
 /// The same checks without a robot (frames are not checked).
 void validateStance(const Stance& stance);
 
+/// What is valid but can't work as meant: a contact whose frame moves with no collision
+/// geometry (no link on its joint has any), so the contact exemption has no link to exempt
+/// and its foot's contact with the ground goes unchecked. One line per such frame, naming it.
+std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& robot);
+
 }  // namespace nspg

@@ -4,6 +4,7 @@
 #include <limits>
 #include <memory>
 #include <mutex>
+#include <set>
 
 #include "nspg/constrained_ik_generator.hpp"
 #include "nspg/error.hpp"
@@ -80,7 +81,17 @@ LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& 
   Eigen::VectorXd q_start = scenarioStart(sc, robot);
   validateScenarioStances(sc, robot);
   Environment env = scenarioEnvironment(sc);
-  return LoadedScenario{std::move(sc), std::move(robot), std::move(env), std::move(q_start)};
+  std::vector<std::string> warnings;
+  std::set<std::string> frames;  // warned once per frame
+  for (const auto& stance : sc.stances)
+    for (std::size_t k = 0; k < stance.contacts.size(); ++k)
+      if (frames.insert(stance.contacts[k].frame).second) {
+        Stance one;
+        one.contacts = {stance.contacts[k]};
+        for (const auto& w : stanceWarnings(one, robot)) warnings.push_back(sc.path + ": " + w);
+      }
+  return LoadedScenario{std::move(sc), std::move(robot), std::move(env), std::move(q_start),
+                        std::move(warnings)};
 }
 
 NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {

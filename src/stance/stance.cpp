@@ -6,6 +6,7 @@
 
 #include "nspg/error.hpp"
 #include "nspg/robot_model.hpp"
+#include "robot/robot_model_impl.hpp"
 
 namespace nspg {
 
@@ -99,6 +100,23 @@ void validateStance(const Stance& stance, const RobotModel& robot) {
       fail(i, c, "frame: unknown frame: " + detail);
     }
   }
+}
+
+std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& robot) {
+  const auto& rm = robot.impl();
+  std::vector<std::string> out;
+  for (std::size_t k = 0; k < stance.contacts.size(); ++k) {
+    const std::string& frame = stance.contacts[k].frame;
+    if (!robot.hasFrame(frame)) continue;
+    const auto joint = rm.model.frames[static_cast<std::size_t>(robot.frameId(frame))].parentJoint;
+    bool seen = false;
+    for (const auto& g : rm.geom.geometryObjects) seen = seen || g.parentJoint == joint;
+    if (!seen)
+      out.push_back("contact " + std::to_string(k) + " (frame '" + frame +
+                    "'): no link moving with it has collision geometry (joint '" +
+                    rm.model.names[joint] + "'): the checks can't see what touches this contact");
+  }
+  return out;
 }
 
 }  // namespace nspg

@@ -34,6 +34,8 @@ struct LoadedScenario {
   RobotModel robot;
   Environment environment;
   Eigen::VectorXd q_start;
+  /// Contacts that can't work as meant (stanceWarnings), once per frame, naming the file.
+  std::vector<std::string> warnings;
 };
 
 /// Reads and loads a scenario file (`options.stance_limit` K > 0: only its first K stances are
