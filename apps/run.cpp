@@ -60,6 +60,7 @@ int run(const RunCommandOptions& o) {
   options.seed = o.search.seedValue();
   options.timeout = o.search.timeoutValue();
   options.max_iterations = o.search.maxIterationsValue();
+  options.strategy = o.search.strategyValue();
   ScenarioReadOptions read;
   if (const auto k = positiveInt(o.limit, "--limit"))
     read.stance_limit = static_cast<std::size_t>(*k);

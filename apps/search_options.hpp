@@ -10,14 +10,18 @@
 #include <string>
 
 #include "nspg/io/input_limits.hpp"
+#include "nspg/posture_generator.hpp"
 
 namespace nspg::cli {
 
 struct SearchOptions {
-  std::string seed, timeout, max_iterations;
+  std::string seed, timeout, max_iterations, strategy;
 
   void add(CLI::App* cmd, const std::string& seed_help) {
     cmd->add_option("--seed", seed, seed_help + " (an integer in [0, 2^64 - 1])");
+    cmd->add_option("--strategy", strategy,
+                    "search strategy: paper or directed (overrides the file)")
+        ->check(CLI::IsMember({"paper", "directed"}));
     cmd->add_option("--timeout", timeout, "timeout T in seconds (0: none)");
     cmd->add_option("--max-iterations", max_iterations, "iteration budget per call (-1: none)");
   }
@@ -25,6 +29,10 @@ struct SearchOptions {
   std::optional<std::uint64_t> seedValue() const {
     if (seed.empty()) return std::nullopt;
     return limits::parseUnsigned(seed, std::numeric_limits<std::uint64_t>::max(), "--seed");
+  }
+  std::optional<SearchStrategy> strategyValue() const {
+    if (strategy.empty()) return std::nullopt;
+    return searchStrategyFromString(strategy);
   }
   std::optional<double> timeoutValue() const {
     if (timeout.empty()) return std::nullopt;

@@ -54,19 +54,22 @@ std::vector<ContactCandidate> contactCandidates(const RobotModel& model, const E
 /// kept; `friction` μ.
 Contact toContact(const ContactCandidate& candidate, double friction = 0.5);
 
-/// The frames that put the candidates more than `touch_tolerance` above their link's lowest
-/// point on the ground: `FRAME_ground`, parent FRAME, at the footprint's centre.
+/// The frames that put the candidates more than `max_clearance` above their link's lowest
+/// point on the ground: `FRAME_ground`, parent FRAME, at the footprint's centre. 5 mm: half the
+/// sink tolerance (a link already that far below its contact's plane has only the rest of it
+/// left to roll or tilt) and half ε_touch.
 std::vector<FrameSpec> groundFrames(const std::vector<ContactCandidate>& candidates,
-                                    double touch_tolerance = 0.01);
+                                    double max_clearance = 0.005);
 
-/// One warning per candidate a contact at it would not work as it is (a frame more than
-/// `touch_tolerance` above its link's lowest point: the link would not touch the contact
-/// point; the warning gives the `frames:` entry of groundFrames), naming the frame, the link
-/// and the posture; and one when there is no candidate.
+/// One warning per candidate a contact at it would not work well as it is (a frame more than
+/// `max_clearance` above its link's lowest point: the link sinks below the contact's plane by
+/// that much from the start, or doesn't touch the contact point at all beyond ε_touch; the
+/// warning gives the `frames:` entry of groundFrames), naming the frame, the link and the
+/// posture; and one when there is no candidate.
 std::vector<std::string> contactCandidateWarnings(const RobotModel& model,
                                                   const std::vector<ContactCandidate>& candidates,
                                                   const std::string& posture,
-                                                  double touch_tolerance = 0.01);
+                                                  double max_clearance = 0.005);
 
 struct FlatGroundStance {
   Stance stance;

@@ -30,6 +30,17 @@
 
 namespace nspg {
 
+/// How the search draws the null-space velocity ν: the paper's Algorithm 1 (random, adapted to
+/// the colliding chains and to stability, §5.2–5.4), or directed by what the checks report
+/// (each colliding link pushed out along its witness points, the CoM toward the support, a
+/// share of the paper's random ν kept, a reset period that lengthens while the search makes
+/// progress, a new ν after an IK failure). docs/design.md, "Search strategies".
+enum class SearchStrategy { Paper, Directed };
+
+const char* toString(SearchStrategy strategy);
+/// "paper" or "directed"; throws nspg::Error naming both.
+SearchStrategy searchStrategyFromString(const std::string& name);
+
 struct NSPGParameters {
   double dt = 0.005;         ///< s, integration step of ν (line 25)
   int reset_every = 10;      ///< N: q_old reset to q_{i-1} every N iterations
@@ -38,6 +49,7 @@ struct NSPGParameters {
   /// Bounds of the random base linear velocity, world frame, m/s (the paper's ±50).
   Eigen::Vector3d base_velocity_bound = Eigen::Vector3d::Constant(50.0);
   std::uint64_t seed = 0;  ///< of the random generator
+  SearchStrategy strategy = SearchStrategy::Paper;
   /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
   /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
   IKOptions ik = [] {

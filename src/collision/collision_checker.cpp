@@ -50,6 +50,11 @@ struct CollisionChecker::Impl {
   // Report scratch.
   std::vector<char> env_pair_hit, link_hit, chain_hit;
   std::vector<LinkObstacleDistance> distances;
+  std::vector<LinkLinkDistance> self_distances;
+  std::vector<int> self_best;  ///< per link pair: its entry in self_distances, -1 none
+
+  const std::vector<LinkObstacleDistance>& obstacleDistances(const Stance& stance,
+                                                             double max_distance);
 
   void checkConfiguration(const Eigen::VectorXd& q) const;
   void placeGeometries(const pinocchio::Data& kinematics);
@@ -305,9 +310,63 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Eigen
   Impl& s = *impl_;
   s.checkConfiguration(q);
   if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
-  s.exemption.beginCheck(stance);
   pinocchio::forwardKinematics(s.rm.model, s.data.impl().data, q);
   s.placeGeometries(s.data.impl().data);
+  return s.obstacleDistances(stance, max_distance);
+}
+
+const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const RobotData& data,
+                                                                     const Stance& stance,
+                                                                     double max_distance) {
+  Impl& s = *impl_;
+  if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
+  const auto& kinematics = data.impl().data;
+  if (kinematics.oMi.size() != static_cast<std::size_t>(s.rm.model.njoints))
+    throw Error("collision checker: the robot data does not belong to robot '" + s.rm.name + "'");
+  s.placeGeometries(kinematics);
+  return s.obstacleDistances(stance, max_distance);
+}
+
+const std::vector<LinkLinkDistance>& CollisionChecker::selfDistances(const RobotData& data,
+                                                                     double max_distance) {
+  Impl& s = *impl_;
+  if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
+  const auto& kinematics = data.impl().data;
+  if (kinematics.oMi.size() != static_cast<std::size_t>(s.rm.model.njoints))
+    throw Error("collision checker: the robot data does not belong to robot '" + s.rm.name + "'");
+  s.placeGeometries(kinematics);
+  s.self_distances.clear();
+  s.self_best.assign(s.rm.pairs.size(), -1);
+  for (const auto& gp : s.rm.geom_pairs) {
+    const GeometryWorld& wa = s.geometry.world(gp.first);
+    const GeometryWorld& wb = s.geometry.world(gp.second);
+    const PreparedGeometry& a = s.geometry.prepared(gp.first);
+    const PreparedGeometry& b = s.geometry.prepared(gp.second);
+    if ((wa.sphere - wb.sphere).norm() - a.sphere_radius - b.sphere_radius >= max_distance)
+      continue;
+    Vec3 pa, pb;
+    const double d = s.narrow.distance(a.geometry, wa.tf, b.geometry, wb.tf, pa, pb);
+    if (d >= max_distance) continue;
+    int& k = s.self_best[static_cast<std::size_t>(gp.link_pair)];
+    if (k >= 0 && s.self_distances[static_cast<std::size_t>(k)].distance <= d) continue;
+    if (k < 0) {
+      k = static_cast<int>(s.self_distances.size());
+      s.self_distances.emplace_back();
+    }
+    LinkLinkDistance& e = s.self_distances[static_cast<std::size_t>(k)];
+    e.first = s.geometry.link(gp.first);
+    e.second = s.geometry.link(gp.second);
+    e.distance = d;
+    e.on_first = pa;
+    e.on_second = pb;
+  }
+  return s.self_distances;
+}
+
+const std::vector<LinkObstacleDistance>& CollisionChecker::Impl::obstacleDistances(
+    const Stance& stance, double max_distance) {
+  Impl& s = *this;
+  s.exemption.beginCheck(stance);
   s.distances.clear();
   for (int l = 0; l < s.nlinks; ++l) {
     for (int o = 0; o < s.nobst; ++o) {
@@ -388,6 +447,20 @@ int CollisionChecker::chainOfLink(int link) const {
                 std::to_string(impl_->nlinks) + ")");
   const auto& cs = impl_->link_chains[static_cast<std::size_t>(link)];
   return cs.empty() ? -1 : cs.front();
+}
+
+Eigen::AlignedBox3d CollisionChecker::linkBounds(const RobotData& data, int link) {
+  Impl& s = *impl_;
+  if (link < 0 || link >= s.nlinks)
+    throw Error("collision checker: link index " + std::to_string(link) + " out of range [0, " +
+                std::to_string(s.nlinks) + ")");
+  s.placeGeometries(data.impl().data);
+  Eigen::AlignedBox3d box;
+  for (int g : s.geometry.linkGeometries(link)) {
+    box.extend(s.geometry.world(g).aabb_min);
+    box.extend(s.geometry.world(g).aabb_max);
+  }
+  return box;
 }
 
 double CollisionChecker::linkBoundingRadius(int link) const {

@@ -97,6 +97,15 @@ struct SearchCore {
     integrateVelocity(robot, nu, params.dt, from, v, to);
   }
 
+  /// Line 9: q_old is reset every N iterations (a generator may decide otherwise).
+  bool resetDue(long iteration) {
+    return iteration > 0 && params.reset_every > 0 && iteration % params.reset_every == 0;
+  }
+  /// Lines 27–29: after an IK failure the paper keeps q_old and ν.
+  void ikFailed() {}
+  /// Line 10: where q_old is reset to.
+  const Eigen::VectorXd& resetTo(const Eigen::VectorXd& q_prev) const { return q_prev; }
+
   const RobotModel& robot;
   const Environment* env;
   NSPGParameters params;
@@ -117,7 +126,8 @@ struct SearchCore {
 /// contacts are met, ν adapted (§5.4), q_old reset to q_{i−1} and ν redrawn every N
 /// iterations. `S` derives from SearchCore and provides evaluate(met, state, out),
 /// initialVelocity(state), updateVelocity(was, now), solved(IKResult) and describe(std::ostream&)
-/// (what it adds to a failure's message).
+/// (what it adds to a failure's message); it may replace resetDue(iteration), resetTo(q_prev)
+/// and ikFailed().
 template <class S>
 PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
   const NSPGParameters& p = s.params;
@@ -164,8 +174,8 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
     }
     if (p.max_iterations >= 0 && out.iterations >= p.max_iterations) break;
     if (p.timeout > 0 && Clock::now() >= limits.deadline) break;
-    if (out.iterations > 0 && p.reset_every > 0 && out.iterations % p.reset_every == 0) {
-      s.q_old = q_prev;  // line 10
+    if (s.resetDue(out.iterations)) {
+      s.q_old = s.resetTo(q_prev);  // line 10
       s.initialVelocity(s.current);
     }
     s.integrate(s.q_old, s.q_new);  // line 25
@@ -173,6 +183,7 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
     s.seed = s.q_pose;
     if (!solve(s.seed, s.q_new)) {  // lines 26–30: keep q_old and the candidate
       s.q_pose = s.seed;
+      s.ikFailed();
       continue;
     }
     s.q_old = s.q_new;  // line 32

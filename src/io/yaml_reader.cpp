@@ -316,7 +316,7 @@ void readParameters(const Field& f, NSPGParameters& p) {
   f.requireMap({"dt", "reset_every", "timeout", "max_iterations", "base_velocity_bound", "seed",
                 "ik_backend", "statics_backend", "eps_ik_position", "eps_ik_orientation",
                 "eps_cs_force", "eps_cs_moment", "touch_tolerance", "ik_max_iterations",
-                "torque_limits"});
+                "torque_limits", "strategy"});
   if (f.has("dt")) p.dt = f.child("dt").positiveNumber();
   if (f.has("reset_every"))
     p.reset_every = static_cast<int>(f.child("reset_every").integer(1, INT_MAX));
@@ -358,6 +358,14 @@ void readParameters(const Field& f, NSPGParameters& p) {
   if (f.has("ik_max_iterations"))
     p.ik.max_iterations = static_cast<int>(f.child("ik_max_iterations").integer(1, INT_MAX));
   if (f.has("torque_limits")) p.check.statics.torque_limits = f.child("torque_limits").boolean();
+  if (f.has("strategy")) {
+    const Field st = f.child("strategy");
+    try {
+      p.strategy = searchStrategyFromString(st.string());
+    } catch (const Error& e) {
+      st.fail(e.what());
+    }
+  }
 }
 
 std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParameters& p) {

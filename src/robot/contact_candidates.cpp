@@ -104,10 +104,8 @@ void extents(const std::vector<Eigen::Vector3d>& foot, const pinocchio::SE3& M, 
 /// A wheel turns on an unbounded joint about a horizontal axis through its geometry's centre.
 bool isWheel(const RobotModel& model, RobotData& data, const RobotGeometry& geometry, int link) {
   const RobotModel::Impl& rm = model.impl();
-  const auto joint = rm.model
-                         .frames[static_cast<std::size_t>(
-                             model.frameId(rm.collision_links[static_cast<std::size_t>(link)]))]
-                         .parentJoint;
+  const auto joint = static_cast<std::size_t>(
+      jointOfLink(rm.model, rm.collision_links[static_cast<std::size_t>(link)]));
   const auto& unbounded = model.unboundedRevoluteJoints();
   if (rm.model.joints[joint].nv() != 1) return false;
   if (rm.model.joints[joint].nq() != 2 &&
@@ -270,10 +268,10 @@ Contact toContact(const ContactCandidate& candidate, double friction) {
 }
 
 std::vector<FrameSpec> groundFrames(const std::vector<ContactCandidate>& candidates,
-                                    double touch_tolerance) {
+                                    double max_clearance) {
   std::vector<FrameSpec> out;
   for (const auto& c : candidates)
-    if (c.clearance > touch_tolerance) {
+    if (c.clearance > max_clearance) {
       FrameSpec f;
       f.name = c.frame + "_ground";
       f.parent = c.frame;
@@ -286,27 +284,29 @@ std::vector<FrameSpec> groundFrames(const std::vector<ContactCandidate>& candida
 std::vector<std::string> contactCandidateWarnings(const RobotModel& model,
                                                   const std::vector<ContactCandidate>& candidates,
                                                   const std::string& posture,
-                                                  double touch_tolerance) {
+                                                  double max_clearance) {
   std::vector<std::string> out;
   if (candidates.empty())
     out.push_back("no contact frames found at posture '" + posture +
                   "': no chain's collision geometry reaches within " + "5 cm" +
                   " of the robot's lowest point (links without collision geometry are not seen)");
-  const auto frames = groundFrames(candidates, touch_tolerance);
+  const auto frames = groundFrames(candidates, max_clearance);
   char mm[32], xyz[128];
   std::size_t k = 0;
   for (const auto& c : candidates) {
-    if (c.clearance <= touch_tolerance) continue;
+    if (c.clearance <= max_clearance) continue;
     const FrameSpec& f = frames[k++];
     std::snprintf(mm, sizeof mm, "%.1f", 1000 * c.clearance);
     const Eigen::Vector3d& g = f.placement.translation();
     std::snprintf(xyz, sizeof xyz, "[%.4f, %.4f, %.4f]", g.x(), g.y(), g.z());
-    out.push_back("contact frame '" + c.frame + "' (chain '" +
-                  model.chains()[static_cast<std::size_t>(c.chain)].name + "') is " + mm +
-                  " mm above the lowest point of link '" + c.link + "' at posture '" + posture +
-                  "': a contact at it holds the link off the ground, beyond touch_tolerance; "
-                  "give a frame on the ground, in the robot mapping: 'frames: {" +
-                  f.name + ": {parent: " + f.parent + ", position: " + xyz + "}}'");
+    out.push_back(
+        "contact frame '" + c.frame + "' (chain '" +
+        model.chains()[static_cast<std::size_t>(c.chain)].name + "') is " + mm +
+        " mm above the lowest point of link '" + c.link + "' at posture '" + posture +
+        "': a contact at it starts the link that far below the contact's plane (1 cm may sink) "
+        "or off the contact point (1 cm may touch); "
+        "give a frame on the ground, in the robot mapping: 'frames: {" +
+        f.name + ": {parent: " + f.parent + ", position: " + xyz + "}}'");
   }
   return out;
 }

@@ -103,10 +103,6 @@ void readJoints(RobotModel::Impl& r) {
   }
 }
 
-int jointOfLink(const pinocchio::Model& m, const std::string& link) {
-  return static_cast<int>(m.frames[m.getFrameId(link, pinocchio::BODY)].parentJoint);
-}
-
 /// Moving joints from `base` (exclusive) down to `tip` (inclusive), or empty if `base` is
 /// not an ancestor of `tip`.
 std::vector<int> jointPath(const pinocchio::Model& m, int base_joint, int tip_joint, bool* ok) {
@@ -438,6 +434,9 @@ int RobotModel::frameId(const std::string& frame) const {
     throw Error("robot '" + impl_->name + "' has no frame '" + frame +
                 "' (closest: " + suggestions(frame, names) + ")");
   }
+  // A link's own frame first: a link and a joint may share a name (ANYmal C's LF_HFE).
+  if (m.existFrame(frame, pinocchio::BODY))
+    return static_cast<int>(m.getFrameId(frame, pinocchio::BODY));
   return static_cast<int>(m.getFrameId(frame));
 }
 

@@ -20,6 +20,11 @@ struct GeometryPair {
   int link_pair;  ///< index in RobotModel::collisionPairs()
 };
 
+/// The joint that moves link `link` (its body frame's parent joint).
+inline int jointOfLink(const pinocchio::Model& m, const std::string& link) {
+  return static_cast<int>(m.frames[m.getFrameId(link, pinocchio::BODY)].parentJoint);
+}
+
 struct RobotModel::Impl {
   std::string name, urdf, srdf;
   std::vector<std::string> package_dirs;

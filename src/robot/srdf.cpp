@@ -113,10 +113,6 @@ bool isLink(const pinocchio::Model& m, const std::string& name) {
   return m.existFrame(name, pinocchio::BODY);
 }
 
-int jointOfBody(const pinocchio::Model& m, const std::string& link) {
-  return static_cast<int>(m.frames[m.getFrameId(link, pinocchio::BODY)].parentJoint);
-}
-
 /// The moving joints a chain base -> tip moves, as the chain reader builds them: down from
 /// the base to the tip, through their lowest common ancestor when the base is not an
 /// ancestor of the tip; the root joint (1) left out.
@@ -199,7 +195,7 @@ void reconcileSrdfGroups(SrdfDocument& srdf, RobotModel::Impl& r) {
     SrdfChain& c = g.chains[0];
     if (!isLink(m, c.base_link) || !isLink(m, c.tip_link)) continue;  // the chain reader's
     const std::vector<int> moved =
-        chainJoints(m, jointOfBody(m, c.base_link), jointOfBody(m, c.tip_link));
+        chainJoints(m, jointOfLink(m, c.base_link), jointOfLink(m, c.tip_link));
     std::vector<int> a = listed, b = moved;
     std::sort(a.begin(), a.end());
     std::sort(b.begin(), b.end());
@@ -217,7 +213,7 @@ void reconcileSrdfGroups(SrdfDocument& srdf, RobotModel::Impl& r) {
     // last joint's link farthest from it through fixed joints.
     const int first = path.front(), last = path.back();
     std::string base = c.base_link;
-    if (jointOfBody(m, base) != static_cast<int>(m.parents[first])) {
+    if (jointOfLink(m, base) != static_cast<int>(m.parents[first])) {
       const auto jf = m.getFrameId(m.names[static_cast<std::size_t>(first)], pinocchio::JOINT);
       std::size_t f = m.frames[jf].parentFrame;
       while (m.frames[f].type != pinocchio::BODY && f != m.frames[f].parentFrame)
@@ -225,7 +221,7 @@ void reconcileSrdfGroups(SrdfDocument& srdf, RobotModel::Impl& r) {
       base = m.frames[f].name;
     }
     std::string tip = c.tip_link;
-    if (jointOfBody(m, tip) != last) {
+    if (jointOfLink(m, tip) != last) {
       int tip_depth = -1;
       for (std::size_t f = 0; f < m.frames.size(); ++f)
         if (m.frames[f].type == pinocchio::BODY &&

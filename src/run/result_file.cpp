@@ -81,7 +81,8 @@ Json parameters(const NSPGParameters& p) {
           {"eps_cs_force", p.check.statics.eps_force},
           {"eps_cs_moment", p.check.statics.eps_moment},
           {"touch_tolerance", p.check.collision.touch_tolerance},
-          {"ik_max_iterations", p.ik.max_iterations}};
+          {"ik_max_iterations", p.ik.max_iterations},
+          {"strategy", toString(p.strategy)}};
 }
 
 Json posture(const PostureRecord& rec) {
@@ -467,6 +468,13 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
   np.check.statics.eps_moment = in.num(p, "eps_cs_moment", "parameters");
   np.check.collision.touch_tolerance = in.num(p, "touch_tolerance", "parameters");
   np.ik.max_iterations = in.integer<int>(p, "ik_max_iterations", "parameters");
+  if (p.contains("strategy")) {  // absent from results written before it existed
+    try {
+      np.strategy = searchStrategyFromString(in.str(p, "strategy", "parameters"));
+    } catch (const Error& e) {
+      in.fail("parameters", e.what());
+    }
+  }
   r.seed = in.integer<std::uint64_t>(j, "seed", "");
   np.seed = r.seed;
   r.repetitions = in.integer<int>(j, "repetitions", "");

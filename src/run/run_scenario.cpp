@@ -100,6 +100,7 @@ NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {
   if (o.max_iterations)
     p.max_iterations = limits::checkIterationBudget(*o.max_iterations, "run option max_iterations");
   p.seed = o.seed ? *o.seed : sc.seed;
+  if (o.strategy) p.strategy = *o.strategy;
   return p;
 }
 

@@ -13,6 +13,7 @@
 /// the sink tolerance) collides. Every other pair is checked.
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <memory>
 #include <string>
 #include <vector>
@@ -64,6 +65,13 @@ struct LinkObstacleDistance {
   double distance = 0.0;    ///< m, negative when penetrating
   Eigen::Vector3d on_link;  ///< closest points, world frame
   Eigen::Vector3d on_obstacle;
+};
+
+struct LinkLinkDistance {
+  int first = -1, second = -1;  ///< indices in RobotModel::collisionLinks() (a checked pair)
+  double distance = 0.0;        ///< m, negative when penetrating
+  Eigen::Vector3d on_first;     ///< closest (witness) points, world frame
+  Eigen::Vector3d on_second;
 };
 
 /// Work counters of a CollisionChecker, for benchmarks and tuning.
@@ -118,6 +126,13 @@ class CollisionChecker {
   const std::vector<LinkObstacleDistance>& distances(const Eigen::VectorXd& q, const Stance& stance,
                                                      double max_distance);
 
+  /// Like distances(q, ...), on the placements `data` holds (as isFree(data, ...)).
+  const std::vector<LinkObstacleDistance>& distances(const RobotData& data, const Stance& stance,
+                                                     double max_distance);
+  /// Signed distances of the checked self-collision pairs closer than `max_distance` at the
+  /// placements `data` holds, one entry per link pair (the smallest over their geometries).
+  const std::vector<LinkLinkDistance>& selfDistances(const RobotData& data, double max_distance);
+
   const CollisionOptions& options() const;
   const RobotModel& robot() const;
   const Environment& environment() const;
@@ -126,6 +141,9 @@ class CollisionChecker {
   /// RobotModel::collisionLinks(); the first chain is returned when several hold the link.
   int chainOfLink(int link) const;
 
+  /// The world box of the link's collision geometry at the placements `data` holds (the
+  /// union of its shapes' placed local boxes); empty for a link without geometry.
+  Eigen::AlignedBox3d linkBounds(const RobotData& data, int link);
   /// The link's bounding radius: the radius of a sphere holding all of its collision
   /// geometry, centred on it, m.
   double linkBoundingRadius(int link) const;

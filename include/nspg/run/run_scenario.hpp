@@ -50,6 +50,7 @@ struct RunOptions {
   std::optional<std::uint64_t> seed;
   std::optional<double> timeout;       ///< T, s (0: none)
   std::optional<long> max_iterations;  ///< per call (-1: none)
+  std::optional<SearchStrategy> strategy;
 };
 
 /// One call done: which, of how many, and its result.
