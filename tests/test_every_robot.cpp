@@ -6,6 +6,10 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <string>
+#include <vector>
+
 #include "legged_robots.hpp"
 #include "nspg/contact_candidates.hpp"
 #include "nspg/posture_generator.hpp"
@@ -59,8 +63,23 @@ void expectStands(const RobotSource& source, bool cloud) {
 
 class EveryRobot : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(EveryRobot, StandsOnAHalfSpaceFloor) { expectStands(robotSource(GetParam()), false); }
-TEST_P(EveryRobot, StandsOnAScannedFloor) { expectStands(robotSource(GetParam()), true); }
+/// Under the sanitizers a robot's first load (its self-collision matrix on meshes, its
+/// decompositions) takes minutes: four robots of the kinds stand for the list there, the
+/// Release run tests them all.
+void skipUnderSanitizers(const std::string& robot) {
+  static const std::vector<std::string> kinds{"go1", "talos", "g1_29dof_rev_1_0", "centauro"};
+  if (kSanitized && std::find(kinds.begin(), kinds.end(), robot) == kinds.end())
+    GTEST_SKIP() << "sanitizer build: " << robot << " is tested by the Release run";
+}
+
+TEST_P(EveryRobot, StandsOnAHalfSpaceFloor) {
+  skipUnderSanitizers(GetParam());
+  expectStands(robotSource(GetParam()), false);
+}
+TEST_P(EveryRobot, StandsOnAScannedFloor) {
+  skipUnderSanitizers(GetParam());
+  expectStands(robotSource(GetParam()), true);
+}
 
 INSTANTIATE_TEST_SUITE_P(ExampleRobotData, EveryRobot, ::testing::ValuesIn(kLeggedRobots),
                          [](const auto& info) {

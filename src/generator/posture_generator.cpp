@@ -22,7 +22,7 @@ SearchStrategy searchStrategyFromString(const std::string& name) {
 
 namespace {
 
-constexpr double kRandomShare = 0.1;    // ρ: the share of the paper's random ν in the directed ν
+constexpr double kRandomShare = 1.0;    // ρ: the share of the paper's random ν in the directed ν
 constexpr long kRandomPeriodEvery = 4;  // every 4th reset period is the paper's alone
 constexpr long kMaxPeriods = 8;         // N lengthens up to 8 N while the search progresses
 
@@ -48,6 +48,8 @@ struct PostureGenerator::Impl : search::SearchCore {
     ++periods;
     nu_random = nu;
     direct(s);
+    period_start = last_iteration;
+    period_length = params.reset_every;
     period_progress = directed_nu.progress();
   }
   void updateVelocity(const CandidateState& was, const CandidateState& now) {
@@ -58,6 +60,7 @@ struct PostureGenerator::Impl : search::SearchCore {
     search::updateVelocity(robot, constrained(), was, now, params.base_velocity_bound, rng,
                            nu_random);
     direct(now);
+    if (paperPeriod()) return;
     if (directed_nu.progress() < best_progress) {  // the least violating candidate so far
       best_progress = directed_nu.progress();
       best = q_pose;
@@ -67,37 +70,39 @@ struct PostureGenerator::Impl : search::SearchCore {
   const Eigen::VectorXd& resetTo(const Eigen::VectorXd& q_prev) const {
     return directed() && best.size() > 0 ? best : q_prev;
   }
-  /// ν = ν_dir(q_pose) + ρ ν_random; every kRandomPeriodEvery-th period ν_random alone.
+  /// The first reset period and every kRandomPeriodEvery-th are the paper's alone: what the
+  /// paper finds near the nominal posture it finds as fast, and the search stays complete.
+  bool paperPeriod() const { return periods == 1 || periods % kRandomPeriodEvery == 0; }
+  /// ν = ν_dir(q_pose) + ρ ν_random, or ν_random alone in a paper period.
   void direct(const CandidateState& s) {
-    directed_nu.compute(q_pose, s.free, s.stable, checker, *stance, *stab, constrained());
-    if (periods % kRandomPeriodEvery == 0)
+    if (paperPeriod()) {
       nu = nu_random;
-    else
-      nu = directed_nu.velocity() + kRandomShare * nu_random;
+      return;
+    }
+    directed_nu.compute(q_pose, s.free, s.stable, checker, *stance, *stab, constrained());
+    nu = directed_nu.velocity() + kRandomShare * nu_random;
   }
   /// Directed: after an IK failure, a new random share at once (the IK is deterministic).
   void ikFailed() {
-    if (!directed()) return;
+    if (!directed() || paperPeriod()) return;
     search::initialVelocity(robot, constrained(), current, params.base_velocity_bound, rng,
                             nu_random);
-    nu = periods % kRandomPeriodEvery == 0 ? nu_random
-                                           : directed_nu.velocity() + kRandomShare * nu_random;
+    nu = directed_nu.velocity() + kRandomShare * nu_random;
   }
   /// Directed: the period lengthens by N while progress() decreases, up to kMaxPeriods N.
   bool resetDue(long iteration) {
     if (!directed()) return SearchCore::resetDue(iteration);
+    last_iteration = iteration;
     if (iteration == 0 || params.reset_every <= 0) return false;
     if (iteration - period_start < period_length) return false;
     const double now = directed_nu.progress();
-    if (now < period_progress - 1e-4 && period_length < kMaxPeriods * params.reset_every) {
+    if (!paperPeriod() && now < period_progress - 1e-4 &&
+        period_length < kMaxPeriods * params.reset_every) {
       period_length += params.reset_every;
       period_progress = now;
       return false;
     }
-    period_start = iteration;
-    period_length = params.reset_every;
-    period_progress = now;
-    return true;
+    return true;  // initialVelocity starts the next period
   }
   void solved(const IKResult&) {}
   void describe(std::ostream&) const {}
@@ -107,6 +112,7 @@ struct PostureGenerator::Impl : search::SearchCore {
     best.resize(0);
     best_progress = std::numeric_limits<double>::infinity();
     periods = 0;
+    last_iteration = 0;
     period_start = 0;
     period_length = params.reset_every;
     period_progress = std::numeric_limits<double>::infinity();
@@ -116,7 +122,7 @@ struct PostureGenerator::Impl : search::SearchCore {
   search::DirectedVelocity directed_nu;
   Eigen::VectorXd nu_random, best;
   double best_progress = 0;
-  long periods = 0, period_start = 0, period_length = 0;
+  long periods = 0, period_start = 0, period_length = 0, last_iteration = 0;
   double period_progress = 0;
 };
 
