@@ -218,7 +218,6 @@ struct ScriptedSearch {
     return it > 0 && params.reset_every > 0 && it % params.reset_every == 0;
   }
   void ikFailed() {}
-  const Eigen::VectorXd& resetTo(const Eigen::VectorXd& q_prev) const { return q_prev; }
 };
 
 ScriptedSearch scripted(long budget, int reset_every, std::vector<bool> met = {}) {

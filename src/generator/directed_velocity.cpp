@@ -23,9 +23,9 @@ DirectedVelocity::DirectedVelocity(const RobotModel& robot, double dt)
       data_(robot),
       nu_(Eigen::VectorXd::Zero(robot.nv())),
       joint_jacobian_(6, robot.nv()),
+      point_jacobian_(3, robot.nv()),
       frame_jacobian_(6, robot.nv()),
-      v_(robot.nv()),
-      point_jacobian_(3, robot.nv()) {
+      v_(robot.nv()) {
   const auto& rm = robot.impl();
   for (const auto& link : rm.collision_links) link_joint_.push_back(jointOfLink(rm.model, link));
   link_chain_.assign(rm.collision_links.size(), -1);

@@ -60,15 +60,6 @@ struct PostureGenerator::Impl : search::SearchCore {
     search::updateVelocity(robot, constrained(), was, now, params.base_velocity_bound, rng,
                            nu_random);
     direct(now);
-    if (paperPeriod()) return;
-    if (directed_nu.progress() < best_progress) {  // the least violating candidate so far
-      best_progress = directed_nu.progress();
-      best = q_pose;
-    }
-  }
-  /// Line 10: q_old back to q_{i−1}; directed, back to the least violating candidate so far.
-  const Eigen::VectorXd& resetTo(const Eigen::VectorXd& q_prev) const {
-    return directed() && best.size() > 0 ? best : q_prev;
   }
   /// The first reset period and every kRandomPeriodEvery-th are the paper's alone: what the
   /// paper finds near the nominal posture it finds as fast, and the search stays complete.
@@ -109,8 +100,6 @@ struct PostureGenerator::Impl : search::SearchCore {
 
   void beginDirected() {
     directed_nu.setStep(params.dt);
-    best.resize(0);
-    best_progress = std::numeric_limits<double>::infinity();
     periods = 0;
     last_iteration = 0;
     period_start = 0;
@@ -120,8 +109,7 @@ struct PostureGenerator::Impl : search::SearchCore {
 
   CollisionReport report;
   search::DirectedVelocity directed_nu;
-  Eigen::VectorXd nu_random, best;
-  double best_progress = 0;
+  Eigen::VectorXd nu_random;
   long periods = 0, period_start = 0, period_length = 0, last_iteration = 0;
   double period_progress = 0;
 };

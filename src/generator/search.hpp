@@ -103,8 +103,6 @@ struct SearchCore {
   }
   /// Lines 27–29: after an IK failure the paper keeps q_old and ν.
   void ikFailed() {}
-  /// Line 10: where q_old is reset to.
-  const Eigen::VectorXd& resetTo(const Eigen::VectorXd& q_prev) const { return q_prev; }
 
   const RobotModel& robot;
   const Environment* env;
@@ -126,8 +124,7 @@ struct SearchCore {
 /// contacts are met, ν adapted (§5.4), q_old reset to q_{i−1} and ν redrawn every N
 /// iterations. `S` derives from SearchCore and provides evaluate(met, state, out),
 /// initialVelocity(state), updateVelocity(was, now), solved(IKResult) and describe(std::ostream&)
-/// (what it adds to a failure's message); it may replace resetDue(iteration), resetTo(q_prev)
-/// and ikFailed().
+/// (what it adds to a failure's message); it may replace resetDue(iteration) and ikFailed().
 template <class S>
 PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
   const NSPGParameters& p = s.params;
@@ -175,7 +172,7 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
     if (p.max_iterations >= 0 && out.iterations >= p.max_iterations) break;
     if (p.timeout > 0 && Clock::now() >= limits.deadline) break;
     if (s.resetDue(out.iterations)) {
-      s.q_old = s.resetTo(q_prev);  // line 10
+      s.q_old = q_prev;  // line 10
       s.initialVelocity(s.current);
     }
     s.integrate(s.q_old, s.q_new);  // line 25
