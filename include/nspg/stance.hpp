@@ -32,4 +32,7 @@ void validateStance(const Stance& stance);
 /// and its foot's contact with the ground goes unchecked. One line per such frame, naming it.
 std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& robot);
 
+/// The same for one frame: why a contact at it can't work as meant, or empty.
+std::string contactFrameWarning(const RobotModel& robot, const std::string& frame);
+
 }  // namespace nspg

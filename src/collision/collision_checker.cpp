@@ -58,6 +58,8 @@ struct CollisionChecker::Impl {
 
   void checkConfiguration(const Eigen::VectorXd& q) const;
   void placeGeometries(const pinocchio::Data& kinematics);
+  /// The same from a RobotData, checked to be this robot's.
+  void placeGeometries(const RobotData& data);
   bool check(const Stance& stance, CollisionReport* report);
   bool environmentCollides(int g, int o);
   bool cellCollides(int g, const NodeRef& leaf, double margin, coal::Box& box);
@@ -129,6 +131,12 @@ void CollisionChecker::Impl::checkConfiguration(const Eigen::VectorXd& q) const 
     throw Error("collision checker: q has " + std::to_string(q.size()) + " entries, robot '" +
                 rm.name + "' has nq = " + std::to_string(rm.model.nq));
   if (!q.allFinite()) throw Error("collision checker: q has a non-finite entry");
+}
+
+void CollisionChecker::Impl::placeGeometries(const RobotData& data) {
+  if (data.impl().data.oMi.size() != static_cast<std::size_t>(rm.model.njoints))
+    throw Error("collision checker: the robot data does not belong to robot '" + rm.name + "'");
+  placeGeometries(data.impl().data);
 }
 
 void CollisionChecker::Impl::placeGeometries(const pinocchio::Data& kinematics) {
@@ -297,10 +305,7 @@ bool CollisionChecker::isFree(const Eigen::VectorXd& q, const Stance& stance,
 bool CollisionChecker::isFree(const RobotData& data, const Stance& stance,
                               CollisionReport* report) {
   Impl& s = *impl_;
-  const pinocchio::Data& kinematics = data.impl().data;
-  if (kinematics.oMi.size() != static_cast<std::size_t>(s.rm.model.njoints))
-    throw Error("collision checker: the robot data does not belong to robot '" + s.rm.name + "'");
-  s.placeGeometries(kinematics);
+  s.placeGeometries(data);
   return s.check(stance, report);
 }
 
@@ -309,10 +314,8 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Eigen
                                                                      double max_distance) {
   Impl& s = *impl_;
   s.checkConfiguration(q);
-  if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
   pinocchio::forwardKinematics(s.rm.model, s.data.impl().data, q);
-  s.placeGeometries(s.data.impl().data);
-  return s.obstacleDistances(stance, max_distance);
+  return distances(s.data, stance, max_distance);
 }
 
 const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const RobotData& data,
@@ -320,10 +323,7 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Robot
                                                                      double max_distance) {
   Impl& s = *impl_;
   if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
-  const auto& kinematics = data.impl().data;
-  if (kinematics.oMi.size() != static_cast<std::size_t>(s.rm.model.njoints))
-    throw Error("collision checker: the robot data does not belong to robot '" + s.rm.name + "'");
-  s.placeGeometries(kinematics);
+  s.placeGeometries(data);
   return s.obstacleDistances(stance, max_distance);
 }
 
@@ -331,10 +331,7 @@ const std::vector<LinkLinkDistance>& CollisionChecker::selfDistances(const Robot
                                                                      double max_distance) {
   Impl& s = *impl_;
   if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
-  const auto& kinematics = data.impl().data;
-  if (kinematics.oMi.size() != static_cast<std::size_t>(s.rm.model.njoints))
-    throw Error("collision checker: the robot data does not belong to robot '" + s.rm.name + "'");
-  s.placeGeometries(kinematics);
+  s.placeGeometries(data);
   s.self_distances.clear();
   s.self_best.assign(s.rm.pairs.size(), -1);
   for (const auto& gp : s.rm.geom_pairs) {
@@ -454,7 +451,7 @@ Eigen::AlignedBox3d CollisionChecker::linkBounds(const RobotData& data, int link
   if (link < 0 || link >= s.nlinks)
     throw Error("collision checker: link index " + std::to_string(link) + " out of range [0, " +
                 std::to_string(s.nlinks) + ")");
-  s.placeGeometries(data.impl().data);
+  s.placeGeometries(data);
   Eigen::AlignedBox3d box;
   for (int g : s.geometry.linkGeometries(link)) {
     box.extend(s.geometry.world(g).aabb_min);

@@ -82,14 +82,16 @@ LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& 
   validateScenarioStances(sc, robot);
   Environment env = scenarioEnvironment(sc);
   std::vector<std::string> warnings;
-  std::set<std::string> frames;  // warned once per frame
-  for (const auto& stance : sc.stances)
-    for (std::size_t k = 0; k < stance.contacts.size(); ++k)
-      if (frames.insert(stance.contacts[k].frame).second) {
-        Stance one;
-        one.contacts = {stance.contacts[k]};
-        for (const auto& w : stanceWarnings(one, robot)) warnings.push_back(sc.path + ": " + w);
-      }
+  std::set<std::string> frames;  // warned once per frame, at its first contact
+  for (std::size_t i = 0; i < sc.stances.size(); ++i)
+    for (std::size_t k = 0; k < sc.stances[i].contacts.size(); ++k) {
+      const std::string& frame = sc.stances[i].contacts[k].frame;
+      if (!frames.insert(frame).second) continue;
+      const std::string w = contactFrameWarning(robot, frame);
+      if (!w.empty())
+        warnings.push_back(sc.path + ": stance " + std::to_string(i) + ", contact " +
+                           std::to_string(k) + " (frame '" + frame + "'): " + w);
+    }
   return LoadedScenario{std::move(sc), std::move(robot), std::move(env), std::move(q_start),
                         std::move(warnings)};
 }

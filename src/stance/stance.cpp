@@ -102,19 +102,23 @@ void validateStance(const Stance& stance, const RobotModel& robot) {
   }
 }
 
-std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& robot) {
+std::string contactFrameWarning(const RobotModel& robot, const std::string& frame) {
+  if (!robot.hasFrame(frame)) return "";
   const auto& rm = robot.impl();
+  const auto joint = rm.model.frames[static_cast<std::size_t>(robot.frameId(frame))].parentJoint;
+  for (const auto& g : rm.geom.geometryObjects)
+    if (g.parentJoint == joint) return "";
+  return "no link moving with it has collision geometry (joint '" + rm.model.names[joint] +
+         "'): the checks can't see what touches this contact";
+}
+
+std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& robot) {
   std::vector<std::string> out;
   for (std::size_t k = 0; k < stance.contacts.size(); ++k) {
     const std::string& frame = stance.contacts[k].frame;
-    if (!robot.hasFrame(frame)) continue;
-    const auto joint = rm.model.frames[static_cast<std::size_t>(robot.frameId(frame))].parentJoint;
-    bool seen = false;
-    for (const auto& g : rm.geom.geometryObjects) seen = seen || g.parentJoint == joint;
-    if (!seen)
-      out.push_back("contact " + std::to_string(k) + " (frame '" + frame +
-                    "'): no link moving with it has collision geometry (joint '" +
-                    rm.model.names[joint] + "'): the checks can't see what touches this contact");
+    const std::string w = contactFrameWarning(robot, frame);
+    if (!w.empty())
+      out.push_back("contact " + std::to_string(k) + " (frame '" + frame + "'): " + w);
   }
   return out;
 }
