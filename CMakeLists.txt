@@ -75,6 +75,27 @@ if(NSPG_SANITIZE)
   add_link_options(${NSPG_SANITIZER_FLAGS})
 endif()
 
+# OMPL for the contact planner: Debian's libompl-dev 1.5.2 (the PyPI wheel ships no headers),
+# built against Debian's Boost 1.74 while the wheels bring Boost 1.90. GCC skips -I/usr/include,
+# so OMPL's translation units (src/planning/ompl_*.cpp, an object library of their own that sees
+# neither Pinocchio nor Coal) get a private include folder holding only a link to Debian's Boost
+# headers, searched first; no OMPL or Boost type crosses src/planning/stance_search.hpp.
+find_path(NSPG_OMPL_INCLUDE_DIR ompl/config.h PATHS /usr/include/ompl-1.5 NO_DEFAULT_PATH)
+find_library(NSPG_OMPL_LIBRARY NAMES ompl PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE} /usr/lib
+  NO_DEFAULT_PATH)
+set(NSPG_OMPL_BOOST_HEADERS /usr/include/boost)
+if(NOT NSPG_OMPL_INCLUDE_DIR OR NOT NSPG_OMPL_LIBRARY OR NOT EXISTS ${NSPG_OMPL_BOOST_HEADERS}/version.hpp)
+  message(FATAL_ERROR "nspg: Debian's OMPL 1.5 (libompl-dev) not found: run scripts/install-system-deps.sh")
+endif()
+file(STRINGS ${NSPG_OMPL_BOOST_HEADERS}/version.hpp _nspg_boost REGEX "define BOOST_LIB_VERSION")
+if(NOT _nspg_boost MATCHES "\"1_74\"")
+  message(FATAL_ERROR "nspg: libompl-dev 1.5.2 needs Debian's Boost 1.74 headers, found ${_nspg_boost}")
+endif()
+set(NSPG_OMPL_BOOST_DIR ${CMAKE_BINARY_DIR}/ompl-boost)
+file(MAKE_DIRECTORY ${NSPG_OMPL_BOOST_DIR})
+file(CREATE_LINK ${NSPG_OMPL_BOOST_HEADERS} ${NSPG_OMPL_BOOST_DIR}/boost SYMBOLIC)
+message(STATUS "nspg: OMPL: ${NSPG_OMPL_LIBRARY} (headers ${NSPG_OMPL_INCLUDE_DIR}, Boost 1.74 via ${NSPG_OMPL_BOOST_DIR})")
+
 # One concept per file; every .cpp under src/ belongs to the library, under apps/ to the CLI.
 file(GLOB_RECURSE NSPG_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
 set(NSPG_EXCLUDE_SOURCES "" CACHE STRING "developer aid: regex of sources left out of this build")
@@ -82,13 +103,25 @@ if(NSPG_EXCLUDE_SOURCES)
   list(FILTER NSPG_SOURCES EXCLUDE REGEX "${NSPG_EXCLUDE_SOURCES}")
 endif()
 file(GLOB NSPG_CLI_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/apps/*.cpp)
-add_library(nspg SHARED ${NSPG_SOURCES})
+set(NSPG_OMPL_SOURCES ${NSPG_SOURCES})
+list(FILTER NSPG_OMPL_SOURCES INCLUDE REGEX "/src/planning/ompl_[^/]*\\.cpp$")
+list(FILTER NSPG_SOURCES EXCLUDE REGEX "/src/planning/ompl_[^/]*\\.cpp$")
+add_library(nspg_ompl OBJECT ${NSPG_OMPL_SOURCES})
+set_target_properties(nspg_ompl PROPERTIES POSITION_INDEPENDENT_CODE ON)
+target_include_directories(nspg_ompl SYSTEM BEFORE PRIVATE ${NSPG_OMPL_BOOST_DIR})
+target_include_directories(nspg_ompl SYSTEM PRIVATE ${NSPG_OMPL_INCLUDE_DIR})
+target_include_directories(nspg_ompl PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include
+  ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(nspg_ompl PRIVATE Eigen3::Eigen)
+target_compile_options(nspg_ompl PRIVATE ${NSPG_WARNINGS})
+
+add_library(nspg SHARED ${NSPG_SOURCES} $<TARGET_OBJECTS:nspg_ompl>)
 target_include_directories(nspg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
   nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp nlohmann_json::nlohmann_json
-  meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB ${CMAKE_DL_LIBS})
+  meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB ${NSPG_OMPL_LIBRARY} ${CMAKE_DL_LIBS})
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}"
                                         NSPG_VERSION="${PROJECT_VERSION}"

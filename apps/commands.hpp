@@ -10,6 +10,7 @@ void addProjectCommand(CLI::App& app);
 void addCheckCommand(CLI::App& app);
 void addGenerateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
+void addPlanCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
 
 }  // namespace nspg::cli

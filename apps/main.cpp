@@ -14,6 +14,7 @@ int main(int argc, char** argv) {
   nspg::cli::addCheckCommand(app);
   nspg::cli::addGenerateCommand(app);
   nspg::cli::addRunCommand(app);
+  nspg::cli::addPlanCommand(app);
   nspg::cli::addViewCommand(app);
   try {
     app.parse(argc, argv);

@@ -13,10 +13,10 @@
 #include "nspg/io/input_limits.hpp"
 #include "nspg/run/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
-#include "nspg/viewer/viewer_page.hpp"
 #include "progress.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
+#include "viewer_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -92,16 +92,7 @@ int run(const RunCommandOptions& o) {
   writeResultFile(result, file.string());
   if (!o.quiet) printSummary(result, sc.scenario.stances.size());
   std::cout << "wrote " << fs::absolute(file).lexically_normal().string() << "\n";
-  try {
-    const viewer::ViewerFiles files =
-        viewer::writeViewer(result, sc.robot, sc.environment, out_dir);
-    for (const auto& m : files.missing_meshes)
-      std::cerr << "nspg: warning: viewer: mesh not found: " << m << "\n";
-    std::cout << "wrote " << files.index.string() << " (viewer, " << files.bytes / 1024
-              << " KiB)\n";
-  } catch (const std::exception& e) {  // result.json, written before, stays the output
-    std::cerr << "nspg: warning: the viewer was not written: " << e.what() << "\n";
-  }
+  writeViewerBeside(result, sc, out_dir);  // result.json, written before, stays the output
   return result.failed() > 0 && o.strict ? 1 : 0;
 }
 

@@ -8,7 +8,7 @@ PACKAGES=(
   g++ make cmake ninja-build pkg-config python3-venv
   libyaml-cpp-dev nlohmann-json3-dev libcli11-dev
   libgtest-dev libbenchmark-dev clang-format
-  libcpp-httplib-dev libmeshoptimizer-dev
+  libcpp-httplib-dev libmeshoptimizer-dev libompl-dev
   chromium
 )
 # The viewer (viewer/, docs/viewer.md) builds and tests with Node.js and npm. A Node.js

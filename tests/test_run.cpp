@@ -18,18 +18,7 @@ using Json = nlohmann::json;
 
 std::string scenarios() { return test::sourceDir() + "/scenarios"; }
 
-/// scripts/validate_json.py SCHEMA FILE: "ok" or the errors, with its status.
-test::CliRun validate(const std::string& schema, const std::string& file) {
-  const std::string cmd = std::string(NSPG_PYTHON) + " " + test::sourceDir() +
-                          "/scripts/validate_json.py " + test::sourceDir() + "/docs/" + schema +
-                          " " + file + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
-  std::string out;
-  char buf[4096];
-  while (std::size_t n = fread(buf, 1, sizeof buf, p)) out.append(buf, n);
-  const int st = pclose(p);
-  return {WEXITSTATUS(st), out};
-}
+using test::validate;
 
 Eigen::VectorXd vec(const Json& a) {
   Eigen::VectorXd v(static_cast<int>(a.size()));
@@ -126,6 +115,7 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     SCOPED_TRACE(file);
     if (test::readFile(file).find("cogimon") != std::string::npos && test::cogimonDir().empty())
       continue;
+    if (test::readFile(file).find("\nplanner:") != std::string::npos) continue;  // nspg plan's
     TempDir out;
     // Deterministic (an iteration budget, no timeout), so that the run does not depend on
     // the machine's speed; shorter under the sanitizers.

@@ -12,6 +12,7 @@
 #include <initializer_list>
 #include <random>
 #include <string>
+#include <vector>
 
 #include "nspg/error.hpp"
 #include "nspg/robot_catalog.hpp"
@@ -88,9 +89,9 @@ struct CliRun {
   std::string out;
 };
 
-inline CliRun runCli(const std::string& args) {
-  const std::string cmd = std::string(NSPG_CLI) + " " + args + " 2>&1";
-  FILE* p = popen(cmd.c_str(), "r");
+/// Runs a shell command (stderr joined to stdout): its output and exit status.
+inline CliRun runShell(const std::string& cmd) {
+  FILE* p = popen((cmd + " 2>&1").c_str(), "r");
   std::string out;
   std::array<char, 4096> buf;
   while (std::size_t n = fread(buf.data(), 1, buf.size(), p)) out.append(buf.data(), n);
@@ -98,8 +99,18 @@ inline CliRun runCli(const std::string& args) {
   return {WEXITSTATUS(st), out};
 }
 
+inline CliRun runCli(const std::string& args) {
+  return runShell(std::string(NSPG_CLI) + " " + args);
+}
+
 /// The project's source folder (scenarios/, docs/, scripts/).
 inline std::string sourceDir() { return NSPG_SOURCE_DIR; }
+
+/// scripts/validate_json.py SCHEMA FILE (SCHEMA in docs/): "ok" or the errors, with its status.
+inline CliRun validate(const std::string& schema, const std::string& file) {
+  return runShell(std::string(NSPG_PYTHON) + " " + sourceDir() + "/scripts/validate_json.py " +
+                  sourceDir() + "/docs/" + schema + " " + file);
+}
 
 inline std::string readFile(const std::string& path) {
   std::ifstream in(path);
@@ -107,7 +118,7 @@ inline std::string readFile(const std::string& path) {
 }
 
 /// Expects `f` to throw nspg::Error whose message contains every one of `parts`.
-inline void expectError(const std::function<void()>& f, std::initializer_list<std::string> parts) {
+inline void expectError(const std::function<void()>& f, const std::vector<std::string>& parts) {
   try {
     f();
     ADD_FAILURE() << "expected nspg::Error, nothing was thrown";

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "io/input_checks.hpp"
+#include "io/planner_reader.hpp"
 #include "io/yaml_reader.hpp"
 #include "nspg/error.hpp"
 #include "nspg/io/input_limits.hpp"
@@ -184,15 +185,21 @@ Scenario readScenarioFile(const std::string& path, const ScenarioReadOptions& op
   s.path = fs::absolute(path).lexically_normal().string();
   std::string file;
   const yaml::Field root = yaml::loadFile(s.path, &file);
-  root.requireMap({"name", "description", "robot", "start", "environment", "stances", "parameters",
-                   "seed", "repetitions"});
+  root.requireMap({"name", "description", "robot", "start", "environment", "stances", "planner",
+                   "goal", "parameters", "seed", "repetitions"});
   s.name = root.has("name") ? root.child("name").string() : fs::path(s.path).stem().string();
   if (root.has("description")) s.description = root.child("description").string();
   s.robot = yaml::readRobot(root.child("robot"));
   readStart(root.child("start"), s);
   const std::string dir = fs::path(s.path).parent_path().string();
   if (root.has("environment")) s.obstacles = yaml::readEnvironment(root.child("environment"), dir);
-  readStances(root.child("stances"), s, options);
+  if (root.has("planner")) {
+    s.planner_line = root.child("planner").line();
+    s.planner = yaml::readPlanner(root.child("planner"), root.child("goal"), s.obstacles);
+  } else if (root.has("goal")) {
+    root.child("goal").fail("a goal needs a 'planner' (docs/planning.md)");
+  }
+  if (root.has("stances") || !s.planner) readStances(root.child("stances"), s, options);
   if (root.has("parameters")) {
     yaml::readParameters(root.child("parameters"), s.parameters);
     s.warnings = yaml::budgetWarnings(root.child("parameters"), s.parameters);

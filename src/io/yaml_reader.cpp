@@ -58,6 +58,10 @@ void Field::requireUniqueKeys() const {
 }
 
 void Field::requireMap(std::initializer_list<const char*> allowed) const {
+  requireMap(std::vector<const char*>(allowed));
+}
+
+void Field::requireMap(const std::vector<const char*>& allowed) const {
   if (!node.IsDefined()) fail("missing (expected a mapping)");
   if (!node.IsMap()) fail("expected a mapping");
   requireUniqueKeys();
@@ -376,13 +380,18 @@ std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParam
           (at.key.empty() ? std::string("parameters") : at.key) + "': " + *w};
 }
 
-Contact readContact(const Field& f, bool with_position) {
-  if (with_position)
-    f.requireMap({"frame", "type", "position", "quaternion", "friction", "half_size",
-                  "min_normal_force", "max_normal_force", "upright"});
-  else
-    f.requireMap({"frame", "type", "quaternion", "friction", "half_size", "min_normal_force",
-                  "max_normal_force", "upright"});
+Contact readContact(const Field& f, bool with_position, std::initializer_list<const char*> extra) {
+  std::vector<const char*> keys = {"frame",
+                                   "type",
+                                   "quaternion",
+                                   "friction",
+                                   "half_size",
+                                   "min_normal_force",
+                                   "max_normal_force",
+                                   "upright"};
+  if (with_position) keys.push_back("position");
+  keys.insert(keys.end(), extra.begin(), extra.end());
+  f.requireMap(keys);
   Contact c;
   c.frame = f.child("frame").string();
   const Field type = f.child("type");

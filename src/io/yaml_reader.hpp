@@ -45,6 +45,7 @@ struct Field {
   bool has(const std::string& name) const;
   /// A mapping with only `allowed` keys, none twice (the error names both lines).
   void requireMap(std::initializer_list<const char*> allowed) const;
+  void requireMap(const std::vector<const char*>& allowed) const;
   void requireUniqueKeys() const;  ///< a key given twice: error naming both lines
   void requireSequence() const;
   std::size_t size() const { return node.size(); }
@@ -90,8 +91,9 @@ void readParameters(const Field& f, NSPGParameters& p);
 std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParameters& p);
 
 /// One contact of a stance (the problem and scenario format); without `position` for the
-/// templates of stance generators (the key is then an error).
-Contact readContact(const Field& f, bool with_position = true);
+/// templates of stance generators (the key is then an error); `extra`: keys the caller reads.
+Contact readContact(const Field& f, bool with_position = true,
+                    std::initializer_list<const char*> extra = {});
 /// A stance: a sequence of contacts (an empty one is read); their lines go to `lines`.
 Stance readStance(const Field& f, std::vector<int>* lines = nullptr);
 

@@ -142,6 +142,40 @@ Json stats(const SequenceStats& s) {
           {"fail_cs_pct", s.fail_cs_pct}};
 }
 
+/// `nspg plan`'s section: the planner, its goal and budgets, one record per plan, and the
+/// statistics over every NSPG call.
+Json planner(const PlannerSummary& p) {
+  auto runs = Json::array();
+  for (const auto& r : p.runs) {
+    const PlannerStats& s = r.stats;
+    runs.push_back(
+        {{"repetition", r.repetition},
+         {"seed", r.seed},
+         {"goal_reached", s.goal_reached},
+         {"message", s.message},
+         {"states_sampled", s.states_sampled},
+         {"motions_checked", s.motions_checked},
+         {"nspg_calls", s.nspg_calls},
+         {"nspg_successes", s.nspg_successes},
+         {"nspg_success_rate", s.nspg_calls ? 100.0 * static_cast<double>(s.nspg_successes) /
+                                                  static_cast<double>(s.nspg_calls)
+                                            : 0.0},
+         {"tree_size", s.tree_size},
+         {"planning_time_s", s.planning_time_s},
+         {"goal_distance", number(s.goal_distance)},
+         {"path_postures", r.path_postures}});
+  }
+  return {{"name", p.planner},
+          {"motion", p.motion},
+          {"goal",
+           {{"of", toString(p.goal.of)}, {"min", vector(p.goal.min)}, {"max", vector(p.goal.max)}}},
+          {"max_calls", p.max_calls},
+          {"time_limit", p.time_limit},
+          {"goal_reached", p.goalReached()},
+          {"runs", std::move(runs)},
+          {"calls", stats(p.calls)}};
+}
+
 Json result(const RunResult& r) {
   Json j;
   j["format_version"] = kResultFormatVersion;
@@ -160,6 +194,7 @@ Json result(const RunResult& r) {
   for (const auto& p : r.postures) postures.push_back(posture(p));
   j["postures"] = std::move(postures);
   j["stats"] = stats(r.stats);
+  if (r.planner) j["planner"] = planner(*r.planner);
   j["success"] = r.success;
   j["created"] = r.created;
   return j;
@@ -367,6 +402,68 @@ std::string resultToJson(const RunResult& result) {
   return result_json::result(result).dump(1) + "\n";
 }
 
+namespace {
+
+SequenceStats readStats(const Reader& in, const Json& s, const std::string& k) {
+  SequenceStats st;
+  st.calls = in.integer<int>(s, "calls", k);
+  st.t_mean_s = in.num(s, "t_mean_s", k);
+  st.t_success_mean_s = in.num(s, "t_success_mean_s", k);
+  st.t_hik_ms = in.num(s, "t_hik_ms", k);
+  st.t_cs_ms = in.num(s, "t_cs_ms", k);
+  st.t_cc_ms = in.num(s, "t_cc_ms", k);
+  st.iterations_mean = in.num(s, "iterations_mean", k);
+  st.iterations_eq23 = in.num(s, "iterations_eq23", k);
+  st.iterations_per_s = in.num(s, "iterations_per_s", k);
+  st.success_rate = in.num(s, "success_rate", k);
+  st.fail_cc_pct = in.num(s, "fail_cc_pct", k);
+  st.fail_cs_pct = in.num(s, "fail_cs_pct", k);
+  return st;
+}
+
+PlannerSummary readPlanner(const Reader& in, const Json& p) {
+  PlannerSummary out;
+  const std::string k = "planner";
+  out.planner = in.str(p, "name", k);
+  out.motion = in.str(p, "motion", k);
+  try {
+    contactMotionFromString(out.motion);
+  } catch (const Error& e) {
+    in.fail(k + ".motion", e.what());
+  }
+  const Json& g = in.at(p, "goal", k);
+  const std::string of = in.str(g, "of", k + ".goal");
+  if (of != "contacts" && of != "base") in.fail(k + ".goal.of", "expected contacts or base");
+  out.goal.of = of == "base" ? PlanGoal::Of::Base : PlanGoal::Of::Contacts;
+  out.goal.min = in.vec(g, "min", k + ".goal", 2);
+  out.goal.max = in.vec(g, "max", k + ".goal", 2);
+  out.max_calls = in.integer<long>(p, "max_calls", k);
+  out.time_limit = in.num(p, "time_limit", k);
+  const Json& runs = in.array(p, "runs", k);
+  for (std::size_t i = 0; i < runs.size(); ++i) {
+    const std::string rk = Reader::index(k + ".runs", i);
+    PlannerRun r;
+    r.repetition = in.integer<int>(runs[i], "repetition", rk);
+    r.seed = in.integer<std::uint64_t>(runs[i], "seed", rk);
+    PlannerStats& s = r.stats;
+    s.goal_reached = in.boolean(runs[i], "goal_reached", rk);
+    s.message = in.str(runs[i], "message", rk);
+    s.states_sampled = in.integer<long>(runs[i], "states_sampled", rk);
+    s.motions_checked = in.integer<long>(runs[i], "motions_checked", rk);
+    s.nspg_calls = in.integer<long>(runs[i], "nspg_calls", rk);
+    s.nspg_successes = in.integer<long>(runs[i], "nspg_successes", rk);
+    s.tree_size = in.integer<long>(runs[i], "tree_size", rk);
+    s.planning_time_s = in.num(runs[i], "planning_time_s", rk);
+    s.goal_distance = in.num(runs[i], "goal_distance", rk, std::numeric_limits<double>::infinity());
+    r.path_postures = in.integer<std::size_t>(runs[i], "path_postures", rk);
+    out.runs.push_back(std::move(r));
+  }
+  out.calls = readStats(in, in.at(p, "calls", k), k + ".calls");
+  return out;
+}
+
+}  // namespace
+
 RunResult resultFromJson(const std::string& text, const std::string& source) {
   Json j;
   try {
@@ -483,20 +580,8 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
   for (std::size_t i = 0; i < postures.size(); ++i)
     r.postures.push_back(in.posture(postures[i], Reader::index("postures", i), r.robot.nq));
 
-  const Json& s = in.at(j, "stats", "");
-  SequenceStats& st = r.stats;
-  st.calls = in.integer<int>(s, "calls", "stats");
-  st.t_mean_s = in.num(s, "t_mean_s", "stats");
-  st.t_success_mean_s = in.num(s, "t_success_mean_s", "stats");
-  st.t_hik_ms = in.num(s, "t_hik_ms", "stats");
-  st.t_cs_ms = in.num(s, "t_cs_ms", "stats");
-  st.t_cc_ms = in.num(s, "t_cc_ms", "stats");
-  st.iterations_mean = in.num(s, "iterations_mean", "stats");
-  st.iterations_eq23 = in.num(s, "iterations_eq23", "stats");
-  st.iterations_per_s = in.num(s, "iterations_per_s", "stats");
-  st.success_rate = in.num(s, "success_rate", "stats");
-  st.fail_cc_pct = in.num(s, "fail_cc_pct", "stats");
-  st.fail_cs_pct = in.num(s, "fail_cs_pct", "stats");
+  r.stats = readStats(in, in.at(j, "stats", ""), "stats");
+  if (j.contains("planner")) r.planner = readPlanner(in, in.at(j, "planner", ""));
   r.success = in.boolean(j, "success", "");
   r.created = in.str(j, "created", "");
   return r;

@@ -10,14 +10,13 @@
 #include "nspg/error.hpp"
 #include "nspg/io/input_limits.hpp"
 #include "nspg/sequence.hpp"
+#include "run/result_header.hpp"
 
 #ifndef NSPG_VERSION
 #define NSPG_VERSION "unknown"
 #endif
 
 namespace nspg {
-namespace {
-
 std::string isoNow() {
   const std::time_t t = std::time(nullptr);
   std::tm utc{};
@@ -27,7 +26,29 @@ std::string isoNow() {
   return buf;
 }
 
-}  // namespace
+RunResult resultHeader(const LoadedScenario& ls, const RunOptions& o) {
+  const Scenario& sc = ls.scenario;
+  RunResult out;
+  out.nspg_version = NSPG_VERSION;
+  out.scenario_name = sc.name;
+  out.scenario_file = sc.path;
+  out.scenario_description = sc.description;
+  out.method = toString(o.method);
+  out.robot = describeRobot(ls.robot);
+  out.obstacles = sc.obstacles;
+  out.start = ls.q_start;
+  out.parameters = runParameters(sc, o);
+  out.seed = out.parameters.seed;
+  out.repetitions = o.repetitions ? *o.repetitions : sc.repetitions;
+  if (out.repetitions < 1)
+    throw Error("run option repetitions: must be at least 1, got " +
+                std::to_string(out.repetitions));
+  if (out.seed >
+      std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(out.repetitions - 1))
+    throw Error("run option seed: " + std::to_string(out.seed) + " + " +
+                std::to_string(out.repetitions - 1) + " repetitions overflows a 64-bit seed");
+  return out;
+}
 
 const char* toString(Method method) {
   switch (method) {
@@ -92,6 +113,22 @@ LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& 
         warnings.push_back(sc.path + ": stance " + std::to_string(i) + ", contact " +
                            std::to_string(k) + " (frame '" + frame + "'): " + w);
     }
+  if (sc.planner) {
+    const std::string at = sc.path + ":" + std::to_string(sc.planner_line) + ": key 'planner': ";
+    try {
+      validatePlannerSpec(*sc.planner, robot);
+    } catch (const Error& e) {
+      throw Error(at + e.what());
+    }
+    for (std::size_t k = 0; k < sc.planner->contacts.size(); ++k) {
+      const std::string& frame = sc.planner->contacts[k].contact.frame;
+      if (!frames.insert(frame).second) continue;
+      const std::string w = contactFrameWarning(robot, frame);
+      if (!w.empty())
+        warnings.push_back(at + "contacts[" + std::to_string(k) + "] (frame '" + frame +
+                           "'): " + w);
+    }
+  }
   return LoadedScenario{std::move(sc), std::move(robot), std::move(env), std::move(q_start),
                         std::move(warnings)};
 }
@@ -110,25 +147,11 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
                       const ProgressCallback& progress, const CancellationToken* cancel) {
   const Scenario& sc = ls.scenario;
   const RobotModel& robot = ls.robot;
-  RunResult out;
-  out.nspg_version = NSPG_VERSION;
-  out.scenario_name = sc.name;
-  out.scenario_file = sc.path;
-  out.scenario_description = sc.description;
-  out.method = toString(o.method);
-  out.robot = describeRobot(robot);
-  out.obstacles = sc.obstacles;
-  out.start = ls.q_start;
-  out.parameters = runParameters(sc, o);
-  out.seed = out.parameters.seed;
-  out.repetitions = o.repetitions ? *o.repetitions : sc.repetitions;
-  if (out.repetitions < 1)
-    throw Error("run option repetitions: must be at least 1, got " +
-                std::to_string(out.repetitions));
-  if (out.seed >
-      std::numeric_limits<std::uint64_t>::max() - static_cast<std::uint64_t>(out.repetitions - 1))
-    throw Error("run option seed: " + std::to_string(out.seed) + " + " +
-                std::to_string(out.repetitions - 1) + " repetitions overflows a 64-bit seed");
+  if (sc.stances.empty())
+    throw Error(sc.path +
+                ": no 'stances' to run: a planning scenario ('planner', 'goal') is run by "
+                "nspg plan");
+  RunResult out = resultHeader(ls, o);
 
   const std::size_t n = sc.stances.size();
   std::mutex progress_lock;

@@ -15,6 +15,7 @@
 
 #include "nspg/collision/environment.hpp"
 #include "nspg/io/input_limits.hpp"
+#include "nspg/planning/contact_planner.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/robot_model.hpp"
 #include "nspg/stance.hpp"
@@ -40,6 +41,10 @@ struct Scenario {
   std::vector<std::vector<int>> stance_contact_lines;
   /// True when ScenarioReadOptions::stance_limit cut the sequence short.
   bool stances_truncated = false;
+  /// `planner` and `goal` (docs/planning.md), the input of `nspg plan`; `stances` may then be
+  /// left out. Checked against the robot by loadScenario.
+  std::optional<PlannerSpec> planner;
+  int planner_line = 0;
   NSPGParameters parameters;  ///< `parameters.seed` is `seed`
   std::uint64_t seed = 0;
   int repetitions = 1;

@@ -7,10 +7,12 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <optional>
 #include <string>
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/planning/contact_planner.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/robot_model.hpp"
 #include "nspg/sequence.hpp"
@@ -46,6 +48,28 @@ struct PostureRecord {
   double displacement = 0;
 };
 
+/// One plan of `nspg plan` (a repetition): what the planner did.
+struct PlannerRun {
+  int repetition = 0;
+  std::uint64_t seed = 0;
+  PlannerStats stats;
+  std::size_t path_postures = 0;  ///< the path's NSPG calls (postures) in `postures`
+};
+
+/// `nspg plan`'s section of a result: the planner, its goal and budgets, one record per plan,
+/// and the paper's statistics over every NSPG call the planner made (Table 3 as §6.2 counts).
+struct PlannerSummary {
+  std::string planner;  ///< rrt, est, kpiece1
+  std::string motion;   ///< roll, step
+  PlanGoal goal;
+  long max_calls = 0;
+  double time_limit = 0;
+  std::vector<PlannerRun> runs;
+  SequenceStats calls;
+  /// Every plan reached the goal.
+  bool goalReached() const;
+};
+
 struct RunResult {
   std::string nspg_version;
   std::string scenario_name, scenario_file, scenario_description;
@@ -58,7 +82,9 @@ struct RunResult {
   int repetitions = 1;
   std::vector<PostureRecord> postures;  ///< in the order generated
   SequenceStats stats;
-  bool success = false;  ///< every posture found
+  /// `nspg plan` only: `postures` are then each plan's path, in order.
+  std::optional<PlannerSummary> planner;
+  bool success = false;  ///< every posture found (a plan: and every goal reached)
   std::string created;   ///< ISO 8601, UTC
 
   /// Postures not found.

@@ -1,0 +1,439 @@
+#include "nspg/planning/contact_planner.hpp"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <map>
+#include <random>
+#include <set>
+
+#include "nspg/error.hpp"
+#include "nspg/kinematics.hpp"
+#include "planning/stance_search.hpp"
+
+namespace nspg {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+
+double yawOf(const Eigen::Matrix3d& R) { return std::atan2(R(1, 0), R(0, 0)); }
+
+Eigen::Vector2d rotate(double psi, const Eigen::Vector2d& v) {
+  return {std::cos(psi) * v.x() - std::sin(psi) * v.y(),
+          std::sin(psi) * v.x() + std::cos(psi) * v.y()};
+}
+
+void checkFinite(double v, const std::string& what) {
+  if (!std::isfinite(v)) throw Error("planner: " + what + " must be finite");
+}
+
+}  // namespace
+
+const char* toString(ContactMotion motion) {
+  return motion == ContactMotion::Roll ? "roll" : "step";
+}
+
+ContactMotion contactMotionFromString(const std::string& name) {
+  if (name == "roll") return ContactMotion::Roll;
+  if (name == "step") return ContactMotion::Step;
+  throw Error("'" + name + "' is not a contact motion (roll, step)");
+}
+
+const char* toString(PlanGoal::Of of) { return of == PlanGoal::Of::Contacts ? "contacts" : "base"; }
+
+double PlanGoal::distance(const Eigen::Vector2d& xy) const {
+  const Eigen::Vector2d d = (min - xy).cwiseMax(xy - max).cwiseMax(0.0);
+  return d.norm();
+}
+
+std::vector<std::string> contactPlannerNames() { return planning::omplPlannerNames(); }
+
+void validatePlannerSpec(const PlannerSpec& s, const RobotModel& robot) {
+  const auto names = contactPlannerNames();
+  if (std::find(names.begin(), names.end(), s.planner) == names.end()) {
+    std::string list;
+    for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+    throw Error("planner: '" + s.planner + "' is not a contact planner (" + list + ")");
+  }
+  if (s.contacts.empty()) throw Error("planner: contacts: at least one contact");
+  std::set<std::string> frames;
+  for (std::size_t k = 0; k < s.contacts.size(); ++k) {
+    const PlannerContact& c = s.contacts[k];
+    const std::string where =
+        "planner: contacts[" + std::to_string(k) + "] (frame '" + c.contact.frame + "')";
+    if (!robot.hasFrame(c.contact.frame))
+      throw Error(where + ": robot '" + robot.name() + "' has no such frame");
+    if (!frames.insert(c.contact.frame).second) throw Error(where + ": the frame is given twice");
+    if (!(c.reach_min.array() <= 0).all() || !(c.reach_max.array() >= 0).all() ||
+        !c.reach_min.allFinite() || !c.reach_max.allFinite())
+      throw Error(where + ": reach must be finite, min <= 0 <= max");
+  }
+  if (s.supports.empty()) throw Error("planner: supports: at least one support surface");
+  for (const auto& sup : s.supports)
+    if (std::abs(sup.normal.norm() - 1) > 1e-6 || sup.normal.z() < kMinSupportNormalZ)
+      throw Error("planner: support '" + sup.name +
+                  "': the normal must be a unit vector within 60 degrees of +z");
+  for (int i = 0; i < 2; ++i) {
+    checkFinite(s.bounds_min[i], "bounds");
+    checkFinite(s.bounds_max[i], "bounds");
+    if (s.bounds_min[i] > s.bounds_max[i]) throw Error("planner: bounds: min > max");
+    if (s.goal.min[i] > s.goal.max[i]) throw Error("planner: goal: min > max");
+  }
+  if (std::isnan(s.heading_min) != std::isnan(s.heading_max))
+    throw Error("planner: heading: give both bounds, or neither (the start's heading)");
+  if (!std::isnan(s.heading_min)) {
+    checkFinite(s.heading_min, "heading");
+    checkFinite(s.heading_max, "heading");
+    if (s.heading_min > s.heading_max) throw Error("planner: heading: min > max");
+  }
+  if (!(s.range > 0) || !std::isfinite(s.range)) throw Error("planner: range must be > 0");
+  if (!(s.heading_weight > 0) || !std::isfinite(s.heading_weight))
+    throw Error("planner: heading_weight must be > 0");
+  if (!(s.goal_bias >= 0 && s.goal_bias <= 1)) throw Error("planner: goal_bias must be in [0, 1]");
+  if (!(s.min_contact_distance >= 0) || !std::isfinite(s.min_contact_distance))
+    throw Error("planner: min_contact_distance must be >= 0");
+  if (s.max_calls < 1) throw Error("planner: max_calls must be >= 1");
+  if (std::isnan(s.time_limit)) throw Error("planner: time_limit must be a number");
+}
+
+struct ContactPlanner::Impl {
+  const RobotModel& robot;
+  const Environment* environment;
+  PlannerSpec spec;
+  NSPGParameters parameters;
+  mutable RobotData data;
+};
+
+namespace {
+
+/// A tree state: its stance, the posture found for it, and the calls of its transition.
+struct Node {
+  Eigen::VectorXd v;
+  int parent = -1;
+  Stance stance;
+  Eigen::VectorXd q;
+  std::vector<PlanStep> steps;
+  double goal_distance = 0;
+};
+
+/// The stance space (contact_planner.hpp) and the tree the planner grows in it.
+class Search final : public planning::StanceSearchProblem {
+ public:
+  Search(const RobotModel& robot, const PlannerSpec& spec, PostureGenerator& generator,
+         const Stance& start_stance, double start_heading, std::uint64_t seed,
+         const CancellationToken* cancel, const PlanProgress& progress, PlanResult& out)
+      : robot_(robot),
+        spec_(spec),
+        generator_(generator),
+        rng_(seed ^ 0x9e3779b97f4a7c15ULL),
+        cancel_(cancel),
+        progress_(progress),
+        out_(out),
+        started_(Clock::now()) {
+    const int K = static_cast<int>(spec.contacts.size());
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& contact : start_stance.contacts) c += contact.position.head<2>();
+    c /= K;
+    start_.setZero(3 + 2 * K);
+    start_ << c, spec.heading_weight * start_heading, Eigen::VectorXd::Zero(2 * K);
+    lo_.resize(start_.size());
+    hi_.resize(start_.size());
+    const bool fixed = std::isnan(spec.heading_min);
+    lo_.head<3>() << spec.bounds_min,
+        spec.heading_weight * (fixed ? start_heading : spec.heading_min);
+    hi_.head<3>() << spec.bounds_max,
+        spec.heading_weight * (fixed ? start_heading : spec.heading_max);
+    for (int k = 0; k < K; ++k) {
+      const Contact& s = start_stance.contacts[k];
+      offsets_.push_back(rotate(-start_heading, s.position.head<2>() - c));
+      headings_.push_back(yawOf(s.rotation()) - start_heading);
+      lo_.segment<2>(3 + 2 * k) = spec.contacts[k].reach_min;
+      hi_.segment<2>(3 + 2 * k) = spec.contacts[k].reach_max;
+    }
+    for (int i = 0; i < 3; ++i)
+      if (start_[i] < lo_[i] - 1e-9 || start_[i] > hi_[i] + 1e-9)
+        throw Error(
+            std::string("planner: the start stance's ") +
+            (i < 2 ? "origin (" + std::to_string(start_[0]) + ", " + std::to_string(start_[1]) +
+                         ") is outside 'bounds'"
+                   : "heading " + std::to_string(start_heading) + " rad is outside 'heading'"));
+    start_ = start_.cwiseMax(lo_).cwiseMin(hi_);
+  }
+
+  // --- the search's calls ---
+  int dimension() const override { return static_cast<int>(start_.size()); }
+  Eigen::VectorXd lowerBounds() const override { return lo_; }
+  Eigen::VectorXd upperBounds() const override { return hi_; }
+  const Eigen::VectorXd& start() const override { return start_; }
+
+  void sampleUniform(double* v) override {
+    ++out_.stats.states_sampled;
+    for (int i = 0; i < dimension(); ++i) v[i] = uniform(lo_[i], hi_[i]);
+  }
+  void sampleNear(double* v, const double* near, double d) override {
+    ++out_.stats.states_sampled;
+    for (int i = 0; i < dimension(); ++i)
+      v[i] = uniform(std::max(lo_[i], near[i] - d), std::min(hi_[i], near[i] + d));
+  }
+  void sampleGaussian(double* v, const double* mean, double sd) override {
+    ++out_.stats.states_sampled;
+    for (int i = 0; i < dimension(); ++i)
+      v[i] = std::clamp(std::normal_distribution<double>(mean[i], sd)(rng_), lo_[i], hi_[i]);
+  }
+  void sampleGoal(double* v) override {
+    ++out_.stats.states_sampled;
+    for (int i = 0; i < 2; ++i)
+      v[i] = uniform(std::max(lo_[i], spec_.goal.min[i]), std::min(hi_[i], spec_.goal.max[i]));
+    v[2] = start_[2];
+    for (int i = 3; i < dimension(); ++i) v[i] = 0;
+  }
+
+  bool isValid(const double* v) const override {
+    Stance s;
+    if (!stanceAt(v, s)) return false;
+    const double d2 = spec_.min_contact_distance * spec_.min_contact_distance;
+    for (int a = 0; a < s.size(); ++a)
+      for (int b = a + 1; b < s.size(); ++b)
+        if ((s.contacts[a].position - s.contacts[b].position).head<2>().squaredNorm() < d2)
+          return false;
+    return true;
+  }
+
+  bool extend(const double* from, const double* to) override {
+    ++out_.stats.motions_checked;
+    const auto parent = index_.find(key(from));
+    if (parent == index_.end() || index_.count(key(to)) || exhausted()) return false;
+    Node node;
+    node.v = Eigen::Map<const Eigen::VectorXd>(to, dimension());
+    node.parent = parent->second;
+    if (!stanceAt(to, node.stance)) return false;
+    const Node& p = nodes_[static_cast<std::size_t>(node.parent)];
+    Eigen::VectorXd q = p.q;
+    if (spec_.motion == ContactMotion::Roll) {
+      if (!call(node.stance, q, node.stance, node.steps)) return false;
+    } else {
+      Stance current = p.stance;
+      for (int k = 0; k < current.size(); ++k) {
+        const Contact& a = current.contacts[k];
+        const Contact& b = node.stance.contacts[k];
+        if ((a.position - b.position).norm() < 1e-3 &&
+            a.orientation.angularDistance(b.orientation) < 1e-3)
+          continue;
+        Stance swing = current;  // σ without contact k: the swing
+        swing.contacts.erase(swing.contacts.begin() + k);
+        if (!call(swing, q, swing, node.steps)) return false;
+        current.contacts[k] = b;
+        if (!call(current, q, swing, node.steps)) return false;
+      }
+      if (node.steps.empty()) return false;  // no contact moved: the same stance
+    }
+    node.q = node.steps.back().result.q;
+    add(std::move(node));
+    return true;
+  }
+
+  double goalDistance(const double* v) const override {
+    const auto it = index_.find(key(v));
+    if (it != index_.end()) return nodes_[static_cast<std::size_t>(it->second)].goal_distance;
+    Stance s;
+    stanceAt(v, s, /*require_support=*/false);
+    return spec_.goal.distance(centroid(s));
+  }
+
+  bool exhausted() const override {
+    if (out_.cancelled || (cancel_ && cancel_->cancelled())) return true;
+    if (out_.stats.nspg_calls >= spec_.max_calls) return true;
+    return spec_.time_limit > 0 && elapsed() >= spec_.time_limit;
+  }
+
+  // --- for ContactPlanner::plan ---
+  /// The start stance's posture (the first call); false when the NSPG found none.
+  bool addStart(const Stance& stance, const Eigen::VectorXd& q_start) {
+    Node node;
+    node.v = start_;
+    node.stance = stance;
+    Eigen::VectorXd q = q_start;
+    const bool ok = call(stance, q, stance, node.steps);
+    if (!ok) return false;
+    node.q = node.steps.back().result.q;
+    add(std::move(node));
+    return true;
+  }
+  double elapsed() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
+  int best() const { return best_; }
+  const std::vector<Node>& nodes() const { return nodes_; }
+
+ private:
+  static std::vector<double> key(const double* v, int n) { return {v, v + n}; }
+  std::vector<double> key(const double* v) const { return key(v, dimension()); }
+  double uniform(double a, double b) {
+    return a >= b ? a : std::uniform_real_distribution<double>(a, b)(rng_);
+  }
+
+  static Eigen::Vector2d centroid(const Stance& s) {
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (const auto& contact : s.contacts) c += contact.position.head<2>();
+    return s.contacts.empty() ? c : Eigen::Vector2d(c / s.size());
+  }
+
+  /// p_k = (x, y) + R(ψ)(o_k + d_k) on the support below; false when one is over none.
+  bool stanceAt(const double* v, Stance& out, bool require_support = true) const {
+    const double psi = v[2] / spec_.heading_weight;
+    out.contacts.clear();
+    for (std::size_t k = 0; k < spec_.contacts.size(); ++k) {
+      Contact c = spec_.contacts[k].contact;
+      const Eigen::Vector2d d(v[3 + 2 * k], v[4 + 2 * k]);
+      const Eigen::Vector2d xy = Eigen::Vector2d(v[0], v[1]) + rotate(psi, offsets_[k] + d);
+      Eigen::Vector3d p;
+      const int s = supportAt(spec_.supports, xy.x(), xy.y(), &p);
+      if (s < 0) {
+        if (require_support) return false;
+        p << xy, 0;
+      } else {
+        c.orientation =
+            supportOrientation(spec_.supports[static_cast<std::size_t>(s)], psi + headings_[k]);
+      }
+      c.position = p;
+      out.contacts.push_back(std::move(c));
+    }
+    return true;
+  }
+
+  /// One NSPG call, recorded; false when it found no posture (or the budget is spent).
+  bool call(const Stance& stance, Eigen::VectorXd& q, const Stance& stability,
+            std::vector<PlanStep>& steps) {
+    if (out_.stats.nspg_calls > 0 && exhausted()) return false;
+    PlanStep step{stance, stability, generator_.generate(stance, q, &stability, cancel_)};
+    ++out_.stats.nspg_calls;
+    if (step.result.cancelled) out_.cancelled = true;
+    const bool ok = step.result.success;
+    if (ok) {
+      ++out_.stats.nspg_successes;
+      q = step.result.q;
+    }
+    out_.calls.push_back(step.result);
+    if (progress_) {
+      out_.stats.planning_time_s = elapsed();
+      progress_(out_.stats, step.result);
+    }
+    steps.push_back(std::move(step));
+    return ok;
+  }
+
+  void add(Node node) {
+    if (spec_.goal.of == PlanGoal::Of::Base)
+      node.goal_distance = spec_.goal.distance(node.q.head<2>());
+    else
+      node.goal_distance = spec_.goal.distance(centroid(node.stance));
+    const int i = static_cast<int>(nodes_.size());
+    index_.emplace(key(node.v.data()), i);
+    if (best_ < 0 || node.goal_distance < nodes_[static_cast<std::size_t>(best_)].goal_distance)
+      best_ = i;
+    nodes_.push_back(std::move(node));
+    out_.stats.tree_size = static_cast<long>(nodes_.size());
+  }
+
+  const RobotModel& robot_;
+  const PlannerSpec& spec_;
+  PostureGenerator& generator_;
+  std::mt19937_64 rng_;
+  const CancellationToken* cancel_;
+  const PlanProgress& progress_;
+  PlanResult& out_;
+  Clock::time_point started_;
+  Eigen::VectorXd start_, lo_, hi_;
+  std::vector<Eigen::Vector2d> offsets_;  ///< o_k, the start placements in the stance frame
+  std::vector<double> headings_;          ///< each contact's heading relative to the frame's
+  std::vector<Node> nodes_;
+  std::map<std::vector<double>, int> index_;  ///< a state's values → its node
+  int best_ = -1;                             ///< the node nearest to the goal
+};
+
+}  // namespace
+
+ContactPlanner::ContactPlanner(const RobotModel& robot, const Environment* environment,
+                               PlannerSpec spec, const NSPGParameters& parameters)
+    : impl_(new Impl{robot, environment, std::move(spec), parameters, RobotData(robot)}) {
+  validatePlannerSpec(impl_->spec, robot);
+}
+
+ContactPlanner::~ContactPlanner() = default;
+
+const PlannerSpec& ContactPlanner::spec() const { return impl_->spec; }
+
+Stance ContactPlanner::startStance(const Eigen::VectorXd& q) const {
+  const Impl& m = *impl_;
+  forwardKinematics(m.robot, m.data, q);
+  Stance s;
+  for (const auto& pc : m.spec.contacts) {
+    const Eigen::Isometry3d T = framePlacement(m.robot, m.data, m.robot.frameId(pc.contact.frame));
+    Contact c = pc.contact;
+    Eigen::Vector3d p;
+    const int i = supportAt(m.spec.supports, T.translation().x(), T.translation().y(), &p);
+    if (i < 0)
+      throw Error("planner: contact '" + c.frame + "' at the start posture, (x, y) = (" +
+                  std::to_string(T.translation().x()) + ", " + std::to_string(T.translation().y()) +
+                  "), is over no support surface");
+    c.position = p;
+    c.orientation =
+        supportOrientation(m.spec.supports[static_cast<std::size_t>(i)], yawOf(T.linear()));
+    s.contacts.push_back(std::move(c));
+  }
+  return s;
+}
+
+PlanResult ContactPlanner::plan(const Eigen::VectorXd& q_start, std::uint64_t seed,
+                                const CancellationToken* cancel, const PlanProgress& progress) {
+  const Impl& m = *impl_;
+  PlanResult out;
+  const Stance start = startStance(q_start);
+  double heading = 0;
+  if (m.robot.rootJoint() == RootJoint::FreeFlyer)
+    heading = yawOf(Eigen::Quaterniond(q_start.segment<4>(3)).normalized().toRotationMatrix());
+  NSPGParameters p = m.parameters;
+  p.seed = seed;
+  PostureGenerator generator(m.robot, m.environment, p);
+  Search search(m.robot, m.spec, generator, start, heading, seed, cancel, progress, out);
+
+  if (!search.addStart(start, q_start)) {
+    out.path.push_back({start, start, out.calls.back()});
+    out.stats.message = "the start stance has no posture: " + out.calls.back().message;
+  } else {
+    if (search.nodes()[0].goal_distance > 0) {
+      planning::SearchSettings settings;
+      settings.planner = m.spec.planner;
+      settings.range = m.spec.range;
+      settings.goal_bias = m.spec.goal_bias;
+      settings.seed = static_cast<std::uint32_t>((seed * 0x9e3779b97f4a7c15ULL) >> 32) | 1u;
+      planning::omplSearch(search, settings);
+    }
+    // the path to the state nearest to the goal (at the goal when its distance is 0)
+    std::vector<int> chain;
+    for (int i = search.best(); i >= 0; i = search.nodes()[static_cast<std::size_t>(i)].parent)
+      chain.push_back(i);
+    for (auto it = chain.rbegin(); it != chain.rend(); ++it)
+      for (const auto& step : search.nodes()[static_cast<std::size_t>(*it)].steps)
+        out.path.push_back(step);
+    const double d = search.nodes()[static_cast<std::size_t>(search.best())].goal_distance;
+    out.stats.goal_distance = d;
+    out.stats.goal_reached = d <= 0;
+    if (!out.stats.goal_reached) {
+      std::string why;
+      if (out.cancelled || (cancel && cancel->cancelled()))
+        why = "cancelled";
+      else if (out.stats.nspg_calls >= m.spec.max_calls)
+        why = "the budget of " + std::to_string(m.spec.max_calls) + " NSPG calls was spent";
+      else if (m.spec.time_limit > 0 && search.elapsed() >= m.spec.time_limit)
+        why = "the time limit of " + std::to_string(m.spec.time_limit) + " s passed";
+      else
+        why = "the planner stopped";
+      out.stats.message = "goal not reached: " + why + "; the nearest state is " +
+                          std::to_string(d) + " m from the goal region";
+    }
+  }
+  out.stats.planning_time_s = search.elapsed();
+  if (cancel && cancel->cancelled()) out.cancelled = true;
+  return out;
+}
+
+}  // namespace nspg

@@ -1,0 +1,188 @@
+// OMPL's single-tree planners on the stance space of the contact planner. Compiled against
+// Debian's OMPL 1.5 and its Boost 1.74 (the private include folder of CMakeLists.txt); nothing
+// of OMPL or Boost crosses stance_search.hpp.
+
+#include <ompl/base/MotionValidator.h>
+#include <ompl/base/ProblemDefinition.h>
+#include <ompl/base/ProjectionEvaluator.h>
+#include <ompl/base/SpaceInformation.h>
+#include <ompl/base/StateSampler.h>
+#include <ompl/base/StateValidityChecker.h>
+#include <ompl/base/goals/GoalSampleableRegion.h>
+#include <ompl/base/spaces/RealVectorStateSpace.h>
+#include <ompl/datastructures/NearestNeighborsLinear.h>
+#include <ompl/geometric/planners/est/EST.h>
+#include <ompl/geometric/planners/kpiece/KPIECE1.h>
+#include <ompl/geometric/planners/rrt/RRT.h>
+#include <ompl/util/Console.h>
+#include <boost/version.hpp>
+#include <limits>
+#include <memory>
+
+#include "nspg/error.hpp"
+#include "planning/stance_search.hpp"
+
+#if BOOST_VERSION / 100 != 1074
+#error "OMPL 1.5's translation units must see Debian's Boost 1.74 (CMakeLists.txt: NSPG_OMPL_BOOST)"
+#endif
+
+namespace nspg::planning {
+namespace {
+
+namespace ob = ompl::base;
+namespace og = ompl::geometric;
+using Vector = ob::RealVectorStateSpace::StateType;
+
+double* values(ob::State* s) { return s->as<Vector>()->values; }
+const double* values(const ob::State* s) { return s->as<Vector>()->values; }
+
+class Sampler : public ob::StateSampler {
+ public:
+  Sampler(const ob::StateSpace* space, StanceSearchProblem& p) : ob::StateSampler(space), p_(p) {}
+  void sampleUniform(ob::State* s) override { p_.sampleUniform(values(s)); }
+  void sampleUniformNear(ob::State* s, const ob::State* near, double distance) override {
+    p_.sampleNear(values(s), values(near), distance);
+  }
+  void sampleGaussian(ob::State* s, const ob::State* mean, double std_dev) override {
+    p_.sampleGaussian(values(s), values(mean), std_dev);
+  }
+
+ private:
+  StanceSearchProblem& p_;
+};
+
+class Validity : public ob::StateValidityChecker {
+ public:
+  Validity(const ob::SpaceInformationPtr& si, StanceSearchProblem& p)
+      : ob::StateValidityChecker(si), p_(p) {}
+  bool isValid(const ob::State* s) const override { return p_.isValid(values(s)); }
+
+ private:
+  StanceSearchProblem& p_;
+};
+
+/// A motion is valid when the NSPG finds the postures of its transition.
+class Motion : public ob::MotionValidator {
+ public:
+  Motion(const ob::SpaceInformationPtr& si, StanceSearchProblem& p)
+      : ob::MotionValidator(si), p_(&p) {}
+  bool checkMotion(const ob::State* a, const ob::State* b) const override {
+    if (!p_->isValid(values(b)) || !p_->extend(values(a), values(b))) {
+      ++invalid_;
+      return false;
+    }
+    ++valid_;
+    return true;
+  }
+  bool checkMotion(const ob::State* a, const ob::State* b,
+                   std::pair<ob::State*, double>& last_valid) const override {
+    const bool ok = checkMotion(a, b);
+    if (!ok) {
+      if (last_valid.first) si_->copyState(last_valid.first, a);
+      last_valid.second = 0;
+    }
+    return ok;
+  }
+
+ private:
+  StanceSearchProblem* p_;
+};
+
+class Goal : public ob::GoalSampleableRegion {
+ public:
+  Goal(const ob::SpaceInformationPtr& si, StanceSearchProblem& p)
+      : ob::GoalSampleableRegion(si), p_(&p) {
+    setThreshold(0);
+  }
+  double distanceGoal(const ob::State* s) const override { return p_->goalDistance(values(s)); }
+  void sampleGoal(ob::State* s) const override { p_->sampleGoal(values(s)); }
+  unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
+
+ private:
+  StanceSearchProblem* p_;
+};
+
+/// KPIECE1's grid: the stance frame's origin (x, y), cells of half the range.
+class OriginProjection : public ob::ProjectionEvaluator {
+ public:
+  OriginProjection(const ob::StateSpace* space, double cell) : ob::ProjectionEvaluator(space) {
+    cellSizes_ = {cell, cell};
+  }
+  unsigned int getDimension() const override { return 2; }
+  void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> projection) const override {
+    projection(0) = values(s)[0];
+    projection(1) = values(s)[1];
+  }
+  void defaultCellSizes() override {}
+};
+
+/// A planner whose random generator has a local seed (OMPL's global seed can be set only once
+/// per process; repetitions need their own).
+template <class P>
+class Seeded : public P {
+ public:
+  Seeded(const ob::SpaceInformationPtr& si, std::uint32_t seed) : P(si) {
+    this->rng_.setLocalSeed(seed);
+  }
+};
+
+}  // namespace
+
+std::vector<std::string> omplPlannerNames() { return {"rrt", "est", "kpiece1"}; }
+
+bool omplSearch(StanceSearchProblem& p, const SearchSettings& settings) {
+  ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
+  const int n = p.dimension();
+  auto space = std::make_shared<ob::RealVectorStateSpace>(static_cast<unsigned>(n));
+  ob::RealVectorBounds bounds(static_cast<unsigned>(n));
+  const Eigen::VectorXd lo = p.lowerBounds(), hi = p.upperBounds();
+  for (int i = 0; i < n; ++i) {
+    bounds.setLow(static_cast<unsigned>(i), lo[i]);
+    bounds.setHigh(static_cast<unsigned>(i), hi[i]);
+  }
+  space->setBounds(bounds);
+  space->setStateSamplerAllocator(
+      [&p](const ob::StateSpace* s) { return std::make_shared<Sampler>(s, p); });
+  space->registerDefaultProjection(
+      std::make_shared<OriginProjection>(space.get(), settings.range / 2));
+
+  auto si = std::make_shared<ob::SpaceInformation>(space);
+  si->setStateValidityChecker(std::make_shared<Validity>(si, p));
+  si->setMotionValidator(std::make_shared<Motion>(si, p));
+  si->setup();
+
+  auto pdef = std::make_shared<ob::ProblemDefinition>(si);
+  ob::State* start = si->allocState();
+  for (int i = 0; i < n; ++i) values(start)[i] = p.start()[i];
+  pdef->addStartState(start);
+  si->freeState(start);
+  pdef->setGoal(std::make_shared<Goal>(si, p));
+
+  ob::PlannerPtr planner;
+  if (settings.planner == "rrt") {
+    auto rrt = std::make_shared<Seeded<og::RRT>>(si, settings.seed);
+    rrt->setRange(settings.range);
+    rrt->setGoalBias(settings.goal_bias);
+    rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
+    planner = rrt;
+  } else if (settings.planner == "est") {
+    auto est = std::make_shared<Seeded<og::EST>>(si, settings.seed);
+    est->setRange(settings.range);
+    est->setGoalBias(settings.goal_bias);
+    planner = est;
+  } else if (settings.planner == "kpiece1") {
+    auto kpiece = std::make_shared<Seeded<og::KPIECE1>>(si, settings.seed);
+    kpiece->setRange(settings.range);
+    kpiece->setGoalBias(settings.goal_bias);
+    planner = kpiece;
+  } else {
+    throw Error("'" + settings.planner + "' is not a contact planner (rrt, est, kpiece1)");
+  }
+  planner->setProblemDefinition(pdef);
+  planner->setup();
+  const ob::PlannerStatus status =
+      planner->solve(ob::PlannerTerminationCondition([&p] { return p.exhausted(); }));
+  return status == ob::PlannerStatus::EXACT_SOLUTION;
+}
+
+}  // namespace nspg::planning

@@ -1,0 +1,97 @@
+#include "nspg/run/plan_scenario.hpp"
+
+#include "nspg/error.hpp"
+#include "nspg/io/input_limits.hpp"
+#include "nspg/kinematics.hpp"
+#include "run/result_header.hpp"
+
+namespace nspg {
+
+bool PlannerSummary::goalReached() const {
+  for (const auto& r : runs)
+    if (!r.stats.goal_reached) return false;
+  return !runs.empty();
+}
+
+PlannerSpec planSpec(const Scenario& sc, const PlanOptions& o) {
+  if (!sc.planner)
+    throw Error(sc.path + ": no 'planner' and 'goal' to plan with (docs/planning.md)");
+  PlannerSpec spec = *sc.planner;
+  if (o.time_limit) {
+    if (!(*o.time_limit >= 0) || *o.time_limit > 1e7)
+      throw Error("plan option time_limit: must be in [0, 1e7] s (0: none)");
+    spec.time_limit = *o.time_limit;
+  }
+  if (o.max_calls) {
+    if (*o.max_calls < 1 || *o.max_calls > 10000000)
+      throw Error("plan option max_calls: must be in [1, 10000000]");
+    spec.max_calls = *o.max_calls;
+  }
+  if (o.planner) spec.planner = *o.planner;
+  return spec;
+}
+
+RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
+                       const PlanProgressCallback& progress, const CancellationToken* cancel) {
+  if (o.run.method != Method::NSPG)
+    throw Error("plan option method: the planner validates its stances with the NSPG only");
+  const PlannerSpec spec = planSpec(ls.scenario, o);
+  RunResult out = resultHeader(ls, o.run);
+  PlannerSummary summary;
+  summary.planner = spec.planner;
+  summary.motion = toString(spec.motion);
+  summary.goal = spec.goal;
+  summary.max_calls = spec.max_calls;
+  summary.time_limit = spec.time_limit;
+  ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters);
+  std::vector<PostureResult> calls;
+  for (int rep = 0; rep < out.repetitions; ++rep) {
+    const std::uint64_t seed = out.seed + static_cast<std::uint64_t>(rep);
+    PlanResult plan;
+    try {
+      plan = planner.plan(ls.q_start, seed, cancel,
+                          [&](const PlannerStats& stats, const PostureResult& r) {
+                            if (progress) progress({rep, out.repetitions, &stats, &r});
+                          });
+    } catch (const Cancelled&) {
+      throw;
+    } catch (const Error& e) {  // a start the planner can't begin from: name the file
+      throw Error(ls.scenario.path + ":" + std::to_string(ls.scenario.planner_line) +
+                  ": key 'planner': " + e.what());
+    }
+    if (plan.cancelled || (cancel && cancel->cancelled()))
+      throw Cancelled(cancel ? cancel->signal() : 0);
+    PlannerRun run;
+    run.repetition = rep;
+    run.seed = seed;
+    run.stats = plan.stats;
+    run.path_postures = plan.path.size();
+    summary.runs.push_back(run);
+    Eigen::VectorXd q_prev = ls.q_start, dq;
+    for (std::size_t i = 0; i < plan.path.size(); ++i) {
+      PlanStep& step = plan.path[i];
+      PostureRecord rec;
+      rec.index = i;
+      rec.repetition = rep;
+      rec.seed = seed;
+      difference(ls.robot, q_prev, step.result.q, dq);  // ‖q_i ⊖ q_{i−1}‖ (§4)
+      rec.displacement = dq.norm();
+      if (step.result.success) q_prev = step.result.q;
+      rec.stance = std::move(step.stance);
+      rec.stability_stance = std::move(step.stability_stance);
+      rec.result = std::move(step.result);
+      out.postures.push_back(std::move(rec));
+    }
+    calls.insert(calls.end(), plan.calls.begin(), plan.calls.end());
+  }
+  std::vector<PostureResult> path;
+  for (const auto& p : out.postures) path.push_back(p.result);
+  out.stats = computeStats(path);
+  summary.calls = computeStats(calls);
+  out.success = out.failed() == 0 && summary.goalReached();
+  out.planner = std::move(summary);
+  out.created = isoNow();
+  return out;
+}
+
+}  // namespace nspg

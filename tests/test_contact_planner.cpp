@@ -1,0 +1,332 @@
+// The contact planner (§6.2) on small scenes that plan in seconds: the goal reached with every
+// state's posture re-checked feasible, one contact per transition when stepping, the same plan
+// for the same seed (budgets, no clock), an unreachable goal failing with its reason within
+// the budget, result.json's planner section read back, malformed keys naming file, line, key.
+
+#include <gtest/gtest.h>
+
+#include <filesystem>
+#include <string>
+
+#include "nspg/planning/contact_planner.hpp"
+#include "nspg/planning/support_surface.hpp"
+#include "nspg/posture_check.hpp"
+#include "nspg/run/plan_scenario.hpp"
+#include "nspg/run/result_file.hpp"
+#include "test_support.hpp"
+
+namespace nspg {
+namespace {
+
+using test::TempDir;
+
+/// CENTAURO from homing_balanced on an open floor, rolling to a goal `goal_x` ahead.
+std::string centauroScene(double goal_x, const std::string& extra_environment = "",
+                          const std::string& supports = "") {
+  return R"(name: planner_test
+description: CENTAURO rolls on an open floor (a test scene).
+robot: centauro
+start: {posture: homing_balanced, base_position: [0, 0, 0.810849885]}
+environment:
+  - {name: floor, type: halfspace}
+)" + extra_environment +
+         R"(planner:
+  name: rrt
+  motion: roll
+  reach: [0.05, 0.05]
+  contacts:
+    - {frame: contact_1, type: point, friction: 0.7, upright: true}
+    - {frame: contact_2, type: point, friction: 0.7, upright: true}
+    - {frame: contact_3, type: point, friction: 0.7, upright: true}
+    - {frame: contact_4, type: point, friction: 0.7, upright: true}
+)" + supports +
+         R"(  bounds: {min: [-0.2, -0.05], max: [)" + std::to_string(goal_x + 0.3) + R"(, 0.05]}
+  range: 0.15
+  goal_bias: 0.2
+  max_calls: 40
+  time_limit: 0
+goal: {of: contacts, min: [)" +
+         std::to_string(goal_x) + R"(, -0.1], max: [)" + std::to_string(goal_x + 0.3) +
+         R"(, 0.1]}
+parameters: {timeout: 0, max_iterations: 200}
+seed: 3
+)";
+}
+
+RunResult plan(const std::string& file, const PlanOptions& o = {}) {
+  return planScenario(loadScenario(file), o);
+}
+
+/// Every path posture re-checked afresh against its stance and stability stance.
+void expectFeasiblePath(const LoadedScenario& sc, const RunResult& r) {
+  PostureChecker checker(sc.robot, &sc.environment, r.parameters.check);
+  for (const auto& p : r.postures) {
+    ASSERT_TRUE(p.result.success) << p.index << ": " << p.result.message;
+    const PostureCheck c = checker.check(p.stance, p.stability_stance, p.result.q);
+    EXPECT_TRUE(c.feasible) << "posture " << p.index << ": " << c.reasons;
+  }
+}
+
+TEST(ContactPlanner, RollsToTheGoalWithEveryPostureFeasible) {
+  TempDir tmp;
+  const std::string file = tmp.write("scene.yaml", centauroScene(0.4));
+  const LoadedScenario sc = loadScenario(file);
+  const RunResult r = planScenario(sc);
+  ASSERT_TRUE(r.planner.has_value());
+  ASSERT_EQ(r.planner->runs.size(), 1u);
+  const PlannerStats& s = r.planner->runs[0].stats;
+  EXPECT_TRUE(s.goal_reached) << s.message;
+  EXPECT_TRUE(r.success);
+  EXPECT_EQ(s.goal_distance, 0.0);
+  EXPECT_GE(r.postures.size(), 2u);  // the start stance, then at least one motion
+  EXPECT_LE(s.nspg_calls, 40);
+  EXPECT_EQ(r.planner->calls.calls, s.nspg_calls);
+  expectFeasiblePath(sc, r);
+  // the last stance's centroid is in the goal region
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& k : r.postures.back().stance.contacts) c += k.position.head<2>();
+  c /= 4;
+  EXPECT_GE(c.x(), 0.4 - 1e-9);
+  // every contact on the floor, wheels upright
+  for (const auto& p : r.postures)
+    for (const auto& k : p.stance.contacts) {
+      EXPECT_NEAR(k.position.z(), 0.0, 1e-12);
+      EXPECT_TRUE(k.upright);
+    }
+}
+
+TEST(ContactPlanner, SameSeedSamePlan) {
+  TempDir tmp;
+  const std::string file = tmp.write("scene.yaml", centauroScene(0.4));
+  const RunResult a = plan(file), b = plan(file);
+  ASSERT_EQ(a.postures.size(), b.postures.size());
+  for (std::size_t i = 0; i < a.postures.size(); ++i) {
+    EXPECT_EQ(a.postures[i].result.q, b.postures[i].result.q) << i;
+    EXPECT_EQ(a.postures[i].result.iterations, b.postures[i].result.iterations) << i;
+  }
+  EXPECT_EQ(a.planner->runs[0].stats.nspg_calls, b.planner->runs[0].stats.nspg_calls);
+  EXPECT_EQ(a.planner->runs[0].stats.tree_size, b.planner->runs[0].stats.tree_size);
+  EXPECT_EQ(a.planner->runs[0].stats.states_sampled, b.planner->runs[0].stats.states_sampled);
+  // and another seed is another plan, reproducible too (repetition 2 = seed 4)
+  PlanOptions o;
+  o.run.repetitions = 2;
+  const RunResult c = plan(file, o);
+  ASSERT_EQ(c.planner->runs.size(), 2u);
+  EXPECT_EQ(c.planner->runs[1].seed, 4u);
+  std::size_t first = 0;
+  while (first < c.postures.size() && c.postures[first].repetition == 0) ++first;
+  ASSERT_EQ(first, a.postures.size());
+  for (std::size_t i = 0; i < first; ++i) EXPECT_EQ(c.postures[i].result.q, a.postures[i].result.q);
+}
+
+TEST(ContactPlanner, UnreachableGoalFailsWithItsReasonWithinTheBudget) {
+  TempDir tmp;
+  // the floor's region ends at x = 0.7: the goal (centroid x >= 1) can't be stood on
+  const std::string file = tmp.write(
+      "scene.yaml",
+      centauroScene(
+          1.0, "",
+          "  supports:\n    - {obstacle: floor, region: {min: [-5, -5], max: [0.7, 5]}}\n"));
+  const RunResult r = plan(file);
+  const PlannerStats& s = r.planner->runs[0].stats;
+  EXPECT_FALSE(s.goal_reached);
+  EXPECT_FALSE(r.success);
+  EXPECT_LE(s.nspg_calls, 40);
+  EXPECT_NE(s.message.find("goal not reached"), std::string::npos) << s.message;
+  EXPECT_NE(s.message.find("m from the goal region"), std::string::npos) << s.message;
+  EXPECT_GT(s.goal_distance, 0.0);
+  EXPECT_FALSE(r.postures.empty());  // the partial path to the nearest state
+  // a start over no support is an error naming the file and the contact
+  const std::string off = tmp.write(
+      "off.yaml",
+      centauroScene(
+          1.0, "",
+          "  supports:\n    - {obstacle: floor, region: {min: [-5, -5], max: [0.3, 5]}}\n"));
+  test::expectError([&] { plan(off); }, {off, "contact_1", "over no support"});
+  // the CLI exits 1 with the reason, and writes the result with goal_reached false
+  const test::CliRun cli = test::runCli("plan " + file + " --out " + tmp.path() + " --quiet");
+  EXPECT_EQ(cli.status, 1) << cli.out;
+  EXPECT_NE(cli.out.find("goal not reached"), std::string::npos) << cli.out;
+  const RunResult back = readResultFile(tmp.path() + "/result.json");
+  ASSERT_TRUE(back.planner.has_value());
+  EXPECT_FALSE(back.planner->runs[0].stats.goal_reached);
+  EXPECT_EQ(back.planner->runs[0].stats.message, s.message);
+}
+
+TEST(ContactPlanner, ResultFileKeepsThePlannerSection) {
+  TempDir tmp;
+  const std::string file = tmp.write("scene.yaml", centauroScene(0.4));
+  const test::CliRun cli = test::runCli("plan " + file + " --out " + tmp.path() + " --quiet");
+  ASSERT_EQ(cli.status, 0) << cli.out;
+  const test::CliRun v = test::validate("result.schema.json", tmp.path() + "/result.json");
+  EXPECT_EQ(v.status, 0) << v.out;
+  const RunResult r = readResultFile(tmp.path() + "/result.json");
+  ASSERT_TRUE(r.planner.has_value());
+  EXPECT_EQ(r.planner->planner, "rrt");
+  EXPECT_EQ(r.planner->motion, "roll");
+  EXPECT_TRUE(r.planner->goalReached());
+  EXPECT_EQ(r.planner->runs[0].path_postures, r.postures.size());
+  EXPECT_GT(r.planner->calls.calls, 0);
+  const RunResult again = resultFromJson(resultToJson(r), "again");
+  EXPECT_EQ(resultToJson(again), resultToJson(r));
+}
+
+TEST(ContactPlanner, StepsMoveOneContactPerTransition) {
+  TempDir tmp;
+  const std::string file = tmp.write("walk.yaml", R"(name: talos_step_test
+description: Talos steps forward on an open floor (a test scene).
+robot: talos
+start: half_sitting
+environment:
+  - {name: floor, type: halfspace}
+planner:
+  motion: step
+  reach: [0.03, 0.02]
+  contacts:
+    - {frame: left_sole_link, type: surface, friction: 0.8, half_size: [0.1, 0.05]}
+    - {frame: right_sole_link, type: surface, friction: 0.8, half_size: [0.1, 0.05]}
+  bounds: {min: [-0.1, -0.03], max: [0.4, 0.03]}
+  range: 0.1
+  goal_bias: 0.3
+  max_calls: 60
+  time_limit: 0
+goal: {of: contacts, min: [0.15, -0.1], max: [0.4, 0.1]}
+parameters: {timeout: 0, max_iterations: 300}
+seed: 1
+)");
+  const LoadedScenario sc = loadScenario(file);
+  const RunResult r = planScenario(sc);
+  const PlannerStats& s = r.planner->runs[0].stats;
+  EXPECT_TRUE(s.goal_reached) << s.message;
+  expectFeasiblePath(sc, r);
+  // after the start: single stance (one foot), double stance (stable on the single), ...
+  for (std::size_t i = 1; i < r.postures.size(); ++i) {
+    const PostureRecord& p = r.postures[i];
+    if (i % 2 == 1) {
+      EXPECT_EQ(p.stance.size(), 1) << i;
+      EXPECT_EQ(p.stability_stance.size(), 1) << i;
+    } else {
+      EXPECT_EQ(p.stance.size(), 2) << i;
+      EXPECT_EQ(p.stability_stance.size(), 1) << i;
+      // the foot that stayed is where it stood
+      const Stance& swing = p.stability_stance;
+      bool kept = false;
+      for (const auto& c : p.stance.contacts)
+        kept = kept || (c.frame == swing.contacts[0].frame &&
+                        (c.position - swing.contacts[0].position).norm() < 1e-12);
+      EXPECT_TRUE(kept) << i;
+    }
+  }
+}
+
+TEST(ContactPlanner, ShippedPlanScenariosLoadAndValidate) {
+  int n = 0;
+  for (const auto& e : std::filesystem::directory_iterator(test::sourceDir() + "/scenarios")) {
+    const std::string file = e.path().string();
+    if (e.path().extension() != ".yaml" || file.find("_plan") == std::string::npos) continue;
+    SCOPED_TRACE(file);
+    const test::CliRun v = test::validate("scenario.schema.json", file);
+    EXPECT_EQ(v.status, 0) << v.out;
+    if (test::readFile(file).find("cogimon") != std::string::npos && test::cogimonDir().empty())
+      continue;
+    const LoadedScenario sc = loadScenario(file);
+    ASSERT_TRUE(sc.scenario.planner.has_value());
+    ContactPlanner planner(sc.robot, &sc.environment, *sc.scenario.planner, sc.scenario.parameters);
+    EXPECT_NO_THROW(planner.startStance(sc.q_start));  // every start contact over a support
+    ++n;
+  }
+  EXPECT_GT(n, 0);
+}
+
+TEST(ContactPlanner, SupportsAndTheirRegions) {
+  Obstacle box;
+  box.name = "step";
+  box.type = ObstacleType::Box;
+  box.pose.translation() << 1, 0, 0.05;
+  box.size << 0.4, 1.0, 0.1;
+  const SupportSurface top = supportFromObstacle(box);
+  EXPECT_NEAR(top.point.z(), 0.1, 1e-12);
+  EXPECT_NEAR(top.min.x(), 0.8, 1e-12);
+  EXPECT_NEAR(top.max.y(), 0.5, 1e-12);
+  Obstacle floor;
+  floor.name = "floor";
+  floor.type = ObstacleType::HalfSpace;
+  const std::vector<SupportSurface> supports = {supportFromObstacle(floor), top};
+  Eigen::Vector3d p;
+  EXPECT_EQ(supportAt(supports, 1.0, 0.2, &p), 1);  // the box top is the higher
+  EXPECT_NEAR(p.z(), 0.1, 1e-12);
+  EXPECT_EQ(supportAt(supports, 0.5, 0.2, &p), 0);
+  EXPECT_NEAR(p.z(), 0.0, 1e-12);
+  // a tilted plane: z along the plane, orientation's z the normal, x the heading on the plane
+  SupportSurface ramp;
+  ramp.normal = Eigen::Vector3d(-std::sin(0.2), 0, std::cos(0.2));
+  EXPECT_NEAR(ramp.pointAt(1.0, 0)->z(), std::tan(0.2), 1e-12);
+  const Eigen::Matrix3d R = supportOrientation(ramp, 0).toRotationMatrix();
+  EXPECT_TRUE(R.col(2).isApprox(ramp.normal, 1e-12));
+  EXPECT_NEAR(R.col(0).dot(ramp.normal), 0, 1e-12);
+  EXPECT_GT(R(0, 0), 0.9);
+  Obstacle mesh;
+  mesh.name = "scan";
+  mesh.type = ObstacleType::PointCloud;
+  test::expectError([&] { supportFromObstacle(mesh); }, {"'scan'", "give a plane"});
+}
+
+struct Malformed {
+  const char* what;
+  std::string from, to;
+  std::vector<std::string> parts;
+};
+
+TEST(ContactPlanner, MalformedKeysNameFileLineAndKey) {
+  const std::string base = centauroScene(0.4);
+  const std::vector<Malformed> cases = {
+      {"unknown planner key",
+       "  range: 0.15",
+       "  rnage: 0.15",
+       {"key 'planner.rnage'", "unknown key"}},
+      {"unknown planner",
+       "  name: rrt",
+       "  name: rrtstar",
+       {"key 'planner.name'", "'rrtstar' is not a contact planner", "rrt, est, kpiece1"}},
+      {"bad motion", "  motion: roll", "  motion: fly", {"key 'planner.motion'", "roll, step"}},
+      {"negative range", "  range: 0.15", "  range: -1", {"key 'planner.range'"}},
+      {"bounds min > max",
+       "bounds: {min: [-0.2, -0.05]",
+       "bounds: {min: [9, -0.05]",
+       {"key 'planner.bounds.max'"}},
+      {"goal missing", "goal: {of: contacts", "#goal: {of: contacts", {"key 'goal'", "missing"}},
+      {"goal of", "goal: {of: contacts", "goal: {of: wheels", {"key 'goal.of'", "contacts, base"}},
+      {"goal bias", "  goal_bias: 0.2", "  goal_bias: 2", {"key 'planner.goal_bias'", "[0, 1]"}},
+      {"reach key in contact",
+       "{frame: contact_1, type: point",
+       "{frame: contact_1, rech: 1, type: point",
+       {"key 'planner.contacts[0].rech'"}},
+      {"unknown frame", "frame: contact_1", "frame: contact_9", {"key 'planner'", "contact_9"}},
+      {"support obstacle",
+       "  range: 0.15",
+       "  supports: [{obstacle: nowhere}]\n  range: 0.15",
+       {"key 'planner.supports[0].obstacle'", "no obstacle 'nowhere'"}},
+  };
+  for (const auto& c : cases) {
+    SCOPED_TRACE(c.what);
+    std::string text = base;
+    const auto at = text.find(c.from);
+    ASSERT_NE(at, std::string::npos) << c.from;
+    text.replace(at, c.from.size(), c.to);
+    TempDir tmp;
+    const std::string file = tmp.write("bad.yaml", text);
+    std::vector<std::string> parts = c.parts;
+    parts.push_back(file + ":");
+    test::expectError([&] { loadScenario(file); }, parts);
+  }
+  // a goal without a planner, and `nspg run` on a scenario without stances
+  TempDir tmp;
+  const std::string file = tmp.write("plan.yaml", base);
+  test::expectError([&] { runScenario(loadScenario(file)); }, {file, "no 'stances'", "nspg plan"});
+  const test::CliRun cli = test::runCli("plan " + file + " --out " + tmp.path() + " --max-calls 0");
+  EXPECT_NE(cli.status, 0);
+  EXPECT_NE(cli.out.find("--max-calls"), std::string::npos) << cli.out;
+}
+
+}  // namespace
+}  // namespace nspg
