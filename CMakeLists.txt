@@ -119,6 +119,14 @@ add_library(nspg SHARED ${NSPG_SOURCES} $<TARGET_OBJECTS:nspg_ompl>)
 target_include_directories(nspg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+# libompl needs Debian's Boost 1.74 libraries, which export the same symbols as the wheels' 1.90
+# ones: the first loaded serves everyone. libnspg names the wheels' Boost.Filesystem and
+# Boost.Serialization first (direct dependencies load before libompl's), so Pinocchio and Coal
+# bind to their own Boost; libompl's few calls into them (LightningDB/ThunderDB loading, the
+# serialization registry, whose headers are the same in both) are never made by nspg or are
+# ABI-identical. docs/design.md, "Contact planner".
+target_link_libraries(nspg PRIVATE -Wl,--push-state,--no-as-needed Boost::filesystem
+  Boost::serialization -Wl,--pop-state)
 target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coal::coal tinyxml2::tinyxml2
   nspg_qpoases proxsuite::proxsuite eiquadprog::eiquadprog yaml-cpp nlohmann_json::nlohmann_json
   meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB ${NSPG_OMPL_LIBRARY} ${CMAKE_DL_LIBS})

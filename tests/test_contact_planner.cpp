@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <filesystem>
+#include <sstream>
 #include <string>
 
 #include "nspg/planning/contact_planner.hpp"
@@ -326,6 +327,36 @@ TEST(ContactPlanner, MalformedKeysNameFileLineAndKey) {
   const test::CliRun cli = test::runCli("plan " + file + " --out " + tmp.path() + " --max-calls 0");
   EXPECT_NE(cli.status, 0);
   EXPECT_NE(cli.out.find("--max-calls"), std::string::npos) << cli.out;
+}
+
+// libompl brings Debian's Boost 1.74 beside the wheels' 1.90; both export the same symbols and
+// the first loaded serves every library. Pinocchio and Coal must bind to the Boost they were
+// built with (docs/design.md, "Contact planner"): resolve every symbol at start-up and read
+// the dynamic linker's bindings.
+TEST(ContactPlanner, PinocchioAndCoalBindToTheWheelsBoost) {
+  TempDir dir;
+  const test::CliRun r =
+      test::runShell("LD_BIND_NOW=1 LD_DEBUG=bindings LD_DEBUG_OUTPUT=" + dir.path() + "/ld" + " " +
+                     NSPG_CLI + " --version");
+  ASSERT_EQ(r.status, 0) << r.out;
+  std::string log;
+  for (const auto& e : std::filesystem::directory_iterator(dir.path()))
+    log += test::readFile(e.path().string());
+  int checked = 0;
+  std::istringstream lines(log);
+  for (std::string line; std::getline(lines, line);) {
+    const bool from_wheels = line.find("binding file") != std::string::npos &&
+                             (line.find("libpinocchio") != std::string::npos ||
+                              line.find("libcoal") != std::string::npos) &&
+                             line.find("binding file /lib") == std::string::npos;
+    const auto to = line.find("] to ");
+    if (!from_wheels || to == std::string::npos) continue;
+    const std::string target = line.substr(to, line.find(": normal symbol") - to);
+    if (target.find("libboost_") == std::string::npos) continue;
+    ++checked;
+    EXPECT_EQ(target.find(".so.1.74"), std::string::npos) << line;
+  }
+  EXPECT_GT(checked, 0) << "no Boost binding of Pinocchio or Coal seen:\n" << log.substr(0, 2000);
 }
 
 }  // namespace
