@@ -38,6 +38,7 @@ void addGenerateCommand(CLI::App& app) {
     if (max_iterations) params.max_iterations = *max_iterations;
     if (timeout) params.timeout = *timeout;
     if (const auto st = o->search.strategyValue()) params.strategy = *st;
+    if (const auto ch = o->search.chainsValue()) params.chains = *ch;
     if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))
       std::cerr << "nspg: warning: " << *w << " (Ctrl-C stops it)\n";
     PostureGenerator nspg(robot, &env, params);

@@ -99,6 +99,7 @@ int plan(const PlanCommandOptions& o) {
   options.run.timeout = o.search.timeoutValue();
   options.run.max_iterations = o.search.maxIterationsValue();
   options.run.strategy = o.search.strategyValue();
+  options.run.chains = o.search.chainsValue();
   if (!o.time_limit.empty()) options.time_limit = limits::parseNumber(o.time_limit, "--time-limit");
   if (!o.max_calls.empty())
     options.max_calls = limits::parseInteger(o.max_calls, 1, 10000000, "--max-calls");

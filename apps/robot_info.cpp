@@ -1,5 +1,6 @@
 // `nspg robot info NAME | --urdf U [--srdf S] [--package-dir D]... [--json]`
 
+#include <algorithm>
 #include <cmath>
 #include <iomanip>
 #include <iostream>
@@ -61,8 +62,11 @@ nlohmann::ordered_json infoJson(const RobotModel& m, const Candidates& cand) {
   j["chains_source"] = m.chainsFromSrdf() ? "srdf" : "tree";
   auto chains = nlohmann::ordered_json::array();
   for (const auto& c : m.chains())
-    chains.push_back(
-        {{"name", c.name}, {"base_link", c.base_link}, {"joints", c.joints}, {"tip", c.tip}});
+    chains.push_back({{"name", c.name},
+                      {"base_link", c.base_link},
+                      {"joints", c.joints},
+                      {"tip", c.tip},
+                      {"joints_to_base", c.joints_to_base}});
   j["chains"] = chains;
   auto postures = nlohmann::ordered_json::array();
   for (const auto& p : m.referencePostures())
@@ -131,6 +135,12 @@ void printText(const RobotModel& m, const Candidates& cand) {
     std::cout << "  " << std::left << std::setw(18) << c.name << " tip " << std::setw(16) << c.tip
               << " joints";
     for (const auto& j : c.joints) std::cout << " " << j;
+    if (c.joints_to_base.size() > c.joints.size()) {
+      std::cout << " (tip to base:";
+      for (const auto& j : c.joints_to_base)
+        if (std::find(c.joints.begin(), c.joints.end(), j) == c.joints.end()) std::cout << " " << j;
+      std::cout << " too)";
+    }
     std::cout << "\n";
   }
   std::cout << "postures     " << m.referencePostures().size();

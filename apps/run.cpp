@@ -61,6 +61,7 @@ int run(const RunCommandOptions& o) {
   options.timeout = o.search.timeoutValue();
   options.max_iterations = o.search.maxIterationsValue();
   options.strategy = o.search.strategyValue();
+  options.chains = o.search.chainsValue();
   ScenarioReadOptions read;
   if (const auto k = positiveInt(o.limit, "--limit"))
     read.stance_limit = static_cast<std::size_t>(*k);

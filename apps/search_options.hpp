@@ -15,13 +15,17 @@
 namespace nspg::cli {
 
 struct SearchOptions {
-  std::string seed, timeout, max_iterations, strategy;
+  std::string seed, timeout, max_iterations, strategy, chains;
 
   void add(CLI::App* cmd, const std::string& seed_help) {
     cmd->add_option("--seed", seed, seed_help + " (an integer in [0, 2^64 - 1])");
     cmd->add_option("--strategy", strategy,
                     "search strategy: paper or directed (overrides the file)")
         ->check(CLI::IsMember({"paper", "directed"}));
+    cmd->add_option("--chains", chains,
+                    "the chains a collision moves: tip_to_base (the paper's) or srdf (overrides "
+                    "the file)")
+        ->check(CLI::IsMember({"tip_to_base", "srdf"}));
     cmd->add_option("--timeout", timeout, "timeout T in seconds (0: none)");
     cmd->add_option("--max-iterations", max_iterations, "iteration budget per call (-1: none)");
   }
@@ -33,6 +37,10 @@ struct SearchOptions {
   std::optional<SearchStrategy> strategyValue() const {
     if (strategy.empty()) return std::nullopt;
     return searchStrategyFromString(strategy);
+  }
+  std::optional<ChainReading> chainsValue() const {
+    if (chains.empty()) return std::nullopt;
+    return chainReadingFromString(chains);
   }
   std::optional<double> timeoutValue() const {
     if (timeout.empty()) return std::nullopt;

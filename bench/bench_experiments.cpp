@@ -2,11 +2,17 @@
 //   Table 3 / Table 2: each corridor scenario, T ∈ {0.5, 1, 2} s, dt = 0.005, N = 10, over
 //     seeds 1..S: t̄ (Eq. 22), t̄_HIK, t̄_CS, t̄_CC, ī, % success, %CC, %CS;
 //   Table 4: NSPG against the constrained-IK baseline on the bipeds' point-cloud corridor,
-//     T = 1 s, side by side;
+//     T = 1 s, side by side, then paired per stance (same seed, same stance index) over the
+//     stances both solve: the median of the per-stance time ratio baseline / NSPG;
 //   §6.1: the stairs, S runs: all 18 postures found, total time per run.
 // Usage: bench_experiments [--scenarios DIR] [--seeds S] [--table3] [--table4] [--stairs]
-//        [--only NAME] (no table flag: all three). Scenarios whose robot files are absent
-// (COMAN+ without ../shared) are skipped with a note.
+//        [--only NAME] [--ik-backend B] [--cik-backend B] [--bound-scaling K] [--no-self-rows]
+// (no table flag: all three). Table 4's options: --ik-backend puts both methods' IK on QP
+// backend B (qpoases, eiquadprog, proxqp; default: each its own, the NSPG eiquadprog, the
+// baseline qpoases), --cik-backend the baseline's only; --bound-scaling sets the baseline's
+// damper gain to ξ = K (d_i − d_s) (OpenSoT's bound scaling; the authors' 0.1; default ξ =
+// 0.05 m, K = 0.556); --no-self-rows leaves the damper's self-collision rows out. Scenarios
+// whose robot files are absent (COMAN+ without ../shared) are skipped with a note.
 
 #include <algorithm>
 #include <filesystem>
@@ -14,6 +20,8 @@
 #include <iostream>
 #include <map>
 #include <memory>
+#include <optional>
+#include <sstream>
 #include <string>
 #include <vector>
 
@@ -43,8 +51,8 @@ struct Runs {
 };
 
 /// The scenario run with seeds 1..S (runScenario's repetitions: repetition r has seed 1 + r).
-Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int seeds) {
-  RunOptions o;
+Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int seeds,
+              RunOptions o = {}) {
   o.method = methodFromString(method);
   o.timeout = timeout;
   o.seed = 1;
@@ -97,12 +105,47 @@ bool available(const std::string& path, std::unique_ptr<Loaded>& out) {
   return true;
 }
 
+/// Paired per stance: the calls of `a` and `b` in the same order (repetition, stance index).
+struct Paired {
+  int both = 0, only_a = 0, only_b = 0, neither = 0;
+  double median_time_ratio = 0;  ///< median over `both` of t_b / t_a
+  double median_hik_ratio = 0;   ///< median over `both` of (t_HIK per solve)_b / (..)_a
+};
+
+Paired paired(const Runs& a, const Runs& b) {
+  Paired p;
+  std::vector<double> t, hik;
+  const std::size_t n = std::min(a.calls.size(), b.calls.size());
+  for (std::size_t i = 0; i < n; ++i) {
+    const PostureResult &x = a.calls[i], &y = b.calls[i];
+    if (x.success && y.success) {
+      ++p.both;
+      if (x.time_s > 0) t.push_back(y.time_s / x.time_s);
+      if (x.ik_calls > 0 && y.ik_calls > 0 && x.ik_time_s > 0)
+        hik.push_back((y.ik_time_s / static_cast<double>(y.ik_calls)) /
+                      (x.ik_time_s / static_cast<double>(x.ik_calls)));
+    } else if (x.success) {
+      ++p.only_a;
+    } else if (y.success) {
+      ++p.only_b;
+    } else {
+      ++p.neither;
+    }
+  }
+  p.median_time_ratio = median(t);
+  p.median_hik_ratio = median(hik);
+  return p;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   std::string dir = std::string(NSPG_SOURCE_DIR) + "/scenarios", only;
   int seeds = 10;
   bool t3 = false, t4 = false, stairs = false;
+  RunOptions cik;  // the baseline's run options (Table 4)
+  std::optional<QpBackend> nspg_backend;
+  std::string gain_label = "0.05 m (k 0.556)";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--scenarios" && i + 1 < argc)
@@ -117,9 +160,22 @@ int main(int argc, char** argv) {
       t4 = true;
     else if (a == "--stairs")
       stairs = true;
+    else if (a == "--ik-backend" && i + 1 < argc)
+      nspg_backend = cik.ik_backend = qpBackendFromString(argv[++i]);
+    else if (a == "--cik-backend" && i + 1 < argc)
+      cik.ik_backend = qpBackendFromString(argv[++i]);
+    else if (a == "--bound-scaling" && i + 1 < argc) {
+      cik.constrained_ik.damper.setBoundScaling(std::stod(argv[++i]));
+      std::ostringstream g;
+      g << cik.constrained_ik.damper.gain << " m (k " << cik.constrained_ik.damper.boundScaling()
+        << ")";
+      gain_label = g.str();
+    } else if (a == "--no-self-rows")
+      cik.constrained_ik.damper.self_collision = false;
     else {
       std::cerr << "usage: bench_experiments [--scenarios DIR] [--seeds S] [--table3] [--table4] "
-                   "[--stairs] [--only NAME]\n";
+                   "[--stairs] [--only NAME] [--ik-backend B] [--cik-backend B] "
+                   "[--bound-scaling K] [--no-self-rows]\n";
       return 2;
     }
   }
@@ -139,14 +195,26 @@ int main(int argc, char** argv) {
     std::cout << "\n";
   }
   if (t4) {
-    std::cout << "## Table 4: NSPG against the constrained IK, point-cloud corridor, T = 1 s\n\n";
+    const char* nb = toString(nspg_backend ? *nspg_backend : IKOptions{}.backend);
+    const char* cb = toString(cik.ik_backend ? *cik.ik_backend : cik.constrained_ik.backend);
+    const bool self_rows = cik.constrained_ik.damper.self_collision;
+    std::cout << "## Table 4: NSPG against the constrained IK, point-cloud corridor, T = 1 s\n\n"
+              << "IK QP backend: nspg " << nb << ", constrained-ik " << cb << "; damper gain "
+              << gain_label << ", self-collision rows " << (self_rows ? "on" : "off") << "\n\n";
     header();
+    std::ostringstream pairs;
+    pairs << "| robot | backend nspg / constrained-ik | damper gain | self rows | calls | both "
+             "solve | nspg only | constrained-ik only | neither | median per-stance t ratio "
+             "constrained-ik / nspg | median per-stance t̄_HIK ratio |\n"
+             "|---|---|---|---|---|---|---|---|---|---|---|\n";
     for (const char* name : {"coman_corridor_cloud", "talos_corridor_cloud"}) {
       if (!wanted(name)) continue;
       std::unique_ptr<Loaded> l;
       if (!available(dir + "/" + name + ".yaml", l)) continue;
-      const Runs a = runSeeds(*l, "nspg", 1.0, seeds);
-      const Runs b = runSeeds(*l, "constrained-ik", 1.0, seeds);
+      RunOptions no;
+      no.ik_backend = nspg_backend;
+      const Runs a = runSeeds(*l, "nspg", 1.0, seeds, no);
+      const Runs b = runSeeds(*l, "constrained-ik", 1.0, seeds, cik);
       row(*l, "nspg", 1.0, a);
       row(*l, "constrained-ik", 1.0, b);
       const SequenceStats sa = computeStats(a.calls), sb = computeStats(b.calls);
@@ -154,8 +222,13 @@ int main(int argc, char** argv) {
                 << std::setprecision(3) << sb.t_mean_s / sa.t_mean_s << " | | "
                 << sb.t_success_mean_s / sa.t_success_mean_s << " | " << sb.t_hik_ms / sa.t_hik_ms
                 << " | | | | | | | |\n";
+      const Paired p = paired(a, b);
+      pairs << "| " << l->robot.name() << " | " << nb << " / " << cb << " | " << gain_label << " | "
+            << (self_rows ? "on" : "off") << " | " << a.calls.size() << " | " << p.both << " | "
+            << p.only_a << " | " << p.only_b << " | " << p.neither << " | " << std::setprecision(3)
+            << p.median_time_ratio << " | " << p.median_hik_ratio << " |\n";
     }
-    std::cout << "\n";
+    std::cout << "\nPaired per stance (same seed, same stance index):\n\n" << pairs.str() << "\n";
   }
   if (stairs) {
     std::cout << "## §6.1: stairs, non-co-planar contacts\n\n"

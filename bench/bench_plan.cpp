@@ -2,14 +2,16 @@
 // each scenario, search strategy and T, plans with seeds 1..N and prints how many reached the
 // goal within the planning limit, their planning time, the nearest distance of those that did
 // not, and the paper's statistics over every NSPG call the planner made (Eq. 22 over every
-// call, success over every call, ī, %CC, %CS). Medians over the plans.
+// call, success over every call, t̄_HIK, t̄_CS, t̄_CC, ī, %CC, %CS) as a markdown table.
+// Planning times and nearest distances are medians over the plans.
 // Usage: bench_plan [SCENARIO...] [--seeds N] [--timeouts 0.5,1,2] [--strategies paper,directed]
-//                   [--time-limit S]
+//                   [--time-limit S] [--chains tip_to_base|srdf]
 
 #include <algorithm>
 #include <cstdlib>
 #include <iomanip>
 #include <iostream>
+#include <optional>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -39,6 +41,7 @@ int main(int argc, char** argv) {
   int seeds = 10;
   std::vector<std::string> timeouts = {"0.5"}, strategies = {"paper", "directed"};
   double time_limit = -1;
+  std::optional<nspg::ChainReading> chains;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc)
@@ -49,6 +52,8 @@ int main(int argc, char** argv) {
       strategies = split(argv[++i]);
     else if (a == "--time-limit" && i + 1 < argc)
       time_limit = std::atof(argv[++i]);
+    else if (a == "--chains" && i + 1 < argc)
+      chains = nspg::chainReadingFromString(argv[++i]);
     else
       scenarios.push_back(a);
   }
@@ -56,8 +61,9 @@ int main(int argc, char** argv) {
     for (const char* s : {"centauro_corridor_plan", "coman_corridor_plan"})
       scenarios.push_back(std::string(NSPG_SOURCE_DIR) + "/scenarios/" + s + ".yaml");
 
-  std::cout << "scenario                       strategy  T [s]  goal     t_plan [s]  nearest [m]"
-               "  calls   t [s]    t_ok [s]  i        % ok   %CC    %CS\n";
+  std::cout << "| scenario | strategy | T [s] | goal reached | median t_plan [s] | median nearest "
+               "[m] | calls | t̄ [s] | t̄ ok [s] | t̄_HIK [ms] | t̄_CS [ms] | t̄_CC [ms] | ī | % ok | "
+               "%CC | %CS |\n|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& file : scenarios) {
     const nspg::LoadedScenario sc = nspg::loadScenario(file);
     for (const auto& strategy : strategies)
@@ -68,6 +74,7 @@ int main(int argc, char** argv) {
         o.run.timeout = std::atof(T.c_str());
         o.run.strategy = nspg::searchStrategyFromString(strategy);
         if (time_limit >= 0) o.time_limit = time_limit;
+        o.run.chains = chains;
         const nspg::RunResult r = nspg::planScenario(sc, o);
         std::vector<double> t_plan, nearest;
         int reached = 0;
@@ -82,14 +89,19 @@ int main(int argc, char** argv) {
         const nspg::SequenceStats& s = r.planner->calls;
         std::ostringstream goal;
         goal << reached << "/" << seeds;
-        std::cout << std::left << std::setw(31) << sc.scenario.name << std::setw(10) << strategy
-                  << std::setw(7) << T << std::setw(9) << goal.str() << std::right << std::fixed
-                  << std::setprecision(1) << std::setw(10) << median(t_plan) << std::setw(13)
-                  << std::setprecision(2) << median(nearest) << std::setw(7) << s.calls
-                  << std::setprecision(4) << std::setw(9) << s.t_mean_s << std::setw(10)
-                  << s.t_success_mean_s << std::setprecision(1) << std::setw(9) << s.iterations_mean
-                  << std::setw(7) << s.success_rate << std::setw(7) << s.fail_cc_pct << std::setw(7)
-                  << s.fail_cs_pct << std::defaultfloat << "\n"
+        const auto cell = [](double v, int precision) {
+          std::ostringstream c;
+          c << std::fixed << std::setprecision(precision) << v;
+          return c.str();
+        };
+        std::cout << "| " << sc.scenario.name << " | " << strategy << " | " << T << " | "
+                  << goal.str() << " | " << (t_plan.empty() ? "–" : cell(median(t_plan), 1))
+                  << " | " << (nearest.empty() ? "–" : cell(median(nearest), 2)) << " | " << s.calls
+                  << " | " << cell(s.t_mean_s, 4) << " | " << cell(s.t_success_mean_s, 4) << " | "
+                  << cell(s.t_hik_ms, 4) << " | " << cell(s.t_cs_ms, 4) << " | "
+                  << cell(s.t_cc_ms, 4) << " | " << cell(s.iterations_mean, 1) << " | "
+                  << cell(s.success_rate, 1) << " | " << cell(s.fail_cc_pct, 1) << " | "
+                  << cell(s.fail_cs_pct, 1) << " |\n"
                   << std::flush;
       }
   }

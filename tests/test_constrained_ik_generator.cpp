@@ -214,7 +214,8 @@ void expectRowsMatchFiniteDifferences(const RobotModel& m, const Environment& en
     Eigen::VectorXd q2;
     integrate(m, q, dq, 1.0, q2);
     const auto after = checker.distances(q2, s, 1.0);
-    for (int i = 0; i < rows; ++i) {
+    ASSERT_EQ(static_cast<std::size_t>(rows), pairs.size() + damper.selfPairs().size());
+    for (int i = 0; i < static_cast<int>(pairs.size()); ++i) {
       const auto& p = pairs[static_cast<std::size_t>(i)];
       penetrating |= p.distance < 0;
       const double predicted = -A.row(i).dot(dq);
@@ -246,6 +247,194 @@ TEST(VelocityDamper, RowsMatchFiniteDifferencesSeparatedAndPenetrating) {
     wide.add(o);
   }
   expectRowsMatchFiniteDifferences(c.robot, wide, c.problem.stance, c.q, false);
+}
+
+/// Talos on both feet, as it stands at q.
+Stance twoFeet(const RobotModel& m, const Eigen::VectorXd& q) {
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Stance s;
+  for (const char* f : {"left_sole_link", "right_sole_link"}) {
+    Contact c;
+    c.frame = f;
+    c.type = ContactType::Surface;
+    const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(f));
+    c.position = T.translation();
+    c.orientation = Eigen::Quaterniond(T.linear());
+    c.friction = 0.8;
+    c.half_size = {0.1, 0.05};
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+/// Talos's left arm from half_sitting (amount 0) to hanging straight down (amount 1): the
+/// gripper comes down into the left thigh, self pairs within d_i on the way, through at 1.
+Eigen::VectorXd armIn(const RobotModel& m, double amount) {
+  Eigen::VectorXd q = m.referencePosture("half_sitting");
+  auto set = [&](const char* joint, double v) {
+    double& x = q[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex(joint))]];
+    x += amount * (v - x);
+  };
+  set("arm_left_1_joint", 0.0);
+  set("arm_left_2_joint", 0.05);
+  set("arm_left_4_joint", 0.0);
+  return q;
+}
+
+/// The velocity indices of Talos's left arm joints.
+std::vector<int> leftArm(const RobotModel& m) {
+  std::vector<int> v;
+  for (const char* j :
+       {"arm_left_1_joint", "arm_left_2_joint", "arm_left_3_joint", "arm_left_4_joint",
+        "arm_left_5_joint", "arm_left_6_joint", "arm_left_7_joint"})
+    v.push_back(m.jointIdxV()[static_cast<std::size_t>(m.jointIndex(j))]);
+  return v;
+}
+
+double selfDistance(const RobotModel& m, CollisionChecker& checker, const Eigen::VectorXd& q,
+                    int first, int second) {
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  for (const auto& p : checker.selfDistances(d, 1.0))
+    if (p.first == first && p.second == second) return p.distance;
+  return 1.0;
+}
+
+TEST(VelocityDamper, SelfRowsMatchFiniteDifferencesOfTheLinkLinkDistance) {
+  const auto& m = test::talos();
+  const Eigen::VectorXd q = armIn(m, 0.7);
+  const Stance s = twoFeet(m, q);
+  Environment none;
+  CollisionChecker checker(m, none);
+  VelocityDamperConstraint damper(m, checker);
+  RobotData data(m);
+  computeFrameJacobians(m, data, q);
+  Eigen::MatrixXd A(damper.maxRows(), m.nv());
+  Eigen::VectorXd b(damper.maxRows());
+  const int rows = damper.update(s, q, data, A, b);
+  EXPECT_TRUE(damper.pairs().empty());
+  const auto self = damper.selfPairs();
+  ASSERT_EQ(static_cast<std::size_t>(rows), self.size());
+  ASSERT_GT(rows, 0);
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  int moving = 0;
+  for (int trial = 0; trial < 4; ++trial) {
+    // Only the arm moves: the pairs it is not on (the feet's parallel faces, where the distance
+    // is not differentiable) neither change nor are predicted to.
+    Eigen::VectorXd dq = Eigen::VectorXd::Zero(m.nv());
+    for (int k : leftArm(m)) dq[k] = 1e-5 * u(rng);
+    Eigen::VectorXd q2;
+    integrate(m, q, dq, 1.0, q2);
+    for (int i = 0; i < rows; ++i) {
+      const auto& p = self[static_cast<std::size_t>(i)];
+      const double change = selfDistance(m, checker, q2, p.first, p.second) - p.distance;
+      const double predicted = -A.row(i).dot(dq);
+      moving += std::abs(predicted) > 1e-7;
+      EXPECT_NEAR(change, predicted, 1e-8 + 0.02 * std::abs(predicted))
+          << m.collisionLinks()[static_cast<std::size_t>(p.first)] << " / "
+          << m.collisionLinks()[static_cast<std::size_t>(p.second)] << " at d = " << p.distance;
+      EXPECT_NEAR(b[i], 0.05 * (p.distance - 0.01) / 0.09, 1e-15);
+    }
+  }
+  EXPECT_GT(moving, 0);  // both links' Jacobians at work, not a row of zeros
+  // Off: no self rows.
+  damper.options().self_collision = false;
+  EXPECT_EQ(damper.update(s, q, data, A, b), 0);
+}
+
+TEST(VelocityDamper, SelfRowsHoldTwoApproachingLinksAtTheSafetyDistance) {
+  const auto& m = test::talos();
+  const Eigen::VectorXd q0 = armIn(m, 0.0), ref = armIn(m, 1.0);
+  const Stance s = twoFeet(m, q0);
+  Environment none;
+  CollisionChecker checker(m, none);
+  // The reference brings the gripper down into the thigh: without rows the IK goes through.
+  auto onArm = [&](int link) {
+    const std::string& n = m.collisionLinks()[static_cast<std::size_t>(link)];
+    return n.find("arm_left") == 0 || n.find("wrist_left") == 0 || n.find("gripper_left") == 0;
+  };
+  auto closest = [&](const Eigen::VectorXd& q) {
+    RobotData d(m);
+    forwardKinematics(m, d, q);
+    double best = 1.0;
+    for (const auto& p : checker.selfDistances(d, 1.0))
+      if (onArm(p.first) != onArm(p.second)) best = std::min(best, p.distance);
+    return best;
+  };
+  ASSERT_GT(closest(q0), 0.01);
+  ASSERT_LT(closest(ref), 0.0);
+  IKOptions o;
+  o.max_iterations = 1;
+  o.backend = QpBackend::QpOases;
+  auto walk = [&](IKConstraintProvider* rows, double& lowest) {
+    HierarchicalIK ik(m, o);
+    ik.setInequalityProvider(rows);
+    Eigen::VectorXd q = q0;
+    lowest = 1.0;
+    for (int k = 0; k < 200; ++k) {
+      const IKResult& r = ik.solve(s, q, ref);
+      if (rows) {
+        const Eigen::VectorXd slack =
+            ik.lastInequalityMatrix() * ik.lastStep() - ik.lastInequalityBound();
+        if (slack.size() > 0) {
+          EXPECT_LE(slack.maxCoeff(), 1e-9) << "step " << k;
+        }
+        EXPECT_EQ(r.inequality_failures, 0);
+      }
+      q = r.q;
+      lowest = std::min(lowest, closest(q));
+    }
+    return q;
+  };
+  double free_lowest = 1.0, held_lowest = 1.0;
+  walk(nullptr, free_lowest);
+  EXPECT_LT(free_lowest, 0.0);  // the links collide without the rows
+  VelocityDamperConstraint damper(m, checker);
+  const Eigen::VectorXd q = walk(&damper, held_lowest);
+  EXPECT_GE(held_lowest, 0.01 - 2e-3);  // d_s, to second order of a step
+  EXPECT_LT(closest(q), 0.02);          // pressed up against d_s, not kept away
+  HierarchicalIK check(m, o);
+  EXPECT_LT(check.evaluate(s, q).worst_position, 1e-4);  // the feet held meanwhile
+}
+
+TEST(VelocityDamper, BoundScalingIsTheAuthorsGain) {
+  VelocityDamperOptions o;
+  EXPECT_NEAR(o.boundScaling(), 0.05 / 0.09, 1e-15);  // ours: 56 % of d − d_s per step
+  o.setBoundScaling(0.1);                             // OpenSoT's, the authors'
+  EXPECT_NEAR(o.gain, 0.009, 1e-15);
+  EXPECT_NEAR(o.boundScaling(), 0.1, 1e-15);
+}
+
+// Coal's GJK allocates on every distance query in release builds (its COAL_ASSERT builds the
+// std::invalid_argument of GJK::reset's check, message string included, even when the check
+// passes), which is not ours to remove: the damper's own rows must add nothing to it.
+TEST(VelocityDamper, SelfRowsAllocateNothingBeyondCoalsDistanceQueries) {
+  NSPG_REQUIRE_ALLOCATION_COUNTING();
+  const auto& m = test::talos();
+  const Eigen::VectorXd q = armIn(m, 0.7);
+  const Stance s = twoFeet(m, q);
+  Environment env;
+  CollisionChecker checker(m, env);
+  VelocityDamperConstraint damper(m, checker);
+  RobotData data(m);
+  computeFrameJacobians(m, data, q);
+  Eigen::MatrixXd A(damper.maxRows(), m.nv());
+  Eigen::VectorXd b(damper.maxRows());
+  damper.update(s, q, data, A, b);  // sizes everything
+  g_allocations = 0;
+  g_counting = true;
+  checker.selfDistances(data, damper.options().influence_distance);
+  g_counting = false;
+  const long coal = g_allocations.load();
+  g_allocations = 0;
+  g_counting = true;
+  const int rows = damper.update(s, q, data, A, b);
+  g_counting = false;
+  EXPECT_GT(rows, 0);
+  EXPECT_FALSE(damper.selfPairs().empty());
+  EXPECT_EQ(g_allocations.load(), coal);
 }
 
 TEST(VelocityDamper, StepsHoldTheRowsAndPushTheHandOut) {

@@ -98,7 +98,7 @@ TEST_F(VelocityRules, TheChainHoldingAContactIsConstrained) {
 
 TEST_F(VelocityRules, ACollidingFreeChainGetsItsOwnVelocityAndTheBaseNone) {
   const auto s = state(centauro(), true, {chains.arm});
-  search::initialVelocity(centauro(), constrained(), s, base_bound, rng, nu);
+  search::initialVelocity(centauro(), ChainReading::Srdf, constrained(), s, base_bound, rng, nu);
   EXPECT_GT(chainNorm(centauro(), chains.arm, nu), 0);
   EXPECT_TRUE(withinVelocityLimits(centauro(), chains.arm, nu));
   EXPECT_EQ(nu.head<6>().norm(), 0);
@@ -107,14 +107,14 @@ TEST_F(VelocityRules, ACollidingFreeChainGetsItsOwnVelocityAndTheBaseNone) {
 
 TEST_F(VelocityRules, AChainWithAContactMovesOnlyThroughTheBase) {
   const auto s = state(centauro(), true, {chains.leg});
-  search::initialVelocity(centauro(), constrained(), s, base_bound, rng, nu);
+  search::initialVelocity(centauro(), ChainReading::Srdf, constrained(), s, base_bound, rng, nu);
   EXPECT_EQ(chainNorm(centauro(), chains.leg, nu), 0);
   EXPECT_GT(nu.head<3>().norm(), 0);
   EXPECT_LE(nu.head<3>().cwiseAbs().maxCoeff(), 50);
   EXPECT_EQ(nu.segment<3>(3).norm(), 0);  // no base rotation
   // It starts colliding later (C_more): still no velocity of its own, the base moves.
   nu.setZero();
-  search::updateVelocity(centauro(), constrained(), state(centauro(), true),
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), state(centauro(), true),
                          state(centauro(), true, {chains.leg}), base_bound, rng, nu);
   EXPECT_EQ(chainNorm(centauro(), chains.leg, nu), 0);
   EXPECT_GT(nu.head<3>().norm(), 0);
@@ -123,37 +123,44 @@ TEST_F(VelocityRules, AChainWithAContactMovesOnlyThroughTheBase) {
 TEST_F(VelocityRules, CMoreGetsRandomComponentsAndCLessLosesThem) {
   const auto none = state(centauro(), true), arm = state(centauro(), true, {chains.arm});
   nu.setZero();
-  search::updateVelocity(centauro(), constrained(), none, arm, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), none, arm, base_bound, rng,
+                         nu);
   EXPECT_GT(chainNorm(centauro(), chains.arm, nu), 0);  // Eq. 19a
   const Eigen::VectorXd after_more = nu;
   // Still colliding: the components stay as drawn.
-  search::updateVelocity(centauro(), constrained(), arm, arm, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), arm, arm, base_bound, rng,
+                         nu);
   EXPECT_EQ(nu, after_more);
   // C_less (Eq. 19b).
-  search::updateVelocity(centauro(), constrained(), arm, none, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), arm, none, base_bound, rng,
+                         nu);
   EXPECT_EQ(chainNorm(centauro(), chains.arm, nu), 0);
 }
 
 TEST_F(VelocityRules, Equation20AddsOnLossKeepsWhileUnstableAndRemovesOnceStable) {
   const auto stable = state(centauro(), true), unstable = state(centauro(), false);
   nu.head<3>() = Eigen::Vector3d(1, 2, 3);
-  search::updateVelocity(centauro(), constrained(), stable, unstable, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), stable, unstable,
+                         base_bound, rng, nu);
   const Eigen::Vector3d added = nu.head<3>() - Eigen::Vector3d(1, 2, 3);  // Eq. 20a–b
   EXPECT_GT(added.norm(), 0);
   EXPECT_LE(added.cwiseAbs().maxCoeff(), 50);
   const Eigen::Vector3d kept = nu.head<3>();
-  search::updateVelocity(centauro(), constrained(), unstable, unstable, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), unstable, unstable,
+                         base_bound, rng, nu);
   EXPECT_EQ(nu.head<3>(), kept);
-  search::updateVelocity(centauro(), constrained(), unstable, stable, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), unstable, stable,
+                         base_bound, rng, nu);
   EXPECT_EQ(nu.head<3>().norm(), 0);  // Eq. 20c
   // Unstable with no base velocity at all: one is drawn.
-  search::updateVelocity(centauro(), constrained(), unstable, unstable, base_bound, rng, nu);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), unstable, unstable,
+                         base_bound, rng, nu);
   EXPECT_GT(nu.head<3>().norm(), 0);
 }
 
 TEST_F(VelocityRules, ABaseLinkInCollisionMovesTheBase) {
-  search::initialVelocity(centauro(), constrained(), state(centauro(), true, {}, true), base_bound,
-                          rng, nu);
+  search::initialVelocity(centauro(), ChainReading::Srdf, constrained(),
+                          state(centauro(), true, {}, true), base_bound, rng, nu);
   EXPECT_GT(nu.head<3>().norm(), 0);
 }
 

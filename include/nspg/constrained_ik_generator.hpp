@@ -12,8 +12,11 @@
 /// - n = sign(d) (p_link − p_obstacle)/‖·‖ (Coal's witness points swap sides when
 ///   penetrating); when |d| or the witness gap is below 1e-6 m, the pair's previous normal,
 ///   else the direction from the obstacle's point to the link frame's origin.
-/// - Contact-exempt pairs (a wheel on the floor under its contact) get no row. Self-collisions
-///   get no row (the paper's constraint is link–obstacle); they are still checked.
+/// - Contact-exempt pairs (a wheel on the floor under its contact) get no row. The checked
+///   self-collision pairs get rows too (both links' Jacobians; `damper.self_collision`,
+///   on by default; off: link–obstacle rows only, self-collisions only checked).
+/// - The gain against the authors': ξ/(d_i − d_s) is OpenSoT's bound scaling (0.1 in the
+///   paper's set-up, ξ = 0.009 m with our d_i, d_s; ours 0.556): velocity_damper.hpp.
 /// - When the rows and the joint bounds admit no step, the IK relaxes b to max(b, 0) (no pair
 ///   may get closer) for that step (HierarchicalIK).
 /// - Search: nominal = constrained IK from q_{i−1}; while the candidate fails a check, ν has
@@ -36,9 +39,10 @@ namespace nspg {
 
 struct ConstrainedIKOptions {
   VelocityDamperOptions damper;
-  /// The IK's QP backend (replaces `NSPGParameters::ik.backend`): the damper adds a row per
-  /// close link–obstacle pair, and eiquadprog 1.3.2 was seen to cycle without end on such
-  /// QPs (COMAN+ in the Lidar corridor); qpOASES bounds its working-set changes.
+  /// The IK's QP backend (replaces `NSPGParameters::ik.backend`, the NSPG's, eiquadprog by
+  /// default): the damper adds a row per close pair, and eiquadprog 1.3.2 was seen to cycle
+  /// without end on such QPs (COMAN+ in the Lidar corridor); qpOASES bounds its working-set
+  /// changes.
   QpBackend backend = QpBackend::QpOases;
 };
 

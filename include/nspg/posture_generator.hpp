@@ -50,6 +50,10 @@ struct NSPGParameters {
   Eigen::Vector3d base_velocity_bound = Eigen::Vector3d::Constant(50.0);
   std::uint64_t seed = 0;  ///< of the random generator
   SearchStrategy strategy = SearchStrategy::Paper;
+  /// Which joints a colliding free chain's random velocity moves (Chain::velocityIndices):
+  /// the paper's tip-to-base chains or the SRDF's (docs/design.md, "Chains: the two readings").
+  /// A chain collides when one of its own links does, under either reading.
+  ChainReading chains = ChainReading::Srdf;
   /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
   /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
   IKOptions ik = [] {

@@ -84,6 +84,17 @@ struct CollisionGeometryInfo {
   double hull_volume = std::numeric_limits<double>::quiet_NaN();
 };
 
+/// Which joints a chain's random velocity moves (docs/design.md, "Chains: the two readings"):
+/// `TipToBase`, the paper's (§5.2.1: "the set of links and joints moving from the tip link to
+/// the base link"): the chain's joints and those between the model's base and the chain (COMAN+'s
+/// arms gain WaistLat and WaistYaw); `Srdf`, the chains as loaded (the SRDF's `<chain>`s, or the
+/// tree's segments): `Chain::joints` alone.
+enum class ChainReading { TipToBase, Srdf };
+
+const char* toString(ChainReading reading);
+/// "tip_to_base" or "srdf"; throws nspg::Error naming both.
+ChainReading chainReadingFromString(const std::string& name);
+
 /// A kinematic chain (SRDF `<chain base_link tip_link>`, or one branch of the tree).
 struct Chain {
   std::string name;
@@ -93,6 +104,20 @@ struct Chain {
   std::vector<int> joint_ids;       ///< Pinocchio joint indices of `joints`
   std::vector<int> v_indices;       ///< tangent-space indices of those joints
   std::vector<std::string> links;   ///< links moved by the chain's joints (fixed children included)
+  /// The tip-to-base reading's joints: the moving joints on the path from the root joint
+  /// (excluded) down to the tip, in that order (`joints` when the chain starts at the base),
+  /// preceded by any of `joints` off that path (a chain whose base is not the tip's ancestor).
+  /// `links` stay the chain's own under either reading: they decide when the chain collides.
+  std::vector<std::string> joints_to_base;
+  std::vector<int> joint_ids_to_base;
+  std::vector<int> v_indices_to_base;
+
+  const std::vector<int>& velocityIndices(ChainReading reading) const {
+    return reading == ChainReading::TipToBase ? v_indices_to_base : v_indices;
+  }
+  const std::vector<std::string>& jointNames(ChainReading reading) const {
+    return reading == ChainReading::TipToBase ? joints_to_base : joints;
+  }
 };
 
 struct ReferencePosture {

@@ -124,6 +124,10 @@ CollisionChecker::Impl::Impl(const RobotModel& r, const Environment& e, const Co
   env_pair_hit.assign(static_cast<std::size_t>(nlinks * std::max(nobst, 1)), 0);
   link_hit.assign(static_cast<std::size_t>(nlinks), 0);
   chain_hit.assign(chains.size(), 0);
+  // The distance queries' results, at their most: no allocation in the damper's IK steps.
+  self_distances.reserve(rm.pairs.size());
+  self_best.assign(rm.pairs.size(), -1);
+  distances.reserve(static_cast<std::size_t>(nlinks * nobst));
 }
 
 void CollisionChecker::Impl::checkConfiguration(const Eigen::VectorXd& q) const {

@@ -58,7 +58,7 @@ void DirectedVelocity::push(int link, const Eigen::Vector3d& p, const Eigen::Vec
   pinocchio::getJointJacobian(rm.model, data_.impl().data, j, pinocchio::LOCAL_WORLD_ALIGNED,
                               joint_jacobian_);
   const Eigen::Vector3d r = p - data_.impl().data.oMi[j].translation();
-  const auto& v = robot_.chains()[static_cast<std::size_t>(chain)].v_indices;
+  const auto& v = robot_.chains()[static_cast<std::size_t>(chain)].velocityIndices(reading_);
   double norm2 = 0;
   for (int k : v) {
     const Eigen::Vector3d col =
@@ -82,7 +82,9 @@ void DirectedVelocity::push(int link, const Eigen::Vector3d& p, const Eigen::Vec
 
 void DirectedVelocity::compute(const Eigen::VectorXd& q, bool free, bool stable,
                                CollisionChecker& checker, const BoundStance& stance,
-                               const BoundStance& stability, const std::vector<char>& constrained) {
+                               const BoundStance& stability, const std::vector<char>& constrained,
+                               ChainReading reading) {
+  reading_ = reading;
   nu_.setZero();
   progress_ = 0;
   base_sum_.setZero();

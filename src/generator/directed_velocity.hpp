@@ -31,9 +31,10 @@ class DirectedVelocity {
 
   /// ν_dir at candidate q (its collisions measured by `checker` against `stance`; stability
   /// `stable` on `stability`), chains constrained by a contact flagged in `constrained`.
+  /// A free chain's push goes through its joints under `reading` (tip-to-base: the torso's too).
   void compute(const Eigen::VectorXd& q, bool free, bool stable, CollisionChecker& checker,
                const BoundStance& stance, const BoundStance& stability,
-               const std::vector<char>& constrained);
+               const std::vector<char>& constrained, ChainReading reading = ChainReading::Srdf);
 
   void setStep(double dt) { dt_ = dt; }
   const Eigen::VectorXd& velocity() const { return nu_; }
@@ -56,8 +57,9 @@ class DirectedVelocity {
   Eigen::Matrix<double, 6, Eigen::Dynamic> frame_jacobian_;
   Eigen::MatrixXd contact_jacobian_, gram_;
   Eigen::VectorXd v_;
-  std::vector<int> link_joint_;  ///< per collision link: its Pinocchio joint
-  std::vector<int> link_chain_;  ///< per collision link: its chain, -1 for none
+  std::vector<int> link_joint_;                ///< per collision link: its Pinocchio joint
+  std::vector<int> link_chain_;                ///< per collision link: its chain, -1 for none
+  ChainReading reading_ = ChainReading::Srdf;  ///< of the current compute()
   double progress_ = 0;
   Eigen::Vector3d base_sum_ = Eigen::Vector3d::Zero();
   double base_weight_ = 0;

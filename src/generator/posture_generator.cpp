@@ -43,7 +43,8 @@ struct PostureGenerator::Impl : search::SearchCore {
 
   // The paper's ν (§5.2–5.4); the directed strategy keeps it as its random share, nu_random.
   void initialVelocity(const CandidateState& s) {
-    search::initialVelocity(robot, constrained(), s, params.base_velocity_bound, rng, nu);
+    search::initialVelocity(robot, params.chains, constrained(), s, params.base_velocity_bound, rng,
+                            nu);
     if (!directed()) return;
     ++periods;
     nu_random = nu;
@@ -54,11 +55,12 @@ struct PostureGenerator::Impl : search::SearchCore {
   }
   void updateVelocity(const CandidateState& was, const CandidateState& now) {
     if (!directed()) {
-      search::updateVelocity(robot, constrained(), was, now, params.base_velocity_bound, rng, nu);
+      search::updateVelocity(robot, params.chains, constrained(), was, now,
+                             params.base_velocity_bound, rng, nu);
       return;
     }
-    search::updateVelocity(robot, constrained(), was, now, params.base_velocity_bound, rng,
-                           nu_random);
+    search::updateVelocity(robot, params.chains, constrained(), was, now,
+                           params.base_velocity_bound, rng, nu_random);
     direct(now);
   }
   /// The first reset period and every kRandomPeriodEvery-th are the paper's alone: what the
@@ -70,14 +72,15 @@ struct PostureGenerator::Impl : search::SearchCore {
       nu = nu_random;
       return;
     }
-    directed_nu.compute(q_pose, s.free, s.stable, checker, *stance, *stab, constrained());
+    directed_nu.compute(q_pose, s.free, s.stable, checker, *stance, *stab, constrained(),
+                        params.chains);
     nu = directed_nu.velocity() + kRandomShare * nu_random;
   }
   /// Directed: after an IK failure, a new random share at once (the IK is deterministic).
   void ikFailed() {
     if (!directed() || paperPeriod()) return;
-    search::initialVelocity(robot, constrained(), current, params.base_velocity_bound, rng,
-                            nu_random);
+    search::initialVelocity(robot, params.chains, constrained(), current,
+                            params.base_velocity_bound, rng, nu_random);
     nu = directed_nu.velocity() + kRandomShare * nu_random;
   }
   /// Directed: the period lengthens by N while progress() decreases, up to kMaxPeriods N.

@@ -320,7 +320,7 @@ void readParameters(const Field& f, NSPGParameters& p) {
   f.requireMap({"dt", "reset_every", "timeout", "max_iterations", "base_velocity_bound", "seed",
                 "ik_backend", "statics_backend", "eps_ik_position", "eps_ik_orientation",
                 "eps_cs_force", "eps_cs_moment", "touch_tolerance", "ik_max_iterations",
-                "torque_limits", "strategy"});
+                "torque_limits", "strategy", "chains"});
   if (f.has("dt")) p.dt = f.child("dt").positiveNumber();
   if (f.has("reset_every"))
     p.reset_every = static_cast<int>(f.child("reset_every").integer(1, INT_MAX));
@@ -368,6 +368,14 @@ void readParameters(const Field& f, NSPGParameters& p) {
       p.strategy = searchStrategyFromString(st.string());
     } catch (const Error& e) {
       st.fail(e.what());
+    }
+  }
+  if (f.has("chains")) {
+    const Field ch = f.child("chains");
+    try {
+      p.chains = chainReadingFromString(ch.string());
+    } catch (const Error& e) {
+      ch.fail(e.what());
     }
   }
 }

@@ -127,6 +127,24 @@ void fillChainDetails(const RobotModel::Impl& r, Chain& c) {
   for (const auto& f : m.frames)
     if (f.type == pinocchio::BODY && js.count(static_cast<int>(f.parentJoint)))
       c.links.push_back(f.name);
+  // The tip-to-base reading (§5.2.1): every moving joint from the root joint (excluded, joint
+  // 1, the free-flyer) down to the tip's joint; the chain's own joints off that path first.
+  int tip = 0;
+  if (isBodyFrame(m, c.tip))
+    tip = jointOfLink(m, c.tip);
+  else if (!c.joint_ids.empty())
+    tip = c.joint_ids.back();
+  std::vector<int> path;
+  for (int j = tip; j > 1; j = static_cast<int>(m.parents[j])) path.push_back(j);
+  std::reverse(path.begin(), path.end());
+  for (int j : c.joint_ids)
+    if (std::find(path.begin(), path.end(), j) == path.end()) c.joint_ids_to_base.push_back(j);
+  c.joint_ids_to_base.insert(c.joint_ids_to_base.end(), path.begin(), path.end());
+  for (int j : c.joint_ids_to_base) {
+    c.joints_to_base.push_back(m.names[j]);
+    for (int k = 0; k < m.joints[j].nv(); ++k)
+      c.v_indices_to_base.push_back(m.joints[j].idx_v() + k);
+  }
 }
 
 void readSrdfChains(RobotModel::Impl& r, const SrdfDocument& srdf) {
@@ -259,6 +277,16 @@ void warnLinksWithoutGeometry(RobotModel::Impl& r, const urdf::ModelInterface& u
 }  // namespace
 
 const char* toString(RootJoint root) { return root == RootJoint::FreeFlyer ? "freeflyer" : "urdf"; }
+
+const char* toString(ChainReading reading) {
+  return reading == ChainReading::TipToBase ? "tip_to_base" : "srdf";
+}
+
+ChainReading chainReadingFromString(const std::string& name) {
+  if (name == "tip_to_base") return ChainReading::TipToBase;
+  if (name == "srdf") return ChainReading::Srdf;
+  throw Error("unknown chain reading '" + name + "' (expected tip_to_base or srdf)");
+}
 
 /// The source's extra frames, as operational frames on their parent's joint.
 void addFrames(RobotModel::Impl& r, const std::vector<FrameSpec>& frames) {

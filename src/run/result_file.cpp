@@ -82,7 +82,8 @@ Json parameters(const NSPGParameters& p) {
           {"eps_cs_moment", p.check.statics.eps_moment},
           {"touch_tolerance", p.check.collision.touch_tolerance},
           {"ik_max_iterations", p.ik.max_iterations},
-          {"strategy", toString(p.strategy)}};
+          {"strategy", toString(p.strategy)},
+          {"chains", toString(p.chains)}};
 }
 
 Json posture(const PostureRecord& rec) {
@@ -568,6 +569,15 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
   if (p.contains("strategy")) {  // absent from results written before it existed
     try {
       np.strategy = searchStrategyFromString(in.str(p, "strategy", "parameters"));
+    } catch (const Error& e) {
+      in.fail("parameters", e.what());
+    }
+  }
+  // Absent from results written before it existed: those ran the SRDF's chains.
+  np.chains = ChainReading::Srdf;
+  if (p.contains("chains")) {
+    try {
+      np.chains = chainReadingFromString(in.str(p, "chains", "parameters"));
     } catch (const Error& e) {
       in.fail("parameters", e.what());
     }

@@ -140,6 +140,8 @@ NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {
     p.max_iterations = limits::checkIterationBudget(*o.max_iterations, "run option max_iterations");
   p.seed = o.seed ? *o.seed : sc.seed;
   if (o.strategy) p.strategy = *o.strategy;
+  if (o.chains) p.chains = *o.chains;
+  if (o.ik_backend) p.ik.backend = *o.ik_backend;
   return p;
 }
 
@@ -169,7 +171,9 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
         return nspg->generate(st, q, stab, cancel);
       };
     } else {
-      cik = std::make_unique<ConstrainedIKGenerator>(robot, &ls.environment, p);
+      ConstrainedIKOptions co = o.constrained_ik;
+      if (o.ik_backend) co.backend = *o.ik_backend;
+      cik = std::make_unique<ConstrainedIKGenerator>(robot, &ls.environment, p, co);
       generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
         return cik->generate(st, q, stab, cancel);
       };

@@ -13,6 +13,7 @@
 
 #include "nspg/cancellation.hpp"
 #include "nspg/collision/environment.hpp"
+#include "nspg/constrained_ik_generator.hpp"
 #include "nspg/io/scenario.hpp"
 #include "nspg/robot_model.hpp"
 #include "nspg/run/run_result.hpp"
@@ -51,6 +52,12 @@ struct RunOptions {
   std::optional<double> timeout;       ///< T, s (0: none)
   std::optional<long> max_iterations;  ///< per call (-1: none)
   std::optional<SearchStrategy> strategy;
+  std::optional<ChainReading> chains;  ///< the chains' reading (tip_to_base or srdf)
+  /// The IK's QP backend for either method: the NSPG's `parameters.ik.backend`, the
+  /// baseline's `constrained_ik.backend` (unset: each its own default).
+  std::optional<QpBackend> ik_backend;
+  /// The constrained-IK baseline's options (Method::ConstrainedIK only).
+  ConstrainedIKOptions constrained_ik;
 };
 
 /// One call done: which, of how many, and its result.
