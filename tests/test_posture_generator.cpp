@@ -66,7 +66,7 @@ TEST(NSPG, FeasibleNominalIsReturnedAsIs) {
   EXPECT_LT(dq.norm(), 1e-3);
 }
 
-TEST(NSPG, ArmInCollisionMovesOnlyThatArm) {
+TEST(NSPG, ArmInCollisionMovesOnlyThatArmAndTheTorsoBetweenItAndTheBase) {
   const auto& m = test::centauro();
   const Stance s = wheelStance(centauroOnFloor());
   const Eigen::VectorXd q = projected(m, s, centauroOnFloor());
@@ -85,12 +85,14 @@ TEST(NSPG, ArmInCollisionMovesOnlyThatArm) {
   for (const auto& c : m.chains())
     if (c.name == "left_arm") arm = &c;
   ASSERT_NE(arm, nullptr);
+  // The default tip-to-base chain: the arm's joints and the torso yaw between it and the base.
+  const std::vector<int>& moved = arm->velocityIndices(ChainReading::TipToBase);
+  EXPECT_EQ(moved.size(), arm->v_indices.size() + 1);
   Eigen::VectorXd dq;
   difference(m, q, r.q, dq);
   double arm_motion = 0;
   for (int k = 0; k < m.nv(); ++k) {
-    const bool in_arm =
-        std::find(arm->v_indices.begin(), arm->v_indices.end(), k) != arm->v_indices.end();
+    const bool in_arm = std::find(moved.begin(), moved.end(), k) != moved.end();
     if (in_arm)
       arm_motion += std::abs(dq[k]);
     else

@@ -53,7 +53,7 @@ struct NSPGParameters {
   /// Which joints a colliding free chain's random velocity moves (Chain::velocityIndices):
   /// the paper's tip-to-base chains or the SRDF's (docs/design.md, "Chains: the two readings").
   /// A chain collides when one of its own links does, under either reading.
-  ChainReading chains = ChainReading::Srdf;
+  ChainReading chains = ChainReading::TipToBase;
   /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
   /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
   IKOptions ik = [] {

@@ -34,7 +34,8 @@ class DirectedVelocity {
   /// A free chain's push goes through its joints under `reading` (tip-to-base: the torso's too).
   void compute(const Eigen::VectorXd& q, bool free, bool stable, CollisionChecker& checker,
                const BoundStance& stance, const BoundStance& stability,
-               const std::vector<char>& constrained, ChainReading reading = ChainReading::Srdf);
+               const std::vector<char>& constrained,
+               ChainReading reading = ChainReading::TipToBase);
 
   void setStep(double dt) { dt_ = dt; }
   const Eigen::VectorXd& velocity() const { return nu_; }
@@ -57,9 +58,9 @@ class DirectedVelocity {
   Eigen::Matrix<double, 6, Eigen::Dynamic> frame_jacobian_;
   Eigen::MatrixXd contact_jacobian_, gram_;
   Eigen::VectorXd v_;
-  std::vector<int> link_joint_;                ///< per collision link: its Pinocchio joint
-  std::vector<int> link_chain_;                ///< per collision link: its chain, -1 for none
-  ChainReading reading_ = ChainReading::Srdf;  ///< of the current compute()
+  std::vector<int> link_joint_;                     ///< per collision link: its Pinocchio joint
+  std::vector<int> link_chain_;                     ///< per collision link: its chain, -1 for none
+  ChainReading reading_ = ChainReading::TipToBase;  ///< of the current compute()
   double progress_ = 0;
   Eigen::Vector3d base_sum_ = Eigen::Vector3d::Zero();
   double base_weight_ = 0;
