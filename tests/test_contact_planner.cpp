@@ -80,7 +80,10 @@ TEST(ContactPlanner, RollsToTheGoalWithEveryPostureFeasible) {
   EXPECT_TRUE(r.success);
   EXPECT_EQ(s.goal_distance, 0.0);
   EXPECT_GE(r.postures.size(), 2u);  // the start stance, then at least one motion
-  EXPECT_LE(s.nspg_calls, 40);
+  // It stops at the first state in the goal region, before its budget of 40 calls is spent
+  // (OMPL's GoalRegion is satisfied strictly below its threshold: a goal of distance 0 needs
+  // our own test, or the plan runs to its limit).
+  EXPECT_LT(s.nspg_calls, 40);
   EXPECT_EQ(r.planner->calls.calls, s.nspg_calls);
   expectFeasiblePath(sc, r);
   // the last stance's centroid is in the goal region

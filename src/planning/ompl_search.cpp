@@ -91,10 +91,16 @@ class Motion : public ob::MotionValidator {
 class Goal : public ob::GoalSampleableRegion {
  public:
   Goal(const ob::SpaceInformationPtr& si, StanceSearchProblem& p)
-      : ob::GoalSampleableRegion(si), p_(&p) {
-    setThreshold(0);
-  }
+      : ob::GoalSampleableRegion(si), p_(&p) {}
   double distanceGoal(const ob::State* s) const override { return p_->goalDistance(values(s)); }
+  // In the region when its distance is 0 (OMPL's GoalRegion asks d < threshold, strictly: with
+  // a threshold of 0 no state would ever satisfy it and a plan would run to its limit).
+  bool isSatisfied(const ob::State* s) const override { return isSatisfied(s, nullptr); }
+  bool isSatisfied(const ob::State* s, double* distance) const override {
+    const double d = distanceGoal(s);
+    if (distance) *distance = d;
+    return d <= 0;
+  }
   void sampleGoal(ob::State* s) const override { p_->sampleGoal(values(s)); }
   unsigned int maxSampleCount() const override { return std::numeric_limits<unsigned>::max(); }
 
