@@ -270,17 +270,7 @@ PostScene postScene(const RobotModel& m, double cube) {
   s.q = m.referencePosture("home");
   RobotData d(m);
   forwardKinematics(m, d, s.q);
-  for (const char* f : {"l_sole", "r_sole"}) {
-    const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(f));
-    Contact c;
-    c.frame = f;
-    c.type = ContactType::Surface;
-    c.position = T.translation();
-    c.orientation = Eigen::Quaterniond(T.linear());
-    c.friction = 0.8;
-    c.half_size = Eigen::Vector2d(0.1, 0.05);
-    s.stance.contacts.push_back(c);
-  }
+  s.stance = solesAt(m, s.q, {"l_sole", "r_sole"});
   const auto& model = m.impl().model;
   const auto j = model.getJointId("LShSag");
   for (const auto& f : model.frames)

@@ -251,21 +251,7 @@ TEST(VelocityDamper, RowsMatchFiniteDifferencesSeparatedAndPenetrating) {
 
 /// Talos on both feet, as it stands at q.
 Stance twoFeet(const RobotModel& m, const Eigen::VectorXd& q) {
-  RobotData d(m);
-  forwardKinematics(m, d, q);
-  Stance s;
-  for (const char* f : {"left_sole_link", "right_sole_link"}) {
-    Contact c;
-    c.frame = f;
-    c.type = ContactType::Surface;
-    const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(f));
-    c.position = T.translation();
-    c.orientation = Eigen::Quaterniond(T.linear());
-    c.friction = 0.8;
-    c.half_size = {0.1, 0.05};
-    s.contacts.push_back(c);
-  }
-  return s;
+  return test::solesAt(m, q, {"left_sole_link", "right_sole_link"});
 }
 
 /// Talos's left arm from half_sitting (amount 0) to hanging straight down (amount 1): the

@@ -4,10 +4,13 @@
 
 #include <gtest/gtest.h>
 
+#include <Eigen/Geometry>
 #include <cstdint>
+#include <initializer_list>
 #include <string>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/kinematics.hpp"
 #include "nspg/posture_check.hpp"
 #include "nspg/posture_generator.hpp"
 
@@ -41,6 +44,26 @@ inline NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
 }
 
 /// A generator's success, re-checked afresh by checkPosture against `s` alone.
+/// Surface contacts where `frames` are at q (the soles of a standing robot).
+inline Stance solesAt(const RobotModel& m, const Eigen::VectorXd& q,
+                      std::initializer_list<const char*> frames) {
+  RobotData d(m);
+  forwardKinematics(m, d, q);
+  Stance s;
+  for (const char* f : frames) {
+    const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(f));
+    Contact c;
+    c.frame = f;
+    c.type = ContactType::Surface;
+    c.position = T.translation();
+    c.orientation = Eigen::Quaterniond(T.linear());
+    c.friction = 0.8;
+    c.half_size = Eigen::Vector2d(0.1, 0.05);
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
 inline void expectFeasibleOnItsOwn(const RobotModel& m, const Environment& env, const Stance& s,
                                    const PostureResult& r) {
   ASSERT_TRUE(r.success) << r.message << "\nfirst check: " << r.check.reasons;
