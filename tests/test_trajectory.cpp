@@ -15,6 +15,8 @@
 #include "nspg/kinematics.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
+#include "nspg/trajectory/transition_check.hpp"
+#include "nspg/trajectory/wheel.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 
@@ -119,28 +121,41 @@ TEST(CubicSegment, TheBaseFollowsTheSE3Geodesic) {
   EXPECT_GT((p - 0.5 * q1.head<3>()).norm(), 1e-3);
 }
 
-TEST(ContactProjection, SamplesDriftAndAreProjectedBackOntoTheContacts) {
+/// Two postures of Talos on the same two feet: standing, and crouched with the torso turned.
+struct Crouch {
   const RobotModel& m = talos();
-  // Two postures on the same two feet: standing, and crouched with the torso turned.
   const Eigen::VectorXd hs = m.referencePosture("half_sitting");
   const Stance stance = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
-  HierarchicalIK ik(m);
-  Eigen::VectorXd ref = hs;
-  auto add = [&](const char* joint, double v) {
-    ref[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex(joint))]] += v;
-  };
-  for (const char* side : {"left", "right"}) {
-    const std::string leg = std::string("leg_") + side + "_";
-    add((leg + "3_joint").c_str(), -0.4);  // hip pitch
-    add((leg + "4_joint").c_str(), 0.8);   // knee
-    add((leg + "5_joint").c_str(), -0.4);  // ankle pitch
+  Eigen::VectorXd standing, crouched;
+  Crouch() {
+    Eigen::VectorXd ref = hs;
+    auto add = [&](const char* joint, double v) {
+      ref[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex(joint))]] += v;
+    };
+    for (const char* side : {"left", "right"}) {
+      const std::string leg = std::string("leg_") + side + "_";
+      add((leg + "3_joint").c_str(), -0.4);  // hip pitch
+      add((leg + "4_joint").c_str(), 0.8);   // knee
+      add((leg + "5_joint").c_str(), -0.4);  // ankle pitch
+    }
+    add("torso_1_joint", 0.5);
+    HierarchicalIK ik(m);
+    const IKResult a = ik.solve(stance, hs, hs);
+    const IKResult b = ik.solve(stance, hs, ref);
+    EXPECT_TRUE(a.contacts_met && b.contacts_met);
+    standing = a.q;
+    crouched = b.q;
   }
-  add("torso_1_joint", 0.5);
-  const IKResult a = ik.solve(stance, hs, hs);
-  const IKResult b = ik.solve(stance, hs, ref);
-  ASSERT_TRUE(a.contacts_met && b.contacts_met);
-  ASSERT_GT(manifoldDistance(m, a.q, b.q), 0.3);
-  const CubicSegment seg(m, a.q, b.q, minimumCubicDuration(m, a.q, b.q));
+};
+
+TEST(ContactProjection, SamplesDriftAndAreProjectedBackOntoTheContacts) {
+  const Crouch c;
+  const RobotModel& m = c.m;
+  const Stance& stance = c.stance;
+  HierarchicalIK ik(m);
+  ASSERT_GT(manifoldDistance(m, c.standing, c.crouched), 0.3);
+  const CubicSegment seg(m, c.standing, c.crouched,
+                         minimumCubicDuration(m, c.standing, c.crouched));
   ContactProjection projection(m);
   double drift = 0;
   Eigen::VectorXd q;
@@ -153,6 +168,163 @@ TEST(ContactProjection, SamplesDriftAndAreProjectedBackOntoTheContacts) {
     EXPECT_LT(manifoldDistance(m, p.q, q), 0.05);  // a correction, not another posture
   }
   EXPECT_GT(drift, 1e-4);  // the interpolated joints alone do drift the feet
+}
+
+TEST(TransitionCheck, ACrouchOnTheFloorIsFeasibleAtTheResolution) {
+  const Crouch c;
+  Environment env;
+  env.add(floorPlane());
+  TransitionChecker checker(c.m, &env);
+  const CubicSegment seg(c.m, c.standing, c.crouched,
+                         minimumCubicDuration(c.m, c.standing, c.crouched));
+  const TransitionCheck t = checker.check(seg, c.stance, c.stance);
+  EXPECT_TRUE(t.feasible) << "sample " << t.first_failure << ": " << t.reason;
+  EXPECT_GT(t.samples, 8);
+  EXPECT_EQ(t.times.front(), 0.0);
+  EXPECT_EQ(t.times.back(), seg.duration());
+  EXPECT_LE(t.worst_drift, 1e-5);         // held after projection...
+  EXPECT_GT(t.worst_drift_before, 1e-4);  // ...not before
+  // Ground truth for the resolution: no link frame's origin moves more than 1 cm between
+  // consecutive samples of the interpolation.
+  RobotData d(c.m);
+  Eigen::VectorXd q;
+  std::vector<Eigen::Vector3d> before;
+  for (std::size_t i = 0; i < t.times.size(); ++i) {
+    seg.configuration(t.times[i], q);
+    forwardKinematics(c.m, d, q);
+    for (std::size_t l = 0; l < c.m.collisionLinks().size(); ++l) {
+      const Eigen::Vector3d p =
+          framePlacement(c.m, d, c.m.frameId(c.m.collisionLinks()[l])).translation();
+      if (i > 0) {
+        EXPECT_LE((p - before[l]).norm(), 0.01 + 1e-12);
+      }
+      if (before.size() <= l) before.resize(l + 1);
+      before[l] = p;
+    }
+  }
+}
+
+TEST(TransitionCheck, ASegmentThroughABoxFailsAtItsFirstCollidingSample) {
+  const RobotModel& m = talos();
+  const Eigen::VectorXd q0 = m.referencePosture("half_sitting");
+  const Stance stance = solesAt(m, q0, {"left_sole_link", "right_sole_link"});
+  Eigen::VectorXd q1 = q0;  // the left arm swung forward and up
+  q1[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex("arm_left_1_joint"))]] -= 1.2;
+  const CubicSegment seg(m, q0, q1, minimumCubicDuration(m, q0, q1));
+  Eigen::VectorXd mid;
+  seg.configuration(0.5 * seg.duration(), mid);
+  RobotData d(m);
+  forwardKinematics(m, d, mid);
+  Environment env;
+  env.add(floorPlane());
+  env.add(box("post", framePlacement(m, d, m.frameId("gripper_left_base_link")).translation(),
+              Eigen::Vector3d::Constant(0.04)));
+  ASSERT_TRUE(checkPosture(m, &env, stance, stance, q0).feasible);
+  ASSERT_TRUE(checkPosture(m, &env, stance, stance, q1).feasible);
+  TransitionChecker checker(m, &env);
+  const TransitionCheck t = checker.check(seg, stance, stance);
+  EXPECT_FALSE(t.feasible);
+  ASSERT_GT(t.first_failure, 0);
+  EXPECT_EQ(t.first_failure, t.samples - 1);  // it stopped there
+  EXPECT_LT(t.first_failure_time, seg.duration());
+  EXPECT_NE(t.reason.find("post"), std::string::npos) << t.reason;
+  // the sample before it was free
+  EXPECT_TRUE(checkPosture(m, &env, stance, stance, t.q[t.q.size() - 2]).collision_free);
+}
+
+TEST(TransitionCheck, BadOptionsAreRefused) {
+  TransitionCheckOptions o;
+  o.resolution = 0;
+  EXPECT_THROW(TransitionChecker(talos(), nullptr, o), Error);
+  o = {};
+  o.max_contact_drift = -1;
+  EXPECT_THROW(TransitionChecker(talos(), nullptr, o), Error);
+}
+
+}  // namespace
+}  // namespace nspg::test
+
+namespace nspg::test {
+namespace {
+
+/// CENTAURO at homing_balanced on its four wheels.
+struct Wheels {
+  const RobotModel& m = centauro();
+  const Eigen::VectorXd q = m.referencePosture("homing_balanced");
+  Stance stance;
+  Wheels() {
+    RobotData d(m);
+    forwardKinematics(m, d, q);
+    for (const char* f : {"contact_1", "contact_2", "contact_3", "contact_4"}) {
+      Contact c;
+      c.frame = f;
+      c.type = ContactType::Point;
+      c.position = framePlacement(m, d, m.frameId(f)).translation();
+      c.friction = 0.7;
+      stance.contacts.push_back(c);
+    }
+  }
+  Eigen::Vector3d heading(const Eigen::VectorXd& at, const WheelJoints& w) const {
+    // the rolling direction a × z from the wheel link's placement: the axis is found by
+    // turning the rolling joint and watching a point on the rim
+    RobotData d(m);
+    forwardKinematics(m, d, at);
+    const int wheel_link = m.frameId("wheel_" + w.contact_frame.substr(8));
+    const Eigen::Isometry3d T0 = framePlacement(m, d, wheel_link);
+    Eigen::VectorXd q1 = at;
+    q1[w.rolling_q] += 1e-4;
+    forwardKinematics(m, d, q1);
+    const Eigen::Isometry3d T1 = framePlacement(m, d, wheel_link);
+    const Eigen::AngleAxisd turn(T1.linear() * T0.linear().transpose());
+    const Eigen::Vector3d a = turn.axis() * (turn.angle() > 0 ? 1 : -1);
+    return a.cross(Eigen::Vector3d::UnitZ()).normalized();
+  }
+};
+
+TEST(Wheels, CentaurosWheelsAreReadFromTheRobot) {
+  Wheels s;
+  const auto wheels = findWheels(s.m, s.stance, s.q);
+  ASSERT_EQ(wheels.size(), 4u);
+  for (int i = 0; i < 4; ++i) {
+    const auto& w = wheels[static_cast<std::size_t>(i)];
+    EXPECT_EQ(w.steering_joint, "ankle_yaw_" + std::to_string(i + 1));
+    EXPECT_EQ(w.rolling_joint, "j_wheel_" + std::to_string(i + 1));
+    EXPECT_NEAR(w.radius, 0.26835 - 0.14435, 1e-9);  // the URDF's offsets in ankle2_i
+  }
+}
+
+TEST(Wheels, AStraightRollIsDOverRAndASideStepSteersAQuarterTurn) {
+  Wheels s;
+  const auto wheels = findWheels(s.m, s.stance, s.q);
+  ASSERT_FALSE(wheels.empty());
+  const WheelJoints& w = wheels[0];
+  const Eigen::Vector3d p = s.stance.contacts[0].position;
+  const Eigen::Vector3d h = s.heading(s.q, w);
+  // along the heading: no steer, α = d / r
+  WheelMove a = wheelMove(s.m, w, s.q, p, p + 0.3 * h);
+  EXPECT_TRUE(a.feasible);
+  EXPECT_NEAR(a.turn, 0, 1e-9);
+  EXPECT_NEAR(a.distance, 0.3, 1e-12);
+  EXPECT_NEAR(a.roll, 0.3 / w.radius, 1e-9);
+  // against it: no steer, rolled backward
+  a = wheelMove(s.m, w, s.q, p, p - 0.3 * h);
+  EXPECT_NEAR(a.turn, 0, 1e-9);
+  EXPECT_NEAR(a.roll, -0.3 / w.radius, 1e-9);
+  // sideways: a quarter turn, and the steered wheel's heading is along the move
+  const Eigen::Vector3d side = Eigen::Vector3d::UnitZ().cross(h);
+  a = wheelMove(s.m, w, s.q, p, p + 0.2 * side);
+  EXPECT_TRUE(a.feasible);
+  // a quarter turn up to the steering axis's tilt from the vertical at homing_balanced
+  EXPECT_NEAR(std::abs(a.turn), 3.14159265358979323846 / 2, 0.01);
+  Eigen::VectorXd steered = s.q;
+  steered[w.steering_q] = a.steer;
+  const Eigen::Vector3d h2 = s.heading(steered, w);
+  EXPECT_NEAR(std::abs(h2.dot(side)), 1.0, 1e-9);
+  EXPECT_NEAR(a.roll * h2.dot(side), 0.2 / w.radius, 1e-9);  // rolls toward the target
+  // no move, no steer
+  a = wheelMove(s.m, w, s.q, p, p);
+  EXPECT_EQ(a.turn, 0);
+  EXPECT_EQ(a.roll, 0);
 }
 
 }  // namespace

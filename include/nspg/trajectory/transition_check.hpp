@@ -1,0 +1,68 @@
+#pragma once
+/// \file transition_check.hpp
+/// Eq. 17 (§4) on one segment between consecutive postures: the segment sampled so finely
+/// that no point of the robot moves more than `resolution` between samples, each sample
+/// projected onto the contacts the two stances share (ContactProjection), then checked like a
+/// posture (PostureChecker): those contacts held within `max_contact_drift`, joint limits,
+/// self- and environment collisions, static stability on the smaller stance.
+
+#include <Eigen/Core>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "nspg/collision/environment.hpp"
+#include "nspg/posture_check.hpp"
+#include "nspg/robot_model.hpp"
+#include "nspg/stance.hpp"
+#include "nspg/trajectory/contact_projection.hpp"
+#include "nspg/trajectory/cubic_segment.hpp"
+
+namespace nspg {
+
+struct TransitionCheckOptions {
+  double resolution = 0.01;          ///< m: the most any robot point moves between samples
+  double max_contact_drift = 0.005;  ///< m: a held contact's worst residual after projection
+  int max_samples = 4096;            ///< per segment; a finer one throws nspg::Error
+  ContactProjectionOptions projection;
+  /// Statics and collision options of the samples' checks (its eps_position is replaced by
+  /// max_contact_drift).
+  PostureCheckOptions check;
+};
+
+struct TransitionCheck {
+  bool feasible = false;
+  int samples = 0;                ///< checked, both ends included
+  double worst_drift = 0;         ///< m: held contacts after projection, over the samples
+  double worst_drift_before = 0;  ///< m: the same of the interpolated q, before projection
+  int first_failure = -1;         ///< the first failing sample's index, −1 when feasible
+  double first_failure_time = std::numeric_limits<double>::quiet_NaN();  ///< s
+  std::string reason;                                                    ///< its checks' reasons
+  /// The projected samples (q in Pinocchio's order) and their times.
+  std::vector<double> times;
+  std::vector<Eigen::VectorXd> q;
+};
+
+class TransitionChecker {
+ public:
+  /// `environment` null: self-collisions only. Both must outlive the checker.
+  TransitionChecker(const RobotModel& robot, const Environment* environment,
+                    const TransitionCheckOptions& options = {});
+  ~TransitionChecker();
+
+  /// Sample times 0 = t_0 < … < t_n = T with every collision link's points moving at most
+  /// `resolution` between consecutive ones (bound: the link frame's displacement plus its
+  /// rotation angle times the farthest point of its geometry), n doubled from 8 until it holds.
+  std::vector<double> sampleTimes(const CubicSegment& segment);
+
+  /// The check of `segment`, its samples projected onto `hold` (the contacts common to both
+  /// stances) and stable on `stability`. Stops at the first failing sample.
+  TransitionCheck check(const CubicSegment& segment, const Stance& hold, const Stance& stability);
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace nspg

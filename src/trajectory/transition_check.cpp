@@ -1,0 +1,142 @@
+#include "nspg/trajectory/transition_check.hpp"
+
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+#include <string>
+
+#include "nspg/collision/collision_checker.hpp"
+#include "nspg/error.hpp"
+#include "nspg/kinematics.hpp"
+
+namespace nspg {
+
+struct TransitionChecker::Impl {
+  const RobotModel& robot;
+  TransitionCheckOptions options;
+  Environment none;
+  CollisionChecker geometry;  // only for the links' world boxes
+  PostureChecker checker;
+  ContactProjection projection;
+  HierarchicalIK residuals;
+  RobotData data;
+  std::vector<int> link_frames;
+
+  static PostureCheckOptions checkOptions(const TransitionCheckOptions& o) {
+    PostureCheckOptions c = o.check;
+    c.eps_position = o.max_contact_drift;
+    return c;
+  }
+
+  Impl(const RobotModel& r, const Environment* env, const TransitionCheckOptions& o)
+      : robot(r),
+        options(o),
+        geometry(r, none),
+        checker(r, env, checkOptions(o)),
+        projection(r, o.projection),
+        residuals(r),
+        data(r) {
+    if (!(o.resolution > 0) || !std::isfinite(o.resolution))
+      throw Error("transition check: resolution must be positive, got " +
+                  std::to_string(o.resolution));
+    if (!(o.max_contact_drift > 0) || !std::isfinite(o.max_contact_drift))
+      throw Error("transition check: max_contact_drift must be positive, got " +
+                  std::to_string(o.max_contact_drift));
+    for (const auto& link : r.collisionLinks()) link_frames.push_back(r.frameId(link));
+  }
+
+  struct LinkPose {
+    Eigen::Vector3d origin;
+    Eigen::Matrix3d rotation;
+    double reach;  // the farthest point of the link's geometry from its frame's origin
+  };
+
+  void poses(const Eigen::VectorXd& q, std::vector<LinkPose>& out) {
+    forwardKinematics(robot, data, q);
+    out.resize(link_frames.size());
+    for (std::size_t l = 0; l < link_frames.size(); ++l) {
+      const Eigen::Isometry3d T = framePlacement(robot, data, link_frames[l]);
+      const Eigen::AlignedBox3d box = geometry.linkBounds(data, static_cast<int>(l));
+      double reach = 0;
+      if (!box.isEmpty())
+        for (int c = 0; c < 8; ++c)
+          reach = std::max(
+              reach, (box.corner(static_cast<Eigen::AlignedBox3d::CornerType>(c)) - T.translation())
+                         .norm());
+      out[l] = {T.translation(), T.linear(), reach};
+    }
+  }
+
+  /// An upper bound on any link point's displacement from pose a to pose b.
+  static double moved(const std::vector<LinkPose>& a, const std::vector<LinkPose>& b) {
+    double worst = 0;
+    for (std::size_t l = 0; l < a.size(); ++l) {
+      const double angle = Eigen::AngleAxisd(a[l].rotation.transpose() * b[l].rotation).angle();
+      worst = std::max(worst, (b[l].origin - a[l].origin).norm() + angle * a[l].reach);
+    }
+    return worst;
+  }
+};
+
+TransitionChecker::TransitionChecker(const RobotModel& robot, const Environment* environment,
+                                     const TransitionCheckOptions& options)
+    : impl_(std::make_unique<Impl>(robot, environment, options)) {}
+
+TransitionChecker::~TransitionChecker() = default;
+
+std::vector<double> TransitionChecker::sampleTimes(const CubicSegment& segment) {
+  Impl& s = *impl_;
+  const double T = segment.duration();
+  if (T <= 0) return {0.0};
+  std::vector<Impl::LinkPose> previous, current;
+  Eigen::VectorXd q;
+  for (int n = 8;; n *= 2) {
+    if (n > s.options.max_samples)
+      throw Error("transition check: the segment needs more than " +
+                  std::to_string(s.options.max_samples) + " samples at a resolution of " +
+                  std::to_string(s.options.resolution) + " m");
+    segment.configuration(0, q);
+    s.poses(q, previous);
+    bool fine = true;
+    for (int i = 1; i <= n && fine; ++i) {
+      segment.configuration(T * i / n, q);
+      s.poses(q, current);
+      fine = Impl::moved(previous, current) <= s.options.resolution;
+      std::swap(previous, current);
+    }
+    if (fine) {
+      std::vector<double> t(static_cast<std::size_t>(n) + 1);
+      for (int i = 0; i <= n; ++i) t[static_cast<std::size_t>(i)] = T * i / n;
+      return t;
+    }
+  }
+}
+
+TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stance& hold,
+                                         const Stance& stability) {
+  Impl& s = *impl_;
+  TransitionCheck out;
+  Eigen::VectorXd q;
+  for (double t : sampleTimes(segment)) {
+    segment.configuration(t, q);
+    if (!hold.contacts.empty())
+      out.worst_drift_before =
+          std::max(out.worst_drift_before, s.residuals.evaluate(hold, q).worst_position);
+    const Eigen::VectorXd projected = hold.contacts.empty() ? q : s.projection.project(hold, q).q;
+    const PostureCheck c = s.checker.check(hold, stability, projected);
+    out.worst_drift = std::max(out.worst_drift, c.worst_position);
+    out.times.push_back(t);
+    out.q.push_back(projected);
+    ++out.samples;
+    if (!c.feasible) {
+      out.first_failure = out.samples - 1;
+      out.first_failure_time = t;
+      out.reason = c.reasons;
+      return out;
+    }
+  }
+  out.feasible = true;
+  return out;
+}
+
+}  // namespace nspg
