@@ -7,7 +7,9 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
+#include <sstream>
 #include <string>
 
 #include "nspg/error.hpp"
@@ -15,6 +17,7 @@
 #include "nspg/kinematics.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
+#include "nspg/trajectory/trajectory.hpp"
 #include "nspg/trajectory/transition_check.hpp"
 #include "nspg/trajectory/wheel.hpp"
 #include "test_scenes.hpp"
@@ -325,6 +328,78 @@ TEST(Wheels, AStraightRollIsDOverRAndASideStepSteersAQuarterTurn) {
   a = wheelMove(s.m, w, s.q, p, p);
   EXPECT_EQ(a.turn, 0);
   EXPECT_EQ(a.roll, 0);
+}
+
+}  // namespace
+}  // namespace nspg::test
+
+namespace nspg::test {
+namespace {
+
+TEST(Trajectory, PosturesAreReachedOnTimeAndSampledAtTheRate) {
+  TalosSegment s;
+  const Eigen::VectorXd q2 = s.q0;  // and back
+  TrajectoryOptions o;
+  o.rate = 100;
+  o.base_linear_velocity = o.base_angular_velocity = 1e9;  // the joints' limits alone
+  const Trajectory t = interpolatePostures(s.m, {s.q0, s.q1, q2}, o);
+  ASSERT_EQ(t.posture_times.size(), 3u);
+  EXPECT_EQ(t.posture_times[0], 0.0);
+  const double T1 = minimumCubicDuration(s.m, s.q0, s.q1);
+  EXPECT_NEAR(t.posture_times[1], T1, 1e-12);
+  EXPECT_NEAR(t.posture_times[2], 2 * T1, 1e-12);  // the same distance back
+  ASSERT_EQ(t.times.size(), t.q.size());
+  for (std::size_t i = 1; i < t.times.size(); ++i) {
+    EXPECT_GT(t.times[i], t.times[i - 1]);
+    EXPECT_LE(t.times[i] - t.times[i - 1], 0.01 + 1e-12);
+  }
+  // each posture is a sample, exactly
+  for (std::size_t p = 0; p < 3; ++p) {
+    const auto it = std::find(t.times.begin(), t.times.end(), t.posture_times[p]);
+    ASSERT_NE(it, t.times.end());
+    const Eigen::VectorXd& want = p == 1 ? s.q1 : s.q0;
+    EXPECT_EQ(t.q[static_cast<std::size_t>(it - t.times.begin())], want);
+  }
+  o.rate = 0;
+  EXPECT_THROW(interpolatePostures(s.m, {s.q0, s.q1}, o), Error);
+}
+
+TEST(Trajectory, CsvNamesEveryCoordinateAndRoundTrips) {
+  const RobotModel& m = centauro();
+  const auto names = configurationNames(m);
+  ASSERT_EQ(static_cast<int>(names.size()), m.nq());
+  EXPECT_EQ(names[0], "base_x");
+  EXPECT_EQ(names[6], "base_qw");
+  for (std::size_t j = 1; j < m.jointNames().size(); ++j) {
+    const std::string& n = m.jointNames()[j];
+    EXPECT_TRUE(std::find(names.begin(), names.end(), n) != names.end() ||
+                std::find(names.begin(), names.end(), n + "_cos") != names.end())
+        << n;
+  }
+  const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
+  Eigen::VectorXd q1 = q0;
+  q1[0] += 0.2;  // the base alone: its speed limit sets the duration, 1.5 · 0.2 m / 0.5 m/s
+  const Trajectory t = interpolatePostures(m, {q0, q1});
+  EXPECT_NEAR(t.posture_times[1], 0.6, 1e-9);
+  EXPECT_EQ(t.times.size(), 61u);
+  const std::string csv = trajectoryCsv(m, t);
+  std::istringstream in(csv);
+  std::string line;
+  std::getline(in, line);
+  EXPECT_EQ(line.rfind("t,base_x,base_y,base_z,base_qx", 0), 0u);
+  std::size_t rows = 0;
+  while (std::getline(in, line)) {
+    std::istringstream cells(line);
+    std::string cell;
+    std::getline(cells, cell, ',');
+    EXPECT_EQ(std::stod(cell), t.times[rows]);
+    for (int k = 0; k < m.nq(); ++k) {
+      ASSERT_TRUE(std::getline(cells, cell, ','));
+      EXPECT_EQ(std::stod(cell), t.q[rows][k]);  // shortest round-trip form: exact
+    }
+    ++rows;
+  }
+  EXPECT_EQ(rows, t.times.size());
 }
 
 }  // namespace

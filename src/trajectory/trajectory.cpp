@@ -1,0 +1,95 @@
+#include "nspg/trajectory/trajectory.hpp"
+
+#include <algorithm>
+#include <charconv>
+#include <cmath>
+
+#include "nspg/error.hpp"
+#include "nspg/kinematics.hpp"
+#include "nspg/trajectory/cubic_segment.hpp"
+
+namespace nspg {
+
+Trajectory interpolatePostures(const RobotModel& robot,
+                               const std::vector<Eigen::VectorXd>& postures,
+                               const TrajectoryOptions& options) {
+  if (!(std::isfinite(options.rate) && options.rate > 0))
+    throw Error("trajectory: rate must be positive, got " + std::to_string(options.rate));
+  Trajectory out;
+  if (postures.empty()) return out;
+  for (std::size_t i = 0; i < postures.size(); ++i)
+    validateConfiguration(robot, postures[i], "trajectory: posture " + std::to_string(i));
+  out.times.push_back(0);
+  out.q.push_back(postures[0]);
+  out.posture_times.push_back(0);
+  const double dt = 1.0 / options.rate;
+  if (!(options.base_linear_velocity > 0 && options.base_angular_velocity > 0))
+    throw Error("trajectory: the base's velocity limits must be positive");
+  Eigen::VectorXd delta;
+  for (std::size_t i = 1; i < postures.size(); ++i) {
+    double T = minimumCubicDuration(robot, postures[i - 1], postures[i], options.duration_factor);
+    if (robot.rootJoint() == RootJoint::FreeFlyer) {
+      difference(robot, postures[i - 1], postures[i], delta);
+      T = std::max(T, options.duration_factor * 1.5 *
+                          std::max(delta.head<3>().norm() / options.base_linear_velocity,
+                                   delta.segment<3>(3).norm() / options.base_angular_velocity));
+    }
+    const CubicSegment segment(robot, postures[i - 1], postures[i], T);
+    const double t0 = out.times.back();
+    const long n = static_cast<long>(std::ceil(T / dt - 1e-9));  // samples after t0, the end last
+    Eigen::VectorXd q;
+    for (long k = 1; k < n; ++k) {
+      segment.configuration(k * dt, q);
+      out.times.push_back(t0 + k * dt);
+      out.q.push_back(q);
+    }
+    if (T > 0) {
+      out.times.push_back(t0 + T);
+      out.q.push_back(postures[i]);
+    }
+    out.posture_times.push_back(t0 + T);
+  }
+  return out;
+}
+
+std::vector<std::string> configurationNames(const RobotModel& robot) {
+  std::vector<std::string> names;
+  const auto& joints = robot.jointNames();
+  const auto& nq = robot.jointNq();
+  for (std::size_t j = 0; j < joints.size(); ++j) {
+    if (j == 0 && robot.rootJoint() == RootJoint::FreeFlyer) {
+      for (const char* c : {"x", "y", "z", "qx", "qy", "qz", "qw"})
+        names.push_back(std::string("base_") + c);
+    } else if (nq[j] == 1) {
+      names.push_back(joints[j]);
+    } else if (nq[j] == 2) {
+      names.push_back(joints[j] + "_cos");
+      names.push_back(joints[j] + "_sin");
+    } else {
+      for (int k = 0; k < nq[j]; ++k) names.push_back(joints[j] + "_" + std::to_string(k));
+    }
+  }
+  return names;
+}
+
+std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory) {
+  std::string out = "t";
+  for (const auto& n : configurationNames(robot)) out += "," + n;
+  out += "\n";
+  char buffer[32];
+  auto put = [&](double v) {
+    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+    out.append(buffer, r.ptr);
+  };
+  for (std::size_t i = 0; i < trajectory.times.size(); ++i) {
+    put(trajectory.times[i]);
+    for (int k = 0; k < trajectory.q[i].size(); ++k) {
+      out += ',';
+      put(trajectory.q[i][k]);
+    }
+    out += '\n';
+  }
+  return out;
+}
+
+}  // namespace nspg
