@@ -15,6 +15,7 @@
 #include "nspg/error.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
 #include "nspg/kinematics.hpp"
+#include "nspg/posture_generator.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
 #include "nspg/trajectory/trajectory.hpp"
@@ -233,6 +234,30 @@ TEST(TransitionCheck, ASegmentThroughABoxFailsAtItsFirstCollidingSample) {
   EXPECT_NE(t.reason.find("post"), std::string::npos) << t.reason;
   // the sample before it was free
   EXPECT_TRUE(checkPosture(m, &env, stance, stance, t.q[t.q.size() - 2]).collision_free);
+}
+
+// A lift (§4): from both feet to the right foot alone, interpolated straight. The left foot
+// leaves the floor at once while the CoM is still between the feet: infeasible on the right
+// foot alone, caught at the first sample after the start; the ends are feasible on their own.
+TEST(TransitionCheck, AStraightLiftFailsBeforeTheCoMIsOverTheStanceFoot) {
+  const RobotModel& m = talos();
+  const Eigen::VectorXd hs = m.referencePosture("half_sitting");
+  const Stance both = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
+  const Stance right = solesAt(m, hs, {"right_sole_link"});
+  Environment env;
+  env.add(floorPlane());
+  NSPGParameters p = budget(5000, 1);
+  const PostureResult single = PostureGenerator(m, &env, p).generate(right, hs);
+  ASSERT_TRUE(single.success) << single.message;
+  const PostureResult start = PostureGenerator(m, &env, p).generate(both, hs);
+  ASSERT_TRUE(start.success) << start.message;
+  ASSERT_FALSE(checkPosture(m, &env, right, right, start.q).statics.stable);
+  const CubicSegment seg(m, start.q, single.q, minimumCubicDuration(m, start.q, single.q));
+  TransitionChecker checker(m, &env);
+  const TransitionCheck t = checker.check(seg, both, right);
+  EXPECT_FALSE(t.feasible);
+  EXPECT_EQ(t.first_failure, 1) << t.reason;
+  EXPECT_NE(t.reason.find("stab"), std::string::npos) << t.reason;
 }
 
 TEST(TransitionCheck, BadOptionsAreRefused) {

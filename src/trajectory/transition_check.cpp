@@ -8,6 +8,7 @@
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
+#include "nspg/sequence.hpp"
 
 namespace nspg {
 
@@ -112,21 +113,39 @@ std::vector<double> TransitionChecker::sampleTimes(const CubicSegment& segment) 
   }
 }
 
-TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stance& hold,
-                                         const Stance& stability) {
+TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stance& from,
+                                         const Stance& to) {
   Impl& s = *impl_;
   TransitionCheck out;
+  const Stance stability = stabilityStance(from, to);
+  Stance common;  // σ_from's contacts that σ_to keeps where they are
+  for (const auto& a : from.contacts)
+    for (const auto& b : to.contacts)
+      if (a.frame == b.frame && (a.position - b.position).norm() < 1e-9 &&
+          a.orientation.angularDistance(b.orientation) < 1e-9)
+        common.contacts.push_back(a);
+  const std::vector<double> times = sampleTimes(segment);
   Eigen::VectorXd q;
-  for (double t : sampleTimes(segment)) {
+  for (std::size_t i = 0; i < times.size(); ++i) {
+    const double t = times[i];
     segment.configuration(t, q);
-    if (!hold.contacts.empty())
-      out.worst_drift_before =
-          std::max(out.worst_drift_before, s.residuals.evaluate(hold, q).worst_position);
-    const Eigen::VectorXd projected = hold.contacts.empty() ? q : s.projection.project(hold, q).q;
-    const PostureCheck c = s.checker.check(hold, stability, projected);
-    out.worst_drift = std::max(out.worst_drift, c.worst_position);
+    Eigen::VectorXd checked = q;
+    PostureCheck c;
+    if (i == 0) {
+      c = s.checker.check(from, from, q);  // q_from
+    } else if (i + 1 == times.size()) {
+      c = s.checker.check(to, stability, q);  // q_to, as the NSPG made it
+    } else {
+      if (!common.contacts.empty()) {
+        out.worst_drift_before =
+            std::max(out.worst_drift_before, s.residuals.evaluate(common, q).worst_position);
+        checked = s.projection.project(common, q).q;
+      }
+      c = s.checker.check(common, common, checked);
+      out.worst_drift = std::max(out.worst_drift, c.worst_position);
+    }
     out.times.push_back(t);
-    out.q.push_back(projected);
+    out.q.push_back(checked);
     ++out.samples;
     if (!c.feasible) {
       out.first_failure = out.samples - 1;

@@ -1,10 +1,14 @@
 #pragma once
 /// \file transition_check.hpp
-/// Eq. 17 (§4) on one segment between consecutive postures: the segment sampled so finely
-/// that no point of the robot moves more than `resolution` between samples, each sample
-/// projected onto the contacts the two stances share (ContactProjection), then checked like a
-/// posture (PostureChecker): those contacts held within `max_contact_drift`, joint limits,
-/// self- and environment collisions, static stability on the smaller stance.
+/// Eq. 17 (§4) on one segment between consecutive postures q_from (on σ_from) and q_to (on
+/// σ_to): the segment sampled so finely that no point of the robot moves more than
+/// `resolution` between samples; the samples between the ends projected onto the contacts the
+/// two stances share unchanged (ContactProjection) and checked like a posture (PostureChecker)
+/// on that common stance: held within `max_contact_drift`, joint limits, self- and environment
+/// collisions, static stability on it. The ends are the postures themselves, checked on their
+/// stances (q_to stable on the smaller stance, as the NSPG made it). A lift (σ_to ⊂ σ_from)
+/// interpolated straight fails by this reading as soon as the lifting foot leaves its contact
+/// before the CoM is over the others: it needs a lift-off posture inserted (the repair).
 
 #include <Eigen/Core>
 #include <limits>
@@ -56,9 +60,9 @@ class TransitionChecker {
   /// rotation angle times the farthest point of its geometry), n doubled from 8 until it holds.
   std::vector<double> sampleTimes(const CubicSegment& segment);
 
-  /// The check of `segment`, its samples projected onto `hold` (the contacts common to both
-  /// stances) and stable on `stability`. Stops at the first failing sample.
-  TransitionCheck check(const CubicSegment& segment, const Stance& hold, const Stance& stability);
+  /// The check of `segment` from a posture on `from` to one on `to`, as above. Stops at the
+  /// first failing sample.
+  TransitionCheck check(const CubicSegment& segment, const Stance& from, const Stance& to);
 
  private:
   struct Impl;
