@@ -16,8 +16,9 @@
 #include <string>
 #include <vector>
 
+#include "nspg/posture_generator.hpp"
 #include "nspg/run/run_scenario.hpp"
-#include "nspg/trajectory/transition_check.hpp"
+#include "nspg/trajectory/transition_repair.hpp"
 
 namespace {
 
@@ -44,10 +45,11 @@ int main(int argc, char** argv) {
     for (const char* s : {"coman_corridor", "coman_corridor_cloud", "talos_corridor",
                           "talos_corridor_cloud", "talos_stairs", "coman_stairs"})
       scenarios.push_back(std::string(NSPG_SOURCE_DIR) + "/scenarios/" + s + ".yaml");
-  std::cout
-      << "| scenario | segments | feasible | first failures | median samples | "
-         "median check per sample [ms] | NSPG iteration [ms] | ratio | worst drift "
-         "before [mm] | worst drift after [mm] |\n|---|---|---|---|---|---|---|---|---|---|\n";
+  std::cout << "| scenario | segments | feasible | first failures | feasible after repair | "
+               "postures inserted | not repaired | median samples | "
+               "median check per sample [ms] | NSPG iteration [ms] | ratio | worst drift "
+               "before [mm] | worst drift after [mm] "
+               "|\n|---|---|---|---|---|---|---|---|---|---|---|---|---|\n";
   for (const auto& file : scenarios) {
     const nspg::LoadedScenario sc = nspg::loadScenario(file);
     nspg::RunOptions o;
@@ -55,7 +57,10 @@ int main(int argc, char** argv) {
     o.repetitions = 1;
     const nspg::RunResult r = nspg::runScenario(sc, o);
     nspg::TransitionChecker checker(sc.robot, &sc.environment);
-    int segments = 0, feasible = 0;
+    nspg::PostureGenerator generator(sc.robot, &sc.environment, r.parameters);
+    nspg::TransitionRepair repair(checker, generator);
+    int segments = 0, feasible = 0, repaired = 0, inserted = 0;
+    std::map<std::string, int> unrepaired;
     std::map<std::string, int> failures;
     std::vector<double> samples, per_sample_ms;
     double before = 0, after = 0;
@@ -78,7 +83,14 @@ int main(int argc, char** argv) {
           std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
       ++segments;
       feasible += t.feasible;
-      if (!t.feasible) ++failures[cause(t.reason)];
+      if (!t.feasible) {
+        ++failures[cause(t.reason)];
+        const nspg::RepairedTransition rt =
+            repair.repair(seg.start(), from->stance, p.result.q, p.stance);
+        repaired += rt.feasible;
+        inserted += rt.inserted;
+        if (!rt.feasible) ++unrepaired[cause(rt.reason.substr(rt.reason.find(": ") + 2))];
+      }
       samples.push_back(t.samples);
       per_sample_ms.push_back(ms / t.samples);
       before = std::max(before, t.worst_drift_before);
@@ -88,9 +100,13 @@ int main(int argc, char** argv) {
     std::string why;
     for (const auto& [k, n] : failures)
       why += (why.empty() ? "" : ", ") + k + " " + std::to_string(n);
+    std::string left;
+    for (const auto& [k, n] : unrepaired)
+      left += (left.empty() ? "" : ", ") + k + " " + std::to_string(n);
     const double check = median(per_sample_ms);
     std::cout << std::fixed << "| " << sc.scenario.name << " | " << segments << " | " << feasible
-              << " | " << (why.empty() ? "–" : why) << " | " << std::setprecision(0)
+              << " | " << (why.empty() ? "–" : why) << " | " << feasible + repaired << " | "
+              << inserted << " | " << (left.empty() ? "–" : left) << " | " << std::setprecision(0)
               << median(samples) << " | " << std::setprecision(3) << check << " | " << iteration_ms
               << " | " << std::setprecision(1) << check / iteration_ms << " | "
               << std::setprecision(2) << 1e3 * before << " | " << 1e3 * after << " |" << std::endl;

@@ -20,6 +20,7 @@
 #include "nspg/trajectory/cubic_segment.hpp"
 #include "nspg/trajectory/trajectory.hpp"
 #include "nspg/trajectory/transition_check.hpp"
+#include "nspg/trajectory/transition_repair.hpp"
 #include "nspg/trajectory/wheel.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
@@ -239,7 +240,7 @@ TEST(TransitionCheck, ASegmentThroughABoxFailsAtItsFirstCollidingSample) {
 // A lift (§4): from both feet to the right foot alone, interpolated straight. The left foot
 // leaves the floor at once while the CoM is still between the feet: infeasible on the right
 // foot alone, caught at the first sample after the start; the ends are feasible on their own.
-TEST(TransitionCheck, AStraightLiftFailsBeforeTheCoMIsOverTheStanceFoot) {
+TEST(TransitionCheck, AStraightLiftFailsAndALiftOffPostureRepairsIt) {
   const RobotModel& m = talos();
   const Eigen::VectorXd hs = m.referencePosture("half_sitting");
   const Stance both = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
@@ -258,6 +259,18 @@ TEST(TransitionCheck, AStraightLiftFailsBeforeTheCoMIsOverTheStanceFoot) {
   EXPECT_FALSE(t.feasible);
   EXPECT_EQ(t.first_failure, 1) << t.reason;
   EXPECT_NE(t.reason.find("stab"), std::string::npos) << t.reason;
+  // Repaired with a lift-off posture: on both feet, stable on the right one.
+  PostureGenerator generator(m, &env, p);
+  TransitionRepair repair(checker, generator);
+  const RepairedTransition r = repair.repair(start.q, both, single.q, right);
+  EXPECT_TRUE(r.feasible) << r.reason;
+  EXPECT_GE(r.inserted, 1);
+  ASSERT_EQ(r.q.size(), r.stances.size());
+  ASSERT_EQ(r.q.size(), r.checks.size());
+  EXPECT_EQ(r.q.back(), single.q);
+  for (const auto& c : r.checks) EXPECT_TRUE(c.feasible) << c.reason;
+  EXPECT_EQ(r.stances[0].size(), 2);
+  EXPECT_TRUE(checkPosture(m, &env, both, right, r.q[0]).feasible);  // the lift-off posture
 }
 
 TEST(TransitionCheck, BadOptionsAreRefused) {

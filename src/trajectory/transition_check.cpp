@@ -16,7 +16,8 @@ struct TransitionChecker::Impl {
   const RobotModel& robot;
   TransitionCheckOptions options;
   Environment none;
-  CollisionChecker geometry;  // only for the links' world boxes
+  CollisionChecker geometry;    // only for the links' world boxes
+  CollisionChecker collisions;  // the interior samples', exempting both stances' contacts
   PostureChecker checker;
   ContactProjection projection;
   HierarchicalIK residuals;
@@ -33,6 +34,7 @@ struct TransitionChecker::Impl {
       : robot(r),
         options(o),
         geometry(r, none),
+        collisions(r, env ? *env : none, o.check.collision),
         checker(r, env, checkOptions(o)),
         projection(r, o.projection),
         residuals(r),
@@ -79,6 +81,16 @@ struct TransitionChecker::Impl {
   }
 };
 
+Stance commonStance(const Stance& from, const Stance& to) {
+  Stance common;
+  for (const auto& a : from.contacts)
+    for (const auto& b : to.contacts)
+      if (a.frame == b.frame && (a.position - b.position).norm() < 1e-9 &&
+          a.orientation.angularDistance(b.orientation) < 1e-9)
+        common.contacts.push_back(a);
+  return common;
+}
+
 TransitionChecker::TransitionChecker(const RobotModel& robot, const Environment* environment,
                                      const TransitionCheckOptions& options)
     : impl_(std::make_unique<Impl>(robot, environment, options)) {}
@@ -118,12 +130,16 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
   Impl& s = *impl_;
   TransitionCheck out;
   const Stance stability = stabilityStance(from, to);
-  Stance common;  // σ_from's contacts that σ_to keeps where they are
-  for (const auto& a : from.contacts)
-    for (const auto& b : to.contacts)
-      if (a.frame == b.frame && (a.position - b.position).norm() < 1e-9 &&
-          a.orientation.angularDistance(b.orientation) < 1e-9)
-        common.contacts.push_back(a);
+  const Stance common = commonStance(from, to);
+  // A lifting foot touches the floor at its contact until it is off, a placed one from when it
+  // is down: their contacts' exemptions hold for the whole segment.
+  Stance both = from;
+  for (const auto& b : to.contacts) {
+    bool kept = false;
+    for (const auto& a : common.contacts) kept = kept || a.frame == b.frame;
+    if (!kept) both.contacts.push_back(b);
+  }
+  CollisionReport report;
   const std::vector<double> times = sampleTimes(segment);
   Eigen::VectorXd q;
   for (std::size_t i = 0; i < times.size(); ++i) {
@@ -143,6 +159,13 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
       }
       c = s.checker.check(common, common, checked);
       out.worst_drift = std::max(out.worst_drift, c.worst_position);
+      const bool free = s.collisions.isFree(checked, both, &report);
+      const bool rest = c.contacts_met && c.joint_limits_ok && c.statics.stable;
+      c.feasible = rest && free;
+      if (rest && !free) {
+        c.reasons = "in collision:";
+        for (const auto& pair : report.pairs) c.reasons += " " + pair.first + "-" + pair.second;
+      }
     }
     out.times.push_back(t);
     out.q.push_back(checked);

@@ -4,8 +4,10 @@
 /// σ_to): the segment sampled so finely that no point of the robot moves more than
 /// `resolution` between samples; the samples between the ends projected onto the contacts the
 /// two stances share unchanged (ContactProjection) and checked like a posture (PostureChecker)
-/// on that common stance: held within `max_contact_drift`, joint limits, self- and environment
-/// collisions, static stability on it. The ends are the postures themselves, checked on their
+/// on that common stance: held within `max_contact_drift`, joint limits, static stability on
+/// it, and self- and environment collisions with the contact exemptions of both stances (a
+/// lifting foot touches the floor at its contact until it is off, a placed one from when it is
+/// down). The ends are the postures themselves, checked on their
 /// stances (q_to stable on the smaller stance, as the NSPG made it). A lift (σ_to ⊂ σ_from)
 /// interpolated straight fails by this reading as soon as the lifting foot leaves its contact
 /// before the CoM is over the others: it needs a lift-off posture inserted (the repair).
@@ -24,6 +26,9 @@
 #include "nspg/trajectory/cubic_segment.hpp"
 
 namespace nspg {
+
+/// The contacts of `from` that `to` keeps where they are (same frame, position, orientation).
+Stance commonStance(const Stance& from, const Stance& to);
 
 struct TransitionCheckOptions {
   double resolution = 0.01;          ///< m: the most any robot point moves between samples
