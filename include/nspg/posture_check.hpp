@@ -56,9 +56,11 @@ class PostureChecker {
   ~PostureChecker();
 
   /// Checks q against `stance` (contacts, collision exemption) and `stability_stance`
-  /// (statics; pass `stance` when they are the same).
-  PostureCheck check(const Stance& stance, const Stance& stability_stance,
-                     const Eigen::VectorXd& q);
+  /// (statics; pass `stance` when they are the same). `exemption_stance`, when given, exempts
+  /// its contacts' links from collisions instead of `stance`'s (a transition's samples: the
+  /// contacts of both stances, held or not).
+  PostureCheck check(const Stance& stance, const Stance& stability_stance, const Eigen::VectorXd& q,
+                     const Stance* exemption_stance = nullptr);
 
  private:
   struct Impl;

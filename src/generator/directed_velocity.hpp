@@ -34,8 +34,7 @@ class DirectedVelocity {
   /// A free chain's push goes through its joints under `reading` (tip-to-base: the torso's too).
   void compute(const Eigen::VectorXd& q, bool free, bool stable, CollisionChecker& checker,
                const BoundStance& stance, const BoundStance& stability,
-               const std::vector<char>& constrained,
-               ChainReading reading = ChainReading::TipToBase);
+               const std::vector<char>& constrained, ChainReading reading);
 
   void setStep(double dt) { dt_ = dt; }
   const Eigen::VectorXd& velocity() const { return nu_; }

@@ -40,7 +40,7 @@ PostureChecker::PostureChecker(const RobotModel& robot, const Environment* envir
 PostureChecker::~PostureChecker() = default;
 
 PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability_stance,
-                                   const Eigen::VectorXd& q) {
+                                   const Eigen::VectorXd& q, const Stance* exemption_stance) {
   Impl& s = *impl_;
   PostureCheck c;
   std::ostringstream why;
@@ -79,7 +79,8 @@ PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability
   }
   if (!c.statics.stable) why << "not statically stable: " << c.statics.reason << "; ";
 
-  c.collision_free = s.checker.isFree(q, stance, &c.collisions);
+  c.collision_free =
+      s.checker.isFree(q, exemption_stance ? *exemption_stance : stance, &c.collisions);
   if (!c.collision_free) {
     why << "in collision:";
     for (const auto& p : c.collisions.pairs) why << " " << p.first << "-" << p.second;

@@ -24,4 +24,8 @@ const IKResult& ContactProjection::project(const Stance& stance, const Eigen::Ve
   return ik_.solve(stance, q, q);
 }
 
+double ContactProjection::drift(const Stance& stance, const Eigen::VectorXd& q) {
+  return ik_.evaluate(stance, q).worst_position;
+}
+
 }  // namespace nspg

@@ -16,11 +16,9 @@ struct TransitionChecker::Impl {
   const RobotModel& robot;
   TransitionCheckOptions options;
   Environment none;
-  CollisionChecker geometry;    // only for the links' world boxes
-  CollisionChecker collisions;  // the interior samples', exempting both stances' contacts
+  CollisionChecker geometry;  // only for the links' world boxes
   PostureChecker checker;
   ContactProjection projection;
-  HierarchicalIK residuals;
   RobotData data;
   std::vector<int> link_frames;
 
@@ -34,10 +32,8 @@ struct TransitionChecker::Impl {
       : robot(r),
         options(o),
         geometry(r, none),
-        collisions(r, env ? *env : none, o.check.collision),
         checker(r, env, checkOptions(o)),
         projection(r, o.projection),
-        residuals(r),
         data(r) {
     if (!(o.resolution > 0) || !std::isfinite(o.resolution))
       throw Error("transition check: resolution must be positive, got " +
@@ -139,7 +135,6 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
     for (const auto& a : common.contacts) kept = kept || a.frame == b.frame;
     if (!kept) both.contacts.push_back(b);
   }
-  CollisionReport report;
   const std::vector<double> times = sampleTimes(segment);
   Eigen::VectorXd q;
   for (std::size_t i = 0; i < times.size(); ++i) {
@@ -153,19 +148,11 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
       c = s.checker.check(to, stability, q);  // q_to, as the NSPG made it
     } else {
       if (!common.contacts.empty()) {
-        out.worst_drift_before =
-            std::max(out.worst_drift_before, s.residuals.evaluate(common, q).worst_position);
+        out.worst_drift_before = std::max(out.worst_drift_before, s.projection.drift(common, q));
         checked = s.projection.project(common, q).q;
       }
-      c = s.checker.check(common, common, checked);
+      c = s.checker.check(common, common, checked, &both);
       out.worst_drift = std::max(out.worst_drift, c.worst_position);
-      const bool free = s.collisions.isFree(checked, both, &report);
-      const bool rest = c.contacts_met && c.joint_limits_ok && c.statics.stable;
-      c.feasible = rest && free;
-      if (rest && !free) {
-        c.reasons = "in collision:";
-        for (const auto& pair : report.pairs) c.reasons += " " + pair.first + "-" + pair.second;
-      }
     }
     out.times.push_back(t);
     out.q.push_back(checked);

@@ -24,12 +24,10 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
     const PostureResult off = generator_.generate(sa, a, &sb);
     if (off.success) {
       ++out.inserted;
-      if (segment(a, sa, off.q, sa, depth + 1, out) && segment(off.q, sa, b, sb, depth + 1, out))
-        return true;
-      return false;
+      return segment(a, sa, off.q, sa, depth + 1, out) && segment(off.q, sa, b, sb, depth + 1, out);
     }
   }
-  if (depth < options_.max_depth && !common.contacts.empty() && c.samples > 0) {
+  if (depth < options_.max_depth && !common.contacts.empty()) {
     Eigen::VectorXd mid;
     seg.configuration(0.5 * seg.duration(), mid);
     const PostureResult m = generator_.generate(common, mid, &common);

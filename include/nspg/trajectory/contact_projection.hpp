@@ -28,6 +28,8 @@ class ContactProjection {
   /// q projected onto `stance` (validated by the IK); result().q is the projected sample and
   /// result().worst_position / worst_orientation its contact residuals.
   const IKResult& project(const Stance& stance, const Eigen::VectorXd& q);
+  /// The worst contact position residual of q as it is (no step), m.
+  double drift(const Stance& stance, const Eigen::VectorXd& q);
 
  private:
   HierarchicalIK ik_;
