@@ -25,6 +25,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "nspg/error.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/sequence.hpp"
@@ -32,16 +33,11 @@
 namespace fs = std::filesystem;
 using namespace nspg;
 
+using nspg::bench_stats::median;
+
 namespace {
 
 using Loaded = LoadedScenario;
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
 
 struct Runs {
   std::vector<PostureResult> calls;  ///< every call of every seed

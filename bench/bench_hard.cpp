@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "nspg/contact_candidates.hpp"
 #include "nspg/io/problem.hpp"
 #include "nspg/kinematics.hpp"
@@ -29,6 +30,8 @@
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
+
+using nspg::bench_stats::median;
 
 namespace {
 using namespace nspg;
@@ -246,13 +249,6 @@ int make(const fs::path& dir) {
     std::cout << h.name << ": witness (" << how << ", " << found.iterations << " iterations)\n";
   }
   return 0;
-}
-
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 int bench(const fs::path& dir, int seeds) {

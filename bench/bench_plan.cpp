@@ -16,16 +16,12 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "nspg/run/plan_scenario.hpp"
 
-namespace {
+using nspg::bench_stats::median;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+namespace {
 
 std::vector<std::string> split(const std::string& s) {
   std::vector<std::string> out;

@@ -15,6 +15,7 @@
 #include <vector>
 
 #include "../tests/legged_robots.hpp"
+#include "bench_stats.hpp"
 #include "nspg/collision/environment.hpp"
 #include "nspg/contact_candidates.hpp"
 #include "nspg/posture_generator.hpp"
@@ -23,13 +24,9 @@
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
-namespace {
+using nspg::bench_stats::median;
 
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+namespace {
 
 struct Row {
   std::string robot, floor;

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "nspg/run/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/viewer/viewer_page.hpp"
@@ -20,16 +21,12 @@
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
 
+using nspg::bench_stats::median;
+
 namespace {
 
 double since(Clock::time_point t0) {
   return std::chrono::duration<double>(Clock::now() - t0).count();
-}
-
-double median(std::vector<double> v) {
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n == 0 ? 0 : n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
 }
 
 }  // namespace

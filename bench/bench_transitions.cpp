@@ -16,18 +16,14 @@
 #include <string>
 #include <vector>
 
+#include "bench_stats.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/trajectory/transition_repair.hpp"
 
-namespace {
+using nspg::bench_stats::median;
 
-double median(std::vector<double> v) {
-  if (v.empty()) return 0;
-  std::sort(v.begin(), v.end());
-  const std::size_t n = v.size();
-  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
-}
+namespace {
 
 /// The first clause of a check's reasons: its cause.
 std::string cause(const std::string& reasons) {

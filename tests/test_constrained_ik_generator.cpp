@@ -287,17 +287,31 @@ double selfDistance(const RobotModel& m, CollisionChecker& checker, const Eigen:
   return 1.0;
 }
 
-TEST(VelocityDamper, SelfRowsMatchFiniteDifferencesOfTheLinkLinkDistance) {
-  const auto& m = test::talos();
+/// Talos on both feet with its left gripper near the thigh (armIn 0.7), no obstacle: the
+/// damper's self rows and their workspace at that q.
+struct SelfRowsScene {
+  const RobotModel& m = test::talos();
   const Eigen::VectorXd q = armIn(m, 0.7);
   const Stance s = twoFeet(m, q);
   Environment none;
-  CollisionChecker checker(m, none);
-  VelocityDamperConstraint damper(m, checker);
-  RobotData data(m);
-  computeFrameJacobians(m, data, q);
-  Eigen::MatrixXd A(damper.maxRows(), m.nv());
-  Eigen::VectorXd b(damper.maxRows());
+  CollisionChecker checker{m, none};
+  VelocityDamperConstraint damper{m, checker};
+  RobotData data{m};
+  Eigen::MatrixXd A = Eigen::MatrixXd(damper.maxRows(), m.nv());
+  Eigen::VectorXd b = Eigen::VectorXd(damper.maxRows());
+  SelfRowsScene() { computeFrameJacobians(m, data, q); }
+};
+
+TEST(VelocityDamper, SelfRowsMatchFiniteDifferencesOfTheLinkLinkDistance) {
+  SelfRowsScene scene;
+  const auto& m = scene.m;
+  const Eigen::VectorXd& q = scene.q;
+  const Stance& s = scene.s;
+  CollisionChecker& checker = scene.checker;
+  VelocityDamperConstraint& damper = scene.damper;
+  RobotData& data = scene.data;
+  Eigen::MatrixXd& A = scene.A;
+  Eigen::VectorXd& b = scene.b;
   const int rows = damper.update(s, q, data, A, b);
   EXPECT_TRUE(damper.pairs().empty());
   const auto self = damper.selfPairs();
@@ -398,16 +412,14 @@ TEST(VelocityDamper, BoundScalingIsTheAuthorsGain) {
 // passes), which is not ours to remove: the damper's own rows must add nothing to it.
 TEST(VelocityDamper, SelfRowsAllocateNothingBeyondCoalsDistanceQueries) {
   NSPG_REQUIRE_ALLOCATION_COUNTING();
-  const auto& m = test::talos();
-  const Eigen::VectorXd q = armIn(m, 0.7);
-  const Stance s = twoFeet(m, q);
-  Environment env;
-  CollisionChecker checker(m, env);
-  VelocityDamperConstraint damper(m, checker);
-  RobotData data(m);
-  computeFrameJacobians(m, data, q);
-  Eigen::MatrixXd A(damper.maxRows(), m.nv());
-  Eigen::VectorXd b(damper.maxRows());
+  SelfRowsScene scene;
+  const Eigen::VectorXd& q = scene.q;
+  const Stance& s = scene.s;
+  CollisionChecker& checker = scene.checker;
+  VelocityDamperConstraint& damper = scene.damper;
+  RobotData& data = scene.data;
+  Eigen::MatrixXd& A = scene.A;
+  Eigen::VectorXd& b = scene.b;
   damper.update(s, q, data, A, b);  // sizes everything
   g_allocations = 0;
   g_counting = true;
