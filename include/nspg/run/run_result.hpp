@@ -7,6 +7,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -46,6 +47,41 @@ struct PostureRecord {
   Stance stability_stance;
   PostureResult result;
   double displacement = 0;
+  /// Its clearance, when the run checked its transitions (found postures only).
+  std::optional<Clearance> clearance;
+};
+
+/// The nearest obstacle and the nearest checked self-collision pair of a posture (contacts'
+/// exempt pairs aside), m; infinite when nothing is within the query's range.
+struct Clearance {
+  double environment = std::numeric_limits<double>::infinity();
+  std::string environment_link, obstacle;
+  double self = std::numeric_limits<double>::infinity();
+  std::string self_pair;  ///< "link_a/link_b"
+};
+
+/// A posture the repair of a transition inserted (transition_repair.hpp).
+struct Waypoint {
+  Eigen::VectorXd q;
+  std::string kind;  ///< `lift-off`, `swing`, `touch-down`, `midpoint`
+  Stance stance;     ///< the contacts it stands on
+};
+
+/// The transition (Eq. 17) of one repetition from a posture (or q_start) to the next stance's:
+/// its cubic segments checked at the stated resolution and, where they fail, repaired.
+struct TransitionRecord {
+  int repetition = 0;
+  long from = -1;  ///< index in RunResult::postures; −1: the start posture
+  long to = 0;     ///< index in RunResult::postures
+  /// False where `from` or `to` has no posture: the trajectory splits there, nothing is checked.
+  bool interpolated = true;
+  bool feasible = false;
+  double duration = 0;     ///< s, the segments' smallest durations (× the factor) together
+  int samples = 0;         ///< checked, over its segments
+  double worst_drift = 0;  ///< m: held contacts after projection
+  double min_clearance = std::numeric_limits<double>::infinity();  ///< m, over the samples
+  std::vector<Waypoint> waypoints;  ///< inserted, in order (q_to not included)
+  std::string reason;               ///< why not feasible: the first failing sample's cause
 };
 
 /// One plan of `nspg plan` (a repetition): what the planner did.
@@ -82,6 +118,10 @@ struct RunResult {
   int repetitions = 1;
   std::vector<PostureRecord> postures;  ///< in the order generated
   SequenceStats stats;
+  /// Consecutive postures' transitions, in order (run with transitions checked; empty
+  /// otherwise). `transition_repetitions`: how many repetitions have theirs (the first ones).
+  std::vector<TransitionRecord> transitions;
+  int transition_repetitions = 0;
   /// `nspg plan` only: `postures` are then each plan's path, in order.
   std::optional<PlannerSummary> planner;
   bool success = false;  ///< every posture found (a plan: and every goal reached)

@@ -1,0 +1,168 @@
+#include "nspg/run/run_trajectory.hpp"
+
+#include <charconv>
+#include <filesystem>
+#include <set>
+
+#include "nspg/error.hpp"
+#include "nspg/io/atomic_file.hpp"
+#include "nspg/trajectory/wheel.hpp"
+#include "run/result_json.hpp"
+
+namespace nspg {
+namespace {
+
+struct PieceInput {
+  std::vector<Eigen::VectorXd> q;
+  std::vector<TrajectoryKeyframe> keyframes;  // times filled in after interpolation
+  std::vector<std::pair<std::size_t, std::size_t>> infeasible;  // keyframe ranges
+};
+
+std::vector<int> rollingCoordinates(const RobotModel& robot, const RunResult& r,
+                                    std::vector<std::string>& names) {
+  std::set<int> seen;
+  std::vector<int> out;
+  for (const auto& p : r.postures) {
+    if (!p.result.success) continue;
+    for (const auto& w : findWheels(robot, p.stance, p.result.q))
+      if (seen.insert(w.rolling_q).second) {
+        out.push_back(w.rolling_q);
+        names.push_back(w.rolling_joint);
+      }
+    break;
+  }
+  return out;
+}
+
+}  // namespace
+
+double RunTrajectory::duration() const {
+  return pieces.empty() || pieces.back().trajectory.times.empty()
+             ? 0.0
+             : pieces.back().trajectory.times.back();
+}
+
+RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int repetition,
+                            const TrajectoryOptions& options) {
+  if (repetition < 0 || repetition >= r.repetitions)
+    throw Error("trajectory: repetition " + std::to_string(repetition) + " is not in the run (" +
+                std::to_string(r.repetitions) + " repetition(s))");
+  if (repetition >= r.transition_repetitions)
+    throw Error("trajectory: repetition " + std::to_string(repetition) +
+                " has no transitions checked (the run checked the first " +
+                std::to_string(r.transition_repetitions) + ")");
+  RunTrajectory out;
+  out.repetition = repetition;
+  out.options = options;
+  const std::vector<int> rolling = rollingCoordinates(robot, r, out.rolling_joints);
+
+  std::vector<PieceInput> inputs;
+  auto push = [&](PieceInput& piece, const Eigen::VectorXd& q, long posture, int waypoint) {
+    Eigen::VectorXd x = q;
+    // The rolling joints turn only along the rolls the waypoints carry.
+    if (!piece.q.empty())
+      for (int k : rolling) x[k] = piece.q.back()[k];
+    piece.q.push_back(std::move(x));
+    piece.keyframes.push_back({0.0, posture, waypoint});
+  };
+  bool open = false;
+  for (const auto& t : r.transitions) {
+    if (t.repetition != repetition) continue;
+    if (!t.interpolated) {
+      open = false;
+      continue;
+    }
+    const Eigen::VectorXd& q_from = t.from < 0 ? r.start : r.postures.at(t.from).result.q;
+    if (!open) {
+      inputs.emplace_back();
+      push(inputs.back(), q_from, t.from, -1);
+      open = true;
+    }
+    PieceInput& piece = inputs.back();
+    const std::size_t k0 = piece.keyframes.size() - 1;
+    for (std::size_t w = 0; w < t.waypoints.size(); ++w) {
+      Eigen::VectorXd q = t.waypoints[w].q;
+      piece.q.push_back(q);  // a waypoint carries its own wheel angles
+      piece.keyframes.push_back({0.0, t.to, static_cast<int>(w)});
+    }
+    push(piece, r.postures.at(t.to).result.q, t.to, -1);
+    if (!t.feasible) piece.infeasible.emplace_back(k0, piece.keyframes.size() - 1);
+  }
+
+  double clock = 0;
+  for (auto& in : inputs) {
+    TrajectoryPiece piece;
+    piece.trajectory = interpolatePostures(robot, in.q, options);
+    for (auto& t : piece.trajectory.times) t += clock;
+    for (auto& t : piece.trajectory.posture_times) t += clock;
+    for (std::size_t k = 0; k < in.keyframes.size(); ++k) {
+      in.keyframes[k].time = piece.trajectory.posture_times[k];
+      piece.keyframes.push_back(in.keyframes[k]);
+    }
+    for (const auto& [a, b] : in.infeasible)
+      piece.infeasible.emplace_back(piece.keyframes[a].time, piece.keyframes[b].time);
+    clock = piece.trajectory.times.back();
+    out.pieces.push_back(std::move(piece));
+  }
+  return out;
+}
+
+std::string trajectoryJson(const RobotModel& robot, const RunTrajectory& t) {
+  using result_json::Json;
+  Json pieces = Json::array();
+  for (const auto& p : t.pieces) {
+    Json q = Json::array(), keys = Json::array(), bad = Json::array();
+    for (const auto& x : p.trajectory.q) q.push_back(result_json::vector(x));
+    for (const auto& k : p.keyframes) {
+      Json key = {{"t", k.time}, {"posture", k.posture}};
+      if (k.waypoint >= 0) key["waypoint"] = k.waypoint;
+      keys.push_back(std::move(key));
+    }
+    for (const auto& [a, b] : p.infeasible) bad.push_back(Json::array({a, b}));
+    pieces.push_back(
+        {{"times", p.trajectory.times}, {"q", std::move(q)}, {"keyframes", std::move(keys)},
+         {"infeasible", std::move(bad)}});
+  }
+  Json j = {{"format_version", 1},
+            {"robot", robot.name()},
+            {"repetition", t.repetition},
+            {"rate", t.options.rate},
+            {"duration_factor", t.options.duration_factor},
+            {"duration", t.duration()},
+            {"names", configurationNames(robot)},
+            {"rolling_joints", t.rolling_joints},
+            {"pieces", std::move(pieces)}};
+  return j.dump() + "\n";
+}
+
+std::string trajectoryCsvText(const RobotModel& robot, const RunTrajectory& t) {
+  std::string out = "t,piece";
+  for (const auto& n : configurationNames(robot)) out += "," + n;
+  out += "\n";
+  char buffer[32];
+  auto put = [&](double v) {
+    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
+    out.append(buffer, r.ptr);
+  };
+  for (std::size_t p = 0; p < t.pieces.size(); ++p) {
+    const Trajectory& tr = t.pieces[p].trajectory;
+    for (std::size_t i = 0; i < tr.times.size(); ++i) {
+      put(tr.times[i]);
+      out += ',' + std::to_string(p);
+      for (int k = 0; k < tr.q[i].size(); ++k) {
+        out += ',';
+        put(tr.q[i][k]);
+      }
+      out += '\n';
+    }
+  }
+  return out;
+}
+
+void writeTrajectoryFiles(const RobotModel& robot, const RunTrajectory& t, const std::string& dir) {
+  const std::filesystem::path d(dir);
+  writeFileAtomically((d / "trajectory.json").string(), trajectoryJson(robot, t));
+  writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsvText(robot, t));
+}
+
+}  // namespace nspg
