@@ -18,6 +18,7 @@
 #include "nspg/run/result_file.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
+#include "transitions_output.hpp"
 #include "viewer_output.hpp"
 
 namespace fs = std::filesystem;
@@ -28,6 +29,7 @@ namespace {
 struct PlanCommandOptions {
   std::string scenario, out, planner, repetitions, time_limit, max_calls;
   SearchOptions search;
+  TransitionsOption transitions;
   bool quiet = false, verbose = false;
 };
 
@@ -104,6 +106,7 @@ int plan(const PlanCommandOptions& o) {
   if (!o.max_calls.empty())
     options.max_calls = limits::parseInteger(o.max_calls, 1, 10000000, "--max-calls");
   if (!o.planner.empty()) options.planner = o.planner;
+  const int transition_repetitions = o.transitions.repetitions();
   const fs::path out_dir(o.out);
   checkWritableFolder(o.out);
 
@@ -113,14 +116,16 @@ int plan(const PlanCommandOptions& o) {
   planSpec(sc.scenario, options);  // the overrides checked before any work
 
   PlanProgressLine progress(o.quiet, o.verbose);
-  const RunResult result = planScenario(
+  RunResult result = planScenario(
       sc, options, [&](const PlanRunProgress& e) { progress.update(e); }, cancelOnSignals());
   progress.finish();
+  checkRunTransitions(sc, result, transition_repetitions, o.quiet);
   if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
   const fs::path file = out_dir / "result.json";
   writeResultFile(result, file.string());
   if (!o.quiet) printSummary(result);
   std::cout << "wrote " << fs::absolute(file).lexically_normal().string() << "\n";
+  writeTrajectoryBeside(result, sc, out_dir, o.quiet);
   writeViewerBeside(result, sc, out_dir);
   if (!result.planner->goalReached()) {
     for (const auto& run : result.planner->runs)
@@ -144,6 +149,7 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--planner", o->planner, "planner (overrides the file)")
       ->check(CLI::IsMember(contactPlannerNames()));
   cmd->add_option("--repetitions", o->repetitions, "plans, seeds S, S+1, ... (overrides the file)");
+  o->transitions.add(cmd);
   o->search.add(cmd, "seed of the first plan (overrides the file)");
   cmd->add_option("--time-limit", o->time_limit, "seconds of planning per plan (0: none)");
   cmd->add_option("--max-calls", o->max_calls, "NSPG calls per plan (overrides the file)");

@@ -16,6 +16,7 @@
 #include "progress.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
+#include "transitions_output.hpp"
 #include "viewer_output.hpp"
 
 namespace fs = std::filesystem;
@@ -26,6 +27,7 @@ namespace {
 struct RunCommandOptions {
   std::string scenario, out, method = "nspg", repetitions, limit, max_stances;
   SearchOptions search;
+  TransitionsOption transitions;
   bool strict = false, quiet = false;
 };
 
@@ -67,6 +69,7 @@ int run(const RunCommandOptions& o) {
     read.stance_limit = static_cast<std::size_t>(*k);
   if (const auto m = positiveInt(o.max_stances, "--max-stances"))
     read.max_stances = static_cast<std::size_t>(*m);
+  const int transition_repetitions = o.transitions.repetitions();
   const fs::path out_dir(o.out);
   checkWritableFolder(o.out);
 
@@ -79,7 +82,7 @@ int run(const RunCommandOptions& o) {
 
   const int repetitions = options.repetitions.value_or(sc.scenario.repetitions);
   Progress progress(sc.scenario.stances.size() * static_cast<std::size_t>(repetitions), o.quiet);
-  const RunResult result = runScenario(
+  RunResult result = runScenario(
       sc, options,
       [&](const RunProgress& e) {
         progress.update(e.repetition, e.repetitions, e.index, e.stances, e.result->success,
@@ -88,11 +91,13 @@ int run(const RunCommandOptions& o) {
       cancelOnSignals());
 
   // A signal after the last call but before the file: still nothing written.
+  checkRunTransitions(sc, result, transition_repetitions, o.quiet);
   if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
   const fs::path file = out_dir / "result.json";
   writeResultFile(result, file.string());
   if (!o.quiet) printSummary(result, sc.scenario.stances.size());
   std::cout << "wrote " << fs::absolute(file).lexically_normal().string() << "\n";
+  writeTrajectoryBeside(result, sc, out_dir, o.quiet);
   writeViewerBeside(result, sc, out_dir);  // result.json, written before, stays the output
   return result.failed() > 0 && o.strict ? 1 : 0;
 }
@@ -107,6 +112,7 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--method", o->method, "posture generator")
       ->check(CLI::IsMember({"nspg", "constrained-ik"}));
   cmd->add_option("--repetitions", o->repetitions, "overrides the file's repetitions (>= 1)");
+  o->transitions.add(cmd);
   o->search.add(cmd, "seed of the first repetition (overrides the file)");
   cmd->add_option("--limit", o->limit, "only the first N stances (N >= 1)");
   cmd->add_option("--max-stances", o->max_stances,

@@ -291,7 +291,7 @@ namespace {
 /// CENTAURO at homing_balanced on its four wheels.
 struct Wheels {
   const RobotModel& m = centauro();
-  const Eigen::VectorXd q = m.referencePosture("homing_balanced");
+  Eigen::VectorXd q = m.referencePosture("homing_balanced");
   Stance stance;
   Wheels() {
     RobotData d(m);
@@ -366,6 +366,108 @@ TEST(Wheels, AStraightRollIsDOverRAndASideStepSteersAQuarterTurn) {
   a = wheelMove(s.m, w, s.q, p, p);
   EXPECT_EQ(a.turn, 0);
   EXPECT_EQ(a.roll, 0);
+}
+
+// Appendix A on CENTAURO: the four wheels' contacts 0.2 m forward and 0.1 m left. The repair
+// steers each wheel along the displacement, rolls it by α = d / r on the straight line, then
+// steers back to the NSPG's angle, the wheels staying where the roll left them.
+TEST(TransitionRepair, ACentauroRollIsSteeredRolledThenSteeredBack) {
+  Wheels s;
+  // on the floor: the base raised until the wheels touch z = 0
+  const double lift = -s.stance.contacts[0].position.z();
+  s.q[2] += lift;
+  for (auto& c : s.stance.contacts) c.position.z() += lift;
+  Environment env;
+  env.add(floorPlane());
+  Stance moved = s.stance;
+  const Eigen::Vector3d delta(0.2, 0.1, 0);
+  for (auto& c : moved.contacts) c.position += delta;
+  NSPGParameters p = budget(5000, 1);
+  PostureGenerator generator(s.m, &env, p);
+  const PostureResult to = generator.generate(moved, s.q);
+  ASSERT_TRUE(to.success) << to.message;
+  ASSERT_EQ(rollingContacts(s.m, s.stance, moved, s.q).size(), 4u);
+  TransitionChecker checker(s.m, &env);
+  TransitionRepair repair(checker, generator);
+  const RepairedTransition r = repair.repair(s.q, s.stance, to.q, moved);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  ASSERT_EQ(r.kinds, (std::vector<std::string>{"steer", "roll", "posture"}));
+  ASSERT_EQ(r.checks.size(), 3u);
+  for (const auto& c : r.checks) {
+    EXPECT_TRUE(c.feasible) << c.reason;
+    EXPECT_LE(c.worst_drift, 0.005);
+  }
+  const auto wheels = findWheels(s.m, s.stance, s.q);
+  ASSERT_EQ(wheels.size(), 4u);
+  RobotData d(s.m);
+  for (const auto& w : wheels) {
+    const Eigen::VectorXd& steered = r.q[0];
+    // rolled by α = d / r (backward when the wheel is steered against the move)
+    const double alpha = r.q[1][w.rolling_q] - s.q[w.rolling_q];
+    EXPECT_NEAR(std::abs(alpha), delta.norm() / w.radius, 1e-9) << w.rolling_joint;
+    EXPECT_EQ(r.q[1][w.steering_q], steered[w.steering_q]);  // rolled without steering
+    EXPECT_EQ(r.q[2][w.rolling_q], r.q[1][w.rolling_q]);     // the wheels stay turned
+    EXPECT_EQ(r.q[2][w.steering_q], to.q[w.steering_q]);     // steered back
+    // the steered wheel rolls along the displacement
+    const Eigen::Vector3d h = s.heading(steered, w);
+    EXPECT_NEAR(std::abs(h.dot(delta.normalized())), 1.0, 1e-6) << w.contact_frame;
+  }
+  // the steer turns the steering joints only, the contacts staying where they were
+  std::vector<bool> steering(static_cast<std::size_t>(s.m.nq()), false);
+  for (const auto& w : wheels) steering[static_cast<std::size_t>(w.steering_q)] = true;
+  for (int k = 0; k < s.m.nq(); ++k)
+    if (!steering[static_cast<std::size_t>(k)]) {
+      EXPECT_EQ(r.q[0][k], s.q[k]) << "coordinate " << k;
+    }
+  forwardKinematics(s.m, d, r.q[0]);
+  for (std::size_t k = 0; k < 4; ++k) {
+    const int f = s.m.frameId(s.stance.contacts[k].frame);
+    EXPECT_LT((framePlacement(s.m, d, f).translation() - s.stance.contacts[k].position).norm(),
+              1e-6);
+  }
+}
+
+// A placement over a 4 cm bar on the floor between Talos's feet: the straight segment from
+// single support sweeps the left foot through the bar; the repair raises it above the bar
+// (two swing postures), and every segment then checks.
+TEST(TransitionRepair, AFootSwungOverABarIsRepairedWithRaisedPostures) {
+  const RobotModel& m = talos();
+  const Eigen::VectorXd hs = m.referencePosture("half_sitting");
+  const Stance both = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
+  Stance single = solesAt(m, hs, {"right_sole_link"});
+  Stance placed = both;
+  placed.contacts[0].position.x() += 0.3;  // the left foot 0.3 m forward
+  Environment env;
+  env.add(floorPlane());
+  env.add(box(
+      "bar",
+      Eigen::Vector3d(both.contacts[0].position.x() + 0.15, both.contacts[0].position.y(), 0.02),
+      Eigen::Vector3d(0.04, 0.3, 0.04)));
+  NSPGParameters p = budget(5000, 1);
+  PostureGenerator generator(m, &env, p);
+  const PostureResult a = generator.generate(single, hs);
+  ASSERT_TRUE(a.success) << a.message;
+  const PostureResult b = generator.generate(placed, a.q, &single);
+  ASSERT_TRUE(b.success) << b.message;
+  TransitionChecker checker(m, &env);
+  const CubicSegment straight(m, a.q, b.q, minimumCubicDuration(m, a.q, b.q));
+  const TransitionCheck c = checker.check(straight, single, placed);
+  ASSERT_FALSE(c.feasible);
+  EXPECT_NE(c.reason.find("bar"), std::string::npos) << c.reason;
+  TransitionRepair repair(checker, generator);
+  const RepairedTransition r = repair.repair(a.q, single, b.q, placed);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  EXPECT_EQ(std::count(r.kinds.begin(), r.kinds.end(), "swing"), 2);
+  EXPECT_EQ(r.q.back(), b.q);
+  for (const auto& k : r.checks) EXPECT_TRUE(k.feasible) << k.reason;
+  // the swing postures hold the foot above the bar's top, on the right foot alone
+  RobotData d(m);
+  for (std::size_t k = 0; k + 1 < r.q.size(); ++k) {
+    if (r.kinds[k] != "swing") continue;
+    forwardKinematics(m, d, r.q[k]);
+    EXPECT_GT(framePlacement(m, d, m.frameId("left_sole_link")).translation().z(), 0.04);
+    EXPECT_TRUE(checkPosture(m, &env, single, single, r.q[k]).feasible);
+  }
 }
 
 }  // namespace

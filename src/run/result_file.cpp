@@ -86,6 +86,39 @@ Json parameters(const NSPGParameters& p) {
           {"chains", toString(p.chains)}};
 }
 
+Json clearance(const Clearance& c) {
+  return {{"environment", number(c.environment)},
+          {"link", c.environment_link},
+          {"obstacle", c.obstacle},
+          {"self", number(c.self)},
+          {"self_pair", c.self_pair}};
+}
+
+Json transitions(const RunResult& r) {
+  auto segments = Json::array();
+  for (const auto& t : r.transitions) {
+    auto waypoints = Json::array();
+    for (const auto& w : t.waypoints)
+      waypoints.push_back({{"kind", w.kind}, {"q", vector(w.q)}, {"stance", stance(w.stance)}});
+    segments.push_back({{"repetition", t.repetition},
+                        {"from", t.from},
+                        {"to", t.to},
+                        {"interpolated", t.interpolated},
+                        {"feasible", t.feasible},
+                        {"duration", t.duration},
+                        {"samples", t.samples},
+                        {"worst_drift", t.worst_drift},
+                        {"min_clearance", number(t.min_clearance)},
+                        {"repairs", t.waypoints.size()},
+                        {"reason", t.reason},
+                        {"waypoints", std::move(waypoints)}});
+  }
+  return {{"repetitions", r.transition_repetitions},
+          {"resolution", r.transition_resolution},
+          {"max_contact_drift", r.transition_max_drift},
+          {"segments", std::move(segments)}};
+}
+
 Json posture(const PostureRecord& rec) {
   const PostureResult& r = rec.result;
   const PostureCheck& c = r.check;
@@ -113,6 +146,7 @@ Json posture(const PostureRecord& rec) {
            {{"force", number(c.statics.force_residual)},
             {"moment", number(c.statics.moment_residual)}}},
           {"displacement", number(rec.displacement)},
+          {"clearance", rec.clearance ? clearance(*rec.clearance) : Json(nullptr)},
           {"collisions", collisions},
           {"failures",
            {{"collision", r.failures.collision},
@@ -196,6 +230,7 @@ Json result(const RunResult& r) {
   j["postures"] = std::move(postures);
   j["stats"] = stats(r.stats);
   if (r.planner) j["planner"] = planner(*r.planner);
+  if (r.transition_repetitions > 0) j["transitions"] = transitions(r);
   j["success"] = r.success;
   j["created"] = r.created;
   return j;
@@ -366,6 +401,17 @@ class Reader {
     c.statics.force_residual = num(cs, "force", join(k, "statics_residual"), kInf);
     c.statics.moment_residual = num(cs, "moment", join(k, "statics_residual"), kInf);
     rec.displacement = num(p, "displacement", k, kInf);
+    if (p.contains("clearance") && !p["clearance"].is_null()) {
+      const Json& c = p["clearance"];
+      const std::string ck = join(k, "clearance");
+      Clearance cl;
+      cl.environment = num(c, "environment", ck, kInf);
+      cl.environment_link = str(c, "link", ck);
+      cl.obstacle = str(c, "obstacle", ck);
+      cl.self = num(c, "self", ck, kInf);
+      cl.self_pair = str(c, "self_pair", ck);
+      rec.clearance = cl;
+    }
     const Json& collisions = array(p, "collisions", k);
     for (std::size_t i = 0; i < collisions.size(); ++i) {
       const std::string ck = index(join(k, "collisions"), i);
@@ -420,6 +466,40 @@ SequenceStats readStats(const Reader& in, const Json& s, const std::string& k) {
   st.fail_cc_pct = in.num(s, "fail_cc_pct", k);
   st.fail_cs_pct = in.num(s, "fail_cs_pct", k);
   return st;
+}
+
+void readTransitions(const Reader& in, const Json& t, RunResult& r) {
+  constexpr double kInf = std::numeric_limits<double>::infinity();
+  const std::string k = "transitions";
+  r.transition_repetitions = in.integer<int>(t, "repetitions", k);
+  r.transition_resolution = in.num(t, "resolution", k);
+  r.transition_max_drift = in.num(t, "max_contact_drift", k);
+  const Json& segments = in.array(t, "segments", k);
+  const long n = static_cast<long>(r.postures.size());
+  for (std::size_t i = 0; i < segments.size(); ++i) {
+    const std::string sk = Reader::index(Reader::join(k, "segments"), i);
+    const Json& s = segments[i];
+    TransitionRecord rec;
+    rec.repetition = in.integer<int>(s, "repetition", sk);
+    rec.from = in.integer<long>(s, "from", sk);
+    rec.to = in.integer<long>(s, "to", sk);
+    if (rec.from < -1 || rec.from >= n || rec.to < 0 || rec.to >= n)
+      in.fail(sk, "'from' or 'to' is not a posture of the result");
+    rec.interpolated = in.boolean(s, "interpolated", sk);
+    rec.feasible = in.boolean(s, "feasible", sk);
+    rec.duration = in.num(s, "duration", sk);
+    rec.samples = in.integer<int>(s, "samples", sk);
+    rec.worst_drift = in.num(s, "worst_drift", sk);
+    rec.min_clearance = in.num(s, "min_clearance", sk, kInf);
+    rec.reason = in.str(s, "reason", sk);
+    const Json& w = in.array(s, "waypoints", sk);
+    for (std::size_t a = 0; a < w.size(); ++a) {
+      const std::string wk = Reader::index(Reader::join(sk, "waypoints"), a);
+      rec.waypoints.push_back({in.vec(w[a], "q", wk, r.robot.nq), in.str(w[a], "kind", wk),
+                               in.stance(w[a], "stance", wk)});
+    }
+    r.transitions.push_back(std::move(rec));
+  }
 }
 
 PlannerSummary readPlanner(const Reader& in, const Json& p) {
@@ -592,6 +672,7 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
 
   r.stats = readStats(in, in.at(j, "stats", ""), "stats");
   if (j.contains("planner")) r.planner = readPlanner(in, in.at(j, "planner", ""));
+  if (j.contains("transitions")) readTransitions(in, in.at(j, "transitions", ""), r);
   r.success = in.boolean(j, "success", "");
   r.created = in.str(j, "created", "");
   return r;

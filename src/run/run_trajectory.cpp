@@ -56,12 +56,16 @@ RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int rep
   out.options = options;
   const std::vector<int> rolling = rollingCoordinates(robot, r, out.rolling_joints);
 
+  // The rolling joints turn only along the rolls: a waypoint turns them by its change from the
+  // posture before it (as the repair made it), a posture not at all (unbounded joints the NSPG
+  // leaves anywhere).
   std::vector<PieceInput> inputs;
+  Eigen::VectorXd raw;  // the previous keyframe's q as stored in the result
   auto push = [&](PieceInput& piece, const Eigen::VectorXd& q, long posture, int waypoint) {
     Eigen::VectorXd x = q;
-    // The rolling joints turn only along the rolls the waypoints carry.
     if (!piece.q.empty())
-      for (int k : rolling) x[k] = piece.q.back()[k];
+      for (int k : rolling) x[k] = piece.q.back()[k] + (waypoint >= 0 ? q[k] - raw[k] : 0.0);
+    raw = q;
     piece.q.push_back(std::move(x));
     piece.keyframes.push_back({0.0, posture, waypoint});
   };
@@ -80,11 +84,8 @@ RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int rep
     }
     PieceInput& piece = inputs.back();
     const std::size_t k0 = piece.keyframes.size() - 1;
-    for (std::size_t w = 0; w < t.waypoints.size(); ++w) {
-      Eigen::VectorXd q = t.waypoints[w].q;
-      piece.q.push_back(q);  // a waypoint carries its own wheel angles
-      piece.keyframes.push_back({0.0, t.to, static_cast<int>(w)});
-    }
+    for (std::size_t w = 0; w < t.waypoints.size(); ++w)
+      push(piece, t.waypoints[w].q, t.to, static_cast<int>(w));
     push(piece, r.postures.at(t.to).result.q, t.to, -1);
     if (!t.feasible) piece.infeasible.emplace_back(k0, piece.keyframes.size() - 1);
   }
@@ -119,9 +120,10 @@ std::string trajectoryJson(const RobotModel& robot, const RunTrajectory& t) {
       keys.push_back(std::move(key));
     }
     for (const auto& [a, b] : p.infeasible) bad.push_back(Json::array({a, b}));
-    pieces.push_back(
-        {{"times", p.trajectory.times}, {"q", std::move(q)}, {"keyframes", std::move(keys)},
-         {"infeasible", std::move(bad)}});
+    pieces.push_back({{"times", p.trajectory.times},
+                      {"q", std::move(q)},
+                      {"keyframes", std::move(keys)},
+                      {"infeasible", std::move(bad)}});
   }
   Json j = {{"format_version", 1},
             {"robot", robot.name()},

@@ -10,6 +10,21 @@
 
 namespace nspg {
 
+double segmentDuration(const RobotModel& robot, const Eigen::VectorXd& q0,
+                       const Eigen::VectorXd& q1, const TrajectoryOptions& options) {
+  if (!(options.base_linear_velocity > 0 && options.base_angular_velocity > 0))
+    throw Error("trajectory: the base's velocity limits must be positive");
+  double T = minimumCubicDuration(robot, q0, q1, options.duration_factor);
+  if (robot.rootJoint() == RootJoint::FreeFlyer) {
+    Eigen::VectorXd delta;
+    difference(robot, q0, q1, delta);
+    T = std::max(T, options.duration_factor * 1.5 *
+                        std::max(delta.head<3>().norm() / options.base_linear_velocity,
+                                 delta.segment<3>(3).norm() / options.base_angular_velocity));
+  }
+  return T;
+}
+
 Trajectory interpolatePostures(const RobotModel& robot,
                                const std::vector<Eigen::VectorXd>& postures,
                                const TrajectoryOptions& options) {
@@ -23,17 +38,8 @@ Trajectory interpolatePostures(const RobotModel& robot,
   out.q.push_back(postures[0]);
   out.posture_times.push_back(0);
   const double dt = 1.0 / options.rate;
-  if (!(options.base_linear_velocity > 0 && options.base_angular_velocity > 0))
-    throw Error("trajectory: the base's velocity limits must be positive");
-  Eigen::VectorXd delta;
   for (std::size_t i = 1; i < postures.size(); ++i) {
-    double T = minimumCubicDuration(robot, postures[i - 1], postures[i], options.duration_factor);
-    if (robot.rootJoint() == RootJoint::FreeFlyer) {
-      difference(robot, postures[i - 1], postures[i], delta);
-      T = std::max(T, options.duration_factor * 1.5 *
-                          std::max(delta.head<3>().norm() / options.base_linear_velocity,
-                                   delta.segment<3>(3).norm() / options.base_angular_velocity));
-    }
+    const double T = segmentDuration(robot, postures[i - 1], postures[i], options);
     const CubicSegment segment(robot, postures[i - 1], postures[i], T);
     const double t0 = out.times.back();
     const long n = static_cast<long>(std::ceil(T / dt - 1e-9));  // samples after t0, the end last

@@ -5,10 +5,12 @@
 #include <cmath>
 #include <string>
 
+#include "nspg/collision/clearance.hpp"
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/sequence.hpp"
+#include "nspg/trajectory/wheel.hpp"
 
 namespace nspg {
 
@@ -16,7 +18,8 @@ struct TransitionChecker::Impl {
   const RobotModel& robot;
   TransitionCheckOptions options;
   Environment none;
-  CollisionChecker geometry;  // only for the links' world boxes
+  CollisionChecker geometry;                    // only for the links' world boxes
+  std::unique_ptr<CollisionChecker> clearance;  // the samples' distances to the obstacles
   PostureChecker checker;
   ContactProjection projection;
   RobotData data;
@@ -42,6 +45,7 @@ struct TransitionChecker::Impl {
       throw Error("transition check: max_contact_drift must be positive, got " +
                   std::to_string(o.max_contact_drift));
     for (const auto& link : r.collisionLinks()) link_frames.push_back(r.frameId(link));
+    if (env && o.clearance_range > 0) clearance = std::make_unique<CollisionChecker>(r, *env);
   }
 
   struct LinkPose {
@@ -121,38 +125,81 @@ std::vector<double> TransitionChecker::sampleTimes(const CubicSegment& segment) 
   }
 }
 
+std::vector<RollingContact> rollingContacts(const RobotModel& robot, const Stance& from,
+                                            const Stance& to, const Eigen::VectorXd& q) {
+  std::vector<RollingContact> out;
+  const std::vector<WheelJoints> wheels = findWheels(robot, from, q);
+  for (const auto& a : from.contacts) {
+    bool wheel = false;
+    for (const auto& w : wheels) wheel = wheel || w.contact_frame == a.frame;
+    if (!wheel) continue;
+    for (const auto& b : to.contacts)
+      if (b.frame == a.frame && (a.position - b.position).norm() >= 1e-9 &&
+          a.rotation().col(2).dot(b.rotation().col(2)) > 1 - 1e-9)
+        out.push_back({a, b});
+  }
+  return out;
+}
+
 TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stance& from,
                                          const Stance& to) {
   Impl& s = *impl_;
   TransitionCheck out;
   const Stance stability = stabilityStance(from, to);
   const Stance common = commonStance(from, to);
+  Eigen::VectorXd q;
+  segment.configuration(0, q);
+  const std::vector<RollingContact> rolling = rollingContacts(s.robot, from, to, q);
+  // The samples' stance: the contacts kept, and the rolling ones where they are along their
+  // straight lines (filled in at each sample).
+  Stance held = common;
+  for (const auto& r : rolling) held.contacts.push_back(r.from);
   // A lifting foot touches the floor at its contact until it is off, a placed one from when it
-  // is down: their contacts' exemptions hold for the whole segment.
-  Stance both = from;
+  // is down: their contacts' exemptions hold for the whole segment; a rolling wheel's where it is.
+  Stance exempt = from;
   for (const auto& b : to.contacts) {
     bool kept = false;
     for (const auto& a : common.contacts) kept = kept || a.frame == b.frame;
-    if (!kept) both.contacts.push_back(b);
+    if (!kept) exempt.contacts.push_back(b);
   }
+  const std::size_t exempt_rolling = exempt.contacts.size();
+  for (const auto& r : rolling) exempt.contacts.push_back(r.from);
   const std::vector<double> times = sampleTimes(segment);
-  Eigen::VectorXd q;
+  const double T = segment.duration();
   for (std::size_t i = 0; i < times.size(); ++i) {
     const double t = times[i];
     segment.configuration(t, q);
     Eigen::VectorXd checked = q;
     PostureCheck c;
+    const Stance* on = &from;
     if (i == 0) {
       c = s.checker.check(from, from, q);  // q_from
     } else if (i + 1 == times.size()) {
       c = s.checker.check(to, stability, q);  // q_to, as the NSPG made it
+      on = &to;
     } else {
-      if (!common.contacts.empty()) {
-        out.worst_drift_before = std::max(out.worst_drift_before, s.projection.drift(common, q));
-        checked = s.projection.project(common, q).q;
+      // The rolling contacts at the segment's time scaling s(τ) = 3τ² − 2τ³ (CubicSegment).
+      const double tau = T > 0 ? t / T : 1.0;
+      const double sigma = tau * tau * (3 - 2 * tau);
+      for (std::size_t k = 0; k < rolling.size(); ++k) {
+        Contact& c_k = held.contacts[common.size() + k];
+        c_k.position = (1 - sigma) * rolling[k].from.position + sigma * rolling[k].to.position;
+        c_k.orientation = rolling[k].from.orientation.slerp(sigma, rolling[k].to.orientation);
+        exempt.contacts[exempt_rolling + k] = c_k;
       }
-      c = s.checker.check(common, common, checked, &both);
+      if (!held.contacts.empty()) {
+        out.worst_drift_before = std::max(out.worst_drift_before, s.projection.drift(held, q));
+        checked = s.projection.project(held, q).q;
+      }
+      c = s.checker.check(held, held, checked, &exempt);
       out.worst_drift = std::max(out.worst_drift, c.worst_position);
+      on = &exempt;
+    }
+    if (s.clearance && c.feasible) {
+      forwardKinematics(s.robot, s.data, checked);
+      out.min_clearance =
+          std::min(out.min_clearance,
+                   environmentClearance(*s.clearance, s.data, *on, s.options.clearance_range));
     }
     out.times.push_back(t);
     out.q.push_back(checked);

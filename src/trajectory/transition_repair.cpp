@@ -1,13 +1,96 @@
 #include "nspg/trajectory/transition_repair.hpp"
 
+#include <algorithm>
+
+#include "nspg/error.hpp"
+#include "nspg/kinematics.hpp"
+#include "nspg/trajectory/wheel.hpp"
+
 namespace nspg {
+namespace {
+
+/// `stance` with `extra` added: a contact task the IK reaches, not a support.
+Stance with(const Stance& stance, const Contact& extra) {
+  Stance out = stance;
+  out.contacts.push_back(extra);
+  return out;
+}
+
+}  // namespace
 
 TransitionRepair::TransitionRepair(TransitionChecker& checker, PostureGenerator& generator,
                                    const TransitionRepairOptions& options)
-    : checker_(checker), generator_(generator), options_(options) {}
+    : checker_(checker), generator_(generator), options_(options) {
+  if (!(options.swing_height >= 0))
+    throw Error("transition repair: swing_height must be >= 0, got " +
+                std::to_string(options.swing_height));
+}
+
+PostureResult TransitionRepair::generate(const Stance& stance, const Eigen::VectorXd& q,
+                                         const Stance& stability) {
+  PostureResult r = generator_.generate(stance, q, &stability, cancel_);
+  if (r.cancelled) throw Cancelled(cancel_ ? cancel_->signal() : 0);
+  return r;
+}
+
+bool TransitionRepair::chain(const Eigen::VectorXd& a, const Stance& sa,
+                             const std::vector<Eigen::VectorXd>& qs,
+                             const std::vector<Stance>& stances,
+                             const std::vector<const char*>& kinds, int depth,
+                             RepairedTransition& out) {
+  out.inserted += static_cast<int>(qs.size()) - 1;
+  const Eigen::VectorXd* from = &a;
+  const Stance* on = &sa;
+  for (std::size_t k = 0; k < qs.size(); ++k) {
+    if (!segment(*from, *on, qs[k], stances[k], kinds[k], depth, out)) return false;
+    from = &qs[k];
+    on = &stances[k];
+  }
+  return true;
+}
+
+bool TransitionRepair::swing(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b,
+                             const Stance& sb, const char* kind_b, int depth,
+                             RepairedTransition& out) {
+  // σ_b = σ_a + the placed contacts: the foot (hand) is raised above the higher of where it
+  // is and where it goes, moved over its contact, and lowered onto it.
+  const RobotModel& robot = generator_.robot();
+  RobotData data(robot);
+  forwardKinematics(robot, data, a);
+  std::vector<Eigen::VectorXd> qs;
+  std::vector<Stance> stances;
+  std::vector<const char*> kinds;
+  Eigen::VectorXd q = a;
+  for (const auto& c : sb.contacts) {
+    bool placed = true;
+    for (const auto& k : sa.contacts) placed = placed && k.frame != c.frame;
+    if (!placed) continue;
+    const Eigen::Vector3d now = framePlacement(robot, data, robot.frameId(c.frame)).translation();
+    const Eigen::Vector3d n = c.rotation().col(2);
+    // Up along the world's vertical for a support facing up, along the normal otherwise.
+    const Eigen::Vector3d up = n.z() > 0.7 ? Eigen::Vector3d::UnitZ() : n;
+    const double top = std::max(up.dot(now), up.dot(c.position)) + options_.swing_height;
+    for (const Eigen::Vector3d& p : {now, c.position}) {
+      Contact hover = c;
+      hover.position = p + (top - up.dot(p)) * up;
+      const PostureResult r = generate(with(sa, hover), q, sa);
+      if (!r.success) continue;
+      q = r.q;
+      qs.push_back(q);
+      stances.push_back(sa);
+      kinds.push_back("swing");
+    }
+  }
+  if (qs.empty()) return false;
+  qs.push_back(b);
+  stances.push_back(sb);
+  kinds.push_back(kind_b);
+  return chain(a, sa, qs, stances, kinds, depth + 1, out);
+}
 
 bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b,
-                               const Stance& sb, int depth, RepairedTransition& out) {
+                               const Stance& sb, const char* kind_b, int depth,
+                               RepairedTransition& out) {
   const RobotModel& robot = generator_.robot();
   const CubicSegment seg(robot, a, b, minimumCubicDuration(robot, a, b, options_.duration_factor));
   TransitionCheck c = checker_.check(seg, sa, sb);
@@ -15,38 +98,95 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
     out.checks.push_back(std::move(c));
     out.q.push_back(b);
     out.stances.push_back(sb);
+    out.kinds.push_back(kind_b);
     return true;
   }
   const Stance common = commonStance(sa, sb);
   const bool lift = common.size() == sb.size() && sb.size() < sa.size();
-  if (lift && depth == 0) {
+  const bool place = common.size() == sa.size() && sa.size() < sb.size();
+  const std::size_t before = out.q.size();
+  auto undo = [&] {  // a failed attempt's postures and checks
+    out.q.resize(before);
+    out.stances.resize(before);
+    out.kinds.resize(before);
+    out.checks.resize(before);
+  };
+  if (depth == 0 && lift) {
     // the lift-off posture: on σ_from, stable on σ_to
-    const PostureResult off = generator_.generate(sa, a, &sb);
+    const PostureResult off = generate(sa, a, sb);
     if (off.success) {
-      ++out.inserted;
-      return segment(a, sa, off.q, sa, depth + 1, out) && segment(off.q, sa, b, sb, depth + 1, out);
+      const int inserted = out.inserted;
+      if (chain(a, sa, {off.q, b}, {sa, sb}, {"lift-off", kind_b}, depth + 1, out)) return true;
+      undo();
+      out.inserted = inserted;
     }
+  }
+  if (depth == 0 && place) {
+    const int inserted = out.inserted;
+    if (swing(a, sa, b, sb, kind_b, depth, out)) return true;
+    undo();
+    out.inserted = inserted;
   }
   if (depth < options_.max_depth && !common.contacts.empty()) {
     Eigen::VectorXd mid;
     seg.configuration(0.5 * seg.duration(), mid);
-    const PostureResult m = generator_.generate(common, mid, &common);
-    if (m.success) {
-      ++out.inserted;
-      return segment(a, sa, m.q, common, depth + 1, out) &&
-             segment(m.q, common, b, sb, depth + 1, out);
-    }
+    const PostureResult m = generate(common, mid, common);
+    if (m.success)
+      return chain(a, sa, {m.q, b}, {common, sb}, {"midpoint", kind_b}, depth + 1, out);
   }
   out.reason = "the segment to posture " + std::to_string(out.q.size()) +
                " fails at t = " + std::to_string(c.first_failure_time) + " s: " + c.reason;
   out.checks.push_back(std::move(c));
+  out.q.push_back(b);  // kept, so that q, stances, kinds and checks stay aligned
+  out.stances.push_back(sb);
+  out.kinds.push_back(kind_b);
   return false;
 }
 
+bool TransitionRepair::roll(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b,
+                            const Stance& sb, RepairedTransition& out) {
+  // Appendix A: steer each moving wheel along its displacement (Eq. 24), roll it by α = d / r
+  // (Eq. 25) on the straight line, then steer to q_to's angle.
+  const RobotModel& robot = generator_.robot();
+  const std::vector<RollingContact> rolling = rollingContacts(robot, sa, sb, a);
+  const std::vector<WheelJoints> wheels = findWheels(robot, sa, a);
+  Eigen::VectorXd steered = a, rolled = b;
+  for (const auto& r : rolling)
+    for (const auto& w : wheels) {
+      if (w.contact_frame != r.from.frame) continue;
+      const WheelMove m = wheelMove(robot, w, a, r.from.position, r.to.position);
+      if (!m.feasible) {
+        out.reason = "wheel '" + w.contact_frame + "': no steer of '" + w.steering_joint +
+                     "' within its limits aligns it with its displacement";
+        return false;
+      }
+      steered[w.steering_q] = m.steer;
+      rolled[w.steering_q] = m.steer;
+      rolled[w.rolling_q] = a[w.rolling_q] + m.roll;
+    }
+  Eigen::VectorXd end = b;  // steered back, the wheels where the roll left them
+  for (const auto& w : wheels) end[w.rolling_q] = rolled[w.rolling_q];
+  return chain(a, sa, {steered, rolled, end}, {sa, sb, sb}, {"steer", "roll", "posture"}, 0, out);
+}
+
 RepairedTransition TransitionRepair::repair(const Eigen::VectorXd& q_from, const Stance& from,
-                                            const Eigen::VectorXd& q_to, const Stance& to) {
+                                            const Eigen::VectorXd& q_to, const Stance& to,
+                                            const CancellationToken* cancel) {
+  cancel_ = cancel;
   RepairedTransition out;
-  out.feasible = segment(q_from, from, q_to, to, 0, out);
+  const RobotModel& robot = generator_.robot();
+  const std::vector<RollingContact> rolling = rollingContacts(robot, from, to, q_from);
+  const std::size_t kept = static_cast<std::size_t>(commonStance(from, to).size());
+  const bool rolls = !rolling.empty() && from.size() == to.size() &&
+                     kept + rolling.size() == static_cast<std::size_t>(from.size());
+  out.feasible = rolls ? roll(q_from, from, q_to, to, out)
+                       : segment(q_from, from, q_to, to, "posture", 0, out);
+  cancel_ = nullptr;
+  if (!out.feasible) {  // what failed is q_from to q_to, as it was asked (checks kept)
+    out.q.assign(1, q_to);
+    out.stances.assign(1, to);
+    out.kinds.assign(1, "posture");
+  }
   return out;
 }
 

@@ -14,8 +14,10 @@ namespace nspg {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
-constexpr double kVertical = 0.99;   // |cos| between a steering axis and the vertical
-constexpr double kHorizontal = 0.1;  // |cos| between a rolling axis and the vertical, at most
+// A steering axis within 45° of the vertical at q (a leg turned in tilts it by some degrees),
+// a rolling axis perpendicular to it (a relation of the two joints, the same at every q).
+constexpr double kUpright = 0.7;        // |cos| between a steering axis and the vertical
+constexpr double kPerpendicular = 0.1;  // |cos| between the rolling and steering axes, at most
 
 double wrap(double a) {
   a = std::fmod(a + kPi, 2 * kPi);
@@ -58,14 +60,15 @@ std::vector<WheelJoints> findWheels(const RobotModel& robot, const Stance& stanc
     const int f = robot.frameId(c.frame);
     const pinocchio::JointIndex steer = model.frames[static_cast<std::size_t>(f)].parentJoint;
     if (steer == 0 || !revolute1(model, steer)) continue;
-    if (std::abs(at.axis(model, steer).z()) < kVertical) continue;
+    const Eigen::Vector3d s_axis = at.axis(model, steer);
+    if (std::abs(s_axis.z()) < kUpright) continue;
     // the rolling joint: an unbounded revolute child of the steering joint, axis horizontal
     for (pinocchio::JointIndex j = 1; j < model.joints.size(); ++j) {
       if (model.parents[j] != steer || !revolute1(model, j)) continue;
       if (std::find(unbounded.begin(), unbounded.end(), model.names[j]) == unbounded.end())
         continue;
       const Eigen::Vector3d a = at.axis(model, j);
-      if (std::abs(a.z()) > kHorizontal) continue;
+      if (std::abs(a.dot(s_axis)) > kPerpendicular) continue;
       const Eigen::Vector3d p = at.data.oMf[static_cast<std::size_t>(f)].translation();
       const Eigen::Vector3d o = at.data.oMi[j].translation();
       WheelJoints w;

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "nspg/collision/clearance.hpp"
 #include "nspg/collision/environment.hpp"
 #include "nspg/planning/contact_planner.hpp"
 #include "nspg/posture_generator.hpp"
@@ -49,15 +50,6 @@ struct PostureRecord {
   double displacement = 0;
   /// Its clearance, when the run checked its transitions (found postures only).
   std::optional<Clearance> clearance;
-};
-
-/// The nearest obstacle and the nearest checked self-collision pair of a posture (contacts'
-/// exempt pairs aside), m; infinite when nothing is within the query's range.
-struct Clearance {
-  double environment = std::numeric_limits<double>::infinity();
-  std::string environment_link, obstacle;
-  double self = std::numeric_limits<double>::infinity();
-  std::string self_pair;  ///< "link_a/link_b"
 };
 
 /// A posture the repair of a transition inserted (transition_repair.hpp).
@@ -122,6 +114,8 @@ struct RunResult {
   /// otherwise). `transition_repetitions`: how many repetitions have theirs (the first ones).
   std::vector<TransitionRecord> transitions;
   int transition_repetitions = 0;
+  double transition_resolution = 0;  ///< m, the checks' resolution
+  double transition_max_drift = 0;   ///< m, the held contacts' limit
   /// `nspg plan` only: `postures` are then each plan's path, in order.
   std::optional<PlannerSummary> planner;
   bool success = false;  ///< every posture found (a plan: and every goal reached)

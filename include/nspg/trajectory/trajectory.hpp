@@ -28,6 +28,11 @@ struct Trajectory {
   std::vector<double> posture_times;  ///< s: when each posture is reached (a sample each)
 };
 
+/// The duration interpolatePostures gives the segment from q0 to q1: the smallest within the
+/// joints' velocity limits and the base's, times the factor.
+double segmentDuration(const RobotModel& robot, const Eigen::VectorXd& q0,
+                       const Eigen::VectorXd& q1, const TrajectoryOptions& options = {});
+
 /// postures[0] at t = 0, then each next one after its segment; samples every 1/rate s within a
 /// segment and at every segment's end. Throws nspg::Error for a rate or factor out of range or
 /// a posture of the wrong size.

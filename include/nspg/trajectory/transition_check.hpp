@@ -7,10 +7,12 @@
 /// on that common stance: held within `max_contact_drift`, joint limits, static stability on
 /// it, and self- and environment collisions with the contact exemptions of both stances (a
 /// lifting foot touches the floor at its contact until it is off, a placed one from when it is
-/// down). The ends are the postures themselves, checked on their
-/// stances (q_to stable on the smaller stance, as the NSPG made it). A lift (σ_to ⊂ σ_from)
-/// interpolated straight fails by this reading as soon as the lifting foot leaves its contact
-/// before the CoM is over the others: it needs a lift-off posture inserted (the repair).
+/// down). A wheel's contact that moves (a roll) is held on the straight line between its
+/// positions at the segment's time scaling, and stability checked on that interpolated stance.
+/// The ends are the postures themselves, checked on their stances (q_to stable on the smaller
+/// stance, as the NSPG made it). A lift (σ_to ⊂ σ_from) interpolated straight fails by this reading
+/// as soon as the lifting foot leaves its contact before the CoM is over the others: it needs a
+/// lift-off posture inserted (the repair).
 
 #include <Eigen/Core>
 #include <limits>
@@ -30,10 +32,23 @@ namespace nspg {
 /// The contacts of `from` that `to` keeps where they are (same frame, position, orientation).
 Stance commonStance(const Stance& from, const Stance& to);
 
+/// A wheel's contact that moves from one stance to the next (Appendix A's roll): checked on
+/// the straight line between its two positions.
+struct RollingContact {
+  Contact from, to;
+};
+
+/// The contacts of `from` whose frame is a wheel at q (findWheels) and that `to` has at
+/// another position with the same normal.
+std::vector<RollingContact> rollingContacts(const RobotModel& robot, const Stance& from,
+                                            const Stance& to, const Eigen::VectorXd& q);
+
 struct TransitionCheckOptions {
   double resolution = 0.01;          ///< m: the most any robot point moves between samples
   double max_contact_drift = 0.005;  ///< m: a held contact's worst residual after projection
   int max_samples = 4096;            ///< per segment; a finer one throws nspg::Error
+  /// m: the samples' distance to the nearest obstacle is measured up to this (0: not measured).
+  double clearance_range = 0.1;
   ContactProjectionOptions projection;
   /// Statics and collision options of the samples' checks (its eps_position is replaced by
   /// max_contact_drift).
@@ -45,7 +60,10 @@ struct TransitionCheck {
   int samples = 0;                ///< checked, both ends included
   double worst_drift = 0;         ///< m: held contacts after projection, over the samples
   double worst_drift_before = 0;  ///< m: the same of the interpolated q, before projection
-  int first_failure = -1;         ///< the first failing sample's index, −1 when feasible
+  /// m: the nearest obstacle over the feasible samples (exempt contacts aside); infinite when
+  /// nothing was within clearance_range.
+  double min_clearance = std::numeric_limits<double>::infinity();
+  int first_failure = -1;  ///< the first failing sample's index, −1 when feasible
   double first_failure_time = std::numeric_limits<double>::quiet_NaN();  ///< s
   std::string reason;                                                    ///< its checks' reasons
   /// The projected samples (q in Pinocchio's order) and their times.

@@ -4,6 +4,14 @@
 /// NSPG finds (§4's postures between two stances):
 /// - a lift (σ_to ⊂ σ_from): first a lift-off posture, on σ_from and stable on σ_to (the CoM
 ///   over the contacts that stay, the lifting one still down), from q_from;
+/// - a placement (σ_from ⊂ σ_to): the swing, two postures on σ_from with the placed frame
+///   raised `swing_height` above the higher of where it is and where it goes (along the
+///   vertical for a support facing up, along the normal otherwise), first above where it is,
+///   then above its contact;
+/// - a roll (wheels' contacts moved, wheel.hpp): always Appendix A's steer, roll, steer — the
+///   steer posture (q_from with each moving wheel steered along its displacement), the roll's
+///   end (q_to with those steering angles and the wheels turned by α = d / r), then q_to with
+///   the wheels where the roll left them (its rolling joints differ from the NSPG's q_to);
 /// - otherwise (and for a lift whose halves still fail): a posture on the contacts both
 ///   stances keep, from the failing segment's midpoint (projected), each half then checked
 ///   and repaired in turn, up to `max_depth` levels.
@@ -13,6 +21,7 @@
 #include <string>
 #include <vector>
 
+#include "nspg/cancellation.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/trajectory/transition_check.hpp"
 
@@ -21,14 +30,19 @@ namespace nspg {
 struct TransitionRepairOptions {
   int max_depth = 3;  ///< midpoint insertions nested at most this deep
   double duration_factor = 1.0;
+  double swing_height = 0.05;  ///< m, see above
 };
 
 struct RepairedTransition {
   bool feasible = false;
-  /// The postures after q_from, in order, q_to last, and the stance each stands on.
+  /// The postures after q_from, in order, q_to last, and the stance each stands on (not
+  /// feasible: q_to alone).
   std::vector<Eigen::VectorXd> q;
   std::vector<Stance> stances;
-  std::vector<TransitionCheck> checks;  ///< one per segment, in order
+  /// What each posture of `q` is: `lift-off`, `swing`, `midpoint`, `steer`, `roll`, and
+  /// `posture` for q_to.
+  std::vector<std::string> kinds;
+  std::vector<TransitionCheck> checks;  ///< one per segment into q[k], in order
   int inserted = 0;                     ///< postures inserted by the repair
   std::string reason;                   ///< why not feasible: the failing segment's check
 };
@@ -39,16 +53,27 @@ class TransitionRepair {
   TransitionRepair(TransitionChecker& checker, PostureGenerator& generator,
                    const TransitionRepairOptions& options = {});
 
+  /// The NSPG calls poll `cancel`: once cancelled, repair throws nspg::Cancelled.
   RepairedTransition repair(const Eigen::VectorXd& q_from, const Stance& from,
-                            const Eigen::VectorXd& q_to, const Stance& to);
+                            const Eigen::VectorXd& q_to, const Stance& to,
+                            const CancellationToken* cancel = nullptr);
 
  private:
+  PostureResult generate(const Stance& stance, const Eigen::VectorXd& q, const Stance& stability);
   bool segment(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b,
-               const Stance& sb, int depth, RepairedTransition& out);
+               const Stance& sb, const char* kind_b, int depth, RepairedTransition& out);
+  bool chain(const Eigen::VectorXd& a, const Stance& sa, const std::vector<Eigen::VectorXd>& qs,
+             const std::vector<Stance>& stances, const std::vector<const char*>& kinds, int depth,
+             RepairedTransition& out);
+  bool swing(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b, const Stance& sb,
+             const char* kind_b, int depth, RepairedTransition& out);
+  bool roll(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b, const Stance& sb,
+            RepairedTransition& out);
 
   TransitionChecker& checker_;
   PostureGenerator& generator_;
   TransitionRepairOptions options_;
+  const CancellationToken* cancel_ = nullptr;
 };
 
 }  // namespace nspg

@@ -18,8 +18,9 @@
 namespace nspg {
 
 /// A wheel read from the robot: a contact frame hanging below a revolute joint whose axis is
-/// vertical (the steering joint; CENTAURO's `ankle_yaw_i`), beside an unbounded revolute joint
-/// on the same link with a horizontal axis (the rolling joint, `j_wheel_i`).
+/// within 45° of the vertical at q (the steering joint; CENTAURO's `ankle_yaw_i`), beside an
+/// unbounded revolute joint on the same link with an axis perpendicular to it (the rolling
+/// joint, `j_wheel_i`): the same wheels at any q a leg can take.
 struct WheelJoints {
   std::string contact_frame;
   std::string steering_joint, rolling_joint;
