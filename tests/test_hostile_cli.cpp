@@ -121,9 +121,15 @@ TEST(ConcurrentRuns, OneFolderEndsWithOneRunsFilesWhole) {
   for (const auto& e : std::filesystem::directory_iterator(out)) {
     const std::string name = e.path().filename().string();
     EXPECT_TRUE(name == "result.json" || name == "index.html" || name == "scene.js" ||
-                name == "nspg-viewer.js")
+                name == "nspg-viewer.js" || name == "trajectory.json" || name == "trajectory.csv")
         << "left behind: " << name;
   }
+  // the trajectory files whole too
+  const Json t = Json::parse(test::readFile(out + "/trajectory.json"));
+  EXPECT_EQ(t["names"].size(), j["robot"]["nq"].get<std::size_t>());
+  const std::string csv = test::readFile(out + "/trajectory.csv");
+  ASSERT_FALSE(csv.empty());
+  EXPECT_EQ(csv.back(), '\n');
 }
 
 struct BadOption {

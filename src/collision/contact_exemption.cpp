@@ -106,11 +106,17 @@ bool ContactExemption::obstacleTouches(int o, const Vec3& p) {
 /// once per check? A sole resting on corner spheres (Unitree G1) touches its rectangle there.
 bool ContactExemption::linkTouches(int link, int c) {
   signed char& memo = link_touches_[static_cast<std::size_t>(link * nc() + c)];
-  if (memo >= 0) return memo;
+  if (memo < 0) memo = linkWithin(link, c, eps_) ? 1 : 0;
+  return memo;
+}
+
+/// Is the link within `tol` of contact c (its point; a surface contact's rectangle)? Geometries
+/// that are not convex are tested at ε_touch whatever `tol`.
+bool ContactExemption::linkWithin(int link, int c, double tol) {
   const Vec3& p = contacts_[static_cast<std::size_t>(c)];
   const Eigen::Vector2d& half = halves_[static_cast<std::size_t>(c)];
   const bool surface = half.maxCoeff() > 0;
-  const double reach = eps_ + half.norm();
+  const double reach = tol + half.norm();
   coal::Transform3s tp = coal::Transform3s::Identity();
   tp.setTranslation(p);
   if (surface) {
@@ -120,7 +126,6 @@ bool ContactExemption::linkTouches(int link, int c) {
     touch_box_.halfSide << half.x() + eps_, half.y() + eps_, eps_;
     touch_box_.computeLocalAABB();
   }
-  memo = 0;
   for (int g : robot_.linkGeometries(link)) {
     const PreparedGeometry& b = robot_.prepared(g);
     const GeometryWorld& w = robot_.world(g);
@@ -129,18 +134,15 @@ bool ContactExemption::linkTouches(int link, int c) {
     ++stats_.touch_tests;
     bool touches;
     if (b.convex)
-      touches = surface ? narrow_.within(*b.convex, w.tf, rectangle_, tp, eps_, w.sphere - p)
-                        : narrow_.within(*b.convex, w.tf, point_, tp, eps_, w.sphere - p);
+      touches = surface ? narrow_.within(*b.convex, w.tf, rectangle_, tp, tol, w.sphere - p)
+                        : narrow_.within(*b.convex, w.tf, point_, tp, tol, w.sphere - p);
     else
       touches = narrow_.collide(
           surface ? static_cast<const coal::CollisionGeometry*>(&touch_box_) : &touch_sphere_, tp,
           b.geometry, w.tf, 0);
-    if (touches) {
-      memo = 1;
-      break;
-    }
+    if (touches) return true;
   }
-  return memo;
+  return false;
 }
 
 double ContactExemption::linkHeight(int link, int c) {
@@ -174,19 +176,25 @@ void ContactExemption::prepareRegions() {
   if (regions_ready_) return;
   regions_ready_ = true;
   const int nlinks = static_cast<int>(robot_.robot().collision_links.size());
+  // A link landing on a contact counts from as high as the region's cells reach: the band, a
+  // cell's centre half a cell above it and the cell's own half (the largest cloud cell).
+  double cell = 0;
+  for (const auto& og : env_.geometry) cell = std::max(cell, og.resolution);
+  const double landing = band_ + cell;
   for (int c = 0; c < nc(); ++c) {
-    // R: the extent along the surface of the links touching the contact (the corners of
-    // their geometries' boxes), plus the band.
+    // R: the extent along the surface of the links touching the contact or landing on it (a
+    // foot a centimetre above a scanned floor's cells), the corners of their geometries'
+    // boxes, plus the band.
     const Vec3& p = contacts_[static_cast<std::size_t>(c)];
     const Vec3& n = normals_[static_cast<std::size_t>(c)];
     double extent2 = 0;
     for (int link = 0; link < nlinks; ++link) {
       bool near = false;
-      const double reach = eps_ + halves_[static_cast<std::size_t>(c)].norm();
+      const double reach = landing + halves_[static_cast<std::size_t>(c)].norm();
       for (int g : robot_.linkGeometries(link))
         near =
             near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + reach;
-      if (!near || !linkTouches(link, c)) continue;
+      if (!near || !(linkTouches(link, c) || linkWithin(link, c, landing))) continue;
       for (int g : robot_.linkGeometries(link)) {
         const Obb& b = robot_.world(g).obb;
         for (int k = 0; k < 8; ++k) {

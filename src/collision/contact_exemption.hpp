@@ -53,6 +53,7 @@ class ContactExemption {
   int nc() const { return static_cast<int>(contacts_.size()); }
   bool obstacleTouches(int o, const Eigen::Vector3d& p);
   bool linkTouches(int link, int c);
+  bool linkWithin(int link, int c, double tol);
   /// Lowest point of the link's geometry along contact c's normal, above the contact's plane.
   double linkHeight(int link, int c);
   bool cellInRegion(const Eigen::Vector3d& centre, double cell, int c) const;

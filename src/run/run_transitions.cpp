@@ -104,9 +104,13 @@ void checkTransitions(const LoadedScenario& ls, RunResult& result,
         const Eigen::VectorXd& q_from =
             previous < 0 ? result.start : result.postures[previous].result.q;
         const Stance& from = previous < 0 ? to.stance : result.postures[previous].stance;
-        out.push_back(record(robot, rep, previous, here, q_from,
-                             repair.repair(q_from, from, to.result.q, to.stance, cancel),
-                             options.trajectory));
+        const RepairedTransition repaired =
+            repair.repair(q_from, from, to.result.q, to.stance, cancel);
+        out.push_back(record(robot, rep, previous, here, q_from, repaired, options.trajectory));
+        // q_start itself failing its first sample: the scenario's start is not on σ_0
+        if (previous < 0 && !repaired.feasible && !repaired.checks.empty() &&
+            repaired.checks.front().first_failure == 0)
+          out.back().reason = "the start posture does not stand on stance 0: " + out.back().reason;
       }
       previous = here;
       previous_found = to.result.success;

@@ -45,6 +45,9 @@ struct TransitionChecker::Impl {
       throw Error("transition check: max_contact_drift must be positive, got " +
                   std::to_string(o.max_contact_drift));
     for (const auto& link : r.collisionLinks()) link_frames.push_back(r.frameId(link));
+    if (o.clearance_stride < 1)
+      throw Error("transition check: clearance_stride must be at least 1, got " +
+                  std::to_string(o.clearance_stride));
     if (env && o.clearance_range > 0) clearance = std::make_unique<CollisionChecker>(r, *env);
   }
 
@@ -195,7 +198,9 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
       out.worst_drift = std::max(out.worst_drift, c.worst_position);
       on = &exempt;
     }
-    if (s.clearance && c.feasible) {
+    const bool measured =
+        i % static_cast<std::size_t>(s.options.clearance_stride) == 0 || i + 1 == times.size();
+    if (s.clearance && c.feasible && measured) {
       forwardKinematics(s.robot, s.data, checked);
       out.min_clearance =
           std::min(out.min_clearance,

@@ -1,6 +1,7 @@
 #include "nspg/trajectory/transition_repair.hpp"
 
 #include <algorithm>
+#include <optional>
 
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
@@ -52,35 +53,44 @@ bool TransitionRepair::chain(const Eigen::VectorXd& a, const Stance& sa,
 bool TransitionRepair::swing(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b,
                              const Stance& sb, const char* kind_b, int depth,
                              RepairedTransition& out) {
-  // σ_b = σ_a + the placed contacts: the foot (hand) is raised above the higher of where it
-  // is and where it goes, moved over its contact, and lowered onto it.
+  // The frames that move (placed onto σ_b's new contacts, or lifted off σ_a's) are raised
+  // `swing_height` above the higher of where they are at a and at b — first above where they
+  // are, then above where they go — on the contacts both stances keep; the last segment lowers
+  // them.
   const RobotModel& robot = generator_.robot();
-  RobotData data(robot);
-  forwardKinematics(robot, data, a);
+  const Stance support = commonStance(sa, sb);
+  RobotData at_a(robot), at_b(robot);
+  forwardKinematics(robot, at_a, a);
+  forwardKinematics(robot, at_b, b);
   std::vector<Eigen::VectorXd> qs;
   std::vector<Stance> stances;
   std::vector<const char*> kinds;
   Eigen::VectorXd q = a;
-  for (const auto& c : sb.contacts) {
-    bool placed = true;
-    for (const auto& k : sa.contacts) placed = placed && k.frame != c.frame;
-    if (!placed) continue;
-    const Eigen::Vector3d now = framePlacement(robot, data, robot.frameId(c.frame)).translation();
-    const Eigen::Vector3d n = c.rotation().col(2);
-    // Up along the world's vertical for a support facing up, along the normal otherwise.
-    const Eigen::Vector3d up = n.z() > 0.7 ? Eigen::Vector3d::UnitZ() : n;
-    const double top = std::max(up.dot(now), up.dot(c.position)) + options_.swing_height;
-    for (const Eigen::Vector3d& p : {now, c.position}) {
-      Contact hover = c;
-      hover.position = p + (top - up.dot(p)) * up;
-      const PostureResult r = generate(with(sa, hover), q, sa);
-      if (!r.success) continue;
-      q = r.q;
-      qs.push_back(q);
-      stances.push_back(sa);
-      kinds.push_back("swing");
+  for (const Stance* moving : {&sb, &sa})
+    for (const auto& c : moving->contacts) {
+      bool kept = false;
+      for (const auto& k : support.contacts) kept = kept || k.frame == c.frame;
+      if (kept) continue;
+      const int f = robot.frameId(c.frame);
+      const Eigen::Isometry3d T0 = framePlacement(robot, at_a, f),
+                              T1 = framePlacement(robot, at_b, f);
+      const Eigen::Vector3d n = c.rotation().col(2);
+      // Up along the world's vertical for a support facing up, along the normal otherwise.
+      const Eigen::Vector3d up = n.z() > 0.7 ? Eigen::Vector3d::UnitZ() : n;
+      const double top =
+          std::max(up.dot(T0.translation()), up.dot(T1.translation())) + options_.swing_height;
+      for (const Eigen::Isometry3d* T : {&T0, &T1}) {
+        Contact hover = c;
+        hover.position = T->translation() + (top - up.dot(T->translation())) * up;
+        hover.orientation = Eigen::Quaterniond(T->linear());
+        const PostureResult r = generate(with(support, hover), q, support);
+        if (!r.success) continue;
+        q = r.q;
+        qs.push_back(q);
+        stances.push_back(support);
+        kinds.push_back("swing");
+      }
     }
-  }
   if (qs.empty()) return false;
   qs.push_back(b);
   stances.push_back(sb);
@@ -112,11 +122,18 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
     out.checks.resize(before);
   };
   if (depth == 0 && lift) {
-    // the lift-off posture: on σ_from, stable on σ_to
+    // the lift-off posture: on σ_from, stable on σ_to; then, if the foot's way on to q_to
+    // still fails, its swing
     const PostureResult off = generate(sa, a, sb);
     if (off.success) {
       const int inserted = out.inserted;
       if (chain(a, sa, {off.q, b}, {sa, sb}, {"lift-off", kind_b}, depth + 1, out)) return true;
+      undo();
+      out.inserted = inserted;
+      if (chain(a, sa, {off.q}, {sa}, {"lift-off"}, depth + 1, out)) {
+        ++out.inserted;
+        if (swing(off.q, sa, b, sb, kind_b, depth, out)) return true;
+      }
       undo();
       out.inserted = inserted;
     }
@@ -182,6 +199,7 @@ RepairedTransition TransitionRepair::repair(const Eigen::VectorXd& q_from, const
   out.feasible = rolls ? roll(q_from, from, q_to, to, out)
                        : segment(q_from, from, q_to, to, "posture", 0, out);
   cancel_ = nullptr;
+  if (out.feasible) out.reason.clear();  // an attempt given up on failed, not the transition
   if (!out.feasible) {  // what failed is q_from to q_to, as it was asked (checks kept)
     out.q.assign(1, q_to);
     out.stances.assign(1, to);

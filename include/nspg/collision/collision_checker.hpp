@@ -28,7 +28,7 @@ namespace nspg {
 struct CollisionOptions {
   double touch_tolerance = 0.01;  ///< ε_touch, m
   /// Support regions: the band about a contact's plane (a cloud adds half a cell) and the
-  /// margin added to the touching links' extent along it, m.
+  /// margin added to the extent along it of the links within the band of the contact, m.
   double support_band = 0.015;
   /// How far a link touching a contact may reach below the contact's plane (half-spaces, and
   /// the undersides of point clouds' support regions), m; as ε_touch: a wheel touching within

@@ -47,8 +47,12 @@ struct TransitionCheckOptions {
   double resolution = 0.01;          ///< m: the most any robot point moves between samples
   double max_contact_drift = 0.005;  ///< m: a held contact's worst residual after projection
   int max_samples = 4096;            ///< per segment; a finer one throws nspg::Error
-  /// m: the samples' distance to the nearest obstacle is measured up to this (0: not measured).
-  double clearance_range = 0.1;
+  /// m: the samples' distance to the nearest obstacle is measured up to this (0: not measured),
+  /// at every `clearance_stride`-th sample and the last: the near misses. A distance query
+  /// costs several checks, the more the farther it looks (on a scanned floor, 0.1 m costs 10×
+  /// an NSPG iteration per sample, 0.02 m 2×: benchmarks.md).
+  double clearance_range = 0.02;
+  int clearance_stride = 5;
   ContactProjectionOptions projection;
   /// Statics and collision options of the samples' checks (its eps_position is replaced by
   /// max_contact_drift).

@@ -3,11 +3,12 @@
 /// A transition that fails its check (TransitionChecker) is repaired by inserting postures the
 /// NSPG finds (§4's postures between two stances):
 /// - a lift (σ_to ⊂ σ_from): first a lift-off posture, on σ_from and stable on σ_to (the CoM
-///   over the contacts that stay, the lifting one still down), from q_from;
-/// - a placement (σ_from ⊂ σ_to): the swing, two postures on σ_from with the placed frame
-///   raised `swing_height` above the higher of where it is and where it goes (along the
-///   vertical for a support facing up, along the normal otherwise), first above where it is,
-///   then above its contact;
+///   over the contacts that stay, the lifting one still down), from q_from; if the way on to
+///   q_to still fails, the swing below after it;
+/// - a placement (σ_from ⊂ σ_to), or a lift's way on: the swing, two postures on the contacts
+///   both stances keep with the moving frame (placed or lifted) raised `swing_height` above the
+///   higher of where it is and where it goes (along the vertical for a support facing up,
+///   along the normal otherwise), first above where it is, then above where it goes;
 /// - a roll (wheels' contacts moved, wheel.hpp): always Appendix A's steer, roll, steer — the
 ///   steer posture (q_from with each moving wheel steered along its displacement), the roll's
 ///   end (q_to with those steering angles and the wheels turned by α = d / r), then q_to with
@@ -18,6 +19,7 @@
 /// What can't be repaired is reported with the first failing sample's time and cause.
 
 #include <Eigen/Core>
+#include <optional>
 #include <string>
 #include <vector>
 
