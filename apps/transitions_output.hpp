@@ -5,6 +5,7 @@
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
+#include <iomanip>
 #include <iostream>
 #include <limits>
 #include <string>
@@ -63,7 +64,8 @@ inline void writeTrajectoryBeside(const RunResult& result, const LoadedScenario&
   writeTrajectoryFiles(sc.robot, t, dir.string());
   std::cout << "wrote "
             << std::filesystem::absolute(dir / "trajectory.json").lexically_normal().string()
-            << " and trajectory.csv (" << t.duration() << " s at " << t.options.rate << " Hz)\n";
+            << " and trajectory.csv (" << std::defaultfloat << std::setprecision(4) << t.duration()
+            << " s at " << t.options.rate << " Hz)\n";
 }
 
 }  // namespace nspg::cli

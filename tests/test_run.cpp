@@ -141,6 +141,24 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
       EXPECT_EQ(j["stats"]["success_rate"].get<double>(), 100.0);
     }
     recheck(j);
+    // Its transitions, checked and repaired (the first repetition's): measured, not the
+    // issue's 100 % target (benchmarks.md, "Transitions of the shipped scenarios"): CENTAURO's
+    // rolls all feasible; the walks 48-52 of 53, the stairs 14-15 of 18 (swinging feet and
+    // hands against step edges and holds). A regression guard at those figures' floor.
+    ASSERT_TRUE(j.contains("transitions"));
+    int interpolated = 0, feasible = 0;
+    for (const auto& t : j["transitions"]["segments"]) {
+      interpolated += t["interpolated"].get<bool>();
+      feasible += t["feasible"].get<bool>();
+    }
+    EXPECT_GT(interpolated, 0);
+    if (!test::kSanitized) {
+      if (e.path().filename().string().rfind("centauro", 0) == 0)
+        EXPECT_EQ(feasible, interpolated);
+      else
+        EXPECT_GE(feasible, 0.75 * interpolated) << feasible << " of " << interpolated;
+    }
+    EXPECT_TRUE(std::filesystem::exists(out.path() + "/trajectory.csv"));
     const test::CliRun s = validate("scenario.schema.json", file);
     EXPECT_EQ(s.status, 0) << s.out;
     ++n;
