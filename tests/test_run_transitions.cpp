@@ -226,5 +226,22 @@ TEST(RunTransitions, CancelledBeforeTheFirstTransitionThrowsAndLeavesNone) {
   EXPECT_TRUE(w.result.transitions.empty());
 }
 
+TEST(RunTransitions, CancelledDuringTheTransitionsStopsBeforeTheNext) {
+  TalosWalk w;
+  CancellationToken cancel;
+  int calls = 0;
+  EXPECT_THROW(checkTransitions(
+                   w.sc, w.result, {},
+                   [&](std::size_t, std::size_t, const TransitionRecord&) {
+                     ++calls;
+                     cancel.cancel(15);
+                   },
+                   &cancel),
+               Cancelled);
+  EXPECT_EQ(calls, 1);
+  EXPECT_TRUE(w.result.transitions.empty());
+  EXPECT_EQ(w.result.transition_repetitions, 0);
+}
+
 }  // namespace
 }  // namespace nspg

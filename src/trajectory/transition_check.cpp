@@ -145,7 +145,7 @@ std::vector<RollingContact> rollingContacts(const RobotModel& robot, const Stanc
 }
 
 TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stance& from,
-                                         const Stance& to) {
+                                         const Stance& to, const CancellationToken* cancel) {
   Impl& s = *impl_;
   TransitionCheck out;
   const Stance stability = stabilityStance(from, to);
@@ -170,6 +170,7 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
   const std::vector<double> times = sampleTimes(segment);
   const double T = segment.duration();
   for (std::size_t i = 0; i < times.size(); ++i) {
+    if (cancel && cancel->cancelled()) throw Cancelled(cancel->signal());
     const double t = times[i];
     segment.configuration(t, q);
     Eigen::VectorXd checked = q;

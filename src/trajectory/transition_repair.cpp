@@ -103,7 +103,7 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
                                RepairedTransition& out) {
   const RobotModel& robot = generator_.robot();
   const CubicSegment seg(robot, a, b, minimumCubicDuration(robot, a, b, options_.duration_factor));
-  TransitionCheck c = checker_.check(seg, sa, sb);
+  TransitionCheck c = checker_.check(seg, sa, sb, cancel_);
   if (c.feasible) {
     out.checks.push_back(std::move(c));
     out.q.push_back(b);

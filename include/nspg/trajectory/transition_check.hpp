@@ -20,6 +20,7 @@
 #include <string>
 #include <vector>
 
+#include "nspg/cancellation.hpp"
 #include "nspg/collision/environment.hpp"
 #include "nspg/posture_check.hpp"
 #include "nspg/robot_model.hpp"
@@ -88,8 +89,10 @@ class TransitionChecker {
   std::vector<double> sampleTimes(const CubicSegment& segment);
 
   /// The check of `segment` from a posture on `from` to one on `to`, as above. Stops at the
-  /// first failing sample.
-  TransitionCheck check(const CubicSegment& segment, const Stance& from, const Stance& to);
+  /// first failing sample. `cancel` is polled before every sample: once cancelled, it throws
+  /// nspg::Cancelled.
+  TransitionCheck check(const CubicSegment& segment, const Stance& from, const Stance& to,
+                        const CancellationToken* cancel = nullptr);
 
  private:
   struct Impl;
