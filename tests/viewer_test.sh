@@ -3,7 +3,10 @@
 # checks that viewer/dist matches its sources, opens DIR/index.html from file:// in headless
 # Chromium (viewer/test/viewer.test.mjs: scene contents, no console error, slider, play,
 # toggles; screenshot BUILD/viewer-NAME.png), then `nspg view --serve` over HTTP
-# (viewer/test/serve.test.mjs).
+# (viewer/test/serve.test.mjs). For the default scenario (centauro_corridor), also the page of
+# its run with transitions made by hand (tests/test_viewer_trajectory.cpp writes it; `nspg run`
+# does not check transitions yet): the trajectory played in real time, its infeasible interval,
+# split and waypoint (screenshot BUILD/viewer-NAME-trajectory.png).
 #   tests/viewer_test.sh BUILD_DIR SCENARIO
 set -euo pipefail
 build=$(cd "$1" && pwd)
@@ -29,6 +32,14 @@ export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}detect_leaks=0"
 node "$root/viewer/scripts/build.mjs" --check
 node "$root/viewer/test/viewer.test.mjs" "$out" "$build/viewer-$name.png"
 
+if [ "$name" = centauro_corridor ]; then
+  traj_out="$build/viewer-test/$name-trajectory"
+  rm -rf "$traj_out"
+  NSPG_VIEWER_TRAJECTORY_OUT="$traj_out" NSPG_VIEWER_TRAJECTORY_SCENARIO="$scenario" \
+    "$build/tests/test_viewer_trajectory" --gtest_filter=ViewerTrajectory.PageOfARunWithTransitions
+  node "$root/viewer/test/viewer.test.mjs" "$traj_out" "$build/viewer-$name-trajectory.png"
+fi
+
 # `nspg view` rewrites the viewer from result.json alone, and serves it.
 view_out="$build/viewer-test/$name-view"
 rm -rf "$view_out"
@@ -36,6 +47,7 @@ rm -rf "$view_out"
 grep -q "^viewer file://$view_out/index.html" "$view_out.log"
 cmp "$out/nspg-viewer.js" "$view_out/nspg-viewer.js"
 log="$view_out.serve.log"
+: > "$log"  # there before the server's shell opens it: the loop below reads it at once
 "$build/nspg" view "$out/result.json" --out "$view_out" --serve --port 0 > "$log" 2>&1 &
 server=$!
 trap 'kill "$server" 2>/dev/null || true' EXIT

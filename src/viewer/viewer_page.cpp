@@ -9,8 +9,12 @@
 
 #include "nspg/error.hpp"
 #include "nspg/io/atomic_file.hpp"
+#include "nspg/run/run_trajectory.hpp"
 #include "nspg/viewer/scene_export.hpp"
+#include "nspg/viewer/trajectory_scene.hpp"
 #include "run/result_json.hpp"
+#include "viewer/scene_json.hpp"
+#include "viewer/trajectory_json.hpp"
 
 namespace fs = std::filesystem;
 
@@ -32,30 +36,6 @@ std::string viewerBundle() {
   return js;
 }
 
-/// Standard base64 of a byte buffer.
-std::string base64(const void* data, std::size_t n) {
-  static const char* const kAlphabet =
-      "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  const auto* b = static_cast<const unsigned char*>(data);
-  std::string out;
-  out.reserve(4 * ((n + 2) / 3));
-  for (std::size_t i = 0; i < n; i += 3) {
-    const std::uint32_t v = (std::uint32_t(b[i]) << 16) |
-                            (i + 1 < n ? std::uint32_t(b[i + 1]) << 8 : 0u) |
-                            (i + 2 < n ? std::uint32_t(b[i + 2]) : 0u);
-    out += kAlphabet[(v >> 18) & 63];
-    out += kAlphabet[(v >> 12) & 63];
-    out += i + 1 < n ? kAlphabet[(v >> 6) & 63] : '=';
-    out += i + 2 < n ? kAlphabet[v & 63] : '=';
-  }
-  return out;
-}
-
-template <class T>
-std::string base64(const std::vector<T>& v) {
-  return base64(v.data(), v.size() * sizeof(T));
-}
-
 Json shapeJson(const Shape& s) {
   Json j = {{"type", toString(s.type)}};
   if (s.type == ShapeType::Mesh || s.type == ShapeType::ConvexHull) {
@@ -70,18 +50,6 @@ Json shapeJson(const Shape& s) {
 Json geometryJson(const SceneGeometry& g) {
   return {{"name", g.name}, {"link", g.link},       {"color", vector(g.color)},
           {"uri", g.uri},   {"missing", g.missing}, {"shape", shapeJson(g.shape)}};
-}
-
-/// [step][i] placements as float32 [x y z qx qy qz qw] per placement, base64.
-std::string placementsBase64(const std::vector<std::vector<Eigen::Isometry3d>>& steps) {
-  std::vector<float> f;
-  for (const auto& step : steps)
-    for (const auto& T : step) {
-      const Eigen::Quaterniond q(T.linear());
-      for (int a = 0; a < 3; ++a) f.push_back(static_cast<float>(T.translation()[a]));
-      for (int a = 0; a < 4; ++a) f.push_back(static_cast<float>(q.coeffs()[a]));
-    }
-  return base64(f);
 }
 
 Json poseJsonOf(const Eigen::Isometry3d& T) {
@@ -108,25 +76,58 @@ Json environmentSceneJson(const Environment& env) {
 std::vector<SceneKeyframe> keyframesOf(const RunResult& result, Json& labels) {
   std::vector<SceneKeyframe> keys{{result.start, false}};
   labels.push_back({{"label", "start"}, {"posture", -1}});
-  int k = 0;
+  long k = 0;
   for (const auto& p : result.postures) {
     keys.push_back({p.result.q, !(p.index == 0 && p.repetition > 0)});
-    std::string label = "posture " + std::to_string(p.index);
-    if (result.repetitions > 1) label += " (repetition " + std::to_string(p.repetition) + ")";
-    labels.push_back({{"label", label}, {"posture", k++}});
+    labels.push_back({{"label", postureLabel(result, p)}, {"posture", k++}});
   }
   return keys;
 }
 
-/// The contact frames of every stance, in order of appearance.
+/// The posture timeline (a run without transitions): the start and each posture, with
+/// interpolated steps between consecutive ones; sets s["keyframes"] and returns `steps`.
+Json postureSteps(const RunResult& result, const RobotModel& robot, const SceneOptions& options,
+                  Json& s, RobotScene& scene) {
+  Json labels = Json::array();
+  const std::vector<SceneKeyframe> keys = keyframesOf(result, labels);
+  scene = exportRobotScene(robot, keys, options);
+  for (std::size_t k = 0; k < labels.size(); ++k) labels[k]["step"] = scene.keyframe_steps[k];
+  s["keyframes"] = std::move(labels);
+  std::vector<std::int32_t> step_key;
+  std::vector<float> step_t;
+  for (const auto& st : scene.steps) {
+    step_key.push_back(st.keyframe);
+    step_t.push_back(static_cast<float>(st.t));
+  }
+  Json steps = placementsJson(scene);
+  steps["keyframe"] = base64(step_key);
+  steps["t"] = base64(step_t);
+  return steps;
+}
+
+Json clearanceJson(const Clearance& c) {
+  return {{"environment", result_json::number(c.environment)},
+          {"environment_link", c.environment_link},
+          {"obstacle", c.obstacle},
+          {"self", result_json::number(c.self)},
+          {"self_pair", c.self_pair}};
+}
+
+/// The contact frames of every stance (postures' and waypoints'), in order of appearance.
 std::vector<std::string> contactFrames(const RunResult& result, const RobotModel& robot) {
   std::vector<std::string> frames;
-  for (const auto& p : result.postures)
-    for (const Stance* s : {&p.stance, &p.stability_stance})
-      for (const auto& c : s->contacts)
-        if (robot.hasFrame(c.frame) &&
-            std::find(frames.begin(), frames.end(), c.frame) == frames.end())
-          frames.push_back(c.frame);
+  auto add = [&](const Stance& s) {
+    for (const auto& c : s.contacts)
+      if (robot.hasFrame(c.frame) &&
+          std::find(frames.begin(), frames.end(), c.frame) == frames.end())
+        frames.push_back(c.frame);
+  };
+  for (const auto& p : result.postures) {
+    add(p.stance);
+    add(p.stability_stance);
+  }
+  for (const auto& t : result.transitions)
+    for (const auto& w : t.waypoints) add(w.stance);
   return frames;
 }
 
@@ -194,13 +195,26 @@ std::string fileUrl(const fs::path& path) {
 ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
                         const fs::path& dir) {
   checkDrawable(result);
-  Json labels = Json::array();
-  const std::vector<SceneKeyframe> keys = keyframesOf(result, labels);
   SceneOptions options;
   options.frames = contactFrames(result, robot);
-  const RobotScene scene = exportRobotScene(robot, keys, options);
-
   Json s;
+  RobotScene scene;
+  Json steps;
+  if (result.transition_repetitions > 0) {
+    // Repetition 0's trajectory, played in real time.
+    TrajectorySceneOptions t;
+    t.scene = options;
+    const RunTrajectory trajectory = runTrajectory(robot, result, 0);
+    TrajectoryScene ts = exportTrajectoryScene(robot, trajectory, t);
+    TrajectorySceneJson j = trajectorySceneJson(result, trajectory, ts);
+    s["keyframes"] = std::move(j.keyframes);
+    s["trajectory"] = std::move(j.trajectory);
+    steps = std::move(j.steps);
+    scene = std::move(ts.robot);
+  } else {
+    steps = postureSteps(result, robot, options, s, scene);
+  }
+
   s["format"] = 1;
   const std::string title = "nspg: " + result.scenario_name;
   s["title"] = title;
@@ -228,27 +242,13 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
   s["collision"] = std::move(collision);
   s["missing_meshes"] = std::move(missing);
   s["frames"] = scene.frames;
-  for (std::size_t k = 0; k < labels.size(); ++k) labels[k]["step"] = scene.keyframe_steps[k];
-  s["keyframes"] = std::move(labels);
-  std::vector<std::int32_t> step_key;
-  std::vector<float> step_t, com;
-  for (const auto& st : scene.steps) {
-    step_key.push_back(st.keyframe);
-    step_t.push_back(static_cast<float>(st.t));
-  }
-  for (const auto& c : scene.com)
-    for (int a = 0; a < 3; ++a) com.push_back(static_cast<float>(c[a]));
-  s["steps"] = {{"count", scene.steps.size()},
-                {"keyframe", base64(step_key)},
-                {"t", base64(step_t)},
-                {"visual", placementsBase64(scene.visual_placements)},
-                {"collision", placementsBase64(scene.collision_placements)},
-                {"frames", placementsBase64(scene.frame_placements)},
-                {"com", base64(com)}};
+  s["steps"] = std::move(steps);
   auto postures = Json::array();
   for (const auto& p : result.postures) {
     Json j = result_json::posture(p);
     j.erase("q");
+    j["label"] = postureLabel(result, p);
+    if (p.clearance) j["clearance"] = clearanceJson(*p.clearance);
     postures.push_back(std::move(j));
   }
   s["postures"] = std::move(postures);

@@ -4,6 +4,7 @@
 // projection.
 
 import * as THREE from 'three';
+import { keyframeStance } from './scene-data.js';
 
 const CONE_HEIGHT = 0.18;     // m
 const FORCE_SCALE = 1.0;      // m of arrow per m·g of force
@@ -89,7 +90,7 @@ export class ContactOverlay {
     this.com.add(comBall, onTop(line), onTop(foot));
   }
 
-  /** The stance of keyframe k (targets, cones, wrenches); the start has none. */
+  /** The stance of keyframe k (targets, cones, wrenches); the start has none, a waypoint no wrenches. */
   showKeyframe(k) {
     if (k === this.keyframe) return;
     this.keyframe = k;
@@ -100,8 +101,7 @@ export class ContactOverlay {
     }
     for (const child of [...this.wrenches.children]) { this.wrenches.remove(child); disposeTree(child); }
     this.counts = { contacts: 0, cones: 0, wrenchArrows: 0, frames: 0 };
-    const pi = this.scene.keyframes[k].posture;
-    const p = pi >= 0 ? this.scene.postures[pi] : null;
+    const p = keyframeStance(this.scene, k);
     this.current = p;
     if (!p) { this.groundZ = 0; return; }
     this.groundZ = p.stance.length ? Math.min(...p.stance.map((c) => c.position[2])) : 0;
@@ -132,26 +132,28 @@ export class ContactOverlay {
     });
   }
 
-  /** The contact frames of the shown stance where the robot has them, and the CoM, at a step. */
-  showStep(step) {
-    const st = this.scene.steps;
+  /**
+   * The contact frames of the shown stance where the robot has them, and the CoM, from one
+   * step's frame placements (7 numbers a frame) and CoM.
+   */
+  showPose(frames, com) {
     for (const child of [...this.fk.children]) { this.fk.remove(child); disposeTree(child); }
     const p = this.current;
-    const nf = this.scene.frames.length;
     if (p) {
       for (const c of p.stance) {
         const i = this.frameIndex.get(c.frame);
         if (i === undefined) continue;
-        const o = 7 * (step * nf + i);
+        const o = 7 * i;
         const axes = onTop(new THREE.AxesHelper(0.16));
-        axes.position.set(st.frames[o], st.frames[o + 1], st.frames[o + 2]);
-        axes.quaternion.set(st.frames[o + 3], st.frames[o + 4], st.frames[o + 5], st.frames[o + 6]);
+        axes.position.set(frames[o], frames[o + 1], frames[o + 2]);
+        axes.quaternion.set(frames[o + 3], frames[o + 4], frames[o + 5], frames[o + 6]);
         axes.name = 'frame:' + c.frame;
         this.fk.add(axes);
       }
     }
     this.counts.frames = this.fk.children.length;
-    const x = st.com[3 * step], y = st.com[3 * step + 1], z = st.com[3 * step + 2];
+    const [x, y, z] = com;
+    this.comPosition = [x, y, z];
     this.comBall.position.set(x, y, z);
     const drop = Math.max(z - this.groundZ, 1e-3);
     this.comLine.position.set(x, y, z);
@@ -160,11 +162,5 @@ export class ContactOverlay {
     this.comLine.material.dashSize = 0.03 / drop;
     this.comLine.material.gapSize = 0.02 / drop;
     this.comFoot.position.set(x, y, this.groundZ + 0.003);
-  }
-
-  /** CoM in the world at a step. */
-  comAt(step) {
-    const c = this.scene.steps.com;
-    return [c[3 * step], c[3 * step + 1], c[3 * step + 2]];
   }
 }

@@ -1,33 +1,55 @@
-// The page around the 3D view: the result's summary and the shown posture's record, the
-// display toggles, missing meshes, and the timeline (slider, play, posture ticks).
+// The page around the 3D view: the result's summary and the shown keyframe's record (a panel
+// that folds away, its state remembered), the transition the playhead is in, the display
+// toggles, missing meshes, the infeasible banner and the timeline.
 
-function el(tag, attrs = {}, ...children) {
-  const e = document.createElement(tag);
-  for (const [k, v] of Object.entries(attrs)) {
-    if (k === 'class') e.className = v;
-    else if (k.startsWith('on')) e.addEventListener(k.slice(2), v);
-    else e.setAttribute(k, v);
-  }
-  for (const c of children) e.append(c instanceof Node ? c : document.createTextNode(String(c)));
-  return e;
+import { el, fmt } from './dom.js';
+import { keyframeRecord, transitionRecord } from './records.js';
+import { buildTimeline } from './timeline-bar.js';
+
+const FOLDED_KEY = 'nspg-viewer.info-folded';
+
+function remembered() {
+  try { return window.localStorage.getItem(FOLDED_KEY) === '1'; } catch { return false; }
 }
 
-const fmt = (x, digits = 3) => (x === null || x === undefined ? '—' :
-  typeof x === 'number' ? (Math.abs(x) !== 0 && (Math.abs(x) < 1e-3 || Math.abs(x) >= 1e5)
-    ? x.toExponential(2) : x.toFixed(digits)) : String(x));
+function remember(folded) {
+  try { window.localStorage.setItem(FOLDED_KEY, folded ? '1' : '0'); } catch { /* file:// may refuse */ }
+}
 
-export function buildPage(root, scene, handlers) {
+function summaryLine(scene) {
   const r = scene.result;
+  const parts = [`${r.robot.name} · ${r.method} · ${scene.postures.length} posture(s) · `,
+    el('span', { class: r.success ? 'nspg-ok' : 'nspg-fail' },
+      r.success ? 'all found' : `success ${fmt(r.stats.success_rate, 1)}%`)];
+  const t = scene.trajectory;
+  if (t) {
+    const bad = t.infeasible.length;
+    parts.push(` · trajectory ${fmt(t.duration, 1)} s` + (t.repetitions > 1 ? ` (repetition ${t.repetition + 1} of ${t.repetitions})` : '') +
+      `, ${t.pieces.length} piece(s), `,
+      el('span', { class: bad ? 'nspg-fail' : 'nspg-ok' }, bad ? `${bad} infeasible transition(s)` : 'every transition feasible'));
+  }
+  return el('div', { class: 'sub' }, ...parts);
+}
+
+export function buildPage(root, scene, timeline, handlers) {
+  const r = scene.result;
+  const fold = el('button', { id: 'nspg-info-toggle', title: 'fold / unfold this panel (i)' });
   const info = el('div', { id: 'nspg-info', class: 'nspg-panel' });
-  const summary = el('div', {},
-    el('h1', {}, r.scenario.name),
-    el('div', { class: 'sub' },
-      `${r.robot.name} · ${r.method} · ${scene.postures.length} posture(s) · `,
-      el('span', { class: r.success ? 'nspg-ok' : 'nspg-fail' },
-        r.success ? 'all found' : `success ${fmt(r.stats.success_rate, 1)}%`)),
-    r.scenario.description ? el('div', { class: 'sub' }, r.scenario.description) : '');
   const record = el('div', { id: 'nspg-record' });
-  info.append(summary, record);
+  const transition = el('div', { id: 'nspg-transition' });
+  const details = el('div', { class: 'details' },
+    summaryLine(scene),
+    r.scenario.description ? el('details', { class: 'sub', id: 'nspg-description' },
+      el('summary', {}, 'scenario description'), r.scenario.description) : '',
+    record, transition);
+  info.append(el('div', { class: 'head' }, el('h1', {}, r.scenario.name), fold), details);
+  const setFolded = (on) => {
+    info.classList.toggle('folded', on);
+    fold.textContent = on ? '▸ details' : '▾ fold';
+    remember(on);
+  };
+  fold.addEventListener('click', () => setFolded(!info.classList.contains('folded')));
+  setFolded(remembered());
 
   const toggles = {};
   const controls = el('div', { id: 'nspg-controls', class: 'nspg-panel' }, el('b', {}, 'Show'));
@@ -45,10 +67,12 @@ export function buildPage(root, scene, handlers) {
     toggles[key] = box;
     controls.append(el('label', {}, box, ' ' + label));
   }
+  controls.append(el('button', { id: 'nspg-frame', title: 'frame the robot (f)', onclick: () => handlers.onFrame() }, 'frame the robot'));
   controls.append(el('div', { id: 'nspg-legend' },
     'Red arrows: contact forces (1 m per m·g); purple: moments. Green: friction cones (atan μ). ',
     'Yellow: CoM. Orange: collision shapes; red: in collision. ',
-    'Keys: space play/pause, ←/→ posture, drag to orbit, wheel to zoom.'));
+    scene.trajectory ? 'Timeline: red bands infeasible transitions, dark marks splits; L S T M waypoints (lift-off, swing, touch-down, midpoint). ' : '',
+    'Keys: space play/pause, ←/→ keyframe, f frame the robot, i fold the panel; drag to orbit, wheel to zoom.'));
 
   const parts = [info, controls];
   if (scene.missing_meshes.length) {
@@ -58,67 +82,36 @@ export function buildPage(root, scene, handlers) {
     parts.push(el('div', { id: 'nspg-warnings', class: 'nspg-panel' },
       el('h2', {}, `${scene.missing_meshes.length} visual mesh(es) not found: drawn as magenta wire boxes`), list));
   }
-
-  const slider = el('input', { type: 'range', id: 'nspg-slider', min: 0, max: Math.max(scene.steps.count - 1, 0), step: 1, value: 0 });
-  slider.addEventListener('input', () => handlers.onStep(Number(slider.value)));
-  const play = el('button', { id: 'nspg-play', title: 'play / pause (space)', onclick: () => handlers.onPlay() }, '▶ play');
-  const prev = el('button', { id: 'nspg-prev', title: 'previous posture (←)', onclick: () => handlers.onKeyframe(-1) }, '◀ prev');
-  const next = el('button', { id: 'nspg-next', title: 'next posture (→)', onclick: () => handlers.onKeyframe(1) }, 'next ▶');
-  const speed = el('select', { id: 'nspg-speed', title: 'postures per second' });
-  for (const s of [0.5, 1, 2, 4, 8]) speed.append(el('option', { value: s }, `${s} /s`));
-  speed.value = '2';
-  speed.addEventListener('change', () => handlers.onSpeed(Number(speed.value)));
-  const label = el('span', { id: 'nspg-step-label' });
-  const ticks = el('div', { id: 'nspg-ticks' });
-  scene.keyframes.forEach((k, i) => {
-    const p = k.posture >= 0 ? scene.postures[k.posture] : null;
-    const d = el('div', { class: p ? (p.success ? '' : 'fail') : 'start', title: p ? `${k.label}: ${p.success ? 'found' : 'FAILED: ' + p.message}` : k.label });
-    d.addEventListener('click', () => handlers.onStep(k.step));
-    ticks.append(d);
-  });
-  parts.push(el('div', { id: 'nspg-timeline', class: 'nspg-panel' },
-    el('div', { class: 'row' }, prev, play, next, slider, speed, label), ticks));
+  const banner = el('div', { id: 'nspg-banner' });
+  banner.hidden = true;
+  const bar = buildTimeline(scene, timeline, handlers);
+  parts.push(banner, bar.panel);
   root.append(...parts);
 
+  let shownTransition;
   return {
     toggles,
-    setPlaying(on) { play.textContent = on ? '|| pause' : '▶ play'; },
-    setStep(step, keyframe, t) {
-      slider.value = String(step);
-      const k = scene.keyframes[keyframe];
-      label.textContent = `step ${step + 1}/${scene.steps.count} · ${k.label}` + (t > 0 ? ` → next (t = ${t.toFixed(2)})` : '');
-      [...ticks.children].forEach((d, i) => d.classList.toggle('current', i === keyframe));
-    },
-    showRecord(keyframe) {
-      const k = scene.keyframes[keyframe];
-      record.replaceChildren();
-      if (k.posture < 0) {
-        record.append(el('div', {}, el('b', {}, 'start'), ': q_start, the posture the sequence starts from'));
-        return;
+    speed: bar.speed,
+    setPlaying: (on) => bar.setPlaying(on),
+    show: (pos, keyframe, text) => bar.show(pos, keyframe, text),
+    toggleFolded: () => fold.click(),
+    folded: () => info.classList.contains('folded'),
+    showRecord(k) { record.replaceChildren(...keyframeRecord(scene, k)); },
+    /**
+     * The record of the transition the playhead is in (null: none), and the banner over the
+     * infeasible interval `bad` ([t0, t1], of transition `badT`; null: none).
+     */
+    showTransition(t, bad, badT) {
+      if (t !== shownTransition) {
+        shownTransition = t;
+        transition.replaceChildren(...(t ? transitionRecord(t) : []));
       }
-      const p = scene.postures[k.posture];
-      const rows = [
-        ['posture', `${p.index}` + (r.stats && scene.postures.some((q) => q.repetition > 0) ? ` (repetition ${p.repetition})` : '')],
-        ['result', el('span', { class: p.success ? 'nspg-ok' : 'nspg-fail' }, p.success ? 'found' : 'FAILED')],
-        ['time', `${fmt(p.time_s * 1000, 2)} ms`],
-        ['iterations', p.iterations],
-        ['IK residual', `${fmt(p.ik_residual.position)} m, ${fmt(p.ik_residual.orientation)} rad`],
-        ['statics residual', p.statics_residual.force === null ? 'not solved'
-          : `force ${fmt(p.statics_residual.force)}, moment ${fmt(p.statics_residual.moment)} m (over m·g)`],
-        ['displacement', fmt(p.displacement)],
-        ['contacts', p.stance.map((c) => c.frame).join(', ')],
-        ['stability on', p.stability_stance.map((c) => c.frame).join(', ')],
-        ['rejected', `${p.failures.failed_candidates} (collision ${p.failures.collision}, stability ${p.failures.stability}, IK ${p.failures.ik})`],
-      ];
-      const table = el('table', {});
-      for (const [a, b] of rows) table.append(el('tr', {}, el('td', {}, a), el('td', {}, b)));
-      record.append(table);
-      if (!p.success) record.append(el('div', { class: 'nspg-message', id: 'nspg-message' }, 'Why: ' + (p.message || '(no message)')));
-      if (p.collisions.length)
-        record.append(el('div', { class: 'nspg-collisions', id: 'nspg-collisions' },
-          el('b', {}, `In collision (${p.collisions.length}):`),
-          ...p.collisions.map((c) => el('div', {}, `${c.first} – ${c.second}${c.self ? ' (self)' : ''}`))));
+      banner.hidden = !bad;
+      if (bad)
+        banner.textContent = `INFEASIBLE transition ${badT ? badT.label : ''} (${bad[0].toFixed(2)} – ${bad[1].toFixed(2)} s)` +
+          (badT && badT.reason ? `: ${badT.reason}` : '');
     },
+    bannerShown: () => !banner.hidden,
   };
 }
 

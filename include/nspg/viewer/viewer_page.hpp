@@ -23,9 +23,11 @@ struct ViewerFiles {
   std::vector<std::string> missing_meshes;  ///< "URI (tried ...)"
 };
 
-/// Writes the viewer of `result` into `dir`: the robot drawn in the start posture and each
-/// posture, with interpolated steps between consecutive ones. Throws nspg::Error naming the
-/// posture and the field when a q can't be drawn (not finite, or beyond ±1e6).
+/// Writes the viewer of `result` into `dir`. A result with transitions: repetition 0's
+/// trajectory (runTrajectory), its samples thinned out (exportTrajectoryScene) for the page to
+/// play in real time; otherwise the start posture and each posture, with interpolated steps
+/// between consecutive ones. Throws nspg::Error naming the posture and the field when a q
+/// can't be drawn (not finite, or beyond ±1e6).
 ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
                         const std::filesystem::path& dir);
 
