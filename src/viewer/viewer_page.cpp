@@ -107,7 +107,7 @@ Json postureSteps(const RunResult& result, const RobotModel& robot, const SceneO
 
 Json clearanceJson(const Clearance& c) {
   return {{"environment", result_json::number(c.environment)},
-          {"environment_link", c.environment_link},
+          {"link", c.environment_link},
           {"obstacle", c.obstacle},
           {"self", result_json::number(c.self)},
           {"self_pair", c.self_pair}};

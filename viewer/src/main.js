@@ -60,7 +60,7 @@ class Viewer {
       onSeek: (p) => { this.pause(); this.setPos(p); },
       onPlay: () => (this.playing ? this.pause() : this.play()),
       onKeyframe: (k) => { this.pause(); this.setKeyframe(k); },
-      onStepKeyframe: (d) => { this.pause(); this.setKeyframe(this.timeline.neighbourKeyframe(this.pos, d)); },
+      onStepKeyframe: (d) => { this.pause(); this.setKeyframe(this.timeline.neighbourKeyframe(this.pos, d, this.keyframe)); },
       onSpeed: (s) => this.setSpeed(s),
       onToggle: (key, on) => this.setVisible(key, on),
       onFrame: () => this.frameRobot(),
@@ -74,7 +74,7 @@ class Viewer {
       if (e.key === 'ArrowRight' || e.key === 'ArrowLeft') {
         e.preventDefault();
         this.pause();
-        this.setKeyframe(this.timeline.neighbourKeyframe(this.pos, e.key === 'ArrowRight' ? 1 : -1));
+        this.setKeyframe(this.timeline.neighbourKeyframe(this.pos, e.key === 'ArrowRight' ? 1 : -1, this.keyframe));
       }
       if (e.key === 'f') this.frameRobot();
       if (e.key === 'i') this.page.toggleFolded();

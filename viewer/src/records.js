@@ -9,7 +9,7 @@ function contactsOf(stance) { return stance.map((c) => c.frame).join(', ') || '�
 function clearanceRows(c) {
   if (!c) return [];
   return [
-    ['clearance', `${metres(c.environment)}` + (c.obstacle ? ` (${c.environment_link} – ${c.obstacle})` : '')],
+    ['clearance', `${metres(c.environment)}` + (c.obstacle ? ` (${c.link} – ${c.obstacle})` : '')],
     ['self clearance', `${metres(c.self)}` + (c.self_pair ? ` (${c.self_pair.replace('/', ' – ')})` : '')],
   ];
 }

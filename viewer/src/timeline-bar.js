@@ -5,7 +5,10 @@
 
 import { el } from './dom.js';
 
-const KIND_LETTER = { 'lift-off': 'L', swing: 'S', 'touch-down': 'T', midpoint: 'M' };
+const KIND_LETTER = { 'lift-off': 'L', swing: 'S', 'touch-down': 'T', midpoint: 'M', steer: 'Y', roll: 'R' };
+
+/** A waypoint kind's letter on the track (an unknown kind: its first letter). */
+export const kindLetter = (kind) => KIND_LETTER[kind] || String(kind || '·')[0].toUpperCase();
 
 function postureTrack(scene, handlers) {
   const track = el('div', { id: 'nspg-ticks' });
@@ -47,7 +50,7 @@ function trajectoryTrack(scene, handlers) {
     const d = el('div', {
       class: 'tick ' + (waypoint ? 'waypoint' : p ? 'posture' : 'start'),
       style: `left:${at(k.time)}`, title: `${k.label} (${k.time.toFixed(2)} s)`,
-    }, waypoint ? KIND_LETTER[k.kind] || '·' : '');
+    }, waypoint ? kindLetter(k.kind) : '');
     d.addEventListener('click', () => handlers.onKeyframe(i));
     track.append(d);
     return d;

@@ -94,8 +94,11 @@ export class TrajectoryTimeline {
 
   keyframePos(k) { return this.keyTimes[k]; }
 
-  neighbourKeyframe(pos, d) {
+  /** The keyframe before or after the position; at keyframe `current`, the one beside it. */
+  neighbourKeyframe(pos, d, current) {
     const t = this.clamp(pos), n = this.keyTimes.length;
+    if (current !== undefined && Math.abs(this.keyTimes[current] - t) < 1e-6)
+      return Math.max(0, Math.min(n - 1, current + Math.sign(d)));
     if (d > 0) {
       const k = this.keyTimes.findIndex((x) => x > t + 1e-6);
       return k < 0 ? n - 1 : k;

@@ -71,7 +71,7 @@ export function buildPage(root, scene, timeline, handlers) {
   controls.append(el('div', { id: 'nspg-legend' },
     'Red arrows: contact forces (1 m per m·g); purple: moments. Green: friction cones (atan μ). ',
     'Yellow: CoM. Orange: collision shapes; red: in collision. ',
-    scene.trajectory ? 'Timeline: red bands infeasible transitions, dark marks splits; L S T M waypoints (lift-off, swing, touch-down, midpoint). ' : '',
+    scene.trajectory ? 'Timeline: red bands infeasible transitions, dark marks splits; blue waypoints lettered by kind (L lift-off, S swing, T touch-down, M midpoint, Y steer, R roll). ' : '',
     'Keys: space play/pause, ←/→ keyframe, f frame the robot, i fold the panel; drag to orbit, wheel to zoom.'));
 
   const parts = [info, controls];

@@ -92,7 +92,7 @@ try {
   await page.evaluate(() => window.nspgViewer.setKeyframe(1));
   let t = await stats(page);
   const scene = await page.evaluate(() => ({
-    postures: window.NSPG_SCENE.postures.map((p) => ({ stance: p.stance.length, wrenches: p.wrenches.length, clearance: !!p.clearance })),
+    postures: window.NSPG_SCENE.postures.map((p) => ({ stance: p.stance.length, wrenches: p.wrenches.length, clearance: p.clearance || null })),
     key1: window.NSPG_SCENE.keyframes[1],
   }));
   const p1 = scene.postures[scene.key1.posture];
@@ -102,7 +102,11 @@ try {
   check(t.contactFrames > 0, 'the robot\'s contact frames are drawn');
   check(t.record.includes('posture 1') && t.record.includes('config. norm'),
     `the record names posture 1 and the displacement's unit: ${t.record.slice(0, 200)}`);
-  if (p1.clearance) check(t.record.includes('clearance') && / m \(/.test(t.record), 'the posture\'s clearance is shown');
+  if (p1.clearance) {
+    const c = p1.clearance;
+    check(t.record.includes('clearance') && (!c.obstacle || t.record.includes(`${c.link} – ${c.obstacle}`)),
+      `the posture's clearance is shown, with its link and obstacle: ${t.record}`);
+  }
 
   // Far along, then the camera framed on the robot again (f).
   await page.evaluate(() => window.nspgViewer.setKeyframe(window.NSPG_SCENE.keyframes.length - 1));
