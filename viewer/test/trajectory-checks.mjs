@@ -59,6 +59,20 @@ export async function checkTrajectory(page, check) {
   c((await stats(page)).speed === 0.5, 'the speed menu sets the speed');
   await page.selectOption('#nspg-speed', '1');
 
+  // Between two exported steps the page interpolates: halfway, the CoM is the steps' mean.
+  const mid = await page.evaluate(() => {
+    const raw = window.NSPG_SCENE.steps;
+    const decode = (b64, T) => { const s = atob(b64); const u = new Uint8Array(s.length); for (let i = 0; i < s.length; i++) u[i] = s.charCodeAt(i); return new T(u.buffer); };
+    const time = decode(raw.time, Float64Array), piece = decode(raw.piece, Int32Array), com = decode(raw.com, Float32Array);
+    let i = Math.floor(raw.count / 2);
+    while (i + 1 < raw.count && (piece[i + 1] !== piece[i] || !(time[i + 1] > time[i]))) i++;
+    window.nspgViewer.setPosition((time[i] + time[i + 1]) / 2);
+    const shown = window.nspgViewer.stats().com;
+    return { shown, mean: [0, 1, 2].map((a) => (com[3 * i + a] + com[3 * (i + 1) + a]) / 2), apart: Math.hypot(...[0, 1, 2].map((a) => com[3 * i + a] - com[3 * (i + 1) + a])) };
+  });
+  c(Math.hypot(...mid.shown.map((x, a) => x - mid.mean[a])) < 1e-5,
+    `halfway between two steps the CoM is their mean (${mid.shown} vs ${mid.mean}, the steps ${mid.apart.toExponential(2)} m apart)`);
+
   // The keyframe ticks, at their times; a click jumps there.
   const ticks = await page.locator('#nspg-track .tick').count();
   c(ticks === keys.length, `a tick per keyframe (${ticks} of ${keys.length})`);
