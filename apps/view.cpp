@@ -38,6 +38,7 @@ int view(const ViewOptions& o) {
   const viewer::ViewerFiles files = viewer::writeViewer(result, robot, env, dir);
   for (const auto& m : files.missing_meshes)
     std::cerr << "nspg: warning: mesh not found: " << m << "\n";
+  for (const auto& w : files.warnings) std::cerr << "nspg: warning: " << w << "\n";
   std::cout << "viewer " << viewer::fileUrl(files.index) << " (" << files.bytes / 1024 << " KiB)\n";
   if (!o.serve) return 0;
   std::signal(SIGINT, onStopSignal);

@@ -17,6 +17,7 @@ inline void writeViewerBeside(const RunResult& result, const LoadedScenario& sc,
         viewer::writeViewer(result, sc.robot, sc.environment, out_dir);
     for (const auto& m : files.missing_meshes)
       std::cerr << "nspg: warning: viewer: mesh not found: " << m << "\n";
+    for (const auto& w : files.warnings) std::cerr << "nspg: warning: viewer: " << w << "\n";
     std::cout << "wrote " << files.index.string() << " (viewer, " << files.bytes / 1024
               << " KiB)\n";
   } catch (const std::exception& e) {

@@ -255,5 +255,20 @@ TEST(ViewerTrajectory, PageOfARunWithTransitions) {
   }
 }
 
+TEST(ViewerTrajectory, ATrajectoryThatCantBeDrawnLeavesThePostures) {
+  RunResult r = runWithTransitions();
+  r.transitions[3].waypoints.push_back({Eigen::VectorXd::Zero(3), "midpoint", {}});
+  const LoadedScenario& sc = scenario();
+  TempDir dir;
+  const auto files = viewer::writeViewer(r, sc.robot, sc.environment, dir.path());
+  ASSERT_EQ(files.warnings.size(), 1u);
+  EXPECT_NE(files.warnings[0].find("the trajectory is not drawn"), std::string::npos);
+  EXPECT_NE(files.warnings[0].find("trajectory: posture"), std::string::npos) << files.warnings[0];
+  const auto s = sceneOf(dir.path());
+  EXPECT_FALSE(s.contains("trajectory"));
+  EXPECT_EQ(s["keyframes"].size(), r.postures.size() + 1);
+  EXPECT_EQ(s["warnings"][0], files.warnings[0]);
+}
+
 }  // namespace
 }  // namespace nspg::test

@@ -200,20 +200,28 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
   Json s;
   RobotScene scene;
   Json steps;
+  ViewerFiles files;
+  bool drawn = false;
   if (result.transition_repetitions > 0) {
-    // Repetition 0's trajectory, played in real time.
-    TrajectorySceneOptions t;
-    t.scene = options;
-    const RunTrajectory trajectory = runTrajectory(robot, result, 0);
-    TrajectoryScene ts = exportTrajectoryScene(robot, trajectory, t);
-    TrajectorySceneJson j = trajectorySceneJson(result, trajectory, ts);
-    s["keyframes"] = std::move(j.keyframes);
-    s["trajectory"] = std::move(j.trajectory);
-    steps = std::move(j.steps);
-    scene = std::move(ts.robot);
-  } else {
-    steps = postureSteps(result, robot, options, s, scene);
+    // Repetition 0's trajectory, played in real time; the postures when it can't be drawn.
+    try {
+      TrajectorySceneOptions t;
+      t.scene = options;
+      const RunTrajectory trajectory = runTrajectory(robot, result, 0);
+      TrajectoryScene ts = exportTrajectoryScene(robot, trajectory, t);
+      TrajectorySceneJson j = trajectorySceneJson(result, trajectory, ts);
+      s["keyframes"] = std::move(j.keyframes);
+      s["trajectory"] = std::move(j.trajectory);
+      steps = std::move(j.steps);
+      scene = std::move(ts.robot);
+      drawn = true;
+    } catch (const Error& e) {
+      files.warnings.push_back(std::string("the trajectory is not drawn, the postures are: ") +
+                               e.what());
+    }
   }
+  if (!drawn) steps = postureSteps(result, robot, options, s, scene);
+  s["warnings"] = files.warnings;
 
   s["format"] = 1;
   const std::string title = "nspg: " + result.scenario_name;
@@ -231,7 +239,6 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
   auto visual = Json::array(), collision = Json::array(), missing = Json::array();
   for (const auto& g : scene.visual) visual.push_back(geometryJson(g));
   for (const auto& g : scene.collision) collision.push_back(geometryJson(g));
-  ViewerFiles files;
   for (const auto& m : scene.missing_meshes) {
     missing.push_back({{"link", m.link}, {"uri", m.uri}, {"tried", m.tried}});
     std::string line = m.uri + " (link " + m.link + "; tried";

@@ -75,12 +75,15 @@ export function buildPage(root, scene, timeline, handlers) {
     'Keys: space play/pause, ←/→ keyframe, f frame the robot, i fold the panel; drag to orbit, wheel to zoom.'));
 
   const parts = [info, controls];
-  if (scene.missing_meshes.length) {
+  const notes = scene.warnings || [];
+  if (scene.missing_meshes.length || notes.length) {
     const list = el('ul', { style: 'margin:0;padding-left:18px' });
+    for (const w of notes) list.append(el('li', {}, w));
     for (const m of scene.missing_meshes)
       list.append(el('li', {}, `mesh not found: ${m.uri} (link ${m.link}; tried ${m.tried.join(', ') || 'nothing'})`));
-    parts.push(el('div', { id: 'nspg-warnings', class: 'nspg-panel' },
-      el('h2', {}, `${scene.missing_meshes.length} visual mesh(es) not found: drawn as magenta wire boxes`), list));
+    const head = scene.missing_meshes.length
+      ? `${scene.missing_meshes.length} visual mesh(es) not found: drawn as magenta wire boxes` : 'Warnings';
+    parts.push(el('div', { id: 'nspg-warnings', class: 'nspg-panel' }, el('h2', {}, head), list));
   }
   const banner = el('div', { id: 'nspg-banner' });
   banner.hidden = true;

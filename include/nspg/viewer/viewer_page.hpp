@@ -21,11 +21,15 @@ struct ViewerFiles {
   std::size_t bytes = 0;        ///< the three files together
   std::size_t visual_triangles = 0, visual_triangles_loaded = 0;
   std::vector<std::string> missing_meshes;  ///< "URI (tried ...)"
+  /// What the page shows otherwise than asked: a trajectory that can't be drawn (the postures
+  /// are, instead), and why.
+  std::vector<std::string> warnings;
 };
 
 /// Writes the viewer of `result` into `dir`. A result with transitions: repetition 0's
 /// trajectory (runTrajectory), its samples thinned out (exportTrajectoryScene) for the page to
-/// play in real time; otherwise the start posture and each posture, with interpolated steps
+/// play in real time (when that fails, a warning in ViewerFiles::warnings and on the page, and
+/// the postures); otherwise the start posture and each posture, with interpolated steps
 /// between consecutive ones. Throws nspg::Error naming the posture and the field when a q
 /// can't be drawn (not finite, or beyond ±1e6).
 ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
