@@ -67,6 +67,10 @@ class Viewer {
     });
     this.speed = this.page.speed;
     window.addEventListener('resize', () => this.resize());
+    // Back on a hidden tab, playing goes on from where it was rather than jumping ahead.
+    document.addEventListener('visibilitychange', () => {
+      if (!document.hidden && this.playing) { this.anchor(performance.now()); this.last = performance.now(); }
+    });
     window.addEventListener('keydown', (e) => {
       if (e.target instanceof HTMLInputElement && e.target.type !== 'range') return;
       if (e.target instanceof HTMLSelectElement) return;
