@@ -64,6 +64,7 @@ class Viewer {
       onSpeed: (s) => this.setSpeed(s),
       onToggle: (key, on) => this.setVisible(key, on),
       onFrame: () => this.frameRobot(),
+      onFollow: (on) => { this.follow = on; this.followFrom = on ? this.robotBox().getCenter(new THREE.Vector3()) : null; },
     });
     this.speed = this.page.speed;
     window.addEventListener('resize', () => this.resize());
@@ -129,6 +130,18 @@ class Viewer {
     this.dirty = true;
   }
 
+  /** Moves the camera and its target by what the robot's box centre moved since last time. */
+  followRobot() {
+    const c = this.robotBox().getCenter(new THREE.Vector3());
+    if (this.followFrom) {
+      const d = c.clone().sub(this.followFrom);
+      this.camera.position.add(d);
+      this.controls.target.add(d);
+      this.controls.update();
+    }
+    this.followFrom = c;
+  }
+
   /** The robot's box on the screen, as fractions of the viewport (for tests). */
   robotOnScreen() {
     const b = this.robotBox();
@@ -173,6 +186,7 @@ class Viewer {
     blendPoint(st.com, i, j, a, pose.com);
     applyPlacements(this.robot.visual.items, pose.visual, 0);
     applyPlacements(this.robot.collision.items, pose.collision, 0);
+    if (this.follow) this.followRobot();
     const k = tl.keyframeAt(pos);
     if (k !== this.keyframe) {
       this.keyframe = k;
@@ -311,6 +325,7 @@ class Viewer {
       collisionVisible: this.robot.collision.group.visible,
       highlighted: this.highlighted,
       infoFolded: this.page.folded(),
+      following: !!this.follow,
       robotOnScreen: this.robotOnScreen(),
       transition: this.transition ? this.transition.label : null,
       infeasibleShown: this.page.bannerShown(),
@@ -342,6 +357,7 @@ function start() {
       setKeyframe: (k) => { viewer.pause(); viewer.setKeyframe(k); },
       setSpeed: (s) => viewer.setSpeed(s),
       frameRobot: () => viewer.frameRobot(),
+      setFollow: (on) => { const b = document.getElementById('nspg-follow'); if (b.checked !== on) b.click(); },
       play: () => viewer.play(),
       pause: () => viewer.pause(),
       setVisible: (key, on) => viewer.setVisible(key, on),

@@ -67,6 +67,9 @@ export function buildPage(root, scene, timeline, handlers) {
     toggles[key] = box;
     controls.append(el('label', {}, box, ' ' + label));
   }
+  const follow = el('input', { type: 'checkbox', id: 'nspg-follow' });
+  follow.addEventListener('change', () => handlers.onFollow(follow.checked));
+  controls.append(el('label', { title: 'the camera moves with the robot' }, follow, ' camera follows the robot'));
   controls.append(el('button', { id: 'nspg-frame', title: 'frame the robot (f)', onclick: () => handlers.onFrame() }, 'frame the robot'));
   controls.append(el('div', { id: 'nspg-legend' },
     'Red arrows: contact forces (1 m per m·g); purple: moments. Green: friction cones (atan μ). ',

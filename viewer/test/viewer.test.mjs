@@ -115,6 +115,15 @@ try {
   await page.evaluate(() => window.nspgViewer.setKeyframe(0));
   await page.click('#nspg-frame');
   framed(await stats(page), 'after the frame button at the start');
+  // With the camera following, the robot stays in view to the last keyframe.
+  await page.click('#nspg-follow');
+  await page.evaluate(() => window.nspgViewer.setKeyframe(window.NSPG_SCENE.keyframes.length - 1));
+  t = await stats(page);
+  check(t.following, 'the camera follows');
+  framed(t, 'followed to the last keyframe');
+  await page.click('#nspg-follow');
+  await page.evaluate(() => window.nspgViewer.setKeyframe(0));
+  await page.click('#nspg-frame');
 
   if (result) {
     const obstacles = result.environment.obstacles;
