@@ -1,6 +1,5 @@
 #include "viewer/trajectory_json.hpp"
 
-#include <algorithm>
 #include <cstdint>
 #include <string>
 
@@ -45,6 +44,13 @@ Json transitionJson(const RunResult& r, const RunTrajectory& trajectory,
           {"t1", t.interpolated ? timeOf(trajectory, t.to) : Json(nullptr)}};
 }
 
+/// The transition of a repetition into a posture, or null.
+const TransitionRecord* transitionInto(const RunResult& r, int repetition, long posture) {
+  for (const auto& t : r.transitions)
+    if (t.repetition == repetition && t.to == posture) return &t;
+  return nullptr;
+}
+
 /// Where one piece ends and the next begins: the postures between them, which the trajectory
 /// does not pass through.
 Json splitJson(const TrajectoryPiece& a, const TrajectoryPiece& b) {
@@ -82,11 +88,9 @@ TrajectorySceneJson trajectorySceneJson(const RunResult& r, const RunTrajectory&
                 {"piece", p},
                 {"posture", key.posture},
                 {"waypoint", key.waypoint}};
-      const auto t = std::find_if(r.transitions.begin(), r.transitions.end(), [&](auto& x) {
-        return x.repetition == trajectory.repetition && x.to == key.posture;
-      });
-      if (key.waypoint >= 0 && t != r.transitions.end() &&
-          static_cast<std::size_t>(key.waypoint) < t->waypoints.size()) {
+      const TransitionRecord* t =
+          key.waypoint >= 0 ? transitionInto(r, trajectory.repetition, key.posture) : nullptr;
+      if (t && static_cast<std::size_t>(key.waypoint) < t->waypoints.size()) {
         const Waypoint& w = t->waypoints[static_cast<std::size_t>(key.waypoint)];
         j["kind"] = w.kind;
         j["label"] = "waypoint " + std::to_string(key.waypoint + 1) + "/" +
