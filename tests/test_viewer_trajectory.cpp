@@ -232,7 +232,7 @@ TEST(ViewerTrajectory, PageOfARunWithTransitions) {
   EXPECT_EQ(s["postures"][0]["label"], "posture 1");
   EXPECT_NEAR(s["postures"][0]["clearance"]["environment"].get<double>(), 0.1, 1e-12);
   EXPECT_EQ(s["postures"][0]["clearance"]["self_pair"], "pelvis/knee_1");
-  EXPECT_FALSE(s["postures"][10].contains("clearance"));
+  EXPECT_TRUE(s["postures"][10]["clearance"].is_null());
 
   // The posture timeline, as before: no trajectory; the start and each posture.
   const auto p = sceneOf(without);

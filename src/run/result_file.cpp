@@ -94,25 +94,27 @@ Json clearance(const Clearance& c) {
           {"self_pair", c.self_pair}};
 }
 
+Json transition(const TransitionRecord& t) {
+  auto waypoints = Json::array();
+  for (const auto& w : t.waypoints)
+    waypoints.push_back({{"kind", w.kind}, {"q", vector(w.q)}, {"stance", stance(w.stance)}});
+  return {{"repetition", t.repetition},
+          {"from", t.from},
+          {"to", t.to},
+          {"interpolated", t.interpolated},
+          {"feasible", t.feasible},
+          {"duration", t.duration},
+          {"samples", t.samples},
+          {"worst_drift", t.worst_drift},
+          {"min_clearance", number(t.min_clearance)},
+          {"repairs", t.waypoints.size()},
+          {"reason", t.reason},
+          {"waypoints", std::move(waypoints)}};
+}
+
 Json transitions(const RunResult& r) {
   auto segments = Json::array();
-  for (const auto& t : r.transitions) {
-    auto waypoints = Json::array();
-    for (const auto& w : t.waypoints)
-      waypoints.push_back({{"kind", w.kind}, {"q", vector(w.q)}, {"stance", stance(w.stance)}});
-    segments.push_back({{"repetition", t.repetition},
-                        {"from", t.from},
-                        {"to", t.to},
-                        {"interpolated", t.interpolated},
-                        {"feasible", t.feasible},
-                        {"duration", t.duration},
-                        {"samples", t.samples},
-                        {"worst_drift", t.worst_drift},
-                        {"min_clearance", number(t.min_clearance)},
-                        {"repairs", t.waypoints.size()},
-                        {"reason", t.reason},
-                        {"waypoints", std::move(waypoints)}});
-  }
+  for (const auto& t : r.transitions) segments.push_back(transition(t));
   return {{"repetitions", r.transition_repetitions},
           {"resolution", r.transition_resolution},
           {"max_contact_drift", r.transition_max_drift},

@@ -28,7 +28,9 @@ Json stance(const Stance& s);
 Json robot(const RobotDescription& r);
 Json environment(const std::vector<Obstacle>& obstacles);
 Json parameters(const NSPGParameters& p);
-Json posture(const PostureRecord& r);
+Json clearance(const Clearance& c);
+Json posture(const PostureRecord& r);  ///< `clearance` null when the run measured none
+Json transition(const TransitionRecord& t);
 Json stats(const SequenceStats& s);
 Json result(const RunResult& r);
 

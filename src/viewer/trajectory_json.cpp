@@ -26,22 +26,12 @@ Json timeOf(const RunTrajectory& trajectory, long posture) {
 
 Json transitionJson(const RunResult& r, const RunTrajectory& trajectory,
                     const TransitionRecord& t) {
-  auto waypoints = Json::array();
-  for (const auto& w : t.waypoints)
-    waypoints.push_back({{"kind", w.kind}, {"stance", result_json::stance(w.stance)}});
-  return {{"from", t.from},
-          {"to", t.to},
-          {"label", keyLabel(r, t.from) + " → " + keyLabel(r, t.to)},
-          {"interpolated", t.interpolated},
-          {"feasible", t.feasible},
-          {"duration", number(t.duration)},
-          {"samples", t.samples},
-          {"worst_drift", number(t.worst_drift)},
-          {"min_clearance", number(t.min_clearance)},
-          {"reason", t.reason},
-          {"waypoints", std::move(waypoints)},
-          {"t0", t.interpolated ? timeOf(trajectory, t.from) : Json(nullptr)},
-          {"t1", t.interpolated ? timeOf(trajectory, t.to) : Json(nullptr)}};
+  Json j = result_json::transition(t);
+  for (auto& w : j["waypoints"]) w.erase("q");  // drawn from the placements
+  j["label"] = keyLabel(r, t.from) + " → " + keyLabel(r, t.to);
+  j["t0"] = t.interpolated ? timeOf(trajectory, t.from) : Json(nullptr);
+  j["t1"] = t.interpolated ? timeOf(trajectory, t.to) : Json(nullptr);
+  return j;
 }
 
 /// The transition of a repetition into a posture, or null.

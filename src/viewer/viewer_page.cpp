@@ -105,14 +105,6 @@ Json postureSteps(const RunResult& result, const RobotModel& robot, const SceneO
   return steps;
 }
 
-Json clearanceJson(const Clearance& c) {
-  return {{"environment", result_json::number(c.environment)},
-          {"link", c.environment_link},
-          {"obstacle", c.obstacle},
-          {"self", result_json::number(c.self)},
-          {"self_pair", c.self_pair}};
-}
-
 /// The contact frames of every stance (postures' and waypoints'), in order of appearance.
 std::vector<std::string> contactFrames(const RunResult& result, const RobotModel& robot) {
   std::vector<std::string> frames;
@@ -255,7 +247,6 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
     Json j = result_json::posture(p);
     j.erase("q");
     j["label"] = postureLabel(result, p);
-    if (p.clearance) j["clearance"] = clearanceJson(*p.clearance);
     postures.push_back(std::move(j));
   }
   s["postures"] = std::move(postures);
