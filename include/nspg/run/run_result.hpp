@@ -37,6 +37,15 @@ RobotDescription describeRobot(const RobotModel& robot);
 /// re-checked, and the names it uses were checked when it was made).
 RobotSource robotSource(const RobotDescription& robot);
 
+/// The nearest obstacle and the nearest checked self-collision pair of a posture (contacts'
+/// exempt pairs aside), m; infinite when nothing is within the query's range.
+struct Clearance {
+  double environment = std::numeric_limits<double>::infinity();
+  std::string environment_link, obstacle;
+  double self = std::numeric_limits<double>::infinity();
+  std::string self_pair;  ///< "link_a/link_b"
+};
+
 /// One NSPG call of a run: σ_i, the stance it was made stable on, its result, and its
 /// displacement ‖q_i ⊖ q_seed‖ from the posture that seeded it.
 struct PostureRecord {
@@ -49,15 +58,6 @@ struct PostureRecord {
   double displacement = 0;
   /// Its clearance, when the run checked its transitions (found postures only).
   std::optional<Clearance> clearance;
-};
-
-/// The nearest obstacle and the nearest checked self-collision pair of a posture (contacts'
-/// exempt pairs aside), m; infinite when nothing is within the query's range.
-struct Clearance {
-  double environment = std::numeric_limits<double>::infinity();
-  std::string environment_link, obstacle;
-  double self = std::numeric_limits<double>::infinity();
-  std::string self_pair;  ///< "link_a/link_b"
 };
 
 /// A posture the repair of a transition inserted (transition_repair.hpp).
