@@ -116,6 +116,7 @@ target_link_libraries(nspg_ompl PRIVATE Eigen3::Eigen)
 target_compile_options(nspg_ompl PRIVATE ${NSPG_WARNINGS})
 
 add_library(nspg SHARED ${NSPG_SOURCES} $<TARGET_OBJECTS:nspg_ompl>)
+add_library(nspg::nspg ALIAS nspg)
 target_include_directories(nspg
   PUBLIC $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include> $<INSTALL_INTERFACE:include>
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
@@ -147,10 +148,9 @@ target_compile_options(nspg_cli PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg_cli PRIVATE NSPG_VERSION="${PROJECT_VERSION}")
 
 include(GNUInstallDirs)
-install(TARGETS nspg nspg_cli
-  RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR}
-  LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+install(TARGETS nspg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/nspg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+include(cmake/nspg_package.cmake)  # find_package(nspg): the library exported as nspg::nspg
 
 if(NSPG_BUILD_TESTS)
   enable_testing()

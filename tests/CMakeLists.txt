@@ -41,3 +41,13 @@ foreach(scenario IN ITEMS centauro_corridor talos_stairs)
       ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
   endif()
 endforeach()
+
+# Outside the sanitizer build (an installed library consumed by another project, and Python,
+# which would need the sanitizers' runtime preloaded): find_package(nspg) and the bindings.
+if(NOT NSPG_SANITIZE)
+  add_test(NAME Install.FindPackageConsumer
+           COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/find_package_test.sh ${CMAKE_BINARY_DIR}
+                   "${CMAKE_CXX_COMPILER_LAUNCHER}")
+  set_tests_properties(Install.FindPackageConsumer PROPERTIES TIMEOUT 300
+    ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+endif()
