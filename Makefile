@@ -53,8 +53,9 @@ test-sanitize: viewer-deps
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do \
-	  case $$b in *bench_experiments|*bench_run) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
+	  case $$b in *bench_experiments|*bench_run|*bench_batch) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
 	@echo "== $(BUILD)/bench/bench_run"; $(BUILD)/bench/bench_run
+	@echo "== $(BUILD)/bench/bench_batch"; $(BUILD)/bench/bench_batch
 
 # The paper's experiments (§6, Tables 2-4) on the shipped scenarios: about an hour.
 experiments: build

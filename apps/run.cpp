@@ -1,5 +1,5 @@
 // `nspg run SCENARIO --out DIR [--method nspg|constrained-ik] [--repetitions R] [--seed S]
-// [--timeout T] [--max-iterations N] [--limit K] [--strict] [--quiet]`: runScenario on a
+// [--timeout T] [--max-iterations N] [--limit K] [--jobs J] [--strict] [--quiet]`: runScenario on a
 // scenario file, a progress bar, a summary like the paper's Table 3, DIR/result.json and the
 // viewer beside it.
 
@@ -24,7 +24,7 @@ namespace nspg::cli {
 namespace {
 
 struct RunCommandOptions {
-  std::string scenario, out, method = "nspg", repetitions, limit, max_stances;
+  std::string scenario, out, method = "nspg", repetitions, limit, max_stances, jobs;
   SearchOptions search;
   bool strict = false, quiet = false;
 };
@@ -62,6 +62,8 @@ int run(const RunCommandOptions& o) {
   options.max_iterations = o.search.maxIterationsValue();
   options.strategy = o.search.strategyValue();
   options.chains = o.search.chainsValue();
+  if (!o.jobs.empty())
+    options.jobs = static_cast<int>(limits::parseInteger(o.jobs, 0, 1024, "--jobs"));
   ScenarioReadOptions read;
   if (const auto k = positiveInt(o.limit, "--limit"))
     read.stance_limit = static_cast<std::size_t>(*k);
@@ -111,6 +113,8 @@ void addRunCommand(CLI::App& app) {
   cmd->add_option("--limit", o->limit, "only the first N stances (N >= 1)");
   cmd->add_option("--max-stances", o->max_stances,
                   "the most stances a scenario may expand to (default 100000)");
+  cmd->add_option("--jobs", o->jobs,
+                  "repetitions run at once, one thread each (0: one per core; default 1)");
   cmd->add_flag("--strict", o->strict, "exit with status 1 when a posture is not found");
   cmd->add_flag("--quiet", o->quiet, "no progress and no summary");
   cmd->callback([o]() {

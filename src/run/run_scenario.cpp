@@ -11,6 +11,7 @@
 #include "nspg/io/input_limits.hpp"
 #include "nspg/sequence.hpp"
 #include "run/result_header.hpp"
+#include "util/parallel_for.hpp"
 
 #ifndef NSPG_VERSION
 #define NSPG_VERSION "unknown"
@@ -154,12 +155,17 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
                 ": no 'stances' to run: a planning scenario ('planner', 'goal') is run by "
                 "nspg plan");
   RunResult out = resultHeader(ls, o);
+  if (o.jobs < 0)
+    throw Error("run option jobs: must be at least 0 (0: one per core), got " +
+                std::to_string(o.jobs));
 
   const std::size_t n = sc.stances.size();
   std::mutex progress_lock;
   std::size_t done = 0;
-  std::vector<PostureResult> all;
-  for (int rep = 0; rep < out.repetitions; ++rep) {
+  // Repetitions are independent (each from q_start, its own generator and seed): run at once.
+  std::vector<SequenceResult> sequences(static_cast<std::size_t>(out.repetitions));
+  parallelFor(sequences.size(), o.jobs, [&](std::size_t k, int) {
+    const int rep = static_cast<int>(k);
     NSPGParameters p = out.parameters;
     p.seed = out.seed + static_cast<std::uint64_t>(rep);
     std::unique_ptr<PostureGenerator> nspg;
@@ -188,11 +194,16 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
           progress({rep, out.repetitions, i, n, done, n * static_cast<std::size_t>(out.repetitions),
                     &r});
         });
+    sequences[k] = std::move(seq);
+  });
+  std::vector<PostureResult> all;
+  for (int rep = 0; rep < out.repetitions; ++rep) {
+    SequenceResult& seq = sequences[static_cast<std::size_t>(rep)];
     for (std::size_t i = 0; i < seq.postures.size(); ++i) {
       PostureRecord rec;
       rec.index = i;
       rec.repetition = rep;
-      rec.seed = p.seed;
+      rec.seed = out.seed + static_cast<std::uint64_t>(rep);
       rec.stance = sc.stances[i];
       rec.stability_stance = std::move(seq.stability_stances[i]);
       rec.displacement = seq.displacement[i];

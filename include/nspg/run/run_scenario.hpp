@@ -58,6 +58,9 @@ struct RunOptions {
   std::optional<QpBackend> ik_backend;
   /// The constrained-IK baseline's options (Method::ConstrainedIK only).
   ConstrainedIKOptions constrained_ik;
+  /// Repetitions run at once, each on a thread of its own (0: one per core); a repetition's
+  /// stances stay in order, and the result is the same whatever the number (T = 0, a budget).
+  int jobs = 1;
 };
 
 /// One call done: which, of how many, and its result.
