@@ -12,6 +12,12 @@ endif()
 option(NSPG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NSPG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NSPG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# The Python module (python/, nanobind): by default everywhere but in the sanitizer build.
+if(NSPG_SANITIZE)
+  option(NSPG_BUILD_PYTHON "Build the Python module and put it on .venv's path" OFF)
+else()
+  option(NSPG_BUILD_PYTHON "Build the Python module and put it on .venv's path" ON)
+endif()
 
 # The robotics libraries come from the project's virtual environment (cmeel wheels):
 # pass its prefix as CMAKE_PREFIX_PATH (the Makefile does: `.venv/bin/cmeel cmake`).
@@ -152,6 +158,13 @@ install(TARGETS nspg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/nspg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 include(cmake/nspg_package.cmake)  # find_package(nspg): the library exported as nspg::nspg
 
+if(NSPG_BUILD_PYTHON)
+  # The project's interpreter (.venv, where nanobind and the wheels are) unless one is given.
+  if(NOT Python_EXECUTABLE AND EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
+    set(Python_EXECUTABLE ${CMAKE_CURRENT_SOURCE_DIR}/.venv/bin/python)
+  endif()
+  add_subdirectory(python)
+endif()
 if(NSPG_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

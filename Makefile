@@ -62,10 +62,10 @@ experiments: build
 	$(BUILD)/bench/bench_experiments --seeds 10
 
 format:
-	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
+	@find include src apps tests bench python -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
 
 format-check:
-	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format --dry-run --Werror
+	@find include src apps tests bench python -name '*.hpp' -o -name '*.cpp' | xargs clang-format --dry-run --Werror
 
 clean:
 	rm -rf build build-sanitize build.configure.log build-sanitize.configure.log

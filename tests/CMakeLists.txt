@@ -51,3 +51,18 @@ if(NOT NSPG_SANITIZE)
   set_tests_properties(Install.FindPackageConsumer PROPERTIES TIMEOUT 300
     ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
 endif()
+
+# The Python package (pytest, tests/python/): against this build's module and `nspg`, not the
+# sanitizer build's (NSPG_BUILD_PYTHON is off there).
+if(NSPG_BUILD_PYTHON)
+  set(NSPG_PYTEST_ENV "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
+    "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "NSPG_CLI=$<TARGET_FILE:nspg_cli>"
+    "RAY_USAGE_STATS_ENABLED=0" "PYTHONDONTWRITEBYTECODE=1")
+  foreach(suite IN ITEMS bindings)
+    add_test(NAME Python.${suite}
+             COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
+                     ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py
+             WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
+    set_tests_properties(Python.${suite} PROPERTIES TIMEOUT 420 ENVIRONMENT "${NSPG_PYTEST_ENV}")
+  endforeach()
+endif()

@@ -1,0 +1,190 @@
+// The robot (by name or by paths), contacts and stances, obstacles and the environment.
+
+#include <nanobind/eigen/dense.h>
+#include <nanobind/stl/map.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include "bindings.hpp"
+#include "nspg/collision/environment.hpp"
+#include "nspg/contact.hpp"
+#include "nspg/robot_catalog.hpp"
+#include "nspg/robot_model.hpp"
+#include "nspg/stance.hpp"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace nspg::python {
+namespace {
+
+// A quaternion as Python sees it: [x, y, z, w] (Pinocchio's and the files' order).
+Eigen::Vector4d xyzw(const Eigen::Quaterniond& q) { return q.coeffs(); }
+Eigen::Quaterniond quaternion(const Eigen::Vector4d& xyzw) {
+  return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
+}
+
+RobotSource sourceFromPaths(const std::string& urdf, const std::string& srdf,
+                            const std::vector<std::string>& package_dirs, const std::string& name) {
+  RobotSource s;
+  s.name = name;
+  s.urdf = urdf;
+  s.srdf = srdf;
+  s.package_dirs = package_dirs;
+  return s;
+}
+
+}  // namespace
+
+void bindRobot(nb::module_& m) {
+  m.def("robot_names", &knownRobots, "The robots known by name (example-robot-data).");
+
+  nb::class_<RobotModel>(m, "Robot",
+                         "A robot: URDF + SRDF, chains, limits, reference postures, collision "
+                         "geometry. q is in Pinocchio's order (a free-flyer first: x y z qx qy "
+                         "qz qw).")
+      .def(
+          "__init__",
+          [](RobotModel* self, const std::string& name) {
+            const RobotSource src = robotSource(name);
+            nb::gil_scoped_release release;
+            new (self) RobotModel(src);
+          },
+          "name"_a, "A robot of the catalog by name (robot_names()).")
+      .def(
+          "__init__",
+          [](RobotModel* self, const std::string& urdf, const std::string& srdf,
+             const std::vector<std::string>& package_dirs, const std::string& name) {
+            const RobotSource src = sourceFromPaths(urdf, srdf, package_dirs, name);
+            nb::gil_scoped_release release;
+            new (self) RobotModel(src);
+          },
+          nb::kw_only(), "urdf"_a, "srdf"_a = "", "package_dirs"_a = std::vector<std::string>{},
+          "name"_a = "", "A robot from its files (package://NAME/ resolved in package_dirs).")
+      .def_prop_ro("name", &RobotModel::name)
+      .def_prop_ro("urdf", &RobotModel::urdfPath)
+      .def_prop_ro("srdf", &RobotModel::srdfPath)
+      .def_prop_ro("package_dirs", &RobotModel::packageDirs)
+      .def_prop_ro("nq", &RobotModel::nq)
+      .def_prop_ro("nv", &RobotModel::nv)
+      .def_prop_ro("mass", &RobotModel::mass)
+      .def_prop_ro("joint_names", [](const RobotModel& r) { return r.jointNames(); })
+      .def_prop_ro("warnings", &RobotModel::warnings)
+      .def_prop_ro(
+          "reference_postures",
+          [](const RobotModel& r) {
+            std::map<std::string, Eigen::VectorXd> out;
+            for (const auto& p : r.referencePostures()) out[p.name] = p.q;
+            return out;
+          },
+          "The SRDF's group states as {name: q}.")
+      .def(
+          "reference_posture",
+          [](const RobotModel& r, const std::string& name) { return r.referencePosture(name); },
+          "name"_a)
+      .def("has_frame", [](const RobotModel& r, const std::string& f) { return r.hasFrame(f); })
+      .def("__repr__", [](const RobotModel& r) {
+        return "<nspg.Robot " + r.name() + " nq=" + std::to_string(r.nq()) + ">";
+      });
+
+  nb::enum_<ContactType>(m, "ContactType")
+      .value("Point", ContactType::Point)
+      .value("Surface", ContactType::Surface);
+
+  nb::class_<Contact>(m, "Contact",
+                      "A contact: a robot frame, its type, its pose in the world (z: the "
+                      "normal), friction μ, a surface's half-sizes X, Y.")
+      .def(
+          "__init__",
+          [](Contact* c, const std::string& frame, ContactType type, const Eigen::Vector3d& p,
+             const Eigen::Vector4d& q, double mu, const Eigen::Vector2d& half_size, bool upright) {
+            new (c) Contact();
+            c->frame = frame;
+            c->type = type;
+            c->position = p;
+            c->orientation = quaternion(q);
+            c->friction = mu;
+            c->half_size = half_size;
+            c->upright = upright;
+          },
+          "frame"_a, "type"_a = ContactType::Point, "position"_a = Eigen::Vector3d(0, 0, 0),
+          "orientation"_a = Eigen::Vector4d(0, 0, 0, 1), "friction"_a = 0.5,
+          "half_size"_a = Eigen::Vector2d(0, 0), "upright"_a = false)
+      .def_rw("frame", &Contact::frame)
+      .def_rw("type", &Contact::type)
+      .def_rw("position", &Contact::position)
+      .def_prop_rw(
+          "orientation", [](const Contact& c) { return xyzw(c.orientation); },
+          [](Contact& c, const Eigen::Vector4d& q) { c.orientation = quaternion(q); },
+          "[x, y, z, w]")
+      .def_rw("friction", &Contact::friction)
+      .def_rw("half_size", &Contact::half_size)
+      .def_rw("min_normal_force", &Contact::min_normal_force)
+      .def_rw("max_normal_force", &Contact::max_normal_force)
+      .def_rw("upright", &Contact::upright)
+      .def("__repr__", [](const Contact& c) {
+        return "<nspg.Contact " + c.frame + " " + toString(c.type) + ">";
+      });
+
+  nb::class_<Stance>(m, "Stance", "A stance σ: the active contacts.")
+      .def(nb::init<>())
+      .def(
+          "__init__",
+          [](Stance* s, const std::vector<Contact>& contacts) { new (s) Stance{contacts}; },
+          "contacts"_a)
+      .def_rw("contacts", &Stance::contacts, "the contacts (a copy: assign a new list)")
+      .def("__len__", &Stance::size)
+      .def(
+          "validate", [](const Stance& s, const RobotModel& r) { validateStance(s, r); }, "robot"_a,
+          "Raises nspg.Error naming the contact and field at fault.");
+
+  nb::enum_<ObstacleType>(m, "ObstacleType")
+      .value("Box", ObstacleType::Box)
+      .value("HalfSpace", ObstacleType::HalfSpace)
+      .value("Mesh", ObstacleType::Mesh)
+      .value("PointCloud", ObstacleType::PointCloud);
+
+  nb::class_<Obstacle>(m, "Obstacle")
+      .def(
+          "__init__",
+          [](Obstacle* o, const std::string& name, ObstacleType type, const Eigen::Vector3d& p,
+             const Eigen::Vector4d& q, const Eigen::Vector3d& size, const std::string& file,
+             const Eigen::Vector3d& scale, double resolution) {
+            new (o) Obstacle();
+            o->name = name;
+            o->type = type;
+            o->pose.linear() = quaternion(q).normalized().toRotationMatrix();
+            o->pose.translation() = p;
+            o->size = size;
+            o->file = file;
+            o->scale = scale;
+            o->resolution = resolution;
+          },
+          "name"_a, "type"_a = ObstacleType::Box, "position"_a = Eigen::Vector3d(0, 0, 0),
+          "orientation"_a = Eigen::Vector4d(0, 0, 0, 1), "size"_a = Eigen::Vector3d(0, 0, 0),
+          "file"_a = "", "scale"_a = Eigen::Vector3d(1, 1, 1), "resolution"_a = 0.0)
+      .def_rw("name", &Obstacle::name)
+      .def_rw("type", &Obstacle::type)
+      .def_prop_ro("position",
+                   [](const Obstacle& o) { return Eigen::Vector3d(o.pose.translation()); })
+      .def_prop_ro("orientation",
+                   [](const Obstacle& o) { return xyzw(Eigen::Quaterniond(o.pose.linear())); })
+      .def_rw("size", &Obstacle::size)
+      .def_rw("file", &Obstacle::file);
+
+  nb::class_<Environment>(m, "Environment", "Obstacles with their collision geometry.")
+      .def(nb::init<>())
+      .def(
+          "__init__",
+          [](Environment* e, const std::vector<Obstacle>& obstacles) {
+            new (e) Environment();
+            for (const auto& o : obstacles) e->add(o);
+          },
+          "obstacles"_a)
+      .def("add", &Environment::add, "obstacle"_a,
+           "Adds an obstacle (geometry built now; nspg.Error for a bad file or name).")
+      .def_prop_ro("obstacles", &Environment::obstacles)
+      .def("__len__", &Environment::size);
+}
+
+}  // namespace nspg::python

@@ -1,0 +1,196 @@
+// The run layer: scenario files, run_scenario and plan_scenario, results (read, written,
+// merged, pickled as result.json's text) and the paper's statistics.
+
+#include <nanobind/eigen/dense.h>
+#include <nanobind/stl/optional.h>
+#include <nanobind/stl/string.h>
+#include <nanobind/stl/vector.h>
+
+#include <optional>
+
+#include "bindings.hpp"
+#include "cancellable.hpp"
+#include "nspg/run/merge_results.hpp"
+#include "nspg/run/plan_scenario.hpp"
+#include "nspg/run/result_file.hpp"
+#include "nspg/run/run_scenario.hpp"
+
+namespace nb = nanobind;
+using namespace nb::literals;
+
+namespace nspg::python {
+namespace {
+
+// Every posture of a result as the rows of one (postures, nq) array.
+Eigen::MatrixXd postureRows(const RunResult& r) {
+  const Eigen::Index nq = r.postures.empty() ? r.start.size() : r.postures.front().result.q.size();
+  Eigen::MatrixXd q(static_cast<Eigen::Index>(r.postures.size()), nq);
+  for (std::size_t k = 0; k < r.postures.size(); ++k)
+    q.row(static_cast<Eigen::Index>(k)) = r.postures[k].result.q.transpose();
+  return q;
+}
+
+RunOptions runOptions(const std::string& method, std::optional<int> repetitions,
+                      std::optional<std::uint64_t> seed, std::optional<double> timeout,
+                      std::optional<long> max_iterations, std::optional<std::string> strategy,
+                      int jobs) {
+  RunOptions o;
+  o.method = methodFromString(method);
+  o.repetitions = repetitions;
+  o.seed = seed;
+  o.timeout = timeout;
+  o.max_iterations = max_iterations;
+  if (strategy) o.strategy = searchStrategyFromString(*strategy);
+  o.jobs = jobs;
+  return o;
+}
+
+}  // namespace
+
+void bindRun(nb::module_& m) {
+  nb::class_<LoadedScenario>(m, "Scenario", "A scenario file loaded (load_scenario).")
+      .def_prop_ro("path", [](const LoadedScenario& s) { return s.scenario.path; })
+      .def_prop_ro("name", [](const LoadedScenario& s) { return s.scenario.name; })
+      .def_prop_ro("description", [](const LoadedScenario& s) { return s.scenario.description; })
+      .def_prop_ro("seed", [](const LoadedScenario& s) { return s.scenario.seed; })
+      .def_prop_ro("repetitions", [](const LoadedScenario& s) { return s.scenario.repetitions; })
+      .def_prop_ro("stances", [](const LoadedScenario& s) { return s.scenario.stances; })
+      .def_prop_ro("parameters", [](const LoadedScenario& s) { return s.scenario.parameters; })
+      .def_prop_ro("has_planner",
+                   [](const LoadedScenario& s) { return s.scenario.planner.has_value(); })
+      .def_ro("robot", &LoadedScenario::robot)
+      .def_ro("environment", &LoadedScenario::environment)
+      .def_ro("q_start", &LoadedScenario::q_start)
+      .def_prop_ro("warnings", [](const LoadedScenario& s) {
+        std::vector<std::string> w = s.scenario.warnings;
+        w.insert(w.end(), s.warnings.begin(), s.warnings.end());
+        return w;
+      });
+
+  m.def(
+      "load_scenario",
+      [](const std::string& path, std::optional<std::size_t> limit) {
+        ScenarioReadOptions read;
+        if (limit) read.stance_limit = *limit;
+        nb::gil_scoped_release release;
+        return loadScenario(path, read);
+      },
+      "path"_a, "limit"_a = nb::none(),
+      "Reads and loads a scenario file (docs/scenarios.md); `limit` K: only its first K stances.");
+
+  nb::class_<SequenceStats>(m, "Stats", "The paper's statistics (Eqs. 22–23, Tables 2–3).")
+      .def_ro("calls", &SequenceStats::calls)
+      .def_ro("t_mean_s", &SequenceStats::t_mean_s)
+      .def_ro("t_success_mean_s", &SequenceStats::t_success_mean_s)
+      .def_ro("t_hik_ms", &SequenceStats::t_hik_ms)
+      .def_ro("t_cs_ms", &SequenceStats::t_cs_ms)
+      .def_ro("t_cc_ms", &SequenceStats::t_cc_ms)
+      .def_ro("iterations_mean", &SequenceStats::iterations_mean)
+      .def_ro("iterations_eq23", &SequenceStats::iterations_eq23)
+      .def_ro("iterations_per_s", &SequenceStats::iterations_per_s)
+      .def_ro("success_rate", &SequenceStats::success_rate, "%")
+      .def_ro("fail_cc_pct", &SequenceStats::fail_cc_pct, "%CC")
+      .def_ro("fail_cs_pct", &SequenceStats::fail_cs_pct, "%CS");
+
+  nb::class_<PostureRecord>(m, "PostureRecord", "One NSPG call of a run.")
+      .def_ro("index", &PostureRecord::index, "the stance's index in the sequence")
+      .def_ro("repetition", &PostureRecord::repetition)
+      .def_ro("seed", &PostureRecord::seed)
+      .def_ro("stance", &PostureRecord::stance)
+      .def_ro("stability_stance", &PostureRecord::stability_stance)
+      .def_ro("result", &PostureRecord::result)
+      .def_ro("displacement", &PostureRecord::displacement);
+
+  nb::class_<RobotDescription>(m, "RobotDescription")
+      .def_ro("name", &RobotDescription::name)
+      .def_ro("urdf", &RobotDescription::urdf)
+      .def_ro("srdf", &RobotDescription::srdf)
+      .def_ro("package_dirs", &RobotDescription::package_dirs)
+      .def_ro("joint_names", &RobotDescription::joint_names)
+      .def_ro("nq", &RobotDescription::nq)
+      .def_ro("nv", &RobotDescription::nv);
+
+  nb::class_<RunResult>(m, "RunResult", "What a run produced (result.json as one value).")
+      .def_ro("nspg_version", &RunResult::nspg_version)
+      .def_ro("scenario_name", &RunResult::scenario_name)
+      .def_ro("scenario_file", &RunResult::scenario_file)
+      .def_ro("method", &RunResult::method)
+      .def_ro("robot", &RunResult::robot)
+      .def_ro("start", &RunResult::start)
+      .def_ro("parameters", &RunResult::parameters)
+      .def_ro("seed", &RunResult::seed)
+      .def_ro("repetitions", &RunResult::repetitions)
+      .def_ro("postures", &RunResult::postures)
+      .def_ro("stats", &RunResult::stats)
+      .def_ro("success", &RunResult::success)
+      .def_ro("created", &RunResult::created)
+      .def_prop_ro("is_plan", [](const RunResult& r) { return r.planner.has_value(); })
+      .def_prop_ro("failed", &RunResult::failed)
+      .def_prop_ro("q", &postureRows, "every posture's q, one row each: (postures, nq)")
+      .def("to_json", &resultToJson, "result.json's text")
+      .def("__getstate__", &resultToJson)
+      .def("__setstate__", [](RunResult& r, const std::string& text) {
+        new (&r) RunResult(resultFromJson(text, "pickle"));
+      });
+
+  m.def(
+      "run_scenario",
+      [](const LoadedScenario& scenario, const std::string& method, std::optional<int> repetitions,
+         std::optional<std::uint64_t> seed, std::optional<double> timeout,
+         std::optional<long> max_iterations, std::optional<std::string> strategy, int jobs) {
+        const RunOptions o =
+            runOptions(method, repetitions, seed, timeout, max_iterations, strategy, jobs);
+        return cancellable(
+            [&](const CancellationToken* cancel) { return runScenario(scenario, o, {}, cancel); });
+      },
+      "scenario"_a, nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(),
+      "seed"_a = nb::none(), "timeout"_a = nb::none(), "max_iterations"_a = nb::none(),
+      "strategy"_a = nb::none(), "jobs"_a = 1,
+      "`nspg run`: the scenario's postures, repetition r seeded seed + r; `jobs` repetitions at "
+      "once (0: one per core). Ctrl-C stops it (KeyboardInterrupt).");
+
+  m.def(
+      "plan",
+      [](const LoadedScenario& scenario, std::optional<int> repetitions,
+         std::optional<std::uint64_t> seed, std::optional<double> timeout,
+         std::optional<long> max_iterations, std::optional<double> time_limit,
+         std::optional<long> max_calls, std::optional<std::string> planner) {
+        PlanOptions o;
+        o.run = runOptions("nspg", repetitions, seed, timeout, max_iterations, std::nullopt, 1);
+        o.time_limit = time_limit;
+        o.max_calls = max_calls;
+        o.planner = planner;
+        return cancellable(
+            [&](const CancellationToken* cancel) { return planScenario(scenario, o, {}, cancel); });
+      },
+      "scenario"_a, nb::kw_only(), "repetitions"_a = nb::none(), "seed"_a = nb::none(),
+      "timeout"_a = nb::none(), "max_iterations"_a = nb::none(), "time_limit"_a = nb::none(),
+      "max_calls"_a = nb::none(), "planner"_a = nb::none(),
+      "`nspg plan`: stances planned with OMPL, every motion an NSPG call.");
+
+  m.def(
+      "read_result",
+      [](const std::string& path) {
+        nb::gil_scoped_release release;
+        return readResultFile(path);
+      },
+      "path"_a, "A result.json (nspg.Error names the file and key at fault).");
+  m.def(
+      "write_result",
+      [](const RunResult& result, const std::string& path) {
+        nb::gil_scoped_release release;
+        writeResultFile(result, path);
+      },
+      "result"_a, "path"_a, "Writes result.json whole or not at all.");
+  m.def("result_from_json", &resultFromJson, "text"_a, "source"_a = "<text>");
+  m.def(
+      "merge_results",
+      [](std::vector<RunResult> pieces) {
+        nb::gil_scoped_release release;
+        return mergeResults(std::move(pieces));
+      },
+      "pieces"_a,
+      "Pieces of one run (consecutive seeds) as the result of one run over all their seeds.");
+}
+
+}  // namespace nspg::python

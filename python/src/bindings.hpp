@@ -1,0 +1,14 @@
+#pragma once
+// The nanobind module nspg._nspg, one file per layer of the library: robot and scene
+// (bind_robot.cpp), the generator and problem files (bind_generator.cpp), the run layer
+// (bind_run.cpp). Only this folder sees nanobind.
+
+#include <nanobind/nanobind.h>
+
+namespace nspg::python {
+
+void bindRobot(nanobind::module_& m);
+void bindGenerator(nanobind::module_& m);
+void bindRun(nanobind::module_& m);
+
+}  // namespace nspg::python
