@@ -58,7 +58,7 @@ if(NSPG_BUILD_PYTHON)
   set(NSPG_PYTEST_ENV "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "NSPG_CLI=$<TARGET_FILE:nspg_cli>"
     "RAY_USAGE_STATS_ENABLED=0" "PYTHONDONTWRITEBYTECODE=1")
-  foreach(suite IN ITEMS bindings plot)
+  foreach(suite IN ITEMS bindings plot distributed)
     add_test(NAME Python.${suite}
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py

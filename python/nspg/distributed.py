@@ -1,0 +1,128 @@
+"""Scenario runs spread over a Ray cluster, merged into one result per scenario.
+
+    python -m nspg.distributed SCENARIO... --seeds 1-1000 --out DIR [--address ADDR]
+
+Each scenario's seeds are cut into pieces (consecutive seeds, one Ray task each: one
+``nspg.run_scenario`` with the piece's first seed and its length as repetitions); the pieces
+come back as results and ``nspg.merge_results`` (the C++ run layer) makes them the result of
+one run over every seed: DIR/NAME/result.json, the same as ``nspg run SCENARIO --seed FIRST
+--repetitions COUNT`` (timing fields aside; with --timeout 0 and --max-iterations, the same
+postures bit for bit). Without --address a local Ray runtime is started that stays on the
+loopback: no dashboard, no usage statistics, every service on 127.0.0.1.
+"""
+
+import argparse
+import os
+import sys
+import time
+
+# Before Ray is imported anywhere: Ray would otherwise try to send usage statistics.
+os.environ["RAY_USAGE_STATS_ENABLED"] = "0"
+
+import nspg  # noqa: E402
+
+
+def parse_seeds(text):
+    """'A-B' (inclusive) or 'A' as (first seed, count)."""
+    try:
+        if "-" in text:
+            first, last = (int(part) for part in text.split("-", 1))
+        else:
+            first = last = int(text)
+    except ValueError:
+        raise nspg.Error(f"--seeds: '{text}' is not A-B or A (non-negative integers)") from None
+    if first < 0 or last < first:
+        raise nspg.Error(f"--seeds: '{text}': need 0 <= A <= B")
+    return first, last - first + 1
+
+
+def pieces(first, count, size):
+    """Consecutive (seed, repetitions) pieces of at most `size` seeds covering first..first+count-1."""
+    return [(first + k, min(size, count - k)) for k in range(0, count, size)]
+
+
+def run_piece(path, limit, seed, repetitions, run_options):
+    """One Ray task: a scenario run over `repetitions` seeds from `seed` (pickled as result.json)."""
+    scenario = nspg.load_scenario(path, limit=limit)
+    return nspg.run_scenario(scenario, seed=seed, repetitions=repetitions, **run_options)
+
+
+def start_ray(address, num_cpus):
+    if not address:
+        # Ray replaces a loopback node address by the machine's reachable one (and binds its
+        # services there) unless it runs as a single-machine runtime: this is that switch.
+        os.environ["RAY_ENABLE_WINDOWS_OR_OSX_CLUSTER"] = "0"
+    import ray
+
+    if address:
+        ray.init(address=address, include_dashboard=False, log_to_driver=False)
+    else:
+        ray.init(
+            num_cpus=num_cpus,
+            include_dashboard=False,
+            _node_ip_address="127.0.0.1",
+            log_to_driver=False,
+            configure_logging=False,
+        )
+    return ray
+
+
+def main(argv=None):
+    parser = argparse.ArgumentParser(prog="python -m nspg.distributed", description=__doc__.split("\n")[0])
+    parser.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario files (YAML)")
+    parser.add_argument("--seeds", required=True, help="A-B: the seeds A..B (or one seed A)")
+    parser.add_argument("--out", required=True, help="output folder: OUT/NAME/result.json")
+    parser.add_argument("--address", help="a Ray cluster's address (default: a local runtime)")
+    parser.add_argument("--num-cpus", type=int, default=os.cpu_count(), help="local runtime's workers")
+    parser.add_argument("--piece", type=int, default=0, help="seeds per task (default: ~4 tasks per worker)")
+    parser.add_argument("--method", default="nspg", choices=["nspg", "constrained-ik"])
+    parser.add_argument("--timeout", type=float, help="T, s (0: none)")
+    parser.add_argument("--max-iterations", type=int, help="iteration budget per call")
+    parser.add_argument("--limit", type=int, help="only the first K stances")
+    args = parser.parse_args(argv)
+    try:
+        first, count = parse_seeds(args.seeds)
+        # Every file is read before any task starts: a bad one is an error naming it.
+        names = {}
+        for path in args.scenarios:
+            name = nspg.load_scenario(path, limit=1).name
+            if name in names.values():
+                raise nspg.Error(f"{path}: scenario name '{name}' is another file's too (OUT/NAME)")
+            names[path] = name
+        os.makedirs(args.out, exist_ok=True)
+    except nspg.Error as e:
+        print(f"nspg.distributed: {e}", file=sys.stderr)
+        return 2
+
+    ray = start_ray(args.address, args.num_cpus)
+    try:
+        workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
+        size = args.piece or max(1, -(-count // (4 * workers)))
+        options = {"method": args.method, "timeout": args.timeout, "max_iterations": args.max_iterations}
+        task = ray.remote(num_cpus=1, max_retries=0)(run_piece)
+        started = time.monotonic()
+        futures = {
+            path: [task.remote(os.path.abspath(path), args.limit, seed, reps, options)
+                   for seed, reps in pieces(first, count, size)]
+            for path in args.scenarios
+        }
+        for path, refs in futures.items():
+            merged = nspg.merge_results(ray.get(refs))
+            out_dir = os.path.join(args.out, names[path])
+            os.makedirs(out_dir, exist_ok=True)
+            nspg.write_result(merged, os.path.join(out_dir, "result.json"))
+            s = merged.stats
+            print(f"{names[path]}: seeds {first}-{first + count - 1} in {len(refs)} task(s), "
+                  f"{s.calls} calls, {s.success_rate:.1f} % success, t = {1e3 * s.t_mean_s:.2f} ms "
+                  f"-> {os.path.join(out_dir, 'result.json')}")
+        print(f"{len(args.scenarios)} scenario(s) on {workers} worker(s) in {time.monotonic() - started:.1f} s")
+    except nspg.Error as e:
+        print(f"nspg.distributed: {e}", file=sys.stderr)
+        return 1
+    finally:
+        ray.shutdown()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main())
