@@ -51,7 +51,7 @@ def test_arrays_shapes_and_dtypes(problem):
 
 def test_contacts_of_q_with_pinocchio(problem):
     """The returned q, in Pinocchio's order, puts every contact frame where the stance says."""
-    pin = pytest.importorskip("pinocchio")
+    import pinocchio as pin  # pinned in requirements.txt (pin)
     robot = problem.robot
     r = nspg.generate(problem, seed=2, **BUDGET)
     assert r.success
