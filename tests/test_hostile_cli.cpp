@@ -144,6 +144,8 @@ TEST(Options, EveryOptionTakesTheFilesRulesAndUsageErrorsExitTwo) {
       {"run " + sc + "--repetitions 3000000000", "--repetitions"},
       {"run " + sc + "--max-iterations -5", "--max-iterations"},
       {"run " + sc + "--limit 0", "--limit"},
+      {"run " + sc + "--jobs -1", "--jobs"},
+      {"run " + sc + "--jobs two", "--jobs"},
       {"run " + sc + "--method fast", "--method"},
       {"run " + sc + "--bogus", "--bogus"},
       {"generate " + pr + "--timeout inf", "--timeout"},

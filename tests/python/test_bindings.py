@@ -124,7 +124,8 @@ def test_run_scenario_equals_cli_and_round_trips(cli, tmp_path):
     assert [p.repetition for p in r.postures] == [0, 0, 0, 1, 1, 1]
     assert [p.seed for p in r.postures] == [5, 5, 5, 6, 6, 6]
     run_cli(cli, "run", WALK_SCENARIO, "--limit", "3", "--repetitions", "2", "--seed", "5",
-            "--max-iterations", "400", "--timeout", "0", "--out", str(tmp_path / "cli"), "--quiet")
+            "--max-iterations", "400", "--timeout", "0", "--jobs", "2", "--out", str(tmp_path / "cli"),
+            "--quiet")
     from_cli = nspg.read_result(str(tmp_path / "cli" / "result.json"))
     assert np.array_equal(r.q, from_cli.q)
     assert r.stats.success_rate == from_cli.stats.success_rate
