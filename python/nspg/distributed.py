@@ -116,8 +116,8 @@ def main(argv=None):
                   f"{s.calls} calls, {s.success_rate:.1f} % success, t = {1e3 * s.t_mean_s:.2f} ms "
                   f"-> {os.path.join(out_dir, 'result.json')}")
         print(f"{len(args.scenarios)} scenario(s) on {workers} worker(s) in {time.monotonic() - started:.1f} s")
-    except nspg.Error as e:
-        print(f"nspg.distributed: {e}", file=sys.stderr)
+    except nspg.Error as e:  # a task's arrives wrapped by Ray: its cause is the library's error
+        print(f"nspg.distributed: {getattr(e, 'cause', None) or e}", file=sys.stderr)
         return 1
     finally:
         ray.shutdown()

@@ -4,6 +4,7 @@ budget). Bounded: the driver gets 240 s (ctest: 420 s)."""
 
 import re
 import shutil
+import signal
 import subprocess
 import sys
 import time
@@ -42,6 +43,15 @@ def test_bad_seeds_are_an_error(tmp_path):
     assert done.returncode == 2 and "--seeds" in done.stderr and "Traceback" not in done.stderr
 
 
+def test_a_tasks_error_is_the_drivers_error(tmp_path):
+    done = subprocess.run([sys.executable, "-m", "nspg.distributed", WALK_SCENARIO, "--seeds", "1-2", "--limit", "1",
+                           "--max-iterations", "-7", "--num-cpus", "2", "--out", str(tmp_path)],
+                          capture_output=True, text=True, timeout=240)
+    assert done.returncode == 1
+    assert "max_iterations" in done.stderr and "Traceback" not in done.stderr, done.stderr
+    assert not (tmp_path / "talos_corridor" / "result.json").exists()
+
+
 def descends_from(pid, ancestor):
     """Whether process `pid` is `ancestor` or one of its descendants (read from /proc)."""
     while pid > 1:
@@ -75,10 +85,15 @@ def test_local_runtime_listens_on_the_loopback_only(tmp_path):
         stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
     seen = set()
     deadline = time.monotonic() + 240
-    while proc.poll() is None and time.monotonic() < deadline:
-        seen.update(listening_sockets_of(proc.pid))
-        time.sleep(0.2)
-    out, err = proc.communicate(timeout=30)
+    try:
+        while proc.poll() is None and time.monotonic() < deadline:
+            seen.update(listening_sockets_of(proc.pid))
+            time.sleep(0.2)
+        out, err = proc.communicate(timeout=30)
+    finally:
+        if proc.poll() is None:  # over its time: stopped as Ctrl-C would (Ray shuts down)
+            proc.send_signal(signal.SIGINT)
+            proc.wait(timeout=30)
     assert proc.returncode == 0, out + err
     assert any("gcs_server" in s[1] for s in seen), f"Ray's GCS not seen listening: {seen}"
     outside = [s for s in seen if not s[0].startswith(("127.", "[::ffff:127.", "[::1]"))]
