@@ -167,7 +167,7 @@ def test_gil_is_released_while_searching(problem):
     script = {}
     exec(IMPOSSIBLE.replace("sys.argv[1]", repr(CORRIDOR_PROBLEM)), script)
     p = script["p"]
-    p.parameters.max_iterations = 300
+    p.parameters.max_iterations = 20  # ~0.4 s of failing IK solves
     done = []
     t = threading.Thread(target=lambda: done.append(nspg.generate(p)))
     ticks = 0
