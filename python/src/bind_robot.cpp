@@ -1,6 +1,7 @@
 // The robot (by name or by paths), contacts and stances, obstacles and the environment.
 
 #include <nanobind/eigen/dense.h>
+#include <nanobind/stl/array.h>
 #include <nanobind/stl/map.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
@@ -18,9 +19,17 @@ using namespace nb::literals;
 namespace nspg::python {
 namespace {
 
+// Small vectors from Python: any sequence of numbers (a list, a tuple, a numpy array).
+template <int N>
+using Numbers = std::array<double, N>;
+template <int N>
+Eigen::Matrix<double, N, 1> vec(const Numbers<N>& a) {
+  return Eigen::Map<const Eigen::Matrix<double, N, 1>>(a.data());
+}
+
 // A quaternion as Python sees it: [x, y, z, w] (Pinocchio's and the files' order).
 Eigen::Vector4d xyzw(const Eigen::Quaterniond& q) { return q.coeffs(); }
-Eigen::Quaterniond quaternion(const Eigen::Vector4d& xyzw) {
+Eigen::Quaterniond quaternion(const Numbers<4>& xyzw) {
   return Eigen::Quaterniond(xyzw[3], xyzw[0], xyzw[1], xyzw[2]);
 }
 
@@ -96,29 +105,32 @@ void bindRobot(nb::module_& m) {
                       "normal), friction μ, a surface's half-sizes X, Y.")
       .def(
           "__init__",
-          [](Contact* c, const std::string& frame, ContactType type, const Eigen::Vector3d& p,
-             const Eigen::Vector4d& q, double mu, const Eigen::Vector2d& half_size, bool upright) {
+          [](Contact* c, const std::string& frame, ContactType type, const Numbers<3>& p,
+             const Numbers<4>& q, double mu, const Numbers<2>& half_size, bool upright) {
             new (c) Contact();
             c->frame = frame;
             c->type = type;
-            c->position = p;
+            c->position = vec<3>(p);
             c->orientation = quaternion(q);
             c->friction = mu;
-            c->half_size = half_size;
+            c->half_size = vec<2>(half_size);
             c->upright = upright;
           },
-          "frame"_a, "type"_a = ContactType::Point, "position"_a = Eigen::Vector3d(0, 0, 0),
-          "orientation"_a = Eigen::Vector4d(0, 0, 0, 1), "friction"_a = 0.5,
-          "half_size"_a = Eigen::Vector2d(0, 0), "upright"_a = false)
+          "frame"_a, "type"_a = ContactType::Point, "position"_a = Numbers<3>{0, 0, 0},
+          "orientation"_a = Numbers<4>{0, 0, 0, 1}, "friction"_a = 0.5,
+          "half_size"_a = Numbers<2>{0, 0}, "upright"_a = false)
       .def_rw("frame", &Contact::frame)
       .def_rw("type", &Contact::type)
-      .def_rw("position", &Contact::position)
+      .def_prop_rw(
+          "position", [](const Contact& c) { return c.position; },
+          [](Contact& c, const Numbers<3>& p) { c.position = vec<3>(p); })
       .def_prop_rw(
           "orientation", [](const Contact& c) { return xyzw(c.orientation); },
-          [](Contact& c, const Eigen::Vector4d& q) { c.orientation = quaternion(q); },
-          "[x, y, z, w]")
+          [](Contact& c, const Numbers<4>& q) { c.orientation = quaternion(q); }, "[x, y, z, w]")
       .def_rw("friction", &Contact::friction)
-      .def_rw("half_size", &Contact::half_size)
+      .def_prop_rw(
+          "half_size", [](const Contact& c) { return c.half_size; },
+          [](Contact& c, const Numbers<2>& h) { c.half_size = vec<2>(h); })
       .def_rw("min_normal_force", &Contact::min_normal_force)
       .def_rw("max_normal_force", &Contact::max_normal_force)
       .def_rw("upright", &Contact::upright)
@@ -147,29 +159,29 @@ void bindRobot(nb::module_& m) {
   nb::class_<Obstacle>(m, "Obstacle")
       .def(
           "__init__",
-          [](Obstacle* o, const std::string& name, ObstacleType type, const Eigen::Vector3d& p,
-             const Eigen::Vector4d& q, const Eigen::Vector3d& size, const std::string& file,
-             const Eigen::Vector3d& scale, double resolution) {
+          [](Obstacle* o, const std::string& name, ObstacleType type, const Numbers<3>& p,
+             const Numbers<4>& q, const Numbers<3>& size, const std::string& file,
+             const Numbers<3>& scale, double resolution) {
             new (o) Obstacle();
             o->name = name;
             o->type = type;
             o->pose.linear() = quaternion(q).normalized().toRotationMatrix();
-            o->pose.translation() = p;
-            o->size = size;
+            o->pose.translation() = vec<3>(p);
+            o->size = vec<3>(size);
             o->file = file;
-            o->scale = scale;
+            o->scale = vec<3>(scale);
             o->resolution = resolution;
           },
-          "name"_a, "type"_a = ObstacleType::Box, "position"_a = Eigen::Vector3d(0, 0, 0),
-          "orientation"_a = Eigen::Vector4d(0, 0, 0, 1), "size"_a = Eigen::Vector3d(0, 0, 0),
-          "file"_a = "", "scale"_a = Eigen::Vector3d(1, 1, 1), "resolution"_a = 0.0)
+          "name"_a, "type"_a = ObstacleType::Box, "position"_a = Numbers<3>{0, 0, 0},
+          "orientation"_a = Numbers<4>{0, 0, 0, 1}, "size"_a = Numbers<3>{0, 0, 0}, "file"_a = "",
+          "scale"_a = Numbers<3>{1, 1, 1}, "resolution"_a = 0.0)
       .def_rw("name", &Obstacle::name)
       .def_rw("type", &Obstacle::type)
       .def_prop_ro("position",
                    [](const Obstacle& o) { return Eigen::Vector3d(o.pose.translation()); })
       .def_prop_ro("orientation",
                    [](const Obstacle& o) { return xyzw(Eigen::Quaterniond(o.pose.linear())); })
-      .def_rw("size", &Obstacle::size)
+      .def_prop_ro("size", [](const Obstacle& o) { return o.size; })
       .def_rw("file", &Obstacle::file);
 
   nb::class_<Environment>(m, "Environment", "Obstacles with their collision geometry.")

@@ -1,6 +1,7 @@
 #include "generator/search.hpp"
 
 #include "generator/empty_environment.hpp"
+#include "nspg/error.hpp"
 
 namespace nspg::search {
 
@@ -23,6 +24,8 @@ SearchCore::SearchCore(const RobotModel& r, const Environment* e, const NSPGPara
 void SearchCore::begin(const Stance& st, const Stance* stability_stance,
                        const Eigen::VectorXd& q_prev, const char* seed_name,
                        const IKOptions& ik_options, const CancellationToken* token) {
+  // Files refuse an empty stance; a caller of the library (the bindings) may still pass one.
+  if (st.contacts.empty()) throw Error("stance: no contact (a posture stands on at least one)");
   stance.emplace(robot, st);
   if (stability_stance && stability_stance != &st)
     stab.emplace(robot, *stability_stance);

@@ -105,6 +105,16 @@ def test_bad_input_raises(tmp_path, problem):
     g = nspg.Generator(problem.robot, problem.environment)
     with pytest.raises(nspg.Error):
         g.generate(problem.stance, np.zeros(3))  # q of the wrong size
+    with pytest.raises(nspg.Error, match="no contact"):
+        g.generate(nspg.Stance(), problem.q)
+    with pytest.raises(nspg.Error, match="position: must be finite"):
+        g.generate(nspg.Stance([nspg.Contact("contact_1", position=[float("nan"), 0, 0])]), problem.q)
+    with pytest.raises(nspg.Error, match="no frame 'nowhere'"):
+        nspg.project(problem.robot, nspg.Stance([nspg.Contact("nowhere")]), problem.q)
+    with pytest.raises(nspg.Error, match="already exists"):
+        nspg.Environment([nspg.Obstacle("a", size=[1, 1, 1]), nspg.Obstacle("a", size=[1, 1, 1])])
+    with pytest.raises(TypeError):
+        nspg.Contact("contact_1", position=[1, 2])  # 2 numbers for a position
     with pytest.raises(TypeError):
         nspg.generate("not a problem")
     with pytest.raises(nspg.Error, match="no result"):
