@@ -16,7 +16,11 @@ endif()
 
 find_package(Python 3.9 REQUIRED COMPONENTS Interpreter Development.Module)
 execute_process(COMMAND ${Python_EXECUTABLE} -m nanobind --cmake_dir
-  OUTPUT_VARIABLE nanobind_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE COMMAND_ERROR_IS_FATAL ANY)
+  OUTPUT_VARIABLE nanobind_ROOT OUTPUT_STRIP_TRAILING_WHITESPACE RESULT_VARIABLE _nspg_nb)
+if(NOT _nspg_nb EQUAL 0)
+  message(FATAL_ERROR "nspg: ${Python_EXECUTABLE} has no nanobind (requirements.txt: make venv), "
+                      "or configure with -DNSPG_BUILD_PYTHON=OFF")
+endif()
 find_package(nanobind 3.1 CONFIG REQUIRED)
 
 file(GLOB NSPG_BINDING_SOURCES CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/src/*.cpp)
