@@ -79,6 +79,28 @@ TEST(GenerateBatch, ProblemWithoutRobotIsAnError) {
                     {"generateBatch", "problem 0", "no robot"});
 }
 
+TEST(ProblemScenario, ARunOfAProblemIsItsNSPGCallPerSeed) {
+  const LoadedProblem problem = corridorProblem();
+  const LoadedScenario sc =
+      loadProblemScenario(test::sourceDir() + "/examples/centauro_corridor.yaml");
+  EXPECT_EQ(sc.scenario.name, "centauro_corridor");
+  ASSERT_EQ(sc.scenario.stances.size(), 1u);
+  RunOptions o;
+  o.seed = 2;
+  o.repetitions = 3;
+  o.timeout = 0.0;
+  o.max_iterations = 300;
+  const RunResult run = runScenario(sc, o);
+  const auto batch = generateBatch({problem}, {2, 3, 4}, 1);
+  ASSERT_EQ(run.postures.size(), 3u);
+  for (std::size_t k = 0; k < 3; ++k) {
+    EXPECT_EQ(run.postures[k].seed, 2 + k);
+    expectSameResult(run.postures[k].result, batch[k]);
+  }
+  test::expectError([] { loadProblemScenario("/nonexistent/problem.yaml"); },
+                    {"/nonexistent/problem.yaml"});
+}
+
 LoadedScenario corridorScenario() {
   ScenarioReadOptions read;
   read.stance_limit = 3;

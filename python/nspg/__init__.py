@@ -39,6 +39,7 @@ from ._nspg import (  # noqa: F401
     generate,
     generate_batch,
     load_problem,
+    load_problem_scenario,
     load_scenario,
     merge_results,
     plan,

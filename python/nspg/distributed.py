@@ -1,8 +1,11 @@
 """Scenario runs spread over a Ray cluster, merged into one result per scenario.
 
-    python -m nspg.distributed SCENARIO... --seeds 1-1000 --out DIR [--address ADDR]
+    python -m nspg.distributed SCENARIO... [--problems PROBLEM...] --seeds 1-1000 --out DIR
+                               [--address ADDR]
 
-Each scenario's seeds are cut into pieces (consecutive seeds, one Ray task each: one
+A problem file (docs/problem-format.md) counts as a scenario of one stance
+(``nspg.load_problem_scenario``): its result holds one posture per seed, each the one
+``nspg generate PROBLEM --seed S`` finds. Each scenario's seeds are cut into pieces (consecutive seeds, one Ray task each: one
 ``nspg.run_scenario`` with the piece's first seed and its length as repetitions); the pieces
 come back as results and ``nspg.merge_results`` (the C++ run layer) makes them the result of
 one run over every seed: DIR/NAME/result.json, the same as ``nspg run SCENARIO --seed FIRST
@@ -41,10 +44,14 @@ def pieces(first, count, size):
     return [(first + k, min(size, count - k)) for k in range(0, count, size)]
 
 
-def run_piece(path, limit, seed, repetitions, run_options):
+def load(path, problem, limit):
+    """A scenario file, or a problem file as a scenario of one stance."""
+    return nspg.load_problem_scenario(path) if problem else nspg.load_scenario(path, limit=limit)
+
+
+def run_piece(path, problem, limit, seed, repetitions, run_options):
     """One Ray task: a scenario run over `repetitions` seeds from `seed` (pickled as result.json)."""
-    scenario = nspg.load_scenario(path, limit=limit)
-    return nspg.run_scenario(scenario, seed=seed, repetitions=repetitions, **run_options)
+    return nspg.run_scenario(load(path, problem, limit), seed=seed, repetitions=repetitions, **run_options)
 
 
 def start_ray(address, num_cpus):
@@ -69,7 +76,9 @@ def start_ray(address, num_cpus):
 
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m nspg.distributed", description=__doc__.split("\n")[0])
-    parser.add_argument("scenarios", nargs="+", metavar="SCENARIO", help="scenario files (YAML)")
+    parser.add_argument("scenarios", nargs="*", metavar="SCENARIO", help="scenario files (YAML)")
+    parser.add_argument("--problems", nargs="+", default=[], metavar="PROBLEM",
+                        help="problem files (YAML), each a scenario of one stance")
     parser.add_argument("--seeds", required=True, help="A-B: the seeds A..B (or one seed A)")
     parser.add_argument("--out", required=True, help="output folder: OUT/NAME/result.json")
     parser.add_argument("--address", help="a Ray cluster's address (default: a local runtime)")
@@ -80,12 +89,15 @@ def main(argv=None):
     parser.add_argument("--max-iterations", type=int, help="iteration budget per call")
     parser.add_argument("--limit", type=int, help="only the first K stances")
     args = parser.parse_args(argv)
+    runs = [(path, False) for path in args.scenarios] + [(path, True) for path in args.problems]
     try:
+        if not runs:
+            raise nspg.Error("no SCENARIO and no --problems: nothing to run")
         first, count = parse_seeds(args.seeds)
         # Every file is read before any task starts: a bad one is an error naming it.
         names = {}
-        for path in args.scenarios:
-            name = nspg.load_scenario(path, limit=1).name
+        for path, problem in runs:
+            name = load(path, problem, 1).name
             if name in names.values():
                 raise nspg.Error(f"{path}: scenario name '{name}' is another file's too (OUT/NAME)")
             names[path] = name
@@ -102,9 +114,9 @@ def main(argv=None):
         task = ray.remote(num_cpus=1, max_retries=0)(run_piece)
         started = time.monotonic()
         futures = {
-            path: [task.remote(os.path.abspath(path), args.limit, seed, reps, options)
+            path: [task.remote(os.path.abspath(path), problem, args.limit, seed, reps, options)
                    for seed, reps in pieces(first, count, size)]
-            for path in args.scenarios
+            for path, problem in runs
         }
         for path, refs in futures.items():
             merged = nspg.merge_results(ray.get(refs))
@@ -115,7 +127,7 @@ def main(argv=None):
             print(f"{names[path]}: seeds {first}-{first + count - 1} in {len(refs)} task(s), "
                   f"{s.calls} calls, {s.success_rate:.1f} % success, t = {1e3 * s.t_mean_s:.2f} ms "
                   f"-> {os.path.join(out_dir, 'result.json')}")
-        print(f"{len(args.scenarios)} scenario(s) on {workers} worker(s) in {time.monotonic() - started:.1f} s")
+        print(f"{len(runs)} scenario(s) on {workers} worker(s) in {time.monotonic() - started:.1f} s")
     except nspg.Error as e:  # a task's arrives wrapped by Ray: its cause is the library's error
         print(f"nspg.distributed: {getattr(e, 'cause', None) or e}", file=sys.stderr)
         return 1

@@ -12,6 +12,7 @@
 #include "cancellable.hpp"
 #include "nspg/run/merge_results.hpp"
 #include "nspg/run/plan_scenario.hpp"
+#include "nspg/run/problem_run.hpp"
 #include "nspg/run/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 
@@ -77,6 +78,16 @@ void bindRun(nb::module_& m) {
       },
       "path"_a, "limit"_a = nb::none(),
       "Reads and loads a scenario file (docs/scenarios.md); `limit` K: only its first K stances.");
+
+  m.def(
+      "load_problem_scenario",
+      [](const std::string& path) {
+        nb::gil_scoped_release release;
+        return loadProblemScenario(path);
+      },
+      "path"_a,
+      "A problem file as a scenario of one stance: run_scenario(it, seed=s, repetitions=R) "
+      "makes the postures of `nspg generate FILE --seed s + r`.");
 
   nb::class_<SequenceStats>(m, "Stats", "The paper's statistics (Eqs. 22–23, Tables 2–3).")
       .def_ro("calls", &SequenceStats::calls)

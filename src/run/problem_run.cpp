@@ -1,5 +1,7 @@
 #include "nspg/run/problem_run.hpp"
 
+#include <filesystem>
+
 #include "nspg/error.hpp"
 #include "nspg/stance.hpp"
 
@@ -25,6 +27,31 @@ PostureResult generateProblem(const LoadedProblem& problem, const CancellationTo
     throw Error("generateProblem: the problem has no robot or environment (use loadProblem)");
   PostureGenerator generator(*problem.robot, problem.environment.get(), problem.parameters);
   return generator.generate(problem.file.stance, problem.q, nullptr, cancel);
+}
+
+LoadedScenario loadProblemScenario(const std::string& path) {
+  ProblemFile file = readProblemFile(path);
+  RobotModel robot(file.robot);
+  Eigen::VectorXd q = problemConfiguration(file, robot);
+  validateProblemStance(file, robot);
+  Environment environment = problemEnvironment(file);
+  Scenario sc;
+  sc.path = file.path;
+  sc.name = std::filesystem::path(file.path).stem().string();
+  sc.description = "problem file " + file.path + ": its stance from its q";
+  sc.robot = file.robot;
+  sc.start_values = q;
+  sc.obstacles = file.obstacles;
+  sc.stances = {file.stance};
+  sc.stance_keys = {"stance"};
+  sc.stance_contact_lines = {file.contact_lines};
+  sc.parameters = file.parameters;
+  sc.seed = file.parameters.seed;
+  sc.warnings = file.warnings;
+  std::vector<std::string> warnings;
+  for (const auto& w : stanceWarnings(file.stance, robot)) warnings.push_back(file.path + ": " + w);
+  return LoadedScenario{std::move(sc), std::move(robot), std::move(environment), std::move(q),
+                        std::move(warnings)};
 }
 
 }  // namespace nspg

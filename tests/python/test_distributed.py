@@ -12,18 +12,18 @@ import time
 import numpy as np
 
 import nspg
-from conftest import WALK_SCENARIO
+from conftest import CORRIDOR_PROBLEM, WALK_SCENARIO
 
 
 def test_ray_merge_equals_one_process(tmp_path):
     out = tmp_path / "out"
     done = subprocess.run(
-        [sys.executable, "-m", "nspg.distributed", WALK_SCENARIO, "--seeds", "3-7", "--piece", "2",
-         "--limit", "3", "--timeout", "0", "--max-iterations", "300", "--num-cpus", "2",
-         "--out", str(out)],
+        [sys.executable, "-m", "nspg.distributed", WALK_SCENARIO, "--problems", CORRIDOR_PROBLEM,
+         "--seeds", "3-7", "--piece", "2", "--limit", "3", "--timeout", "0", "--max-iterations", "300",
+         "--num-cpus", "2", "--out", str(out)],
         capture_output=True, text=True, timeout=240)
     assert done.returncode == 0, done.stdout + done.stderr
-    assert "3 task(s)" in done.stdout and "2 worker(s)" in done.stdout
+    assert done.stdout.count("in 3 task(s)") == 2 and "2 worker(s)" in done.stdout
     merged = nspg.read_result(str(out / "talos_corridor" / "result.json"))
     single = nspg.run_scenario(nspg.load_scenario(WALK_SCENARIO, limit=3), seed=3, repetitions=5,
                                timeout=0.0, max_iterations=300)
@@ -35,6 +35,12 @@ def test_ray_merge_equals_one_process(tmp_path):
     assert merged.stats.success_rate == single.stats.success_rate
     assert merged.stats.iterations_mean == single.stats.iterations_mean
     assert merged.success == single.success
+    # The problem file: one posture per seed, each what `nspg generate --seed S` finds.
+    batch = nspg.read_result(str(out / "centauro_corridor" / "result.json"))
+    assert [p.seed for p in batch.postures] == [3, 4, 5, 6, 7]
+    problem = nspg.load_problem(CORRIDOR_PROBLEM)
+    for p in batch.postures:
+        assert np.array_equal(p.result.q, nspg.generate(problem, seed=p.seed, timeout=0.0, max_iterations=300).q)
 
 
 def test_bad_seeds_are_an_error(tmp_path):

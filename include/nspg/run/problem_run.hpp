@@ -14,6 +14,7 @@
 #include "nspg/io/problem.hpp"
 #include "nspg/posture_generator.hpp"
 #include "nspg/robot_model.hpp"
+#include "nspg/run/run_scenario.hpp"
 
 namespace nspg {
 
@@ -38,5 +39,11 @@ LoadedProblem loadProblem(const std::string& path);
 /// search polls `cancel`; a cancelled call returns with `cancelled` set.
 PostureResult generateProblem(const LoadedProblem& problem,
                               const CancellationToken* cancel = nullptr);
+
+/// A problem file as a scenario of one stance: its q the start posture, its stance σ_1, its
+/// obstacles and parameters, named after the file's stem, one repetition. runScenario of it
+/// with seed s and R repetitions makes the R postures `nspg generate FILE --seed s + r` makes,
+/// as one result (result.json, merged, drawn like any run's). Throws what loadProblem throws.
+LoadedScenario loadProblemScenario(const std::string& path);
 
 }  // namespace nspg
