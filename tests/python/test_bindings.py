@@ -208,3 +208,14 @@ def test_ctrl_c_stops_a_search():
     assert proc.returncode == 0, err
     assert "interrupted" in out
     assert time.monotonic() - sent < 10
+
+
+def test_plan_repeats_for_a_seed():
+    sc = nspg.load_scenario(str(CORRIDOR_SCENARIO).replace("corridor.yaml", "corridor_plan.yaml"))
+    assert sc.has_planner
+    budget = dict(max_calls=20, time_limit=0.0, seed=1, **BUDGET)
+    a, b = nspg.plan(sc, **budget), nspg.plan(sc, **budget)
+    assert a.is_plan and a.q.shape == (len(a.postures), sc.robot.nq) and len(a.postures) > 0
+    assert np.array_equal(a.q, b.q)
+    with pytest.raises(nspg.Error, match="max_calls|calls"):
+        nspg.plan(sc, max_calls=-3)
