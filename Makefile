@@ -53,18 +53,19 @@ test-sanitize: viewer-deps
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do \
-	  case $$b in *bench_experiments|*bench_run) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
+	  case $$b in *bench_experiments|*bench_run|*bench_batch) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
 	@echo "== $(BUILD)/bench/bench_run"; $(BUILD)/bench/bench_run
+	@echo "== $(BUILD)/bench/bench_batch"; $(BUILD)/bench/bench_batch
 
 # The paper's experiments (§6, Tables 2-4) on the shipped scenarios: about an hour.
 experiments: build
 	$(BUILD)/bench/bench_experiments --seeds 10
 
 format:
-	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
+	@find include src apps tests bench python -name '*.hpp' -o -name '*.cpp' | xargs clang-format -i
 
 format-check:
-	@find include src apps tests bench -name '*.hpp' -o -name '*.cpp' | xargs clang-format --dry-run --Werror
+	@find include src apps tests bench python -name '*.hpp' -o -name '*.cpp' | xargs clang-format --dry-run --Werror
 
 clean:
 	rm -rf build build-sanitize build.configure.log build-sanitize.configure.log
