@@ -6,6 +6,7 @@
 
 #include "nspg/error.hpp"
 #include "nspg/io/atomic_file.hpp"
+#include "nspg/kinematics.hpp"
 #include "nspg/trajectory/wheel.hpp"
 #include "run/result_json.hpp"
 
@@ -62,6 +63,9 @@ RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int rep
   std::vector<PieceInput> inputs;
   Eigen::VectorXd raw;  // the previous keyframe's q as stored in the result
   auto push = [&](PieceInput& piece, const Eigen::VectorXd& q, long posture, int waypoint) {
+    validateConfiguration(robot, q,
+                          "trajectory: posture " + std::to_string(posture) +
+                              (waypoint >= 0 ? ", waypoint " + std::to_string(waypoint) : ""));
     Eigen::VectorXd x = q;
     if (!piece.q.empty())
       for (int k : rolling) x[k] = piece.q.back()[k] + (waypoint >= 0 ? q[k] - raw[k] : 0.0);
