@@ -13,6 +13,7 @@ search runs without the GIL and Ctrl-C stops it (KeyboardInterrupt). docs/python
 from ._nspg import (  # noqa: F401
     __version__,
     Cancelled,
+    Clearance,
     Contact,
     ContactResidual,
     ContactType,
@@ -35,7 +36,10 @@ from ._nspg import (  # noqa: F401
     SearchStrategy,
     Stance,
     Stats,
+    TransitionRecord,
+    Waypoint,
     check,
+    check_transitions,
     generate,
     generate_batch,
     load_problem,
@@ -48,5 +52,7 @@ from ._nspg import (  # noqa: F401
     result_from_json,
     robot_names,
     run_scenario,
+    trajectory,
+    write_trajectory,
     write_result,
 )

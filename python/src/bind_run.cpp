@@ -110,7 +110,8 @@ void bindRun(nb::module_& m) {
       .def_ro("stance", &PostureRecord::stance)
       .def_ro("stability_stance", &PostureRecord::stability_stance)
       .def_ro("result", &PostureRecord::result)
-      .def_ro("displacement", &PostureRecord::displacement);
+      .def_ro("displacement", &PostureRecord::displacement)
+      .def_ro("clearance", &PostureRecord::clearance, "None unless transitions were checked");
 
   nb::class_<RobotDescription>(m, "RobotDescription")
       .def_ro("name", &RobotDescription::name)
@@ -132,6 +133,8 @@ void bindRun(nb::module_& m) {
       .def_ro("seed", &RunResult::seed)
       .def_ro("repetitions", &RunResult::repetitions)
       .def_ro("postures", &RunResult::postures)
+      .def_ro("transitions", &RunResult::transitions, "check_transitions; [] when not checked")
+      .def_ro("transition_repetitions", &RunResult::transition_repetitions)
       .def_ro("stats", &RunResult::stats)
       .def_ro("success", &RunResult::success)
       .def_ro("created", &RunResult::created)

@@ -16,5 +16,7 @@ NB_MODULE(_nspg, m) {
   nb::exception<nspg::Cancelled>(m, "Cancelled", error);
   nspg::python::bindRobot(m);
   nspg::python::bindGenerator(m);
+  nspg::python::bindTransitions(m);
   nspg::python::bindRun(m);
+  nspg::python::bindTrajectory(m);
 }

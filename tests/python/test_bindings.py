@@ -146,6 +146,34 @@ def test_run_scenario_equals_cli_and_round_trips(cli, tmp_path):
     assert np.array_equal(two.q, r.q)
 
 
+def test_transitions_and_trajectory_equal_the_clis(cli, tmp_path):
+    sc = nspg.load_scenario(WALK_SCENARIO, limit=4)
+    r = nspg.run_scenario(sc, seed=5, **BUDGET)
+    assert r.transitions == [] and r.transition_repetitions == 0
+    assert all(p.clearance is None for p in r.postures)
+    checked = nspg.check_transitions(sc, r)
+    assert checked.transition_repetitions == 1
+    assert len(checked.transitions) == len(r.postures)
+    assert [t.from_posture for t in checked.transitions] == [-1, 0, 1, 2]
+    lift = checked.transitions[1]  # double to single stance
+    assert lift.feasible, lift.reason
+    assert "lift-off" in [w.kind for w in lift.waypoints]
+    assert all(w.q.shape == (sc.robot.nq,) for w in lift.waypoints)
+    assert all(p.clearance is not None for p in checked.postures)
+    pieces = nspg.trajectory(sc.robot, checked)
+    assert len(pieces) == 1
+    times, q = pieces[0]
+    assert times.ndim == 1 and q.shape == (times.size, sc.robot.nq) and q.dtype == np.float64
+    assert np.all(np.diff(times) > 0)
+    # the CLI's trajectory.csv for the same seed and budget
+    run_cli(cli, "run", WALK_SCENARIO, "--limit", "4", "--seed", "5", "--max-iterations", "400",
+            "--timeout", "0", "--out", str(tmp_path / "cli"), "--quiet")
+    csv = np.loadtxt(tmp_path / "cli" / "trajectory.csv", delimiter=",", skiprows=1)
+    assert np.allclose(csv[:, 0], times) and np.allclose(csv[:, 2:], q)
+    with pytest.raises(nspg.Error, match="no transitions checked"):
+        nspg.trajectory(sc.robot, r)
+
+
 def test_batch_is_the_same_on_any_thread_count(problem):
     other = nspg.load_problem(CORRIDOR_PROBLEM)
     other.q = other.robot.reference_posture("homing_balanced")
