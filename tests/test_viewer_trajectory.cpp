@@ -11,6 +11,7 @@
 
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
 #include <nlohmann/json.hpp>
 
 #include "nspg/kinematics.hpp"
@@ -268,6 +269,24 @@ TEST(ViewerTrajectory, ATrajectoryThatCantBeDrawnLeavesThePostures) {
   EXPECT_FALSE(s.contains("trajectory"));
   EXPECT_EQ(s["keyframes"].size(), r.postures.size() + 1);
   EXPECT_EQ(s["warnings"][0], files.warnings[0]);
+}
+
+// The figures of `python -m nspg.plot` beside the page are linked from it; other files are not.
+TEST(ViewerTrajectory, ThePlotsBesideThePageAreLinked) {
+  const RunResult& r = runWithTransitions();
+  const LoadedScenario& sc = scenario();
+  TempDir dir;
+  std::filesystem::create_directories(dir.path() + "/plots");
+  for (const char* f : {"plots/table3.png", "plots/table3.svg", "plots/failures_x_T0.5.png",
+                        "iterations.png", "photo.png"})
+    std::ofstream(dir.path() + "/" + f) << "png";
+  viewer::writeViewer(r, sc.robot, sc.environment, dir.path());
+  EXPECT_EQ(
+      sceneOf(dir.path())["plots"],
+      nlohmann::json::array({"iterations.png", "plots/failures_x_T0.5.png", "plots/table3.png"}));
+  TempDir none;
+  viewer::writeViewer(r, sc.robot, sc.environment, none.path());
+  EXPECT_TRUE(sceneOf(none.path())["plots"].empty());
 }
 
 }  // namespace

@@ -105,6 +105,27 @@ Json postureSteps(const RunResult& result, const RobotModel& robot, const SceneO
   return steps;
 }
 
+/// The figures `python -m nspg.plot` writes (table3, call_times, iterations, failures_*), found
+/// in DIR or DIR/plots: links relative to the page, sorted.
+Json plotLinks(const std::filesystem::path& dir) {
+  std::vector<std::string> found;
+  for (const char* sub : {"", "plots"}) {
+    const std::filesystem::path d = dir / sub;
+    std::error_code ec;
+    if (!std::filesystem::is_directory(d, ec)) continue;
+    for (const auto& e : std::filesystem::directory_iterator(d, ec)) {
+      const std::string stem = e.path().stem().string();
+      if (e.path().extension() != ".png") continue;
+      if (stem == "table3" || stem == "call_times" || stem == "iterations" ||
+          stem.rfind("failures_", 0) == 0)
+        found.push_back((std::string(sub).empty() ? "" : std::string(sub) + "/") +
+                        e.path().filename().string());
+    }
+  }
+  std::sort(found.begin(), found.end());
+  return found;
+}
+
 /// The contact frames of every stance (postures' and waypoints'), in order of appearance.
 std::vector<std::string> contactFrames(const RunResult& result, const RobotModel& robot) {
   std::vector<std::string> frames;
@@ -214,6 +235,7 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
   }
   if (!drawn) steps = postureSteps(result, robot, options, s, scene);
   s["warnings"] = files.warnings;
+  s["plots"] = plotLinks(dir);
 
   s["format"] = 1;
   const std::string title = "nspg: " + result.scenario_name;

@@ -31,6 +31,17 @@ function summaryLine(scene) {
   return el('div', { class: 'sub' }, ...parts);
 }
 
+// The figures of `python -m nspg.plot` found beside the page when it was written.
+function plotLinks(plots) {
+  if (!plots.length) return '';
+  const links = [];
+  for (const href of plots) {
+    if (links.length) links.push(' · ');
+    links.push(el('a', { href, target: '_blank' }, href.replace(/^plots\//, '').replace(/\.png$/, '')));
+  }
+  return el('div', { class: 'sub', id: 'nspg-plots' }, 'plots: ', ...links);
+}
+
 export function buildPage(root, scene, timeline, handlers) {
   const r = scene.result;
   const fold = el('button', { id: 'nspg-info-toggle', title: 'fold / unfold this panel (i)' });
@@ -41,6 +52,7 @@ export function buildPage(root, scene, timeline, handlers) {
     summaryLine(scene),
     r.scenario.description ? el('details', { class: 'sub', id: 'nspg-description' },
       el('summary', {}, 'scenario description'), r.scenario.description) : '',
+    plotLinks(scene.plots || []),
     record, transition);
   info.append(el('div', { class: 'head' }, el('h1', {}, r.scenario.name), fold), details);
   const setFolded = (on) => {
