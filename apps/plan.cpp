@@ -119,7 +119,7 @@ int plan(const PlanCommandOptions& o) {
   RunResult result = planScenario(
       sc, options, [&](const PlanRunProgress& e) { progress.update(e); }, cancelOnSignals());
   progress.finish();
-  checkRunTransitions(sc, result, transition_repetitions, o.quiet);
+  checkRunTransitions(sc, result, transition_repetitions, 1, o.quiet);
   if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
   const fs::path file = out_dir / "result.json";
   writeResultFile(result, file.string());

@@ -93,7 +93,7 @@ int run(const RunCommandOptions& o) {
       cancelOnSignals());
 
   // A signal after the last call but before the file: still nothing written.
-  checkRunTransitions(sc, result, transition_repetitions, o.quiet);
+  checkRunTransitions(sc, result, transition_repetitions, options.jobs, o.quiet);
   if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
   const fs::path file = out_dir / "result.json";
   writeResultFile(result, file.string());

@@ -36,10 +36,11 @@ struct TransitionsOption {
 
 /// The transitions into `result`, with a line of progress on stderr unless quiet.
 inline void checkRunTransitions(const LoadedScenario& sc, RunResult& result, int repetitions,
-                                bool quiet) {
+                                int jobs, bool quiet) {
   if (repetitions == 0) return;
   TransitionRunOptions options;
   options.repetitions = repetitions;
+  options.jobs = jobs;
   checkTransitions(
       sc, result, options,
       [&](std::size_t done, std::size_t total, const TransitionRecord&) {

@@ -218,6 +218,25 @@ TEST(RunTransitions, NoneCheckedLeavesTheResultAsItWasAndTheTrajectoryRefused) {
   test::expectError([&] { runTrajectory(w.sc.robot, w.result); }, {"no transitions checked"});
 }
 
+// Two repetitions checked on two threads give the records of one thread, in repetition order.
+TEST(RunTransitions, TheSameRecordsOnAnyNumberOfThreads) {
+  TalosWalk one;
+  RunOptions o;
+  o.timeout = 0;
+  o.max_iterations = 3000;
+  o.repetitions = 2;
+  RunResult a = runScenario(one.sc, o), b = a;
+  TransitionRunOptions t;
+  t.repetitions = 2;
+  checkTransitions(one.sc, a, t);
+  t.jobs = 2;
+  checkTransitions(one.sc, b, t);
+  ASSERT_EQ(a.transitions.size(), 10u);
+  ASSERT_EQ(b.transitions.size(), a.transitions.size());
+  EXPECT_EQ(resultToJson(a), resultToJson(b));
+  EXPECT_EQ(b.transitions[5].repetition, 1);
+}
+
 TEST(RunTransitions, CancelledBeforeTheFirstTransitionThrowsAndLeavesNone) {
   TalosWalk w;
   CancellationToken cancel;

@@ -1,11 +1,13 @@
 #include "nspg/run/run_transitions.hpp"
 
 #include <algorithm>
+#include <mutex>
 
 #include "nspg/collision/clearance.hpp"
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
 #include "nspg/trajectory/trajectory.hpp"
+#include "util/parallel_for.hpp"
 
 namespace nspg {
 namespace {
@@ -77,18 +79,22 @@ void checkTransitions(const LoadedScenario& ls, RunResult& result,
   std::size_t total = 0, done = 0;
   for (const auto& v : of) total += v.size();
 
-  CollisionChecker collisions(robot, ls.environment);
-  RobotData data(robot);
-  TransitionChecker checker(robot, &ls.environment, options.check);
-  std::vector<TransitionRecord> out;
-  for (int rep = 0; rep < reps; ++rep) {
+  // Repetitions are independent: each its own checkers and generator (its seed), at once.
+  std::vector<std::vector<TransitionRecord>> per(static_cast<std::size_t>(reps));
+  std::mutex progress_lock;
+  parallelFor(static_cast<std::size_t>(reps), options.jobs, [&](std::size_t r, int) {
+    const int rep = static_cast<int>(r);
+    CollisionChecker collisions(robot, ls.environment);
+    RobotData data(robot);
+    TransitionChecker checker(robot, &ls.environment, options.check);
     NSPGParameters p = result.parameters;
     p.seed = result.seed + static_cast<std::uint64_t>(rep);
     PostureGenerator generator(robot, &ls.environment, p);
     TransitionRepair repair(checker, generator, options.repair);
+    std::vector<TransitionRecord>& out = per[r];
     long previous = -1;  // q_start, on the first stance
     bool previous_found = true;
-    for (const std::size_t i : of[static_cast<std::size_t>(rep)]) {
+    for (const std::size_t i : of[r]) {
       PostureRecord& to = result.postures[i];
       if (cancel && cancel->cancelled()) throw Cancelled(cancel->signal());
       if (to.result.success)
@@ -114,10 +120,15 @@ void checkTransitions(const LoadedScenario& ls, RunResult& result,
       }
       previous = here;
       previous_found = to.result.success;
-      ++done;
-      if (progress) progress(done, total, out.back());
+      if (progress) {
+        const std::lock_guard<std::mutex> lock(progress_lock);
+        progress(++done, total, out.back());
+      }
     }
-  }
+  });
+  std::vector<TransitionRecord> out;
+  for (auto& v : per)
+    for (auto& t : v) out.push_back(std::move(t));
   result.transitions = std::move(out);
   result.transition_repetitions = reps;
   result.transition_resolution = options.check.resolution;

@@ -24,9 +24,13 @@ struct TransitionRunOptions {
   TransitionRepairOptions repair;
   double clearance_range = 0.5;  ///< m: each posture's clearance is looked for up to this
   TrajectoryOptions trajectory;  ///< the segments' timing (their durations in the records)
+  /// Repetitions checked at once, each on a thread of its own (0: one per core); the records
+  /// are the same whatever the number.
+  int jobs = 1;
 };
 
-/// After each transition: how many are done of how many, and the record.
+/// After each transition: how many are done of how many, and the record (one call at a time,
+/// possibly from another thread).
 using TransitionProgress =
     std::function<void(std::size_t done, std::size_t total, const TransitionRecord&)>;
 
