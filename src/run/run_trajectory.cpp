@@ -1,6 +1,5 @@
 #include "nspg/run/run_trajectory.hpp"
 
-#include <charconv>
 #include <filesystem>
 #include <set>
 
@@ -145,23 +144,8 @@ std::string trajectoryCsvText(const RobotModel& robot, const RunTrajectory& t) {
   std::string out = "t,piece";
   for (const auto& n : configurationNames(robot)) out += "," + n;
   out += "\n";
-  char buffer[32];
-  auto put = [&](double v) {
-    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-    out.append(buffer, r.ptr);
-  };
-  for (std::size_t p = 0; p < t.pieces.size(); ++p) {
-    const Trajectory& tr = t.pieces[p].trajectory;
-    for (std::size_t i = 0; i < tr.times.size(); ++i) {
-      put(tr.times[i]);
-      out += ',' + std::to_string(p);
-      for (int k = 0; k < tr.q[i].size(); ++k) {
-        out += ',';
-        put(tr.q[i][k]);
-      }
-      out += '\n';
-    }
-  }
+  for (std::size_t p = 0; p < t.pieces.size(); ++p)
+    appendTrajectoryCsvRows(out, t.pieces[p].trajectory, std::to_string(p));
   return out;
 }
 

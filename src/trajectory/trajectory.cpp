@@ -82,6 +82,12 @@ std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory)
   std::string out = "t";
   for (const auto& n : configurationNames(robot)) out += "," + n;
   out += "\n";
+  appendTrajectoryCsvRows(out, trajectory);
+  return out;
+}
+
+void appendTrajectoryCsvRows(std::string& out, const Trajectory& trajectory,
+                             const std::string& column) {
   char buffer[32];
   auto put = [&](double v) {
     const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
@@ -89,13 +95,13 @@ std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory)
   };
   for (std::size_t i = 0; i < trajectory.times.size(); ++i) {
     put(trajectory.times[i]);
+    if (!column.empty()) out += ',' + column;
     for (int k = 0; k < trajectory.q[i].size(); ++k) {
       out += ',';
       put(trajectory.q[i][k]);
     }
     out += '\n';
   }
-  return out;
 }
 
 }  // namespace nspg

@@ -48,5 +48,9 @@ std::vector<std::string> configurationNames(const RobotModel& robot);
 /// The trajectory as CSV: a header `t` and configurationNames(), then one row per sample,
 /// numbers in shortest round-trip form.
 std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory);
+/// trajectoryCsv's rows appended to `out`, with `column` (e.g. a piece's index) as a second
+/// column after t when it is not empty.
+void appendTrajectoryCsvRows(std::string& out, const Trajectory& trajectory,
+                             const std::string& column = "");
 
 }  // namespace nspg
