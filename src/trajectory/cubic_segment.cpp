@@ -45,8 +45,14 @@ void CubicSegment::configuration(double t, Eigen::VectorXd& q) const {
     q = q1_;
     return;
   }
+  integrate(*robot_, q0_, delta_, progress(t), q);
+}
+
+double CubicSegment::progress(double t) const {
+  if (duration_ <= 0 || t >= duration_) return 1.0;
+  if (t <= 0) return 0.0;
   const double tau = t / duration_;
-  integrate(*robot_, q0_, delta_, tau * tau * (3.0 - 2.0 * tau), q);
+  return tau * tau * (3.0 - 2.0 * tau);
 }
 
 void CubicSegment::velocity(double t, Eigen::VectorXd& v) const {

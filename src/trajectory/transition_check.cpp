@@ -132,15 +132,14 @@ std::vector<RollingContact> rollingContacts(const RobotModel& robot, const Stanc
                                             const Stance& to, const Eigen::VectorXd& q) {
   std::vector<RollingContact> out;
   const std::vector<WheelJoints> wheels = findWheels(robot, from, q);
-  for (const auto& a : from.contacts) {
-    bool wheel = false;
-    for (const auto& w : wheels) wheel = wheel || w.contact_frame == a.frame;
-    if (!wheel) continue;
-    for (const auto& b : to.contacts)
-      if (b.frame == a.frame && (a.position - b.position).norm() >= 1e-9 &&
-          a.rotation().col(2).dot(b.rotation().col(2)) > 1 - 1e-9)
-        out.push_back({a, b});
-  }
+  for (const auto& a : from.contacts)
+    for (const auto& w : wheels) {
+      if (w.contact_frame != a.frame) continue;
+      for (const auto& b : to.contacts)
+        if (b.frame == a.frame && (a.position - b.position).norm() >= 1e-9 &&
+            a.rotation().col(2).dot(b.rotation().col(2)) > 1 - 1e-9)
+          out.push_back({a, b, w});
+    }
   return out;
 }
 
@@ -168,7 +167,6 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
   const std::size_t exempt_rolling = exempt.contacts.size();
   for (const auto& r : rolling) exempt.contacts.push_back(r.from);
   const std::vector<double> times = sampleTimes(segment);
-  const double T = segment.duration();
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (cancel && cancel->cancelled()) throw Cancelled(cancel->signal());
     const double t = times[i];
@@ -182,9 +180,8 @@ TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stan
       c = s.checker.check(to, stability, q);  // q_to, as the NSPG made it
       on = &to;
     } else {
-      // The rolling contacts at the segment's time scaling s(τ) = 3τ² − 2τ³ (CubicSegment).
-      const double tau = T > 0 ? t / T : 1.0;
-      const double sigma = tau * tau * (3 - 2 * tau);
+      // The rolling contacts as far along their lines as the segment is along Δ.
+      const double sigma = segment.progress(t);
       for (std::size_t k = 0; k < rolling.size(); ++k) {
         Contact& c_k = held.contacts[common.size() + k];
         c_k.position = (1 - sigma) * rolling[k].from.position + sigma * rolling[k].to.position;

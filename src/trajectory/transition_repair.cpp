@@ -1,7 +1,6 @@
 #include "nspg/trajectory/transition_repair.hpp"
 
 #include <algorithm>
-#include <optional>
 
 #include "nspg/error.hpp"
 #include "nspg/kinematics.hpp"
@@ -115,34 +114,31 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
   const bool lift = common.size() == sb.size() && sb.size() < sa.size();
   const bool place = common.size() == sa.size() && sa.size() < sb.size();
   const std::size_t before = out.q.size();
-  auto undo = [&] {  // a failed attempt's postures and checks
+  const int inserted = out.inserted;
+  auto undo = [&] {  // a failed attempt's postures, checks and count
     out.q.resize(before);
     out.stances.resize(before);
     out.kinds.resize(before);
     out.checks.resize(before);
+    out.inserted = inserted;
   };
   if (depth == 0 && lift) {
     // the lift-off posture: on σ_from, stable on σ_to; then, if the foot's way on to q_to
     // still fails, its swing
     const PostureResult off = generate(sa, a, sb);
     if (off.success) {
-      const int inserted = out.inserted;
       if (chain(a, sa, {off.q, b}, {sa, sb}, {"lift-off", kind_b}, depth + 1, out)) return true;
       undo();
-      out.inserted = inserted;
       if (chain(a, sa, {off.q}, {sa}, {"lift-off"}, depth + 1, out)) {
         ++out.inserted;
         if (swing(off.q, sa, b, sb, kind_b, depth, out)) return true;
       }
       undo();
-      out.inserted = inserted;
     }
   }
   if (depth == 0 && place) {
-    const int inserted = out.inserted;
     if (swing(a, sa, b, sb, kind_b, depth, out)) return true;
     undo();
-    out.inserted = inserted;
   }
   if (depth < options_.max_depth && !common.contacts.empty()) {
     Eigen::VectorXd mid;
@@ -161,28 +157,25 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
 }
 
 bool TransitionRepair::roll(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b,
-                            const Stance& sb, RepairedTransition& out) {
+                            const Stance& sb, const std::vector<RollingContact>& rolling,
+                            RepairedTransition& out) {
   // Appendix A: steer each moving wheel along its displacement (Eq. 24), roll it by α = d / r
   // (Eq. 25) on the straight line, then steer to q_to's angle.
   const RobotModel& robot = generator_.robot();
-  const std::vector<RollingContact> rolling = rollingContacts(robot, sa, sb, a);
-  const std::vector<WheelJoints> wheels = findWheels(robot, sa, a);
   Eigen::VectorXd steered = a, rolled = b;
-  for (const auto& r : rolling)
-    for (const auto& w : wheels) {
-      if (w.contact_frame != r.from.frame) continue;
-      const WheelMove m = wheelMove(robot, w, a, r.from.position, r.to.position);
-      if (!m.feasible) {
-        out.reason = "wheel '" + w.contact_frame + "': no steer of '" + w.steering_joint +
-                     "' within its limits aligns it with its displacement";
-        return false;
-      }
-      steered[w.steering_q] = m.steer;
-      rolled[w.steering_q] = m.steer;
-      rolled[w.rolling_q] = a[w.rolling_q] + m.roll;
-    }
   Eigen::VectorXd end = b;  // steered back, the wheels where the roll left them
-  for (const auto& w : wheels) end[w.rolling_q] = rolled[w.rolling_q];
+  for (const auto& r : rolling) {
+    const WheelJoints& w = r.wheel;
+    const WheelMove m = wheelMove(robot, w, a, r.from.position, r.to.position);
+    if (!m.feasible) {
+      out.reason = "wheel '" + w.contact_frame + "': no steer of '" + w.steering_joint +
+                   "' within its limits aligns it with its displacement";
+      return false;
+    }
+    steered[w.steering_q] = m.steer;
+    rolled[w.steering_q] = m.steer;
+    rolled[w.rolling_q] = end[w.rolling_q] = a[w.rolling_q] + m.roll;
+  }
   return chain(a, sa, {steered, rolled, end}, {sa, sb, sb}, {"steer", "roll", "posture"}, 0, out);
 }
 
@@ -196,7 +189,7 @@ RepairedTransition TransitionRepair::repair(const Eigen::VectorXd& q_from, const
   const std::size_t kept = static_cast<std::size_t>(commonStance(from, to).size());
   const bool rolls = !rolling.empty() && from.size() == to.size() &&
                      kept + rolling.size() == static_cast<std::size_t>(from.size());
-  out.feasible = rolls ? roll(q_from, from, q_to, to, out)
+  out.feasible = rolls ? roll(q_from, from, q_to, to, rolling, out)
                        : segment(q_from, from, q_to, to, "posture", 0, out);
   cancel_ = nullptr;
   if (out.feasible) out.reason.clear();  // an attempt given up on failed, not the transition

@@ -32,6 +32,9 @@ class CubicSegment {
   /// Δ = q1 ⊖ q0 (size nv).
   const Eigen::VectorXd& displacement() const { return delta_; }
 
+  /// s(τ) = 3τ² − 2τ³ at t, t clamped into [0, T] (1 for a segment of no duration): how far
+  /// along Δ the segment is at t.
+  double progress(double t) const;
   /// q(t), t clamped into [0, T]; no allocation once q has size nq.
   void configuration(double t, Eigen::VectorXd& q) const;
   /// v(t) in Pinocchio's tangent (the base's in its local frame); size nv.

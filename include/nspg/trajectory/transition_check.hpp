@@ -27,6 +27,7 @@
 #include "nspg/stance.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
+#include "nspg/trajectory/wheel.hpp"
 
 namespace nspg {
 
@@ -37,6 +38,7 @@ Stance commonStance(const Stance& from, const Stance& to);
 /// the straight line between its two positions.
 struct RollingContact {
   Contact from, to;
+  WheelJoints wheel;  ///< its steering and rolling joints
 };
 
 /// The contacts of `from` whose frame is a wheel at q (findWheels) and that `to` has at

@@ -19,7 +19,6 @@
 /// What can't be repaired is reported with the first failing sample's time and cause.
 
 #include <Eigen/Core>
-#include <optional>
 #include <string>
 #include <vector>
 
@@ -70,7 +69,7 @@ class TransitionRepair {
   bool swing(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b, const Stance& sb,
              const char* kind_b, int depth, RepairedTransition& out);
   bool roll(const Eigen::VectorXd& a, const Stance& sa, const Eigen::VectorXd& b, const Stance& sb,
-            RepairedTransition& out);
+            const std::vector<RollingContact>& rolling, RepairedTransition& out);
 
   TransitionChecker& checker_;
   PostureGenerator& generator_;
