@@ -72,6 +72,11 @@ message(STATUS "nspg: CoACD ${NSPG_COACD_VERSION}: ${NSPG_COACD_LIBRARY}")
 
 set(NSPG_WARNINGS -Wall -Wextra)
 if(NSPG_SANITIZE)
+  # -O1 -g1 (ASan's recommended level, line tables for its reports): a sanitized translation
+  # unit compiles 2.4x faster than at -O2 -g (docs/testing.md), the largest part of CI's time.
+  if(CMAKE_BUILD_TYPE STREQUAL "RelWithDebInfo")
+    set(CMAKE_CXX_FLAGS_RELWITHDEBINFO "-O1 -g1 -DNDEBUG")
+  endif()
   set(NSPG_SANITIZER_FLAGS -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
   add_compile_options(${NSPG_SANITIZER_FLAGS})
   # Eigen assumes malloc is not 16-byte aligned under ASan and switches to its own aligned
@@ -139,6 +144,7 @@ target_link_libraries(nspg PUBLIC Eigen3::Eigen PRIVATE pinocchio::pinocchio coa
   meshoptimizer::meshoptimizer PkgConfig::CPP_HTTPLIB ${NSPG_OMPL_LIBRARY} ${CMAKE_DL_LIBS})
 target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}"
+                                        NSPG_OWN_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/robots"
                                         NSPG_VERSION="${PROJECT_VERSION}"
                                         NSPG_COACD_LIBRARY="${NSPG_COACD_LIBRARY}"
                                         NSPG_COACD_VERSION="${NSPG_COACD_VERSION}")
@@ -156,6 +162,8 @@ target_compile_definitions(nspg_cli PRIVATE NSPG_VERSION="${PROJECT_VERSION}")
 include(GNUInstallDirs)
 install(TARGETS nspg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY include/nspg DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+# The robots nspg ships (COMAN+), found by an installed library beside its lib/ folder.
+install(DIRECTORY robots/ DESTINATION ${CMAKE_INSTALL_DATADIR}/nspg/robots)
 include(cmake/nspg_package.cmake)  # find_package(nspg): the library exported as nspg::nspg
 
 if(NSPG_BUILD_PYTHON)

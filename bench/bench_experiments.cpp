@@ -12,7 +12,7 @@
 // baseline qpoases), --cik-backend the baseline's only; --bound-scaling sets the baseline's
 // damper gain to ξ = K (d_i − d_s) (OpenSoT's bound scaling; the authors' 0.1; default ξ =
 // 0.05 m, K = 0.556); --no-self-rows leaves the damper's self-collision rows out. Scenarios
-// whose robot files are absent (COMAN+ without ../shared) are skipped with a note.
+// whose robot files are absent are skipped with a note.
 
 #include <algorithm>
 #include <filesystem>

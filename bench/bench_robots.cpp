@@ -1,4 +1,4 @@
-// Every legged robot of example-robot-data (and COMAN+ from ../shared): its default posture on
+// Every legged robot of example-robot-data (and COMAN+, `cogimon`): its default posture on
 // flat ground, contacts at its candidate contact frames (ground frames added where the tool
 // asks for them), one `generate` call per seed at default parameters, on a half-space floor
 // and on a scanned floor (random samples, 3 mm noise, 2 cm cells). Caches warm: each robot is
@@ -69,11 +69,7 @@ int main(int argc, char** argv) {
   }
   if (sources.empty()) {
     for (const char* name : nspg::test::kLeggedRobots) sources.push_back(nspg::robotSource(name));
-    const std::string coman = std::string(NSPG_SOURCE_DIR) + "/../shared/robots/cogimon";
-    if (fs::is_directory(coman)) {
-      sources.push_back(nspg::test::comanSource(coman));
-      sources.back().name = "coman+";
-    }
+    sources.push_back(nspg::robotSource("cogimon"));
   }
   const fs::path tmp = fs::temp_directory_path() / "nspg-bench-robots";
   fs::create_directories(tmp);

@@ -2,10 +2,7 @@
 name: coman_corridor
 description: >-
   COMAN+ walks through the 0.7 m x 1.8 m corridor of the paper's section 6.2 (walls x from -1 to 4) with the walk generator: feet 0.2063 m apart, 0.2 m steps, the point between the feet from x = -1.5 (in front of the corridor) to x = 3.5; 53 stances (double, single, double, ...; each double-stance posture is also checked stable on the single stance before it). Walking forward is possible only with the shoulders turned along the corridor: the start posture is the SRDF's home legs with WaistYaw 1.171 rad (67 deg) and both arms folded (elbows bent, several arm joints at their limits), found by minimising the upper body's width (a forward-kinematics optimisation over the URDF hulls) and checked collision-free and stable by nspg check; upper body |y| <= 0.23 m. Feasible by construction: every stance's posture was found by nspg run with T = 0.5 s from the previous one and passed every check, for seeds 1-20 (100% of 1060 calls; the slowest call took 0.4997 s, so T = 0.5 s is tight).
-robot: 
-  urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
-  srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf
-  package_dirs: [../../shared/robots/cogimon]
+robot: cogimon
 start: [-1.41235208, 0, 0.958562088, 0, 0, 0, 1,
          0, -0.363826, 0, 0.731245, -0.30742, 0,
          0, -0.363826, 0, 0.731245, -0.30742, 0,

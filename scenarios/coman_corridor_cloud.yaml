@@ -9,10 +9,7 @@ description: >-
   over seeds 1-10: 100% of 530 calls with touch_tolerance 0.05 m; at the default parameters,
   seed 1 x 3 repetitions: 100% of 159 calls, t 0.010 s on average (2-core VM shared with other
   builds; 98.7% and 100% in earlier runs, the misses time-outs).
-robot: 
-  urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
-  srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf
-  package_dirs: [../../shared/robots/cogimon]
+robot: cogimon
 start: [-1.41235208, 0, 0.958562088, 0, 0, 0, 1,
          0, -0.363826, 0, 0.731245, -0.30742, 0,
          0, -0.363826, 0, 0.731245, -0.30742, 0,

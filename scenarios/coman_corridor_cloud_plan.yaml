@@ -9,10 +9,7 @@ description: >-
   with its base at x = -2, facing forward, until its feet's centroid is past x = 4 (RRT; one
   foot per transition, each stance an NSPG call from the previous posture). The floor's
   support regions keep the soles 5 cm from the walls.
-robot:
-  urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
-  srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf
-  package_dirs: [../../shared/robots/cogimon]
+robot: cogimon
 start: {posture: home, base_position: [-2.0, 0.0, 0.958562088]}
 environment:
   - {name: floor, type: halfspace}

@@ -27,10 +27,7 @@ description: >-
   posture that passed every check. Measured with nspg run --repetitions 10 --seed 1 (T = 0.5 s): 180
   of 180 postures found (10 of 10 sequences complete); total time of the 18 postures, median over
   the 10 runs, 0.040 s; slowest call 0.046 s.
-robot:
-  urdf: ../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf
-  srdf: ../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf
-  package_dirs: [../../shared/robots/cogimon]
+robot: cogimon
 start: [0.057389856, -0.0, 0.961561468, 0.0, -0.007269835, -0.0, 0.999973574, -0.000177269, -0.373743039, 2.785e-06, 0.716722609, -0.328439772, 0.000178304, 0.000177269, -0.373743039, -2.785e-06, 0.716722609, -0.328439772, -0.000178304, 0.0, 0.0, 0.973204901, 1.04948112, -0.052003851, -2.392078753, 0.586308911, 1.154046549, 0.0, 0.973206238, -1.049464523, 0.051994143, -2.392078754, -0.586310604, 1.154056556, 0.0]
 environment:
   - {name: floor, type: halfspace}

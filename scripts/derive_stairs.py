@@ -243,7 +243,6 @@ class Stairs:
 
 
 # ----------------------------------------------------------------------------- robots
-COGIMON = '/work/shared/robots/cogimon'
 ROBOTS = {
     'talos': dict(
         robot='talos', robot_file='talos', info_args=['talos'],
@@ -258,11 +257,7 @@ ROBOTS = {
         hold_centre=(0, -0.02, -0.0075), hold_size=(0.1, 0.04, 0.025), hold_normal='y',
         approach=(0, 0, -1), shift=0.08, tread=0.28, rise=0.15, bank='ridge'),
     'coman': dict(
-        robot={'urdf': '../../shared/robots/cogimon/cogimon_urdf/urdf/cogimon.urdf',
-               'srdf': '../../shared/robots/cogimon/cogimon_srdf/srdf/cogimon.srdf',
-               'package_dirs': ['../../shared/robots/cogimon']},
-        info_args=['--urdf', COGIMON + '/cogimon_urdf/urdf/cogimon.urdf',
-                   '--srdf', COGIMON + '/cogimon_srdf/srdf/cogimon.srdf', '--package-dir', COGIMON],
+        robot='cogimon', info_args=['cogimon'],
         soles=('l_sole', 'r_sole'), foot_y=0.103,
         hands=('l_ball_tip', 'r_ball_tip'),
         arms=(['LShSag', 'LShLat', 'LShYaw', 'LElbj', 'LForearmPlate', 'LWrj1', 'LWrj2'],

@@ -20,7 +20,7 @@ inline const char* const kLeggedRobots[] = {
     "solo",    "solo12", "quadruped",       "bolt", "talos", "romeo", "icub", "g1_29dof_rev_1_0",
     "centauro"};
 
-/// COMAN+ from ../shared/robots/cogimon (`dir`).
+/// COMAN+ from its files in `dir` (robots/cogimon), as a user names them.
 inline RobotSource comanSource(const std::string& dir) {
   RobotSource s;
   s.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";

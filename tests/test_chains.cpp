@@ -78,7 +78,6 @@ void expectPathFromRoot(const RobotModel& m, const Chain& c) {
 }
 
 TEST(TipToBase, ComanArmsGainTheWaistJointsInOrder) {
-  if (cogimonDir().empty()) GTEST_SKIP() << "no ../shared/robots/cogimon";
   const auto& m = coman();
   const Names waist{"WaistLat", "WaistYaw"};
   const Names left{"LShSag", "LShLat", "LShYaw", "LElbj", "LForearmPlate", "LWrj1", "LWrj2"};
@@ -129,7 +128,6 @@ TEST(TipToBase, OwnLinksStayTheChainsOwn) {
 // The SRDF reading is the chains as they were: the lists below are what `nspg robot info`
 // printed before the option existed.
 TEST(SrdfReading, TheChainsAsBefore) {
-  if (cogimonDir().empty()) GTEST_SKIP() << "no ../shared/robots/cogimon";
   const auto& m = coman();
   const std::vector<std::pair<std::string, Names>> expected{
       {"left_leg", {"LHipLat", "LHipSag", "LHipYaw", "LKneePitch", "LAnklePitch", "LAnkleRoll"}},
@@ -311,7 +309,6 @@ PostScene postScene(const RobotModel& m, double cube) {
 }
 
 TEST(TipToBase, AnArmOnTheShoulderAxisIsFreedWithTheWaistTurning) {
-  if (cogimonDir().empty()) GTEST_SKIP() << "no ../shared/robots/cogimon";
   const auto& m = coman();
   const PostScene s = postScene(m, kCube);
   if (HasFailure()) return;

@@ -322,7 +322,6 @@ TEST(CollisionChecker, NoisyScannedFloorUnderOffCentreSolesIsExempt) {
   // them): a scanned floor, 2 cm cells, points up to 1.2 cm above the sole plane, must be
   // exempt under the whole foot, and still collide with the feet without the stance.
   const std::string dir = test::cogimonDir();
-  if (dir.empty()) GTEST_SKIP() << "skipped: ../shared/robots/cogimon is absent";
   RobotSource src;
   src.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";
   src.srdf = dir + "/cogimon_srdf/srdf/cogimon.srdf";

@@ -231,8 +231,6 @@ TEST(ContactPlanner, ShippedPlanScenariosLoadAndValidate) {
     SCOPED_TRACE(file);
     const test::CliRun v = test::validate("scenario.schema.json", file);
     EXPECT_EQ(v.status, 0) << v.out;
-    if (test::readFile(file).find("cogimon") != std::string::npos && test::cogimonDir().empty())
-      continue;
     const LoadedScenario sc = loadScenario(file);
     ASSERT_TRUE(sc.scenario.planner.has_value());
     ContactPlanner planner(sc.robot, &sc.environment, *sc.scenario.planner, sc.scenario.parameters);

@@ -63,31 +63,22 @@ void expectStands(const RobotSource& source, bool cloud) {
 
 class EveryRobot : public ::testing::TestWithParam<const char*> {};
 
-/// Under the sanitizers a robot's first load (its self-collision matrix on meshes, its
-/// decompositions) takes minutes: four robots of the kinds stand for the list there, the
-/// Release run tests them all.
-void skipUnderSanitizers(const std::string& robot) {
-  static const std::vector<std::string> kinds{"go1", "talos", "g1_29dof_rev_1_0", "centauro"};
-  if (kSanitized && std::find(kinds.begin(), kinds.end(), robot) == kinds.end())
-    GTEST_SKIP() << "sanitizer build: " << robot << " is tested by the Release run";
-}
+TEST_P(EveryRobot, StandsOnAHalfSpaceFloor) { expectStands(robotSource(GetParam()), false); }
+TEST_P(EveryRobot, StandsOnAScannedFloor) { expectStands(robotSource(GetParam()), true); }
 
-TEST_P(EveryRobot, StandsOnAHalfSpaceFloor) {
-  skipUnderSanitizers(GetParam());
-  expectStands(robotSource(GetParam()), false);
-}
-TEST_P(EveryRobot, StandsOnAScannedFloor) {
-  skipUnderSanitizers(GetParam());
-  expectStands(robotSource(GetParam()), true);
-}
+/// The robots tested. Under the sanitizers a robot's first load (its self-collision matrix on
+/// meshes, its decompositions) takes minutes: four robots of the kinds stand for the list there
+/// (docs/testing.md), the Release run tests them all.
+const char* const kSanitizerRobots[] = {"go1", "talos", "g1_29dof_rev_1_0", "centauro"};
+const auto kRobotsTested =
+    kSanitized ? ::testing::ValuesIn(kSanitizerRobots) : ::testing::ValuesIn(kLeggedRobots);
 
-INSTANTIATE_TEST_SUITE_P(ExampleRobotData, EveryRobot, ::testing::ValuesIn(kLeggedRobots),
-                         [](const auto& info) {
-                           std::string n = info.param;
-                           for (auto& ch : n)
-                             if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
-                           return n;
-                         });
+INSTANTIATE_TEST_SUITE_P(ExampleRobotData, EveryRobot, kRobotsTested, [](const auto& info) {
+  std::string n = info.param;
+  for (auto& ch : n)
+    if (!std::isalnum(static_cast<unsigned char>(ch))) ch = '_';
+  return n;
+});
 
 TEST(EveryRobotLimits, ARobotWithoutLegGeometryIsToldWhy) {
   const RobotModel m(robotSource("simple_humanoid"));
@@ -144,7 +135,6 @@ TEST(EveryRobotLimits, CandidatesOfKnownRobots) {
 }
 
 TEST(EveryRobotComan, StandsOnBothFloors) {
-  if (cogimonDir().empty()) GTEST_SKIP() << "../shared/robots/cogimon is absent";
   expectStands(comanSource(cogimonDir()), false);
   expectStands(comanSource(cogimonDir()), true);
 }

@@ -140,9 +140,8 @@ TEST(Talos, HalfSittingAndChains) {
   EXPECT_NEAR(m.mass(), urdfMass(m.urdfPath()), 1e-9);
 }
 
-TEST(Cogimon, LoadsFromSharedWithUrdfFloatingRoot) {
+TEST(Cogimon, LoadsFromItsFilesWithUrdfFloatingRoot) {
   const std::string dir = test::cogimonDir();
-  if (dir.empty()) GTEST_SKIP() << "skipped: ../shared/robots/cogimon is absent";
   RobotSource s;
   s.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";
   s.srdf = dir + "/cogimon_srdf/srdf/cogimon.srdf";
@@ -156,6 +155,18 @@ TEST(Cogimon, LoadsFromSharedWithUrdfFloatingRoot) {
   EXPECT_EQ(m.chains().size(), 5u);
   EXPECT_EQ(m.referencePostures().at(0).name, "home");
   EXPECT_NEAR(m.mass(), urdfMass(s.urdf), 1e-9);
+}
+
+TEST(Cogimon, IsKnownByNameAsTheSameRobot) {
+  const auto names = knownRobots();
+  EXPECT_NE(std::find(names.begin(), names.end(), "cogimon"), names.end());
+  const RobotSource byName = robotSource("cogimon");
+  EXPECT_EQ(byName.package_dirs, std::vector<std::string>{test::cogimonDir()});
+  const RobotModel m(byName);
+  EXPECT_EQ(m.nq() - 7, 28);
+  EXPECT_EQ(m.referencePostures().at(0).name, "home");
+  EXPECT_NEAR(m.mass(), urdfMass(test::cogimonDir() + "/cogimon_urdf/urdf/cogimon.urdf"), 1e-9);
+  EXPECT_GT(m.numCollisionGeometries(), 0);
 }
 
 TEST(Walker, ChainsFromTreePartitionTheJoints) {

@@ -113,8 +113,6 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     if (e.path().extension() != ".yaml") continue;
     const std::string file = e.path().string();
     SCOPED_TRACE(file);
-    if (test::readFile(file).find("cogimon") != std::string::npos && test::cogimonDir().empty())
-      continue;
     if (test::readFile(file).find("\nplanner:") != std::string::npos) continue;  // nspg plan's
     TempDir out;
     // Deterministic (an iteration budget, no timeout), so that the run does not depend on
@@ -226,18 +224,20 @@ TEST(Run, InvalidScenarioExitsNonZeroAndWritesNothing) {
 
 TEST(Run, InterruptedRunLeavesNoHalfWrittenFile) {
   TempDir tmp;
-  // Many hopeless stances, each up to 0.2 s: interrupted long before the end.
+  // Many hopeless stances with no timeout and no budget: only the signal ends the run, sent
+  // once its search has begun (the "Ctrl-C stops it" warning), however loaded the machine.
   std::string text = "robot: centauro\nstart: homing_balanced\nstances:\n";
   for (int i = 0; i < 200; ++i)
     text += "  - - {frame: contact_1, type: point, position: [3.0, 0.366, 0.0], friction: 0.7}\n";
-  text += "parameters: {timeout: 0.2}\n";
+  text += "parameters: {timeout: 0, max_iterations: -1}\n";
   const std::string file = tmp.write("long.yaml", text);
   const std::string out = tmp.path() + "/out";
   tmp.write("out/result.json", "previous\n");
+  const std::string log_file = tmp.path() + "/log";
   const std::string cmd = std::string(NSPG_CLI) + " run " + file + " --out " + out + " --quiet > " +
-                          tmp.path() +
-                          "/log 2>&1 & pid=$!; sleep 4; kill -TERM "
-                          "$pid; wait $pid";
+                          log_file + " 2>&1 & pid=$!; for i in $(seq 3000); do grep -q " +
+                          "'Ctrl-C stops it' " + log_file +
+                          " && break; sleep 0.1; done; sleep 0.3; kill -TERM $pid; wait $pid";
   const int status = std::system(cmd.c_str());
   EXPECT_NE(WEXITSTATUS(status), 0);
   const std::string log = test::readFile(tmp.path() + "/log");

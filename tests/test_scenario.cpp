@@ -210,7 +210,6 @@ TEST(ScenarioFile, ShippedScenariosLoad) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
     const Scenario s = readScenarioFile(e.path().string());
-    if (s.robot.urdf.find("cogimon") != std::string::npos && test::cogimonDir().empty()) continue;
     const RobotModel robot(s.robot);
     EXPECT_EQ(scenarioStart(s, robot).size(), robot.nq());
     EXPECT_NO_THROW(validateScenarioStances(s, robot));

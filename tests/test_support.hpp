@@ -53,11 +53,8 @@ inline RobotSource walkerSource(bool with_srdf = true) {
   return s;
 }
 
-/// The COMAN+ files in ../shared, or empty when that folder is absent.
-inline std::string cogimonDir() {
-  const std::string d = std::string(NSPG_SHARED_DIR) + "/robots/cogimon";
-  return std::filesystem::is_directory(d) ? d : std::string();
-}
+/// The COMAN+ files nspg ships (robots/cogimon).
+inline std::string cogimonDir() { return std::string(NSPG_SOURCE_DIR) + "/robots/cogimon"; }
 
 /// A fresh temporary directory, removed at destruction.
 class TempDir {

@@ -1,5 +1,7 @@
 #include "nspg/robot_catalog.hpp"
 
+#include <dlfcn.h>
+
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
@@ -29,6 +31,18 @@ const std::map<std::string, Entry>& explicitEntries() {
 }
 
 fs::path robotsDir() { return fs::path(robotDataDir()) / "example-robot-data" / "robots"; }
+
+/// Robots nspg ships itself (robots/ of the repository, share/nspg/robots when installed): the
+/// folder's URDF, SRDF and the folder as the package directory (`package://NAME_urdf/...`).
+struct OwnEntry {
+  std::string urdf, srdf;  // relative to the robot's folder
+};
+const std::map<std::string, OwnEntry>& ownEntries() {
+  static const std::map<std::string, OwnEntry> entries{
+      {"cogimon", {"cogimon_urdf/urdf/cogimon.urdf", "cogimon_srdf/srdf/cogimon.srdf"}},
+  };
+  return entries;
+}
 
 std::vector<fs::path> filesIn(const fs::path& dir, const std::string& ext) {
   std::vector<fs::path> out;
@@ -95,6 +109,10 @@ std::map<std::string, Entry> catalog() {
   }
   for (const auto& [name, e] : explicitEntries())
     out[name] = {(robotsDir() / e.urdf).string(), (robotsDir() / e.srdf).string()};
+  for (const auto& [name, e] : ownEntries()) {
+    const fs::path dir = fs::path(ownRobotsDir()) / name;
+    out[name] = {(dir / e.urdf).string(), (dir / e.srdf).string()};
+  }
   return out;
 }
 
@@ -103,6 +121,22 @@ std::map<std::string, Entry> catalog() {
 std::string robotDataDir() {
   if (const char* d = std::getenv("NSPG_ROBOT_DATA_DIR"); d && *d) return d;
   return NSPG_ROBOT_DATA_DIR;
+}
+
+std::string ownRobotsDir() {
+  if (const char* d = std::getenv("NSPG_ROBOTS_DIR"); d && *d) return d;
+  // Installed: share/nspg/robots beside the library's lib/ (or lib/<arch>/) folder.
+  Dl_info info{};
+  if (dladdr(reinterpret_cast<void*>(&ownRobotsDir), &info) != 0 && info.dli_fname != nullptr) {
+    fs::path prefix = fs::path(info.dli_fname).parent_path();
+    for (int up = 0; up < 2; ++up) {
+      prefix = prefix.parent_path();
+      const fs::path installed = prefix / "share" / "nspg" / "robots";
+      std::error_code ec;
+      if (fs::is_directory(installed, ec)) return installed.string();
+    }
+  }
+  return NSPG_OWN_ROBOTS_DIR;
 }
 
 std::vector<std::string> knownRobots() {
@@ -116,7 +150,8 @@ RobotSource robotSource(const std::string& name) {
   const auto it = all.find(name);
   if (it == all.end()) {
     std::ostringstream msg;
-    msg << "unknown robot '" << name << "'; known robots (from " << robotsDir().string() << "):";
+    msg << "unknown robot '" << name << "'; known robots (from " << robotsDir().string() << " and "
+        << ownRobotsDir() << "):";
     for (const auto& [n, e] : all) msg << " " << n;
     msg << "; or give --urdf/--srdf/--package-dir";
     throw Error(msg.str());
@@ -126,6 +161,7 @@ RobotSource robotSource(const std::string& name) {
   s.urdf = it->second.urdf;
   s.srdf = it->second.srdf;
   s.package_dirs = {robotDataDir()};
+  if (ownEntries().count(name) != 0) s.package_dirs = {(fs::path(ownRobotsDir()) / name).string()};
   s.lenient_srdf = true;
   return s;
 }
