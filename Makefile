@@ -41,21 +41,25 @@ viewer/node_modules/.stamp: viewer/package.json viewer/package-lock.json | deps
 	cd viewer && npm ci --no-audit --no-fund
 	@touch $@
 
+# ctest's skips are reported, and fail the suite unless tests/allowed_skips.txt allows them.
 test: build viewer-deps
-	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS)
+	ctest --test-dir $(BUILD) --output-on-failure -j $(JOBS) --output-junit ctest-junit.xml
+	@tests/check_skips.py $(BUILD)/ctest-junit.xml release
 
 # LeakSanitizer suppressions: leaks inside third-party libraries (see tests/lsan.supp).
 test-sanitize: viewer-deps
 	@$(MAKE) --no-print-directory build BUILD=build-sanitize BUILD_TYPE=RelWithDebInfo \
-	  CMAKE_ARGS="-DNSPG_SANITIZE=ON -DNSPG_BUILD_BENCHMARKS=OFF"
+	  CMAKE_ARGS="-DNSPG_SANITIZE=ON -DNSPG_BUILD_BENCHMARKS=OFF -DNSPG_TEST_CACHE_DIR=$(CURDIR)/$(BUILD)/test-cache"
 	LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 UBSAN_OPTIONS=print_stacktrace=1 \
-	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS)
+	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS) --output-junit ctest-junit.xml
+	@tests/check_skips.py build-sanitize/ctest-junit.xml sanitize
 
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do \
-	  case $$b in *bench_experiments|*bench_run|*bench_batch) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
+	  case $$b in *bench_experiments|*bench_run|*bench_batch|*bench_interrupt) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
 	@echo "== $(BUILD)/bench/bench_run"; $(BUILD)/bench/bench_run
 	@echo "== $(BUILD)/bench/bench_batch"; $(BUILD)/bench/bench_batch
+	@echo "== $(BUILD)/bench/bench_interrupt"; $(BUILD)/bench/bench_interrupt
 
 # The paper's experiments (§6, Tables 2-4) on the shipped scenarios: about an hour.
 experiments: build

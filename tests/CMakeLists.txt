@@ -1,7 +1,20 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-set(NSPG_SHARED_DIR "${CMAKE_SOURCE_DIR}/../shared" CACHE PATH "the shared/ folder beside the project")
+# The cache folder of the tests (hulls, decompositions, self-collision matrices: made by nspg at
+# run time, never committed). `make test-sanitize` points it at the Release build's, which
+# `make test` has filled: the sanitizer run then pays no cold CoACD or matrix cost again. The
+# cold paths themselves are tested with caches of their own (HullCache.*, *ColdAndWarm*).
+set(NSPG_TEST_CACHE_DIR "${CMAKE_BINARY_DIR}/test-cache" CACHE PATH "NSPG_CACHE_DIR of the tests")
+
+
+# Scheduling hints for ctest -j on a fresh clone (no cost data yet): the long programs start
+# first (COST); a robot's first load (CoACD decompositions, its self-collision matrix) is paid
+# once, not by two of its tests at the same time (RESOURCE_LOCK). docs/testing.md.
+set(NSPG_TEST_COST_test_every_robot 300)
+set(NSPG_TEST_COST_test_collision_geometry 200)
+set(NSPG_TEST_COST_test_run 150)
+set(NSPG_TEST_LOCK_test_every_robot cold_robot_loads)
 
 function(nspg_test name)
   add_executable(${name} ${ARGN})
@@ -11,11 +24,20 @@ function(nspg_test name)
   target_compile_options(${name} PRIVATE ${NSPG_WARNINGS})
   target_compile_definitions(${name} PRIVATE
     NSPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
-    NSPG_SHARED_DIR="${NSPG_SHARED_DIR}"
     NSPG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     NSPG_PYTHON="${CMAKE_SOURCE_DIR}/.venv/bin/python"
     NSPG_CLI="$<TARGET_FILE:nspg_cli>")
-  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+  # A GTEST_SKIP is reported by ctest as skipped, not passed (tests/allowed_skips.txt).
+  set(extra)
+  if(DEFINED NSPG_TEST_COST_${name})
+    list(APPEND extra COST ${NSPG_TEST_COST_${name}})
+  endif()
+  if(DEFINED NSPG_TEST_LOCK_${name})
+    list(APPEND extra RESOURCE_LOCK ${NSPG_TEST_LOCK_${name}})
+  endif()
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES
+    ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}"
+    SKIP_REGULAR_EXPRESSION "\\[  SKIPPED \\]" ${extra})
 endfunction()
 
 # Each tests/test_*.cpp is one GoogleTest program.
@@ -29,7 +51,7 @@ endforeach()
 add_test(NAME Install.InstalledCliRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})
 set_tests_properties(Install.InstalledCliRuns PROPERTIES
-  ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache;LSAN_OPTIONS=detect_leaks=0")
+  ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR};LSAN_OPTIONS=detect_leaks=0")
 
 # The browser viewer of a shipped scenario's result in headless Chromium, and `nspg view
 # --serve` (tests/viewer_test.sh; needs viewer/node_modules: `make viewer-deps`).
@@ -37,8 +59,8 @@ foreach(scenario IN ITEMS centauro_corridor talos_stairs)
   if(EXISTS ${CMAKE_SOURCE_DIR}/scenarios/${scenario}.yaml)
     add_test(NAME Viewer.${scenario}
              COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/viewer_test.sh ${CMAKE_BINARY_DIR} scenarios/${scenario}.yaml)
-    set_tests_properties(Viewer.${scenario} PROPERTIES TIMEOUT 900
-      ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+    set_tests_properties(Viewer.${scenario} PROPERTIES TIMEOUT 900 COST 250
+      ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}")
   endif()
 endforeach()
 
@@ -49,13 +71,13 @@ if(NOT NSPG_SANITIZE)
            COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/find_package_test.sh ${CMAKE_BINARY_DIR}
                    "${CMAKE_CXX_COMPILER_LAUNCHER}")
   set_tests_properties(Install.FindPackageConsumer PROPERTIES TIMEOUT 300
-    ENVIRONMENT "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache")
+    ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}")
 endif()
 
 # The Python package (pytest, tests/python/): against this build's module and `nspg`, not the
 # sanitizer build's (NSPG_BUILD_PYTHON is off there).
 if(NSPG_BUILD_PYTHON)
-  set(NSPG_PYTEST_ENV "NSPG_CACHE_DIR=${CMAKE_BINARY_DIR}/test-cache"
+  set(NSPG_PYTEST_ENV "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}"
     "PYTHONPATH=${CMAKE_BINARY_DIR}/python" "NSPG_CLI=$<TARGET_FILE:nspg_cli>"
     "RAY_USAGE_STATS_ENABLED=0" "PYTHONDONTWRITEBYTECODE=1")
   foreach(suite IN ITEMS bindings plot distributed)
@@ -63,6 +85,8 @@ if(NSPG_BUILD_PYTHON)
              COMMAND ${Python_EXECUTABLE} -m pytest -q -p no:cacheprovider
                      ${CMAKE_CURRENT_SOURCE_DIR}/python/test_${suite}.py
              WORKING_DIRECTORY ${CMAKE_CURRENT_SOURCE_DIR}/python)
-    set_tests_properties(Python.${suite} PROPERTIES TIMEOUT 420 ENVIRONMENT "${NSPG_PYTEST_ENV}")
+    set_tests_properties(Python.${suite} PROPERTIES TIMEOUT 420 COST 100
+      ENVIRONMENT "${NSPG_PYTEST_ENV}"
+      SKIP_REGULAR_EXPRESSION "[0-9]+ skipped")
   endforeach()
 endif()

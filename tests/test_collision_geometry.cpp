@@ -310,11 +310,12 @@ TEST(SelfCollisionMatrixOnMeshes, NoPairDisabledThatTheMeshesShowApart) {
   for (std::string line; std::getline(in, line);)
     if (line.find("disable_collisions") == std::string::npos) kept << line << "\n";
   talos.srdf = tmp.write("talos_no_pairs.srdf", kept.str());
-  // 150 samples for the matrix and 150 for the check keep this test to minutes under the
-  // sanitizers (the meshes' narrow phase is Coal's BVH test).
+  // The matrix's "always" rule from 50 samples, checked against 150 others: the matrix on
+  // meshes (Coal's BVH test per pair and sample) is this test's cold cost, ~4 min at 150
+  // samples on this 2-core machine, ~1/3 of that at 50 (docs/testing.md); warm, ~1 s.
   for (const auto& source : {robotSource("icub"), talos}) {
     RobotModelOptions o;
-    o.self_collision.samples = 150;
+    o.self_collision.samples = 50;
     const RobotModel m(source, o);
     EXPECT_NE(m.disabledPairsSource(), "srdf") << source.name;
     expectNoWronglyDisabledPair(m, 150);

@@ -377,6 +377,8 @@ TEST(PointCloudFiles, HeaderCountsBeyondTheFileAreErrors) {
       for (const auto& p : all)
         EXPECT_NE(std::string(e.what()).find(p), std::string::npos) << name << ": " << e.what();
     }
+    // Refused from the header, before reading or allocating the count (the whole test of 11
+    // files takes ~40 ms); the bound is a safety net at > 500x one file, which load can't break.
     EXPECT_LT(std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count(), 2.0)
         << name;
   };

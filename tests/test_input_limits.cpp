@@ -429,7 +429,9 @@ TEST(ScenarioFileLimits, HugeExpansionsFailFastNamingKeyAndCount) {
         for (const auto& p : parts) EXPECT_NE(msg.find(p), std::string::npos) << p << "\n" << msg;
       }
     });
-    EXPECT_LT(t, 2.0) << "the count must come before the stances";
+    // The count comes before the stances (each case takes a few ms; 10^13 stances would take
+    // hours): a bound at > 100x the measured time, which load can't break.
+    EXPECT_LT(t, test::kSanitized ? 10.0 : 2.0) << "the count must come before the stances";
   }
 }
 
@@ -557,7 +559,8 @@ TEST(StancePatternCounts, ManyWaypointsStayFast) {
   const double t = seconds([&] { stances = rollStances(r); });
   EXPECT_EQ(stances.size(), rollStanceCount(r));
   EXPECT_GT(stances.size(), 39000u);
-  EXPECT_LT(t, 2.0);
+  // Linear in the path (the whole test takes ~70 ms in Release): > 25x, a safety net.
+  EXPECT_LT(t, test::kSanitized ? 10.0 : 2.0);
   EXPECT_NEAR(stances.back().contacts[0].position.x(), 0.01 * 199999, 1e-9);
 }
 

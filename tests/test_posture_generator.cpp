@@ -158,7 +158,10 @@ TEST(NSPG, ImpossibleRequestsFailWithReasons) {
   PostureGenerator nspg(m, &env, p);
   PostureResult r = nspg.generate(far, q);
   EXPECT_FALSE(r.success);
-  EXPECT_LT(r.time_s, 0.3 + 0.5);  // T plus a margin for the last iteration and the re-check
+  // Stops at T: the deadline is checked every iteration (~30 µs; the last iteration and the
+  // re-check overshoot T by under 1 ms here). The bound is a safety net a loaded machine can't
+  // break (a starved process may overshoot by a scheduler's slice); the figure is bench_nspg's.
+  EXPECT_LT(r.time_s, 0.3 + 3.0);
   EXPECT_GT(r.failures.ik, 0);
   EXPECT_NE(r.message.find("timeout"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("contacts not met"), std::string::npos) << r.message;

@@ -26,7 +26,8 @@ if [ ! -x "$CHROMIUM" ]; then
 fi
 
 rm -rf "$out"
-"$build/nspg" run "$scenario" --out "$out" --quiet
+# An iteration budget, no timeout: the page shows the same run on any machine, under any load.
+"$build/nspg" run "$scenario" --out "$out" --quiet --timeout 0 --max-iterations 2000
 # Node and Chromium are not built with the sanitizers; an ASan nspg passes LSAN_OPTIONS on.
 export LSAN_OPTIONS="${LSAN_OPTIONS:+$LSAN_OPTIONS:}detect_leaks=0"
 node "$root/viewer/scripts/build.mjs" --check

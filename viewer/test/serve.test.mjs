@@ -25,7 +25,7 @@ function request(method, target) {
     const chunks = [];
     const s = connect(Number(port), '127.0.0.1', () =>
       s.write(`${method} ${target} HTTP/1.0\r\nHost: x\r\nConnection: close\r\n\r\n`));
-    s.setTimeout(10000, () => { s.destroy(); fail(new Error('timeout')); });
+    s.setTimeout(120000, () => { s.destroy(); fail(new Error('timeout')); });
     s.on('data', (c) => chunks.push(c));
     s.on('error', fail);
     s.on('end', () => {
@@ -61,8 +61,8 @@ try {
   const errors = [];
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
-  await page.goto(`http://127.0.0.1:${port}/`, { timeout: 180000 });
-  await page.waitForFunction(() => window.nspgViewer && window.nspgViewer.ready, null, { timeout: 60000 });
+  await page.goto(`http://127.0.0.1:${port}/`, { timeout: 300000 });
+  await page.waitForFunction(() => window.nspgViewer && window.nspgViewer.ready, null, { timeout: 300000 });
   const s = await page.evaluate(() => window.nspgViewer.stats());
   check(s.visualMeshes > 0 && s.postures > 0, 'the served page shows the robot');
   check(errors.length === 0, 'console errors: ' + errors.join('\n'));

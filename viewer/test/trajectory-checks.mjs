@@ -1,33 +1,40 @@
 // The trajectory timeline of an open viewer page (viewer.test.mjs): real-time playing at 1×
-// and 2×, the keyframe ticks (the start, postures, waypoints by kind) and jumping to them, the
+// and 2× on the page's clock, which the test moves, the keyframe ticks (the start, postures, waypoints by kind) and jumping to them, the
 // infeasible intervals red on the track with a banner while the playhead is in one (also when
 // played into), the splits, and the transition's record.
 
 const stats = (page) => page.evaluate(() => window.nspgViewer.stats());
-const sleep = (ms) => new Promise((ok) => setTimeout(ok, ms));
 
 /**
- * Plays at `speed` from `from` for about `ms`, the robot's meshes hidden (the clock is tested,
- * not the renderer). `rate`: trajectory seconds per second of the page's clock between play()
- * and the frame that placed the position shown; `moved` and `wall`: up to the stats read.
+ * Plays at `speed` from `from` on the page's clock (Playwright's, installed before the page
+ * loaded; viewer.test.mjs): the clock is paused, play() pressed, then moved on `chunks` times by
+ * `ms` each. Each move fires the page's pending animation frame once, at the new time, so the
+ * position after k moves is exactly from + speed·k·ms/1000 however slowly the machine renders.
+ * The robot's meshes are hidden (the clock is tested, not the renderer). Returns the positions
+ * after each move and the frames drawn.
  */
-async function played(page, from, speed, ms) {
+async function played(page, from, speed, ms, chunks) {
+  await pauseClock(page);
   const frames0 = (await stats(page)).framesRendered;
-  const t0 = await page.evaluate(([p, v]) => {
+  await page.evaluate(([p, v]) => {
     window.nspgViewer.setVisible('visual', false);
     window.nspgViewer.setPosition(p);
     window.nspgViewer.setSpeed(v);
     window.nspgViewer.play();
-    return performance.now();
   }, [from, speed]);
-  await sleep(ms);
-  const s = await page.evaluate(() => ({ ...window.nspgViewer.stats(), now: performance.now() }));
+  const positions = [];
+  for (let k = 0; k < chunks; k++) {
+    await page.clock.fastForward(ms);
+    positions.push((await stats(page)).position);
+  }
+  const s = await stats(page);
   await page.evaluate(() => { window.nspgViewer.pause(); window.nspgViewer.setVisible('visual', true); });
-  const moved = s.position - from;
-  return {
-    rate: moved / ((s.shownAt - s.playStart) / 1000), moved, wall: (s.now - t0) / 1000,
-    frames: s.framesRendered - frames0, playing: s.playing,
-  };
+  return { positions, frames: s.framesRendered - frames0, playing: s.playing };
+}
+
+/** Pauses the page's clock (a little ahead of its time now); it moves only when the test moves it. */
+export async function pauseClock(page) {
+  await page.clock.pauseAt((await page.evaluate(() => Date.now())) + 100);
 }
 
 /** Runs the checks with `check(cond, message)`; returns how many. */
@@ -40,20 +47,17 @@ export async function checkTrajectory(page, check) {
   c(s.end > 2.5 && Math.abs(s.end - traj.duration) < 1e-9, `a trajectory of ${s.end} s to play`);
   c(s.steps <= 1500, `at most 1500 exported steps (${s.steps})`);
 
-  // Real time: the position follows the wall clock at the speed chosen, however few frames the
-  // (software) renderer manages; after ~2.5 s at 1× the playhead moved about as much (less at
-  // most a frame's lag).
-  const one = await played(page, 0, 1, 2500);
-  console.log('played at 1×', JSON.stringify(one));
-  c(one.playing && one.frames >= 2, `still playing after 2.5 s, frames drawn (${one.frames})`);
-  c(Math.abs(one.rate - 1) < 0.05, `1×: ${one.rate.toFixed(3)} trajectory s per s`);
-  c(one.moved > 0.5 * one.wall && one.moved < 2 * one.wall,
-    `1×: ${one.moved.toFixed(2)} s of trajectory in ${one.wall.toFixed(2)} s of wall clock`);
+  // Real time: the position follows the page's clock at the speed chosen, exactly (the clock is
+  // the test's: the machine's load can't change what is checked).
+  for (const [speed, ms, chunks] of [[1, 500, 5], [2, 250, 4]]) {
+    const r = await played(page, 0, speed, ms, chunks);
+    console.log(`played at ${speed}×`, JSON.stringify(r));
+    const want = r.positions.map((_, k) => speed * (k + 1) * ms / 1000);
+    c(r.positions.every((p, k) => Math.abs(p - want[k]) < 1e-9),
+      `${speed}×: ${speed} s of trajectory per s of the clock (${r.positions.map((p) => p.toFixed(3))} at ${ms} ms steps)`);
+    c(r.playing && r.frames >= chunks, `still playing, a frame drawn per step of the clock (${r.frames})`);
+  }
   c(/ s · /.test((await stats(page)).label), 'the label gives the time in s');
-  const two = await played(page, 0, 2, 1500);
-  console.log('played at 2×', JSON.stringify(two));
-  c(Math.abs(two.rate - 2) < 0.1, `2×: ${two.rate.toFixed(3)} trajectory s per s`);
-  c(two.moved > 0.5 * two.wall && two.moved < 4 * two.wall, `2×: ${two.moved.toFixed(2)} s in ${two.wall.toFixed(2)} s`);
   await page.evaluate(() => window.nspgViewer.setSpeed(1));
   await page.selectOption('#nspg-speed', '0.5');
   c((await stats(page)).speed === 0.5, 'the speed menu sets the speed');
@@ -107,13 +111,19 @@ export async function checkTrajectory(page, check) {
     t = await stats(page);
     c(!t.infeasibleShown, 'no banner before the interval');
     const before = t.bannersWhilePlaying;
+    await pauseClock(page);
+    await page.clock.fastForward(2000);  // paused, a while later: no banner of the plays above lingers
     await page.click('#nspg-play');
-    const seen = await (await page.waitForFunction(([n, end]) => {
-      const x = window.nspgViewer.stats();
-      return (x.bannersWhilePlaying > n || x.position > end || !x.playing) && x;
-    }, [before, b + 3], { timeout: 30000, polling: 100 })).jsonValue();
+    // 50 ms steps of the clock up to 3 s past the interval (or the end, or the banner).
+    let seen = await stats(page);
+    const moves = Math.ceil((b + 3.3 - seen.position) / 0.05);
+    for (let k = 0; k < moves; k++) {
+      await page.clock.fastForward(50);
+      seen = await stats(page);
+      if (seen.bannersWhilePlaying > before || seen.position > b + 3 || !seen.playing) break;
+    }
     await page.click('#nspg-play');
-    c(seen.bannersWhilePlaying === before + 1 && seen.position > a,
+    c(seen.bannersWhilePlaying === before + 1 && seen.position >= a,
       `the banner comes up while playing into the interval (seen at ${seen.position.toFixed(2)} s)`);
   }
   // A feasible transition's record: duration, samples, drift, clearance, repairs.

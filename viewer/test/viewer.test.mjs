@@ -14,7 +14,7 @@ import { existsSync, readFileSync } from 'node:fs';
 import { resolve } from 'node:path';
 import { pathToFileURL } from 'node:url';
 import { chromium } from 'playwright-core';
-import { checkTrajectory } from './trajectory-checks.mjs';
+import { checkTrajectory, pauseClock } from './trajectory-checks.mjs';
 
 const args = process.argv.slice(2);
 const dir = args.find((a) => !a.startsWith('--') && !a.endsWith('.png'));
@@ -56,9 +56,12 @@ try {
   page.on('console', (m) => { if (m.type() === 'error') errors.push(m.text()); });
   page.on('pageerror', (e) => errors.push(String(e)));
   page.on('request', (r) => requests.push(r.url()));
+  // Playwright's clock: it runs with the machine's until a check pauses it and moves it itself
+  // (playing is checked on it, never on the wall clock; issue 22).
+  await page.clock.install({ time: 0 });
   await page.goto(pathToFileURL(index).href);
-  await page.waitForFunction(() => window.nspgViewer && window.nspgViewer.ready, null, { timeout: 60000 });
-  await page.waitForFunction(() => window.nspgViewer.stats().framesRendered > 0, null, { timeout: 60000 });
+  await page.waitForFunction(() => window.nspgViewer && window.nspgViewer.ready, null, { timeout: 300000 });
+  await page.waitForFunction(() => window.nspgViewer.stats().framesRendered > 0, null, { timeout: 300000 });
   const s = await stats(page);
   console.log('stats', JSON.stringify(s));
 
@@ -151,11 +154,15 @@ try {
     check(t.step === 0 && t.keyframe === 0, 'the slider goes back to the start');
     // The play button moves through interpolated steps.
     await page.selectOption('#nspg-speed', '0.5');  // 2 s a posture: pause comes before the end
+    await pauseClock(page);
     await page.click('#nspg-play');
-    await page.waitForFunction(() => window.nspgViewer.stats().step > 3, null, { timeout: 20000 });
+    // 3 s of the page's clock in 0.25 s moves (the page takes at most 0.25 s a frame).
+    for (let k = 0; k < 12; k++) await page.clock.fastForward(250);
+    const moved = await stats(page);
     await page.click('#nspg-play');
     t = await stats(page);
-    check(!t.playing && t.step > 3, 'play advances, pause stops');
+    check(moved.playing && moved.step > 3 && !t.playing && t.step === moved.step,
+      `play advances (step ${moved.step} after 3 s at 0.5×), pause stops`);
     // Next-posture button.
     const before = t.keyframe;
     await page.click('#nspg-next');
