@@ -157,6 +157,9 @@ set_target_properties(nspg_cli PROPERTIES OUTPUT_NAME nspg
                                           INSTALL_RPATH "$ORIGIN/../lib;${NSPG_WHEEL_LIBDIR}")
 target_link_libraries(nspg_cli PRIVATE nspg nlohmann_json::nlohmann_json CLI11::CLI11)
 target_compile_options(nspg_cli PRIVATE ${NSPG_WARNINGS})
+# Every subcommand's file includes CLI11 and nlohmann-json (header-only): parsed once.
+target_precompile_headers(nspg_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>
+  <filesystem> <iostream> <string> <vector>)
 target_compile_definitions(nspg_cli PRIVATE NSPG_VERSION="${PROJECT_VERSION}")
 
 include(GNUInstallDirs)

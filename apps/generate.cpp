@@ -39,10 +39,11 @@ void addGenerateCommand(CLI::App& app) {
     if (timeout) params.timeout = *timeout;
     if (const auto st = o->search.strategyValue()) params.strategy = *st;
     if (const auto ch = o->search.chainsValue()) params.chains = *ch;
+    // The handlers before the warning that says Ctrl-C stops the search.
+    const CancellationToken* cancel = cancelOnSignals();
     if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))
       std::cerr << "nspg: warning: " << *w << " (Ctrl-C stops it)\n";
     PostureGenerator nspg(robot, &env, params);
-    const CancellationToken* cancel = cancelOnSignals();
     const PostureResult r = nspg.generate(problem.stance, q, nullptr, cancel);
     if (r.cancelled) throw Cancelled(cancel->signal());
     if (o->json) {

@@ -16,12 +16,20 @@ set(NSPG_TEST_COST_test_collision_geometry 200)
 set(NSPG_TEST_COST_test_run 150)
 set(NSPG_TEST_LOCK_test_every_robot cold_robot_loads)
 
+# Under the sanitizers the test programs' own code at -O0 (what they test, libnspg and the CLI,
+# stays at -O1 with the sanitizers): a sanitized test program compiles ~25 % faster
+# (test_collision_checker 37 s against 50 s, docs/testing.md). In Release -O1 gains nothing.
+set(NSPG_TEST_OPTIMIZATION)
+if(NSPG_SANITIZE)
+  set(NSPG_TEST_OPTIMIZATION -O0)
+endif()
+
 function(nspg_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE nspg GTest::gtest GTest::gtest_main pinocchio::pinocchio
     tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
   target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
-  target_compile_options(${name} PRIVATE ${NSPG_WARNINGS})
+  target_compile_options(${name} PRIVATE ${NSPG_WARNINGS} ${NSPG_TEST_OPTIMIZATION})
   target_compile_definitions(${name} PRIVATE
     NSPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NSPG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"

@@ -70,8 +70,8 @@ Interrupted interrupt(const TempDir& tmp, const std::string& args, const char* s
   return out;
 }
 
-// Served promptly: the signal to the exit in a median of ~0.23 s in Release, the process's
-// teardown included (bench/bench_interrupt.cpp, docs/benchmarks.md). The bounds are safety nets
+// Served promptly: the signal to the exit in a median of 12-15 ms in Release, 0.2 s in the
+// slowest run seen (bench/bench_interrupt.cpp, docs/benchmarks.md). The bounds are safety nets
 // at over 20x that, which load can't break (issue 22); a sanitized process's exit runs the leak
 // check over its whole heap.
 const double kLatencyBound = test::kSanitized ? 60.0 : 5.0;

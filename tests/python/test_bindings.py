@@ -215,6 +215,8 @@ def test_gil_is_released_while_searching(problem):
         time.sleep(0.002)
     t.join()
     assert not done[0].success
+    # ~200 ticks of 2 ms while the search runs (~0.4 s); a held GIL gives 1 or 2. Load slows the
+    # search as much as the ticks, so the count does not fall with it.
     assert ticks > 10, f"the main thread ran only {ticks} times while C++ searched"
 
 
@@ -235,6 +237,8 @@ def test_ctrl_c_stops_a_search():
     out, err = proc.communicate(timeout=30)
     assert proc.returncode == 0, err
     assert "interrupted" in out
+    # Served promptly (the signal to the exit in well under 0.5 s, bench_interrupt for the CLI's);
+    # 10 s is a safety net at over 20x that, which a loaded machine can't break.
     assert time.monotonic() - sent < 10
 
 
