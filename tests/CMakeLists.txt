@@ -7,14 +7,11 @@ include(GoogleTest)
 # cold paths themselves are tested with caches of their own (HullCache.*, *ColdAndWarm*).
 set(NSPG_TEST_CACHE_DIR "${CMAKE_BINARY_DIR}/test-cache" CACHE PATH "NSPG_CACHE_DIR of the tests")
 
-
 # Scheduling hints for ctest -j on a fresh clone (no cost data yet): the long programs start
-# first (COST); a robot's first load (CoACD decompositions, its self-collision matrix) is paid
-# once, not by two of its tests at the same time (RESOURCE_LOCK). docs/testing.md.
+# first (COST). docs/testing.md.
 set(NSPG_TEST_COST_test_every_robot 300)
 set(NSPG_TEST_COST_test_collision_geometry 200)
 set(NSPG_TEST_COST_test_run 150)
-set(NSPG_TEST_LOCK_test_every_robot cold_robot_loads)
 
 # Under the sanitizers the test programs' own code at -O0 (what they test, libnspg and the CLI,
 # stays at -O1 with the sanitizers): a sanitized test program compiles ~25 % faster
@@ -39,9 +36,6 @@ function(nspg_test name)
   set(extra)
   if(DEFINED NSPG_TEST_COST_${name})
     list(APPEND extra COST ${NSPG_TEST_COST_${name}})
-  endif()
-  if(DEFINED NSPG_TEST_LOCK_${name})
-    list(APPEND extra RESOURCE_LOCK ${NSPG_TEST_LOCK_${name}})
   endif()
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 120 PROPERTIES
     ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}"

@@ -63,8 +63,12 @@ void expectStands(const RobotSource& source, bool cloud) {
 
 class EveryRobot : public ::testing::TestWithParam<const char*> {};
 
-TEST_P(EveryRobot, StandsOnAHalfSpaceFloor) { expectStands(robotSource(GetParam()), false); }
-TEST_P(EveryRobot, StandsOnAScannedFloor) { expectStands(robotSource(GetParam()), true); }
+// Both floors in one test: a robot's first load (its decompositions, its self-collision matrix)
+// is paid once, and two robots load side by side under ctest -j (docs/testing.md).
+TEST_P(EveryRobot, StandsOnAHalfSpaceAndAScannedFloor) {
+  expectStands(robotSource(GetParam()), false);
+  expectStands(robotSource(GetParam()), true);
+}
 
 /// The robots tested. Under the sanitizers a robot's first load (its self-collision matrix on
 /// meshes, its decompositions) takes minutes: four robots of the kinds stand for the list there
