@@ -54,12 +54,14 @@ test-sanitize: viewer-deps
 	  ctest --test-dir build-sanitize --output-on-failure -j $(JOBS) --output-junit ctest-junit.xml
 	@tests/check_skips.py build-sanitize/ctest-junit.xml sanitize
 
+# The Google Benchmark programs, then the programs that print tables (bench_experiments is
+# `make experiments`).
+BENCH_TABLES = bench_run bench_batch bench_interrupt bench_hard bench_plan bench_robots bench_transitions
 bench: build
 	@for b in $(BUILD)/bench/bench_*; do \
-	  case $$b in *bench_experiments|*bench_run|*bench_batch|*bench_interrupt) continue;; esac; echo "== $$b"; $$b --benchmark_min_time=0.2; done
-	@echo "== $(BUILD)/bench/bench_run"; $(BUILD)/bench/bench_run
-	@echo "== $(BUILD)/bench/bench_batch"; $(BUILD)/bench/bench_batch
-	@echo "== $(BUILD)/bench/bench_interrupt"; $(BUILD)/bench/bench_interrupt
+	  case " $(BENCH_TABLES) bench_experiments " in *" $$(basename $$b) "*) continue;; esac; \
+	  echo "== $$b"; $$b --benchmark_min_time=0.2 || exit 1; done
+	@for t in $(BENCH_TABLES); do echo "== $(BUILD)/bench/$$t"; $(BUILD)/bench/$$t || exit 1; done
 
 # The paper's experiments (§6, Tables 2-4) on the shipped scenarios: about an hour.
 experiments: build
