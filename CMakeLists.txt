@@ -64,11 +64,14 @@ find_file(NSPG_COACD_LIBRARY lib_coacd.so PATHS ${CMAKE_PREFIX_PATH} PATH_SUFFIX
 if(NOT NSPG_COACD_LIBRARY)
   message(FATAL_ERROR "nspg: coacd's lib_coacd.so not found beside CMAKE_PREFIX_PATH (pip coacd)")
 endif()
-get_filename_component(NSPG_COACD_DIR "${NSPG_COACD_LIBRARY}" DIRECTORY)
+# One spelling of the path on every configure (find_file's first result keeps `prefix/../coacd`,
+# a re-configure gave the normalised one: the library's definitions changed and it all rebuilt).
+get_filename_component(NSPG_COACD_FILE "${NSPG_COACD_LIBRARY}" REALPATH)
+get_filename_component(NSPG_COACD_DIR "${NSPG_COACD_FILE}" DIRECTORY)
 file(GLOB NSPG_COACD_DIST_INFO "${NSPG_COACD_DIR}/../coacd-*.dist-info")
 string(REGEX MATCH "coacd-([0-9.]+)\\.dist-info" _ "${NSPG_COACD_DIST_INFO}")
 set(NSPG_COACD_VERSION "${CMAKE_MATCH_1}")
-message(STATUS "nspg: CoACD ${NSPG_COACD_VERSION}: ${NSPG_COACD_LIBRARY}")
+message(STATUS "nspg: CoACD ${NSPG_COACD_VERSION}: ${NSPG_COACD_FILE}")
 
 set(NSPG_WARNINGS -Wall -Wextra)
 if(NSPG_SANITIZE)
@@ -146,7 +149,7 @@ target_compile_options(nspg PRIVATE ${NSPG_WARNINGS})
 target_compile_definitions(nspg PRIVATE NSPG_ROBOT_DATA_DIR="${NSPG_ROBOT_DATA_DIR}"
                                         NSPG_OWN_ROBOTS_DIR="${CMAKE_CURRENT_SOURCE_DIR}/robots"
                                         NSPG_VERSION="${PROJECT_VERSION}"
-                                        NSPG_COACD_LIBRARY="${NSPG_COACD_LIBRARY}"
+                                        NSPG_COACD_LIBRARY="${NSPG_COACD_FILE}"
                                         NSPG_COACD_VERSION="${NSPG_COACD_VERSION}")
 # Installed binaries find the wheels' libraries in the venv they were built against.
 get_filename_component(NSPG_WHEEL_LIBDIR "${pinocchio_DIR}/../.." ABSOLUTE)
