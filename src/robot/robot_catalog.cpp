@@ -33,12 +33,10 @@ const std::map<std::string, Entry>& explicitEntries() {
 fs::path robotsDir() { return fs::path(robotDataDir()) / "example-robot-data" / "robots"; }
 
 /// Robots nspg ships itself (robots/ of the repository, share/nspg/robots when installed): the
-/// folder's URDF, SRDF and the folder as the package directory (`package://NAME_urdf/...`).
-struct OwnEntry {
-  std::string urdf, srdf;  // relative to the robot's folder
-};
-const std::map<std::string, OwnEntry>& ownEntries() {
-  static const std::map<std::string, OwnEntry> entries{
+/// URDF and SRDF relative to the robot's folder, which is its package directory
+/// (`package://NAME_urdf/...`).
+const std::map<std::string, Entry>& ownEntries() {
+  static const std::map<std::string, Entry> entries{
       {"cogimon", {"cogimon_urdf/urdf/cogimon.urdf", "cogimon_srdf/srdf/cogimon.srdf"}},
   };
   return entries;
