@@ -12,6 +12,10 @@ endif()
 option(NSPG_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(NSPG_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
 option(NSPG_SANITIZE "Build with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+# Six sources per compiler run: Pinocchio's, Coal's and Eigen's headers and templates are parsed
+# and instantiated once per batch instead of once per file, half the library's CPU time
+# (docs/design.md, "Build"). OFF compiles file by file (and finds a file's missing include).
+option(NSPG_UNITY_BUILD "Compile the library, the CLI and the Python module in batches" ON)
 # The Python module (python/, nanobind): by default everywhere but in the sanitizer build.
 if(NSPG_SANITIZE)
   option(NSPG_BUILD_PYTHON "Build the Python module and put it on .venv's path" OFF)
@@ -164,6 +168,10 @@ target_compile_options(nspg_cli PRIVATE ${NSPG_WARNINGS})
 target_precompile_headers(nspg_cli PRIVATE <CLI/CLI.hpp> <nlohmann/json.hpp> <Eigen/Core>
   <filesystem> <iostream> <string> <vector>)
 target_compile_definitions(nspg_cli PRIVATE NSPG_VERSION="${PROJECT_VERSION}")
+
+if(NSPG_UNITY_BUILD)
+  set_target_properties(nspg nspg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+endif()
 
 include(GNUInstallDirs)
 install(TARGETS nspg_cli RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

@@ -21,17 +21,32 @@ if(NSPG_SANITIZE)
   set(NSPG_TEST_OPTIMIZATION -O0)
 endif()
 
-function(nspg_test name)
-  add_executable(${name} ${ARGN})
-  target_link_libraries(${name} PRIVATE nspg GTest::gtest GTest::gtest_main pinocchio::pinocchio
+# What every test program is compiled and linked with.
+function(nspg_test_flags target)
+  target_link_libraries(${target} PRIVATE nspg GTest::gtest GTest::gtest_main pinocchio::pinocchio
     tinyxml2::tinyxml2 nlohmann_json::nlohmann_json)
-  target_include_directories(${name} PRIVATE ${CMAKE_SOURCE_DIR}/src)
-  target_compile_options(${name} PRIVATE ${NSPG_WARNINGS} ${NSPG_TEST_OPTIMIZATION})
-  target_compile_definitions(${name} PRIVATE
+  target_include_directories(${target} PRIVATE ${CMAKE_SOURCE_DIR}/src)
+  target_compile_options(${target} PRIVATE ${NSPG_WARNINGS} ${NSPG_TEST_OPTIMIZATION} -Winvalid-pch)
+  target_compile_definitions(${target} PRIVATE
     NSPG_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/data"
     NSPG_SOURCE_DIR="${CMAKE_SOURCE_DIR}"
     NSPG_PYTHON="${CMAKE_SOURCE_DIR}/.venv/bin/python"
     NSPG_CLI="$<TARGET_FILE:nspg_cli>")
+endfunction()
+
+# GoogleTest, Eigen, nlohmann-json and the standard library, parsed once for all the programs
+# instead of once per program (~5 s of each program's compilation; docs/testing.md).
+file(WRITE ${CMAKE_CURRENT_BINARY_DIR}/test_headers.cpp "")
+add_library(nspg_test_headers OBJECT ${CMAKE_CURRENT_BINARY_DIR}/test_headers.cpp)
+nspg_test_flags(nspg_test_headers)
+target_precompile_headers(nspg_test_headers PRIVATE <gtest/gtest.h> <Eigen/Geometry>
+  <nlohmann/json.hpp> <algorithm> <cmath> <filesystem> <fstream> <random> <sstream> <string>
+  <vector>)
+
+function(nspg_test name)
+  add_executable(${name} ${ARGN})
+  nspg_test_flags(${name})
+  target_precompile_headers(${name} REUSE_FROM nspg_test_headers)
   # A GTEST_SKIP is reported by ctest as skipped, not passed (tests/allowed_skips.txt).
   set(extra)
   if(DEFINED NSPG_TEST_COST_${name})

@@ -13,11 +13,10 @@
 
 #include "collision/environment_impl.hpp"
 #include "nspg/error.hpp"
+#include "util/numeric.hpp"
 
 namespace nspg {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string describe(const Obstacle& o) {
   return std::string(toString(o.type)) + " obstacle '" + o.name + "'";

@@ -7,6 +7,7 @@
 #include <string>
 
 #include "nspg/error.hpp"
+#include "util/numeric.hpp"
 
 namespace nspg {
 namespace {
@@ -14,7 +15,6 @@ namespace {
 /// Damping of level 1's Hessian JᵀJ + εI in the QP path (JᵀJ alone is singular).
 constexpr double kQpRegularization = 1e-8;
 constexpr double kBoundTolerance = 1e-12;
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 }  // namespace
 

@@ -3,11 +3,10 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include "util/numeric.hpp"
 
 namespace nspg {
-namespace {
-constexpr double kInf = std::numeric_limits<double>::infinity();
-}
+namespace {}
 
 JointLimitsConstraint::JointLimitsConstraint(const RobotModel& model)
     : lb_(model.nv()), ub_(model.nv()) {}

@@ -20,13 +20,12 @@
 #include "robot/srdf.hpp"
 #include "robot/urdf_resources.hpp"
 #include "util/file_cache.hpp"
+#include "util/numeric.hpp"
 
 namespace fs = std::filesystem;
 
 namespace nspg {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 std::string absolutePath(const std::string& p) {
   if (p.empty()) return p;

@@ -7,6 +7,7 @@
 #include "nspg/error.hpp"
 #include "nspg/io/atomic_file.hpp"
 #include "run/result_json.hpp"
+#include "util/numeric.hpp"
 
 namespace nspg {
 
@@ -372,7 +373,6 @@ class Reader {
 
   PostureRecord posture(const Json& p, const std::string& k, int nq) const {
     PostureRecord rec;
-    constexpr double kInf = std::numeric_limits<double>::infinity();
     rec.index = integer<std::size_t>(p, "index", k);
     rec.repetition = integer<int>(p, "repetition", k);
     rec.seed = integer<std::uint64_t>(p, "seed", k);
@@ -471,7 +471,6 @@ SequenceStats readStats(const Reader& in, const Json& s, const std::string& k) {
 }
 
 void readTransitions(const Reader& in, const Json& t, RunResult& r) {
-  constexpr double kInf = std::numeric_limits<double>::infinity();
   const std::string k = "transitions";
   r.transition_repetitions = in.integer<int>(t, "repetitions", k);
   r.transition_resolution = in.num(t, "resolution", k);

@@ -5,11 +5,10 @@
 #include <string>
 
 #include "nspg/error.hpp"
+#include "util/numeric.hpp"
 
 namespace nspg {
 namespace {
-
-constexpr double kInf = std::numeric_limits<double>::infinity();
 
 /// The limit as the statics uses it: +∞ unless finite and > 0.
 double limitOrInf(double v) { return std::isfinite(v) && v > 0.0 ? v : kInf; }
