@@ -171,6 +171,8 @@ target_compile_definitions(nspg_cli PRIVATE NSPG_VERSION="${PROJECT_VERSION}")
 
 if(NSPG_UNITY_BUILD)
   set_target_properties(nspg nspg_cli PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 6)
+  # cpp-httplib includes <resolv.h>, whose `_res` macro breaks Pinocchio's headers after it.
+  set_source_files_properties(src/viewer/static_server.cpp PROPERTIES SKIP_UNITY_BUILD_INCLUSION ON)
 endif()
 
 include(GNUInstallDirs)

@@ -6,7 +6,7 @@
 
 #include "commands.hpp"
 #include "loaded_problem.hpp"
-#include "nspg/io/input_limits.hpp"
+#include "nspg/core/input_limits.hpp"
 #include "posture_json.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"

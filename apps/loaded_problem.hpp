@@ -6,7 +6,7 @@
 #include <string>
 
 #include "nspg/io/problem.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg::cli {
 

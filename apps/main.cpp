@@ -2,8 +2,8 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "nspg/cancellation.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/core/error.hpp"
 
 int main(int argc, char** argv) {
   CLI::App app{"nspg: null-space posture generator for legged and humanoid robots"};

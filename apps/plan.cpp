@@ -11,11 +11,11 @@
 #include <sstream>
 
 #include "commands.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/core/input_limits.hpp"
 #include "nspg/io/atomic_file.hpp"
-#include "nspg/io/input_limits.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/run/plan_scenario.hpp"
-#include "nspg/run/result_file.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
 #include "transitions_output.hpp"

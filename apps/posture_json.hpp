@@ -2,7 +2,7 @@
 // JSON of a PostureCheck, shared by `nspg check` and `nspg generate`.
 
 #include "json_output.hpp"
-#include "nspg/posture_check.hpp"
+#include "nspg/generator/posture_check.hpp"
 
 namespace nspg::cli {
 

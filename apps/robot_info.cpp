@@ -9,9 +9,9 @@
 
 #include "commands.hpp"
 #include "json_output.hpp"
-#include "nspg/contact_candidates.hpp"
-#include "nspg/robot_catalog.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/collision/contact_candidates.hpp"
+#include "nspg/robot/robot_catalog.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::cli {
 namespace {

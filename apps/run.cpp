@@ -8,10 +8,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/core/input_limits.hpp"
 #include "nspg/io/atomic_file.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/run/result_file.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "progress.hpp"
 #include "search_options.hpp"

@@ -1,6 +1,6 @@
 #pragma once
 // The options that override a search's numbers (--seed, --timeout, --max-iterations), taken
-// as text and parsed with the input files' rules (io/input_limits.hpp), so that a value the
+// as text and parsed with the input files' rules (core/input_limits.hpp), so that a value the
 // files refuse is refused here too, with the option named.
 
 #include <CLI/CLI.hpp>
@@ -9,8 +9,8 @@
 #include <optional>
 #include <string>
 
-#include "nspg/io/input_limits.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/generator/posture_generator.hpp"
 
 namespace nspg::cli {
 

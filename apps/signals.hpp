@@ -4,7 +4,7 @@
 
 #include <csignal>
 
-#include "nspg/cancellation.hpp"
+#include "nspg/core/cancellation.hpp"
 
 namespace nspg::cli {
 

@@ -10,7 +10,8 @@
 #include <limits>
 #include <string>
 
-#include "nspg/io/input_limits.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/io/trajectory_file.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/run/run_transitions.hpp"
 #include "signals.hpp"

@@ -8,9 +8,10 @@
 #include <iostream>
 
 #include "commands.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "nspg/io/atomic_file.hpp"
-#include "nspg/run/result_file.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/viewer/static_server.hpp"
 #include "nspg/viewer/viewer_page.hpp"
 
@@ -31,8 +32,7 @@ struct ViewOptions {
 int view(const ViewOptions& o) {
   const RunResult result = readResultFile(o.result);
   const RobotModel robot(robotSource(result.robot));
-  Environment env;
-  for (const auto& ob : result.obstacles) env.add(ob);
+  const Environment env = loadEnvironment(result.obstacles, o.result);
   const fs::path dir = o.out.empty() ? fs::absolute(o.result).parent_path() : fs::path(o.out);
   checkWritableFolder(dir.string());
   const viewer::ViewerFiles files = viewer::writeViewer(result, robot, env, dir);

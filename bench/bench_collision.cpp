@@ -17,8 +17,9 @@
 
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/robot_catalog.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace {
 
@@ -165,7 +166,7 @@ const Environment& cloudCorridor() {
     cloud.type = ObstacleType::PointCloud;
     cloud.file = path.string();
     cloud.resolution = 0.02;
-    e.add(cloud);
+    e.add(withPointCloud(cloud));
     std::filesystem::remove(path);
     return e;
   }();

@@ -26,9 +26,9 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/generator/sequence.hpp"
 #include "nspg/run/run_scenario.hpp"
-#include "nspg/sequence.hpp"
 
 namespace fs = std::filesystem;
 using namespace nspg;

@@ -21,12 +21,12 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "nspg/contact_candidates.hpp"
+#include "nspg/collision/contact_candidates.hpp"
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/posture_check.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_catalog.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;

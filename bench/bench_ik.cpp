@@ -8,7 +8,7 @@
 #include <random>
 
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/robot_catalog.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <benchmark/benchmark.h>
 
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_catalog.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace {
 

@@ -5,9 +5,9 @@
 
 #include <random>
 
-#include "nspg/kinematics.hpp"
-#include "nspg/robot_catalog.hpp"
-#include "nspg/self_collision.hpp"
+#include "nspg/collision/self_collision.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace {
 

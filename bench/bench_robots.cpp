@@ -16,10 +16,11 @@
 
 #include "../tests/legged_robots.hpp"
 #include "bench_stats.hpp"
+#include "nspg/collision/contact_candidates.hpp"
 #include "nspg/collision/environment.hpp"
-#include "nspg/contact_candidates.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_catalog.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -108,7 +109,7 @@ int main(int argc, char** argv) {
         nspg::test::writeScannedFloor((tmp / (m.name() + ".xyz")).string(), lo.array() - 0.6,
                                       hi.array() + 0.6, s.floor_height, 7);
     cloud.resolution = 0.02;
-    scan.add(cloud);
+    scan.add(nspg::withPointCloud(cloud));
 
     for (const Row& r :
          {measure(m, plane, s, "half-space", seeds), measure(m, scan, s, "scan", seeds)})

@@ -14,7 +14,7 @@
 #include <vector>
 
 #include "bench_stats.hpp"
-#include "nspg/run/result_file.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/viewer/viewer_page.hpp"
 

@@ -64,6 +64,9 @@ foreach(src IN LISTS NSPG_TEST_SOURCES)
   nspg_test(${name} ${src})
 endforeach()
 
+# Every #include against docs/design.md's layer order (and no private header of another module).
+add_test(NAME Layers.IncludesFollowTheLayerOrder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
+
 # `cmake --install` gives a working `nspg` (run in the build's own scratch prefix).
 add_test(NAME Install.InstalledCliRuns
          COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/install_test.sh ${CMAKE_BINARY_DIR})

@@ -10,7 +10,7 @@
 #include <cstdlib>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 
 #include "alloc_counter.hpp"

@@ -17,9 +17,10 @@
 #include "collision/environment_impl.hpp"
 #include "collision/narrow_phase.hpp"
 #include "nspg/collision/collision_checker.hpp"
+#include "nspg/collision/self_collision.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/self_collision.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "robot/collision_detail.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "test_scenes.hpp"
@@ -105,7 +106,7 @@ Obstacle cloud(const test::TempDir& dir, const std::string& name, const std::str
   o.type = ObstacleType::PointCloud;
   o.file = dir.write(name + ".xyz", text);
   o.resolution = resolution;
-  return o;
+  return withPointCloud(o);
 }
 
 /// Points of the rectangle {y = 0, x in [x0, x1], z in [z0, z1]} every `step` m (rows of

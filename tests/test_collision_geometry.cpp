@@ -15,9 +15,9 @@
 
 #include <pinocchio/algorithm/geometry.hpp>
 
+#include "nspg/collision/self_collision.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/self_collision.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
 

@@ -6,7 +6,7 @@
 #include <chrono>
 #include <cstdio>
 
-#include "nspg/constrained_ik_generator.hpp"
+#include "nspg/generator/constrained_ik_generator.hpp"
 #include "nspg/io/problem.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"

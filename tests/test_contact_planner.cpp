@@ -9,11 +9,11 @@
 #include <sstream>
 #include <string>
 
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/planning/contact_planner.hpp"
 #include "nspg/planning/support_surface.hpp"
-#include "nspg/posture_check.hpp"
 #include "nspg/run/plan_scenario.hpp"
-#include "nspg/run/result_file.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

@@ -11,9 +11,9 @@
 #include <vector>
 
 #include "nspg/collision/collision_checker.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 

@@ -11,6 +11,7 @@
 
 #include "collision/environment_impl.hpp"
 #include "nspg/collision/environment.hpp"
+#include "nspg/io/point_cloud.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
@@ -462,17 +463,25 @@ TEST(Environment, ObstacleErrors) {
   cloud.type = ObstacleType::PointCloud;
   cloud.file = dir.path() + "/none.xyz";
   cloud.resolution = 0.02;
-  test::expectError([&] { env.add(cloud); }, {"'cloud'", dir.path() + "/none.xyz", "not found"});
+  test::expectError([&] { env.add(withPointCloud(cloud)); },
+                    {"'cloud'", dir.path() + "/none.xyz", "not found"});
   cloud.file = dir.write("c.xyz", "0 0 0\n");
   cloud.resolution = 0;
-  test::expectError([&] { env.add(cloud); }, {"'cloud'", "resolution", "positive"});
+  test::expectError([&] { env.add(withPointCloud(cloud)); }, {"'cloud'", "resolution", "positive"});
   cloud.resolution = 0.02;
   cloud.file = dir.write("bad.xyz", "0 0\n");
-  test::expectError([&] { env.add(cloud); }, {dir.path() + "/bad.xyz:1:"});
+  test::expectError([&] { env.add(withPointCloud(cloud)); }, {dir.path() + "/bad.xyz:1:"});
   cloud.file = dir.write("empty.xyz", "# nothing\n");
-  test::expectError([&] { env.add(cloud); }, {dir.path() + "/empty.xyz", "no points"});
+  test::expectError([&] { env.add(withPointCloud(cloud)); },
+                    {dir.path() + "/empty.xyz", "no points"});
   cloud.file = dir.write("far.xyz", "0 0 0\n1e6 0 0\n");
-  test::expectError([&] { env.add(cloud); }, {dir.path() + "/far.xyz", "point 1", "outside"});
+  test::expectError([&] { env.add(withPointCloud(cloud)); },
+                    {dir.path() + "/far.xyz", "point 1", "outside"});
+  // The environment takes a cloud's points from the obstacle, never from its file.
+  cloud.file = dir.write("ok.xyz", "0 0 0\n");
+  test::expectError([&] { env.add(cloud); }, {"'cloud'", "no points", "withPointCloud"});
+  cloud.points = {Eigen::Vector3d(0, 0, std::numeric_limits<double>::infinity())};
+  test::expectError([&] { env.add(cloud); }, {"'cloud'", "not finite"});
 
   Obstacle mesh;
   mesh.name = "mesh";
@@ -514,7 +523,7 @@ TEST(Environment, GeometryOfEachObstacleType) {
   cloud.resolution = 0.1;
   cloud.pose.translation() << 0, 0, 1;
   cloud.file = dir.write("c.xyz", "0.01 0.01 0.01\n0.02 0.03 0.04\nnan 1 1\n0.55 0.01 0.01\n");
-  env.add(cloud);
+  env.add(withPointCloud(cloud));
 
   ASSERT_EQ(env.size(), 4);
   EXPECT_EQ(env.obstacles()[2].name, "cube");
@@ -539,6 +548,20 @@ TEST(Environment, GeometryOfEachObstacleType) {
   EXPECT_EQ(g[3].cellAt({0.25, 0.05, 1.05}), nullptr);
   EXPECT_EQ(g[3].tree->getNumLeafNodes(), 2u);
   test::expectError([&] { env.numPoints(4); }, {"index 4", "out of range"});
+  // The environment keeps no copy of the points in its obstacles (its geometry holds them).
+  EXPECT_TRUE(env.obstacles()[3].points.empty());
+
+  // The same cloud given in memory (a live scan) builds the same geometry.
+  Obstacle live = cloud;
+  live.name = "live";
+  live.file.clear();
+  live.points = {{0.01, 0.01, 0.01}, {0.02, 0.03, 0.04}, {0.55, 0.01, 0.01}};
+  env.add(live);
+  ASSERT_EQ(env.size(), 5);
+  EXPECT_EQ(env.numPoints(4), 3u);
+  ASSERT_EQ(g[4].points.size(), g[3].points.size());
+  for (std::size_t i = 0; i < g[3].points.size(); ++i) EXPECT_EQ(g[4].points[i], g[3].points[i]);
+  EXPECT_EQ(g[4].cells.size(), g[3].cells.size());
 }
 
 /// One spelling per obstacle type, the scenario files', read back by obstacleTypeFromString.
@@ -567,7 +590,7 @@ TEST(Environment, FlatOctreeMatchesTheCells) {
   cloud.resolution = 0.05;
   cloud.file = dir.write("c.xyz", text);
   Environment env;
-  env.add(cloud);
+  env.add(withPointCloud(cloud));
   const auto& g = env.impl().geometry[0];
   EXPECT_EQ(g.tree->getNumLeafNodes(), g.cells.size());
   // Walk the flat tree: every leaf's box holds its cell's points; leaves counted once.

@@ -11,8 +11,9 @@
 #include <vector>
 
 #include "legged_robots.hpp"
-#include "nspg/contact_candidates.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/collision/contact_candidates.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/io/point_cloud.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 
@@ -48,7 +49,7 @@ void expectStands(const RobotSource& source, bool cloud) {
     o.file = writeScannedFloor(dir.path() + "/floor.xyz", lo.array() - 0.6, hi.array() + 0.6,
                                s.floor_height, 7);
     o.resolution = 0.02;
-    env.add(o);
+    env.add(withPointCloud(o));
   } else {
     Obstacle o = floorPlane();
     o.pose.translation().z() = s.floor_height;

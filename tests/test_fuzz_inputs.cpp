@@ -13,8 +13,8 @@
 #include <regex>
 #include <sstream>
 
+#include "nspg/generator/posture_check.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/posture_check.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "test_support.hpp"
 

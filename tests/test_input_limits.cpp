@@ -1,4 +1,4 @@
-// Hostile input: the rules of io/input_limits.hpp, applied by the problem and scenario readers
+// Hostile input: the rules of core/input_limits.hpp, applied by the problem and scenario readers
 // (every number finite and in range, integers within their type), a key given twice, an empty
 // stance, and the bounded expansion of the walk / roll generators (a maximum of stances, found
 // before any is made, and a reader that keeps only the first K). Every input is written by
@@ -10,10 +10,10 @@
 #include <limits>
 
 #include "alloc_counter.hpp"
-#include "nspg/io/input_limits.hpp"
+#include "nspg/core/input_limits.hpp"
 #include "nspg/io/problem.hpp"
 #include "nspg/io/scenario.hpp"
-#include "nspg/stance_patterns.hpp"
+#include "nspg/stance/stance_patterns.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

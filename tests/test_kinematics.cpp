@@ -4,7 +4,7 @@
 #include <Eigen/Geometry>
 #include <random>
 
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

@@ -4,9 +4,9 @@
 
 #include <Eigen/Geometry>
 
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/generator/sequence.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/sequence.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 

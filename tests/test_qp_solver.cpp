@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "nspg/qp/qp_solver.hpp"
 
 #include "alloc_counter.hpp"

@@ -1,6 +1,6 @@
 // Every error path of loading a robot names the file and the element at fault.
 
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

@@ -5,8 +5,9 @@
 #include <csignal>
 #include <nlohmann/json.hpp>
 
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/io/point_cloud.hpp"
 #include "nspg/io/scenario.hpp"
-#include "nspg/posture_check.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
@@ -88,7 +89,7 @@ void recheck(const Json& r) {
     ob.pose = pose(o["pose"]);
     ob.file = o["file"];
     ob.resolution = o["resolution"];
-    env.add(ob);
+    env.add(withPointCloud(ob));
   }
   const Json& par = r["parameters"];
   PostureCheckOptions options;

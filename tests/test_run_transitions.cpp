@@ -12,8 +12,9 @@
 #include <sstream>
 #include <string>
 
-#include "nspg/kinematics.hpp"
-#include "nspg/run/result_file.hpp"
+#include "nspg/io/result_file.hpp"
+#include "nspg/io/trajectory_file.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/run/run_transitions.hpp"

@@ -5,7 +5,7 @@
 #include <cmath>
 
 #include "nspg/io/scenario.hpp"
-#include "nspg/stance_patterns.hpp"
+#include "nspg/stance/stance_patterns.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

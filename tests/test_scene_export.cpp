@@ -2,6 +2,7 @@
 // collision shapes the checker uses, interpolated steps, a missing mesh reported (not
 // thrown), mesh simplification within its budget, the environment, the file server's paths.
 
+#include "nspg/io/point_cloud.hpp"
 #include "nspg/viewer/scene_export.hpp"
 
 #include <gtest/gtest.h>
@@ -16,7 +17,7 @@
 #include <pinocchio/algorithm/geometry.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/viewer/static_server.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
@@ -364,7 +365,7 @@ TEST(SceneExport, EnvironmentObstaclesAndThinnedCloud) {
   cloud.type = ObstacleType::PointCloud;
   cloud.file = dir.write("cloud.xyz", xyz);
   cloud.resolution = 0.02;
-  env.add(cloud);
+  env.add(withPointCloud(cloud));
   const auto scene = viewer::exportEnvironmentScene(env, 300);
   ASSERT_EQ(scene.size(), 3u);
   EXPECT_EQ(scene[0].type, ObstacleType::Box);

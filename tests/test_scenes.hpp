@@ -10,9 +10,9 @@
 #include <string>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/posture_check.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/robot/kinematics.hpp"
 
 namespace nspg::test {
 

@@ -9,7 +9,7 @@
 
 #include "generator/nspg_velocity.hpp"
 #include "generator/search.hpp"
-#include "nspg/sequence.hpp"
+#include "nspg/generator/sequence.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

@@ -4,8 +4,8 @@
 #include <algorithm>
 #include <random>
 
-#include "nspg/kinematics.hpp"
-#include "nspg/self_collision.hpp"
+#include "nspg/collision/self_collision.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "test_support.hpp"
 
 namespace nspg {

@@ -8,10 +8,10 @@
 #include <memory>
 #include <string>
 
-#include "nspg/error.hpp"
-#include "nspg/robot_catalog.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/robot_catalog.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 namespace {

@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
-#include "nspg/error.hpp"
-#include "nspg/robot_catalog.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/robot_catalog.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::test {
 

@@ -16,7 +16,8 @@
 
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "robot/collision_detail.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "test_scenes.hpp"
@@ -141,7 +142,7 @@ Obstacle cloud(const test::TempDir& dir, const std::string& name, const std::str
   o.type = ObstacleType::PointCloud;
   o.file = dir.write(name + ".xyz", points);
   o.resolution = 0.02;
-  return o;
+  return withPointCloud(o);
 }
 
 std::string describe(const CollisionReport& r) {

@@ -13,10 +13,10 @@
 #include <sstream>
 #include <string>
 
-#include "nspg/bound_stance.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/posture_check.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/stance/bound_stance.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 #include "nspg/statics/joint_torques.hpp"
 #include "robot/robot_model_impl.hpp"

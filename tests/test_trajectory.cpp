@@ -12,10 +12,11 @@
 #include <sstream>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/io/trajectory_file.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
 #include "nspg/trajectory/trajectory.hpp"

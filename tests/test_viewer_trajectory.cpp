@@ -14,7 +14,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/viewer/trajectory_scene.hpp"

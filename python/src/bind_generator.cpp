@@ -10,11 +10,11 @@
 
 #include "bindings.hpp"
 #include "cancellable.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/posture_check.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/run/batch.hpp"
 #include "nspg/run/problem_run.hpp"
 

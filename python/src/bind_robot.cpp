@@ -8,10 +8,11 @@
 
 #include "bindings.hpp"
 #include "nspg/collision/environment.hpp"
-#include "nspg/contact.hpp"
-#include "nspg/robot_catalog.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/robot/robot_catalog.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/contact.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -190,11 +191,13 @@ void bindRobot(nb::module_& m) {
           "__init__",
           [](Environment* e, const std::vector<Obstacle>& obstacles) {
             new (e) Environment();
-            for (const auto& o : obstacles) e->add(o);
+            for (const auto& o : obstacles) e->add(withPointCloud(o));
           },
           "obstacles"_a)
-      .def("add", &Environment::add, "obstacle"_a,
-           "Adds an obstacle (geometry built now; nspg.Error for a bad file or name).")
+      .def(
+          "add", [](Environment& e, const Obstacle& o) { e.add(withPointCloud(o)); }, "obstacle"_a,
+          "Adds an obstacle (geometry built now, a point cloud read from its file; nspg.Error "
+          "for a bad file or name).")
       .def_prop_ro("obstacles", &Environment::obstacles)
       .def("__len__", &Environment::size);
 }

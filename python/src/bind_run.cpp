@@ -10,10 +10,10 @@
 
 #include "bindings.hpp"
 #include "cancellable.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/run/merge_results.hpp"
 #include "nspg/run/plan_scenario.hpp"
 #include "nspg/run/problem_run.hpp"
-#include "nspg/run/result_file.hpp"
 #include "nspg/run/run_scenario.hpp"
 
 namespace nb = nanobind;

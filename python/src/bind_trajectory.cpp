@@ -10,6 +10,7 @@
 
 #include "bindings.hpp"
 #include "cancellable.hpp"
+#include "nspg/io/trajectory_file.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/run/run_transitions.hpp"
 

@@ -12,7 +12,7 @@
 #include <future>
 #include <utility>
 
-#include "nspg/cancellation.hpp"
+#include "nspg/core/cancellation.hpp"
 
 namespace nspg::python {
 

@@ -3,8 +3,8 @@
 // becomes nspg.Cancelled.
 
 #include "bindings.hpp"
-#include "nspg/cancellation.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/core/error.hpp"
 
 NB_MODULE(_nspg, m) {
   namespace nb = nanobind;

@@ -18,7 +18,7 @@
 #include "collision/octree_traversal.hpp"
 #include "collision/robot_geometry.hpp"
 #include "collision/self_pairs.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "robot/robot_model_impl.hpp"
 
 namespace nspg {

@@ -11,7 +11,7 @@
 
 #include "collision/bounding_volumes.hpp"
 #include "collision/octree_traversal.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 

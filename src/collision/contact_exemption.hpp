@@ -14,7 +14,7 @@
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "nspg/collision/collision_checker.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

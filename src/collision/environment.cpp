@@ -12,15 +12,13 @@
 #include <sstream>
 
 #include "collision/environment_impl.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "util/numeric.hpp"
 
 namespace nspg {
 namespace {
 
-std::string describe(const Obstacle& o) {
-  return std::string(toString(o.type)) + " obstacle '" + o.name + "'";
-}
+std::string describe(const Obstacle& o) { return describeObstacle(o); }
 
 std::string vec(const Eigen::Vector3d& v) {
   std::ostringstream s;
@@ -198,13 +196,19 @@ void flatten(ObstacleGeometry& g) {
 }
 
 void buildPointCloud(const Obstacle& o, ObstacleGeometry& g) {
-  checkFile(o);
   if (!std::isfinite(o.resolution) || o.resolution <= 0)
     throw Error(describe(o) + ": resolution " + std::to_string(o.resolution) +
                 " must be positive (octree leaf size, m)");
-  std::vector<Eigen::Vector3d> pts = readPointCloud(o.file);
-  if (pts.empty()) throw Error(o.file + ": the point cloud of " + describe(o) + " has no points");
-  for (auto& p : pts) p = o.pose * p;
+  if (o.points.empty())
+    throw Error(describe(o) + ": no points" +
+                (o.file.empty() ? std::string()
+                                : " (its file '" + o.file +
+                                      "' is read by nspg::withPointCloud, io/point_cloud.hpp)"));
+  std::vector<Eigen::Vector3d> pts = o.points;
+  for (auto& p : pts) {
+    if (!p.allFinite()) throw Error(describe(o) + ": a point is not finite");
+    p = o.pose * p;
+  }
 
   auto tree = std::make_shared<octomap::OcTree>(o.resolution);
   std::vector<std::pair<std::uint64_t, std::uint32_t>> coded(pts.size());
@@ -258,6 +262,10 @@ const CloudCell* ObstacleGeometry::cellAt(const Eigen::Vector3d& p) const {
   return it != cells.end() && it->code == code ? &*it : nullptr;
 }
 
+std::string describeObstacle(const Obstacle& o) {
+  return std::string(toString(o.type)) + " obstacle '" + o.name + "'";
+}
+
 const char* toString(ObstacleType type) {
   switch (type) {
     case ObstacleType::Box:
@@ -309,6 +317,8 @@ void Environment::add(const Obstacle& obstacle) {
       throw Error("obstacle '" + obstacle.name + "': unknown type");
   }
   impl_->obstacles.push_back(obstacle);
+  impl_->obstacles.back().points.clear();  // the geometry holds them, in the world frame
+  impl_->obstacles.back().points.shrink_to_fit();
   impl_->geometry.push_back(std::move(g));
 }
 

@@ -8,7 +8,7 @@
 
 #include <utility>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 namespace {

@@ -1,10 +1,10 @@
-#include "nspg/constrained_ik_generator.hpp"
+#include "nspg/generator/constrained_ik_generator.hpp"
 
 #include <string>
 
 #include "generator/search.hpp"
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 

@@ -18,10 +18,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "nspg/bound_stance.hpp"
 #include "nspg/collision/collision_checker.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/bound_stance.hpp"
 
 namespace nspg::search {
 

@@ -1,4 +1,4 @@
-#include "nspg/posture_check.hpp"
+#include "nspg/generator/posture_check.hpp"
 
 #include "generator/empty_environment.hpp"
 

@@ -1,10 +1,10 @@
-#include "nspg/posture_generator.hpp"
+#include "nspg/generator/posture_generator.hpp"
 
 #include <limits>
 
 #include "generator/directed_velocity.hpp"
 #include "generator/nspg_velocity.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 

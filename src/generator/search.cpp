@@ -1,7 +1,7 @@
 #include "generator/search.hpp"
 
 #include "generator/empty_environment.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg::search {
 

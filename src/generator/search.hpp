@@ -12,10 +12,10 @@
 #include <string>
 #include <vector>
 
-#include "nspg/bound_stance.hpp"
-#include "nspg/cancellation.hpp"
 #include "nspg/collision/collision_checker.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/stance/bound_stance.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 
 namespace nspg::search {

@@ -1,4 +1,4 @@
-#include "nspg/sequence.hpp"
+#include "nspg/generator/sequence.hpp"
 
 #include <algorithm>
 

@@ -1,6 +1,6 @@
 #include "nspg/ik/postural_task.hpp"
 
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
 
 namespace nspg {
 

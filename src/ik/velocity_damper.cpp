@@ -3,7 +3,7 @@
 #include <cmath>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 namespace {

@@ -10,7 +10,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace fs = std::filesystem;
 

@@ -2,8 +2,9 @@
 
 #include <cstdlib>
 
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/io/point_cloud.hpp"
+#include "nspg/robot/kinematics.hpp"
 
 namespace nspg::io {
 
@@ -11,7 +12,7 @@ Environment buildEnvironment(const std::string& file, const std::vector<Obstacle
   Environment env;
   for (const auto& o : obstacles) {
     try {
-      env.add(o);
+      env.add(withPointCloud(o));
     } catch (const Error& e) {
       throw Error(file + ": key 'environment', obstacle '" + o.name + "': " + e.what());
     }

@@ -7,8 +7,8 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg::io {
 

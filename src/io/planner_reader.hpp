@@ -4,7 +4,7 @@
 #include <vector>
 
 #include "io/yaml_reader.hpp"
-#include "nspg/planning/contact_planner.hpp"
+#include "nspg/planning/planner_spec.hpp"
 
 namespace nspg::yaml {
 

@@ -9,9 +9,9 @@
 #include "io/input_checks.hpp"
 #include "io/planner_reader.hpp"
 #include "io/yaml_reader.hpp"
-#include "nspg/error.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/stance_patterns.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/stance/stance_patterns.hpp"
 
 namespace fs = std::filesystem;
 

@@ -8,9 +8,9 @@
 #include <map>
 #include <sstream>
 
-#include "nspg/error.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/robot_catalog.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 namespace nspg::yaml {
 

@@ -10,11 +10,11 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/contact.hpp"
-#include "nspg/error.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/contact.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg::yaml {
 

@@ -19,7 +19,7 @@
 #include <limits>
 #include <memory>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "planning/stance_search.hpp"
 
 #if BOOST_VERSION / 100 != 1074

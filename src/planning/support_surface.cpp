@@ -2,7 +2,7 @@
 
 #include <cmath>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 

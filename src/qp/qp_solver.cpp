@@ -2,7 +2,7 @@
 
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "qp/qp_detail.hpp"
 
 namespace nspg {

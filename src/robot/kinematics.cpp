@@ -1,4 +1,4 @@
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
 
 #include <cmath>
 #include <pinocchio/algorithm/center-of-mass.hpp>
@@ -9,7 +9,7 @@
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "robot/robot_model_impl.hpp"
 
 namespace nspg {

@@ -1,4 +1,4 @@
-#include "nspg/robot_catalog.hpp"
+#include "nspg/robot/robot_catalog.hpp"
 
 #include <dlfcn.h>
 
@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace fs = std::filesystem;
 

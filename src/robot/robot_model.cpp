@@ -1,4 +1,4 @@
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 #include <urdf_model/model.h>
 #include <algorithm>
@@ -13,7 +13,7 @@
 #include <set>
 #include <sstream>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "robot/collision_geometry.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "robot/self_collision_matrix.hpp"

@@ -8,8 +8,8 @@
 #include <pinocchio/geometry.hpp>
 #include <pinocchio/multibody.hpp>
 
-#include "nspg/kinematics.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 

@@ -8,7 +8,7 @@
 #include <map>
 #include <sstream>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "robot/robot_model_impl.hpp"
 
 namespace nspg {

@@ -6,7 +6,7 @@
 #include <string>
 #include <vector>
 
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 

@@ -8,7 +8,7 @@
 #include <mutex>
 #include <sstream>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace fs = std::filesystem;
 

@@ -3,7 +3,7 @@
 #include <memory>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "util/parallel_for.hpp"
 
 namespace nspg {

@@ -3,9 +3,9 @@
 #include <algorithm>
 #include <string>
 
-#include "nspg/error.hpp"
-#include "nspg/sequence.hpp"
-#include "run/result_json.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/generator/sequence.hpp"
+#include "nspg/io/result_file.hpp"
 
 namespace nspg {
 namespace {
@@ -18,13 +18,12 @@ std::string mismatch(const RunResult& a, const RunResult& b) {
   if (a.scenario_file != b.scenario_file)
     return "scenario file " + b.scenario_file + ", not " + a.scenario_file;
   if (a.method != b.method) return "method " + b.method + ", not " + a.method;
-  if (result_json::robot(a.robot) != result_json::robot(b.robot)) return "another robot";
-  if (result_json::environment(a.obstacles) != result_json::environment(b.obstacles))
-    return "other obstacles";
+  if (robotJson(a.robot) != robotJson(b.robot)) return "another robot";
+  if (environmentJson(a.obstacles) != environmentJson(b.obstacles)) return "other obstacles";
   if (a.start.size() != b.start.size() || a.start != b.start) return "another start posture";
   NSPGParameters pa = a.parameters, pb = b.parameters;
   pa.seed = pb.seed = 0;
-  if (result_json::parameters(pa) != result_json::parameters(pb)) return "other parameters";
+  if (parametersJson(pa) != parametersJson(pb)) return "other parameters";
   return {};
 }
 

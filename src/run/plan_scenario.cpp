@@ -1,17 +1,12 @@
 #include "nspg/run/plan_scenario.hpp"
 
-#include "nspg/error.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/planning/contact_planner.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "run/result_header.hpp"
 
 namespace nspg {
-
-bool PlannerSummary::goalReached() const {
-  for (const auto& r : runs)
-    if (!r.stats.goal_reached) return false;
-  return !runs.empty();
-}
 
 PlannerSpec planSpec(const Scenario& sc, const PlanOptions& o) {
   if (!sc.planner)

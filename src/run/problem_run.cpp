@@ -2,8 +2,8 @@
 
 #include <filesystem>
 
-#include "nspg/error.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

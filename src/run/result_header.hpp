@@ -3,7 +3,7 @@
 
 #include <string>
 
-#include "nspg/run/run_result.hpp"
+#include "nspg/io/run_result.hpp"
 #include "nspg/run/run_scenario.hpp"
 
 namespace nspg {

@@ -6,10 +6,10 @@
 #include <mutex>
 #include <set>
 
-#include "nspg/constrained_ik_generator.hpp"
-#include "nspg/error.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/sequence.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/generator/constrained_ik_generator.hpp"
+#include "nspg/generator/sequence.hpp"
 #include "run/result_header.hpp"
 #include "util/parallel_for.hpp"
 
@@ -65,36 +65,6 @@ Method methodFromString(const std::string& name) {
   if (name == "nspg") return Method::NSPG;
   if (name == "constrained-ik") return Method::ConstrainedIK;
   throw Error("'" + name + "' is not a method (nspg, constrained-ik)");
-}
-
-RobotDescription describeRobot(const RobotModel& m) {
-  RobotDescription d;
-  d.name = m.name();
-  d.urdf = m.urdfPath();
-  d.srdf = m.srdfPath();
-  d.package_dirs = m.packageDirs();
-  d.root_joint = toString(m.rootJoint());
-  d.joint_names = m.jointNames();
-  d.nq = m.nq();
-  d.nv = m.nv();
-  d.mass = m.mass();
-  return d;
-}
-
-RobotSource robotSource(const RobotDescription& robot) {
-  RobotSource s;
-  s.name = robot.name;
-  s.urdf = robot.urdf;
-  s.srdf = robot.srdf;
-  s.package_dirs = robot.package_dirs;
-  s.lenient_srdf = true;
-  return s;
-}
-
-int RunResult::failed() const {
-  int n = 0;
-  for (const auto& p : postures) n += p.result.success ? 0 : 1;
-  return n;
 }
 
 LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& options) {

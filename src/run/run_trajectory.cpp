@@ -3,11 +3,9 @@
 #include <filesystem>
 #include <set>
 
-#include "nspg/error.hpp"
-#include "nspg/io/atomic_file.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/wheel.hpp"
-#include "run/result_json.hpp"
 
 namespace nspg {
 namespace {
@@ -35,12 +33,6 @@ std::vector<int> rollingCoordinates(const RobotModel& robot, const RunResult& r,
 }
 
 }  // namespace
-
-double RunTrajectory::duration() const {
-  return pieces.empty() || pieces.back().trajectory.times.empty()
-             ? 0.0
-             : pieces.back().trajectory.times.back();
-}
 
 RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int repetition,
                             const TrajectoryOptions& options) {
@@ -109,50 +101,6 @@ RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int rep
     out.pieces.push_back(std::move(piece));
   }
   return out;
-}
-
-std::string trajectoryJson(const RobotModel& robot, const RunTrajectory& t) {
-  using result_json::Json;
-  Json pieces = Json::array();
-  for (const auto& p : t.pieces) {
-    Json q = Json::array(), keys = Json::array(), bad = Json::array();
-    for (const auto& x : p.trajectory.q) q.push_back(result_json::vector(x));
-    for (const auto& k : p.keyframes) {
-      Json key = {{"t", k.time}, {"posture", k.posture}};
-      if (k.waypoint >= 0) key["waypoint"] = k.waypoint;
-      keys.push_back(std::move(key));
-    }
-    for (const auto& [a, b] : p.infeasible) bad.push_back(Json::array({a, b}));
-    pieces.push_back({{"times", p.trajectory.times},
-                      {"q", std::move(q)},
-                      {"keyframes", std::move(keys)},
-                      {"infeasible", std::move(bad)}});
-  }
-  Json j = {{"format_version", 1},
-            {"robot", robot.name()},
-            {"repetition", t.repetition},
-            {"rate", t.options.rate},
-            {"duration_factor", t.options.duration_factor},
-            {"duration", t.duration()},
-            {"names", configurationNames(robot)},
-            {"rolling_joints", t.rolling_joints},
-            {"pieces", std::move(pieces)}};
-  return j.dump() + "\n";
-}
-
-std::string trajectoryCsvText(const RobotModel& robot, const RunTrajectory& t) {
-  std::string out = "t,piece";
-  for (const auto& n : configurationNames(robot)) out += "," + n;
-  out += "\n";
-  for (std::size_t p = 0; p < t.pieces.size(); ++p)
-    appendTrajectoryCsvRows(out, t.pieces[p].trajectory, std::to_string(p));
-  return out;
-}
-
-void writeTrajectoryFiles(const RobotModel& robot, const RunTrajectory& t, const std::string& dir) {
-  const std::filesystem::path d(dir);
-  writeFileAtomically((d / "trajectory.json").string(), trajectoryJson(robot, t));
-  writeFileAtomically((d / "trajectory.csv").string(), trajectoryCsvText(robot, t));
 }
 
 }  // namespace nspg

@@ -4,8 +4,8 @@
 #include <mutex>
 
 #include "nspg/collision/clearance.hpp"
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/trajectory.hpp"
 #include "util/parallel_for.hpp"
 

@@ -1,4 +1,4 @@
-#include "nspg/bound_stance.hpp"
+#include "nspg/stance/bound_stance.hpp"
 
 #include <algorithm>
 

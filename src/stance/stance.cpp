@@ -1,11 +1,11 @@
-#include "nspg/stance.hpp"
+#include "nspg/stance/stance.hpp"
 
 #include <cmath>
 #include <cstdio>
 #include <string>
 
-#include "nspg/error.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/robot_model.hpp"
 #include "robot/robot_model_impl.hpp"
 
 namespace nspg {

@@ -1,4 +1,4 @@
-#include "nspg/stance_patterns.hpp"
+#include "nspg/stance/stance_patterns.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <sstream>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 

@@ -7,13 +7,12 @@
 #include <limits>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "util/numeric.hpp"
 
 namespace nspg {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr int kPointRows = 5;     // Eq. 16a: 4 pyramid faces + the normal-force row
 constexpr int kSurfaceRows = 17;  // + Eq. 16b: 4 CoP rows + Eq. 16c: 8 yaw rows
 

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "util/numeric.hpp"
 
 namespace nspg {

@@ -4,8 +4,8 @@
 #include <cmath>
 #include <string>
 
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 
 namespace nspg {
 

@@ -4,8 +4,8 @@
 #include <charconv>
 #include <cmath>
 
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
 
 namespace nspg {
@@ -76,32 +76,6 @@ std::vector<std::string> configurationNames(const RobotModel& robot) {
     }
   }
   return names;
-}
-
-std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory) {
-  std::string out = "t";
-  for (const auto& n : configurationNames(robot)) out += "," + n;
-  out += "\n";
-  appendTrajectoryCsvRows(out, trajectory);
-  return out;
-}
-
-void appendTrajectoryCsvRows(std::string& out, const Trajectory& trajectory,
-                             const std::string& column) {
-  char buffer[32];
-  auto put = [&](double v) {
-    const auto r = std::to_chars(buffer, buffer + sizeof(buffer), v);
-    out.append(buffer, r.ptr);
-  };
-  for (std::size_t i = 0; i < trajectory.times.size(); ++i) {
-    put(trajectory.times[i]);
-    if (!column.empty()) out += ',' + column;
-    for (int k = 0; k < trajectory.q[i].size(); ++k) {
-      out += ',';
-      put(trajectory.q[i][k]);
-    }
-    out += '\n';
-  }
 }
 
 }  // namespace nspg

@@ -7,9 +7,9 @@
 
 #include "nspg/collision/clearance.hpp"
 #include "nspg/collision/collision_checker.hpp"
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/sequence.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/generator/sequence.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/wheel.hpp"
 
 namespace nspg {

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/wheel.hpp"
 
 namespace nspg {

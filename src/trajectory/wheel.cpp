@@ -7,8 +7,8 @@
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 
-#include "../robot/robot_model_impl.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
+#include "robot/robot_model_impl.hpp"
 
 namespace nspg {
 namespace {

@@ -8,8 +8,8 @@
 #include <pinocchio/algorithm/frames.hpp>
 #include <pinocchio/algorithm/geometry.hpp>
 
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "robot/robot_model_impl.hpp"
 #include "util/file_cache.hpp"
 #include "util/hash.hpp"

@@ -37,7 +37,7 @@ std::string base64(const void* data, std::size_t n) {
   return out;
 }
 
-result_json::Json placementsJson(const RobotScene& scene) {
+json::Json placementsJson(const RobotScene& scene) {
   std::vector<float> com;
   for (const auto& c : scene.com)
     for (int a = 0; a < 3; ++a) com.push_back(static_cast<float>(c[a]));

@@ -7,7 +7,7 @@
 #include <vector>
 
 #include "nspg/viewer/scene_export.hpp"
-#include "run/result_json.hpp"
+#include "util/json.hpp"
 
 namespace nspg::viewer {
 
@@ -21,6 +21,6 @@ std::string base64(const std::vector<T>& v) {
 
 /// The steps' placements and CoM: `visual`, `collision`, `frames` as float32 [x y z qx qy qz qw]
 /// per (step, item), `com` as float32 x y z per step, each base64; and `count`.
-result_json::Json placementsJson(const RobotScene& scene);
+json::Json placementsJson(const RobotScene& scene);
 
 }  // namespace nspg::viewer

@@ -11,7 +11,7 @@
 #include <iterator>
 #include <thread>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace fs = std::filesystem;
 

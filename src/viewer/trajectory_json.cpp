@@ -3,13 +3,14 @@
 #include <cstdint>
 #include <string>
 
+#include "nspg/io/result_file.hpp"
 #include "viewer/scene_json.hpp"
 
 namespace nspg::viewer {
 namespace {
 
-using result_json::Json;
-using result_json::number;
+using json::Json;
+using json::number;
 
 std::string keyLabel(const RunResult& r, long posture) {
   return posture < 0 ? std::string("start")
@@ -26,7 +27,7 @@ Json timeOf(const RunTrajectory& trajectory, long posture) {
 
 Json transitionJson(const RunResult& r, const RunTrajectory& trajectory,
                     const TransitionRecord& t) {
-  Json j = result_json::transition(t);
+  Json j = Json::parse(transitionJson(t));
   for (auto& w : j["waypoints"]) w.erase("q");  // drawn from the placements
   j["label"] = keyLabel(r, t.from) + " → " + keyLabel(r, t.to);
   j["t0"] = t.interpolated ? timeOf(trajectory, t.from) : Json(nullptr);

@@ -3,17 +3,17 @@
 // placements, the keyframes (the start, postures, waypoints), the transitions with their
 // times, the infeasible intervals and the splits.
 
-#include "nspg/run/run_result.hpp"
+#include "nspg/io/run_result.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/viewer/trajectory_scene.hpp"
-#include "run/result_json.hpp"
+#include "util/json.hpp"
 
 namespace nspg::viewer {
 
 struct TrajectorySceneJson {
-  result_json::Json trajectory;  ///< `trajectory`: duration, rates, transitions, intervals, splits
-  result_json::Json keyframes;   ///< `keyframes`: label, time, step, posture, waypoint, kind
-  result_json::Json steps;       ///< `steps`: count, time, piece and the placements
+  json::Json trajectory;  ///< `trajectory`: duration, rates, transitions, intervals, splits
+  json::Json keyframes;   ///< `keyframes`: label, time, step, posture, waypoint, kind
+  json::Json steps;       ///< `steps`: count, time, piece and the placements
 };
 
 TrajectorySceneJson trajectorySceneJson(const RunResult& result, const RunTrajectory& trajectory,

@@ -4,7 +4,7 @@
 #include <cmath>
 #include <string>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg::viewer {
 namespace {

@@ -7,12 +7,12 @@
 #include <iomanip>
 #include <sstream>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "nspg/io/atomic_file.hpp"
+#include "nspg/io/result_file.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/viewer/scene_export.hpp"
 #include "nspg/viewer/trajectory_scene.hpp"
-#include "run/result_json.hpp"
 #include "viewer/scene_json.hpp"
 #include "viewer/trajectory_json.hpp"
 
@@ -21,8 +21,8 @@ namespace fs = std::filesystem;
 namespace nspg::viewer {
 namespace {
 
-using result_json::Json;
-using result_json::vector;
+using json::Json;
+using json::vector;
 
 // The viewer bundle (viewer/dist/nspg-viewer.js), as raw string literals written by
 // viewer/scripts/build.mjs next to it.
@@ -247,7 +247,7 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
                  {"method", result.method},
                  {"robot", {{"name", robot.name()}, {"nq", robot.nq()}, {"mass", robot.mass()}}},
                  {"success", result.success},
-                 {"stats", result_json::stats(result.stats)},
+                 {"stats", Json::parse(statsJson(result.stats))},
                  {"created", result.created},
                  {"nspg_version", result.nspg_version}};
   auto visual = Json::array(), collision = Json::array(), missing = Json::array();
@@ -266,7 +266,7 @@ ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const 
   s["steps"] = std::move(steps);
   auto postures = Json::array();
   for (const auto& p : result.postures) {
-    Json j = result_json::posture(p);
+    Json j = Json::parse(postureJson(p));
     j.erase("q");
     j["label"] = postureLabel(result, p);
     postures.push_back(std::move(j));

@@ -1,8 +1,8 @@
 // Links the installed libnspg: loads CENTAURO by name, places a wheel at its reference posture.
 #include <iostream>
-#include <nspg/kinematics.hpp>
-#include <nspg/robot_catalog.hpp>
-#include <nspg/robot_model.hpp>
+#include <nspg/robot/kinematics.hpp>
+#include <nspg/robot/robot_catalog.hpp>
+#include <nspg/robot/robot_model.hpp>
 
 int main() {
   const nspg::RobotModel robot(nspg::robotSource("centauro"));

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "nspg/collision/collision_checker.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -19,9 +19,9 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

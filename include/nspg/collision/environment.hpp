@@ -23,6 +23,9 @@ struct Obstacle {
   std::string file;                                 ///< mesh or point cloud file (absolute)
   Eigen::Vector3d scale = Eigen::Vector3d::Ones();  ///< mesh scale
   double resolution = 0.0;                          ///< point cloud: octree leaf size, m
+  /// Point cloud: its points in the obstacle's frame (NaN-free). io/point_cloud.hpp reads them
+  /// from `file` (the scenario and problem readers do); Environment::add takes them from here.
+  std::vector<Eigen::Vector3d> points;
 };
 
 /// Owns the obstacles and their collision geometry (Coal shapes, BVHs, octrees). Loading a
@@ -38,7 +41,9 @@ class Environment {
   Environment(Environment&&) noexcept;
   Environment& operator=(Environment&&) noexcept;
 
-  /// Adds an obstacle (geometry built now); names must be unique and non-empty.
+  /// Adds an obstacle (geometry built now); names must be unique and non-empty. A point cloud's
+  /// points are taken from `Obstacle::points` (obstacles() keeps them out: the geometry holds
+  /// them).
   void add(const Obstacle& obstacle);
 
   const std::vector<Obstacle>& obstacles() const;
@@ -54,14 +59,8 @@ class Environment {
   std::unique_ptr<Impl> impl_;
 };
 
-/// Reads a point cloud, by extension: .ply (ascii, binary little / big endian; x y z float
-/// or double vertex properties, other properties and elements skipped by their types), .pcd
-/// (v0.7, DATA ascii or binary; x y z fields float32 or float64, other fields skipped;
-/// binary_compressed is refused) or .xyz / .txt / .pts (x y z text: the first three numbers
-/// of a line, separated by spaces, tabs or commas; '#' starts a comment; blank lines skipped).
-/// Points with a NaN coordinate are skipped (PCD marks invalid returns so); an infinite one
-/// is an error. Throws nspg::Error naming the file and the problem (and the line, for text).
-std::vector<Eigen::Vector3d> readPointCloud(const std::string& path);
+/// "TYPE obstacle 'NAME'", as errors name an obstacle.
+std::string describeObstacle(const Obstacle& obstacle);
 
 /// The one spelling of each obstacle type, as scenario and result files write it: `box`,
 /// `halfspace`, `mesh`, `point_cloud`.

@@ -12,8 +12,8 @@
 
 #include <Eigen/Core>
 
-#include "nspg/contact.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/stance/contact.hpp"
 
 namespace nspg {
 

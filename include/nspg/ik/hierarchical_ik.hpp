@@ -33,14 +33,14 @@
 #include <string>
 #include <vector>
 
-#include "nspg/bound_stance.hpp"
-#include "nspg/cancellation.hpp"
+#include "nspg/core/cancellation.hpp"
 #include "nspg/ik/contact_task.hpp"
 #include "nspg/ik/joint_limits.hpp"
 #include "nspg/ik/postural_task.hpp"
-#include "nspg/kinematics.hpp"
 #include "nspg/qp/qp_solver.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/stance/bound_stance.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -9,9 +9,9 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 
@@ -33,7 +33,7 @@ struct ProblemFile {
   std::vector<std::string> warnings;
 };
 
-/// Reads and checks the file's syntax, types and ranges (io/input_limits.hpp), a key given
+/// Reads and checks the file's syntax, types and ranges (core/input_limits.hpp), a key given
 /// twice and an empty stance; throws nspg::Error "FILE:LINE: key '...': ...".
 ProblemFile readProblemFile(const std::string& path);
 

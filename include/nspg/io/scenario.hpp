@@ -14,11 +14,11 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/io/input_limits.hpp"
-#include "nspg/planning/contact_planner.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/planning/planner_spec.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 
@@ -62,7 +62,7 @@ struct ScenarioReadOptions {
   std::size_t stance_limit = 0;
 };
 
-/// Reads the file and checks its syntax, types and ranges (io/input_limits.hpp) and a key
+/// Reads the file and checks its syntax, types and ranges (core/input_limits.hpp) and a key
 /// given twice, generators expanded; throws nspg::Error "FILE:LINE: key '...': ...". Files
 /// it names must exist.
 Scenario readScenarioFile(const std::string& path, const ScenarioReadOptions& options);

@@ -10,8 +10,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "nspg/cancellation.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/run/problem_run.hpp"
 
 namespace nspg {

@@ -7,7 +7,7 @@
 
 #include <vector>
 
-#include "nspg/run/run_result.hpp"
+#include "nspg/io/run_result.hpp"
 
 namespace nspg {
 

@@ -10,8 +10,8 @@
 #include <optional>
 #include <string>
 
-#include "nspg/cancellation.hpp"
-#include "nspg/run/run_result.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/io/run_result.hpp"
 #include "nspg/run/run_scenario.hpp"
 
 namespace nspg {

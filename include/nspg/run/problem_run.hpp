@@ -9,11 +9,11 @@
 #include <string>
 #include <vector>
 
-#include "nspg/cancellation.hpp"
 #include "nspg/collision/environment.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 #include "nspg/run/run_scenario.hpp"
 
 namespace nspg {

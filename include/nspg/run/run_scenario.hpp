@@ -11,12 +11,12 @@
 #include <optional>
 #include <string>
 
-#include "nspg/cancellation.hpp"
 #include "nspg/collision/environment.hpp"
-#include "nspg/constrained_ik_generator.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/constrained_ik_generator.hpp"
+#include "nspg/io/run_result.hpp"
 #include "nspg/io/scenario.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/run/run_result.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 
@@ -76,7 +76,7 @@ struct RunProgress {
 using ProgressCallback = std::function<void(const RunProgress&)>;
 
 /// The parameters a run uses: the scenario's, with `options`' overrides (checked with the
-/// file's rules, io/input_limits.hpp; throws nspg::Error naming the option).
+/// file's rules, core/input_limits.hpp; throws nspg::Error naming the option).
 NSPGParameters runParameters(const Scenario& scenario, const RunOptions& options);
 
 /// Generates the scenario's postures. `cancel` is polled by the search (before every

@@ -9,8 +9,8 @@
 
 #include <functional>
 
-#include "nspg/cancellation.hpp"
-#include "nspg/run/run_result.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/io/run_result.hpp"
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/trajectory/trajectory.hpp"
 #include "nspg/trajectory/transition_check.hpp"

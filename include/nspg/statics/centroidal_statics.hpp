@@ -36,10 +36,10 @@
 #include <string>
 #include <vector>
 
-#include "nspg/bound_stance.hpp"
-#include "nspg/contact.hpp"
 #include "nspg/qp/qp_solver.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/stance/bound_stance.hpp"
+#include "nspg/stance/contact.hpp"
+#include "nspg/stance/stance.hpp"
 #include "nspg/statics/joint_torques.hpp"
 
 namespace nspg {

@@ -16,10 +16,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "nspg/bound_stance.hpp"
-#include "nspg/contact.hpp"
-#include "nspg/kinematics.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/stance/bound_stance.hpp"
+#include "nspg/stance/contact.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -9,8 +9,8 @@
 #include <memory>
 
 #include "nspg/ik/hierarchical_ik.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -9,7 +9,7 @@
 
 #include <Eigen/Core>
 
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 

@@ -8,7 +8,7 @@
 #include <string>
 #include <vector>
 
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 
@@ -44,13 +44,5 @@ Trajectory interpolatePostures(const RobotModel& robot,
 /// base_qw, then one per joint coordinate in q order (`<joint>_cos`, `<joint>_sin` for a
 /// joint with a (cos, sin) pair, `<joint>_<k>` for other multi-coordinate joints).
 std::vector<std::string> configurationNames(const RobotModel& robot);
-
-/// The trajectory as CSV: a header `t` and configurationNames(), then one row per sample,
-/// numbers in shortest round-trip form.
-std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory);
-/// trajectoryCsv's rows appended to `out`, with `column` (e.g. a piece's index) as a second
-/// column after t when it is not empty.
-void appendTrajectoryCsvRows(std::string& out, const Trajectory& trajectory,
-                             const std::string& column = "");
 
 }  // namespace nspg

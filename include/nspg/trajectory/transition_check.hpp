@@ -20,11 +20,11 @@
 #include <string>
 #include <vector>
 
-#include "nspg/cancellation.hpp"
 #include "nspg/collision/environment.hpp"
-#include "nspg/posture_check.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/posture_check.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
 #include "nspg/trajectory/wheel.hpp"

@@ -22,8 +22,8 @@
 #include <string>
 #include <vector>
 
-#include "nspg/cancellation.hpp"
-#include "nspg/posture_generator.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/trajectory/transition_check.hpp"
 
 namespace nspg {

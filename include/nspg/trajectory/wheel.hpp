@@ -12,8 +12,8 @@
 #include <string>
 #include <vector>
 
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::viewer {
 

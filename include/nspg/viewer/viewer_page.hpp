@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/run/run_result.hpp"
+#include "nspg/io/run_result.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::viewer {
 

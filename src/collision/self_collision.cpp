@@ -1,4 +1,4 @@
-#include "nspg/self_collision.hpp"
+#include "nspg/collision/self_collision.hpp"
 
 #include <pinocchio/algorithm/geometry.hpp>
 
@@ -7,7 +7,7 @@
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "collision/self_pairs.hpp"
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 #include "robot/collision_detail.hpp"
 #include "robot/robot_model_impl.hpp"
 

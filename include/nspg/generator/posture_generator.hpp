@@ -25,8 +25,8 @@
 #include <memory>
 #include <string>
 
-#include "nspg/cancellation.hpp"
-#include "nspg/posture_check.hpp"
+#include "nspg/core/cancellation.hpp"
+#include "nspg/generator/posture_check.hpp"
 
 namespace nspg {
 

@@ -6,7 +6,7 @@
 
 #include <atomic>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg {
 

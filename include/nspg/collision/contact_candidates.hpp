@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "nspg/contact.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/contact.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

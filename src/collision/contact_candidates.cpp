@@ -1,7 +1,7 @@
 // The frames a robot stands on, found from its geometry in a posture (docs/robots.md,
 // "Contact frames").
 
-#include "nspg/contact_candidates.hpp"
+#include "nspg/collision/contact_candidates.hpp"
 
 #include <algorithm>
 #include <cmath>
@@ -13,8 +13,8 @@
 
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
-#include "nspg/error.hpp"
-#include "nspg/kinematics.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/robot/kinematics.hpp"
 #include "robot/robot_model_impl.hpp"
 
 namespace nspg {

@@ -32,8 +32,8 @@
 #include <memory>
 #include <vector>
 
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/ik/velocity_damper.hpp"
-#include "nspg/posture_generator.hpp"
 
 namespace nspg {
 

@@ -10,8 +10,8 @@
 #include <limits>
 #include <vector>
 
-#include "nspg/io/input_limits.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/core/input_limits.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

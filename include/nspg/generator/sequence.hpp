@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "nspg/posture_generator.hpp"
+#include "nspg/generator/posture_generator.hpp"
 
 namespace nspg {
 

@@ -6,8 +6,8 @@
 #include <string>
 #include <vector>
 
-#include "nspg/kinematics.hpp"
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 

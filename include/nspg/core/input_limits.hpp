@@ -1,5 +1,5 @@
 #pragma once
-/// \file io/input_limits.hpp
+/// \file core/input_limits.hpp
 /// One rule for each kind of number in nspg's input. The problem and scenario readers apply
 /// them to their keys, and a command line can apply the same rules to its options. Each check
 /// returns the value when it is valid and otherwise throws nspg::Error "WHAT: ..." where WHAT

@@ -1,5 +1,5 @@
 #pragma once
-/// \file run/run_result.hpp
+/// \file io/run_result.hpp
 /// What a run of a scenario produced, as one value: the inputs as they were resolved (robot
 /// files, obstacles, start posture, parameters), one record per NSPG call and the paper's
 /// statistics. result_file.hpp writes it to result.json and reads it back; the CLI, the
@@ -14,11 +14,12 @@
 
 #include "nspg/collision/clearance.hpp"
 #include "nspg/collision/environment.hpp"
-#include "nspg/planning/contact_planner.hpp"
-#include "nspg/posture_generator.hpp"
-#include "nspg/robot_model.hpp"
-#include "nspg/sequence.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/generator/posture_generator.hpp"
+#include "nspg/generator/sequence.hpp"
+#include "nspg/planning/plan_result.hpp"
+#include "nspg/planning/planner_spec.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -5,7 +5,7 @@
 #include <string>
 #include <vector>
 
-#include "nspg/contact.hpp"
+#include "nspg/stance/contact.hpp"
 
 namespace nspg {
 

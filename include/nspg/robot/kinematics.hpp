@@ -8,7 +8,7 @@
 #include <Eigen/Geometry>
 #include <memory>
 
-#include "nspg/robot_model.hpp"
+#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 
@@ -94,4 +94,4 @@ void validateConfiguration(const RobotModel& model, const Eigen::VectorXd& q,
 
 }  // namespace nspg
 
-#include "nspg/detail/random_configuration.hxx"
+#include "nspg/robot/detail/random_configuration.hxx"

@@ -8,8 +8,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "nspg/robot_model.hpp"
-#include "nspg/stance.hpp"
+#include "nspg/robot/robot_model.hpp"
+#include "nspg/stance/stance.hpp"
 
 namespace nspg {
 

@@ -1,4 +1,4 @@
-#include "nspg/io/input_limits.hpp"
+#include "nspg/core/input_limits.hpp"
 
 #include <cctype>
 #include <cerrno>
@@ -7,7 +7,7 @@
 #include <limits>
 #include <sstream>
 
-#include "nspg/error.hpp"
+#include "nspg/core/error.hpp"
 
 namespace nspg::limits {
 namespace {

@@ -5,8 +5,9 @@
 /// a message that says which versions this nspg reads.
 
 #include <string>
+#include <vector>
 
-#include "nspg/run/run_result.hpp"
+#include "nspg/io/run_result.hpp"
 
 namespace nspg {
 
@@ -26,5 +27,14 @@ RunResult resultFromJson(const std::string& text, const std::string& source);
 void writeResultFile(const RunResult& result, const std::string& path);
 
 RunResult readResultFile(const std::string& path);
+
+/// One record of result.json as its JSON text (docs/result-format.md), for those that embed
+/// or compare records: the viewer's page, merging results.
+std::string robotJson(const RobotDescription& robot);
+std::string environmentJson(const std::vector<Obstacle>& obstacles);
+std::string parametersJson(const NSPGParameters& parameters);
+std::string postureJson(const PostureRecord& record);
+std::string transitionJson(const TransitionRecord& record);
+std::string statsJson(const SequenceStats& stats);
 
 }  // namespace nspg

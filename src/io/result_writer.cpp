@@ -1,0 +1,261 @@
+#include "nspg/io/result_file.hpp"
+
+#include <fstream>
+#include <limits>
+#include <sstream>
+
+#include "io/result_json.hpp"
+#include "nspg/core/error.hpp"
+#include "nspg/io/atomic_file.hpp"
+#include "util/numeric.hpp"
+
+namespace nspg {
+
+namespace result_json {
+
+Json pose(const Eigen::Isometry3d& T) {
+  const Eigen::Quaterniond q(T.linear());
+  return {{"position", vector(T.translation())}, {"quaternion", vector(q.coeffs())}};
+}
+
+Json stance(const Stance& s) {
+  auto a = Json::array();
+  for (const auto& c : s.contacts) {
+    a.push_back({{"frame", c.frame},
+                 {"type", toString(c.type)},
+                 {"position", vector(c.position)},
+                 {"quaternion", vector(c.orientation.coeffs())},
+                 {"friction", c.friction},
+                 {"half_size", vector(c.half_size)},
+                 {"min_normal_force", c.min_normal_force},
+                 {"max_normal_force", number(c.max_normal_force)}});
+    if (c.upright) a.back()["upright"] = true;
+  }
+  return a;
+}
+
+Json robot(const RobotDescription& r) {
+  return {{"name", r.name},
+          {"urdf", r.urdf},
+          {"srdf", r.srdf},
+          {"package_dirs", r.package_dirs},
+          {"root_joint", r.root_joint},
+          {"joint_names", r.joint_names},
+          {"nq", r.nq},
+          {"nv", r.nv},
+          {"mass", r.mass}};
+}
+
+Json environment(const std::vector<Obstacle>& obstacles) {
+  auto list = Json::array(), clouds = Json::array();
+  for (const auto& o : obstacles) {
+    Json j = {{"name", o.name}};
+    if (o.type == ObstacleType::PointCloud) {
+      j["file"] = o.file;
+      j["resolution"] = o.resolution;
+      j["pose"] = pose(o.pose);
+      clouds.push_back(j);
+      continue;
+    }
+    j["type"] = toString(o.type);
+    j["pose"] = pose(o.pose);
+    if (o.type == ObstacleType::Box) j["size"] = vector(o.size);
+    if (o.type == ObstacleType::Mesh) {
+      j["file"] = o.file;
+      j["scale"] = vector(o.scale);
+    }
+    list.push_back(j);
+  }
+  return {{"obstacles", list}, {"point_clouds", clouds}};
+}
+
+Json parameters(const NSPGParameters& p) {
+  return {{"dt", p.dt},
+          {"reset_every", p.reset_every},
+          {"timeout", p.timeout},
+          {"max_iterations", p.max_iterations},
+          {"base_velocity_bound", vector(p.base_velocity_bound)},
+          {"ik_backend", toString(p.ik.backend)},
+          {"statics_backend", toString(p.check.statics.backend)},
+          {"eps_ik_position", p.check.eps_position},
+          {"eps_ik_orientation", p.check.eps_orientation},
+          {"eps_cs_force", p.check.statics.eps_force},
+          {"eps_cs_moment", p.check.statics.eps_moment},
+          {"touch_tolerance", p.check.collision.touch_tolerance},
+          {"ik_max_iterations", p.ik.max_iterations},
+          {"strategy", toString(p.strategy)},
+          {"chains", toString(p.chains)}};
+}
+
+Json clearance(const Clearance& c) {
+  return {{"environment", number(c.environment)},
+          {"link", c.environment_link},
+          {"obstacle", c.obstacle},
+          {"self", number(c.self)},
+          {"self_pair", c.self_pair}};
+}
+
+Json transition(const TransitionRecord& t) {
+  auto waypoints = Json::array();
+  for (const auto& w : t.waypoints)
+    waypoints.push_back({{"kind", w.kind}, {"q", vector(w.q)}, {"stance", stance(w.stance)}});
+  return {{"repetition", t.repetition},
+          {"from", t.from},
+          {"to", t.to},
+          {"interpolated", t.interpolated},
+          {"feasible", t.feasible},
+          {"duration", t.duration},
+          {"samples", t.samples},
+          {"worst_drift", t.worst_drift},
+          {"min_clearance", number(t.min_clearance)},
+          {"repairs", t.waypoints.size()},
+          {"reason", t.reason},
+          {"waypoints", std::move(waypoints)}};
+}
+
+Json transitions(const RunResult& r) {
+  auto segments = Json::array();
+  for (const auto& t : r.transitions) segments.push_back(transition(t));
+  return {{"repetitions", r.transition_repetitions},
+          {"resolution", r.transition_resolution},
+          {"max_contact_drift", r.transition_max_drift},
+          {"segments", std::move(segments)}};
+}
+
+Json posture(const PostureRecord& rec) {
+  const PostureResult& r = rec.result;
+  const PostureCheck& c = r.check;
+  auto wrenches = Json::array();
+  if (c.statics.solved)
+    for (const auto& w : c.statics.wrenches) wrenches.push_back(vector(w));
+  auto collisions = Json::array();
+  for (const auto& p : c.collisions.pairs)
+    collisions.push_back({{"first", p.first}, {"second", p.second}, {"self", p.self}});
+  return {{"index", rec.index},
+          {"repetition", rec.repetition},
+          {"seed", rec.seed},
+          {"stance", stance(rec.stance)},
+          {"stability_stance", stance(rec.stability_stance)},
+          {"success", r.success},
+          {"message", r.success ? std::string() : r.message},
+          {"q", vector(r.q)},
+          {"wrenches", wrenches},
+          {"com", vector(c.com)},
+          {"time_s", r.time_s},
+          {"iterations", r.iterations},
+          {"ik_residual",
+           {{"position", number(c.worst_position)}, {"orientation", number(c.worst_orientation)}}},
+          {"statics_residual",
+           {{"force", number(c.statics.force_residual)},
+            {"moment", number(c.statics.moment_residual)}}},
+          {"displacement", number(rec.displacement)},
+          {"clearance", rec.clearance ? clearance(*rec.clearance) : Json(nullptr)},
+          {"collisions", collisions},
+          {"failures",
+           {{"collision", r.failures.collision},
+            {"stability", r.failures.stability},
+            {"ik", r.failures.ik},
+            {"failed_candidates", r.failures.failed_candidates}}},
+          {"timing",
+           {{"ik_calls", r.ik_calls},
+            {"cs_calls", r.cs_calls},
+            {"cc_calls", r.cc_calls},
+            {"ik_time_s", r.ik_time_s},
+            {"cs_time_s", r.cs_time_s},
+            {"cc_time_s", r.cc_time_s}}}};
+}
+
+Json stats(const SequenceStats& s) {
+  return {{"calls", s.calls},
+          {"t_mean_s", s.t_mean_s},
+          {"t_success_mean_s", s.t_success_mean_s},
+          {"t_hik_ms", s.t_hik_ms},
+          {"t_cs_ms", s.t_cs_ms},
+          {"t_cc_ms", s.t_cc_ms},
+          {"iterations_mean", s.iterations_mean},
+          {"iterations_eq23", s.iterations_eq23},
+          {"iterations_per_s", s.iterations_per_s},
+          {"success_rate", s.success_rate},
+          {"fail_cc_pct", s.fail_cc_pct},
+          {"fail_cs_pct", s.fail_cs_pct}};
+}
+
+/// `nspg plan`'s section: the planner, its goal and budgets, one record per plan, and the
+/// statistics over every NSPG call.
+Json planner(const PlannerSummary& p) {
+  auto runs = Json::array();
+  for (const auto& r : p.runs) {
+    const PlannerStats& s = r.stats;
+    runs.push_back(
+        {{"repetition", r.repetition},
+         {"seed", r.seed},
+         {"goal_reached", s.goal_reached},
+         {"message", s.message},
+         {"states_sampled", s.states_sampled},
+         {"motions_checked", s.motions_checked},
+         {"nspg_calls", s.nspg_calls},
+         {"nspg_successes", s.nspg_successes},
+         {"nspg_success_rate", s.nspg_calls ? 100.0 * static_cast<double>(s.nspg_successes) /
+                                                  static_cast<double>(s.nspg_calls)
+                                            : 0.0},
+         {"tree_size", s.tree_size},
+         {"planning_time_s", s.planning_time_s},
+         {"goal_distance", number(s.goal_distance)},
+         {"path_postures", r.path_postures}});
+  }
+  return {{"name", p.planner},
+          {"motion", p.motion},
+          {"goal",
+           {{"of", toString(p.goal.of)}, {"min", vector(p.goal.min)}, {"max", vector(p.goal.max)}}},
+          {"max_calls", p.max_calls},
+          {"time_limit", p.time_limit},
+          {"goal_reached", p.goalReached()},
+          {"runs", std::move(runs)},
+          {"calls", stats(p.calls)}};
+}
+
+Json result(const RunResult& r) {
+  Json j;
+  j["format_version"] = kResultFormatVersion;
+  j["nspg_version"] = r.nspg_version;
+  j["scenario"] = {{"name", r.scenario_name},
+                   {"file", r.scenario_file},
+                   {"description", r.scenario_description}};
+  j["method"] = r.method;
+  j["robot"] = robot(r.robot);
+  j["environment"] = environment(r.obstacles);
+  j["start"] = vector(r.start);
+  j["parameters"] = parameters(r.parameters);
+  j["seed"] = r.seed;
+  j["repetitions"] = r.repetitions;
+  auto postures = Json::array();
+  for (const auto& p : r.postures) postures.push_back(posture(p));
+  j["postures"] = std::move(postures);
+  j["stats"] = stats(r.stats);
+  if (r.planner) j["planner"] = planner(*r.planner);
+  if (r.transition_repetitions > 0) j["transitions"] = transitions(r);
+  j["success"] = r.success;
+  j["created"] = r.created;
+  return j;
+}
+
+}  // namespace result_json
+
+std::string resultToJson(const RunResult& result) {
+  return result_json::result(result).dump(1) + "\n";
+}
+
+std::string robotJson(const RobotDescription& r) { return result_json::robot(r).dump(); }
+std::string environmentJson(const std::vector<Obstacle>& o) {
+  return result_json::environment(o).dump();
+}
+std::string parametersJson(const NSPGParameters& p) { return result_json::parameters(p).dump(); }
+std::string postureJson(const PostureRecord& r) { return result_json::posture(r).dump(); }
+std::string transitionJson(const TransitionRecord& t) { return result_json::transition(t).dump(); }
+std::string statsJson(const SequenceStats& s) { return result_json::stats(s).dump(); }
+
+void writeResultFile(const RunResult& result, const std::string& path) {
+  writeFileAtomically(path, resultToJson(result));
+}
+
+}  // namespace nspg
