@@ -1,6 +1,8 @@
 #include "nspg/planning/planner_spec.hpp"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "nspg/core/error.hpp"
 #include "planning/stance_search.hpp"

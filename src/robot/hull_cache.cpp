@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <sstream>
 
+#include "util/file_cache.hpp"
 #include "util/hash.hpp"
 
 namespace nspg {
