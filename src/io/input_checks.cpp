@@ -9,15 +9,7 @@
 namespace nspg::io {
 
 Environment buildEnvironment(const std::string& file, const std::vector<Obstacle>& obstacles) {
-  Environment env;
-  for (const auto& o : obstacles) {
-    try {
-      env.add(withPointCloud(o));
-    } catch (const Error& e) {
-      throw Error(file + ": key 'environment', obstacle '" + o.name + "': " + e.what());
-    }
-  }
-  return env;
+  return loadEnvironment(obstacles, file + ": key 'environment'");
 }
 
 Eigen::VectorXd configuration(const std::string& where, const std::string& posture,

@@ -34,13 +34,13 @@ Obstacle withPointCloud(Obstacle o) {
   return o;
 }
 
-Environment loadEnvironment(const std::vector<Obstacle>& obstacles, const std::string& source) {
+Environment loadEnvironment(const std::vector<Obstacle>& obstacles, const std::string& where) {
   Environment env;
   for (const auto& o : obstacles) {
     try {
       env.add(withPointCloud(o));
     } catch (const Error& e) {
-      throw Error(source + ": obstacle '" + o.name + "': " + e.what());
+      throw Error(where + ", obstacle '" + o.name + "': " + e.what());
     }
   }
   return env;

@@ -23,8 +23,8 @@ std::vector<Eigen::Vector3d> readPointCloud(const std::string& path);
 /// are not given yet; any other obstacle as it is). Errors name the obstacle and the file.
 Obstacle withPointCloud(Obstacle obstacle);
 
-/// An environment of the obstacles, point clouds read from their files; `source` (a file
-/// name) and the obstacle's name prefix every error.
-Environment loadEnvironment(const std::vector<Obstacle>& obstacles, const std::string& source);
+/// An environment of the obstacles, point clouds read from their files; every error begins
+/// "WHERE, obstacle 'NAME': " (`where`: the file, and the key when there is one).
+Environment loadEnvironment(const std::vector<Obstacle>& obstacles, const std::string& where);
 
 }  // namespace nspg
