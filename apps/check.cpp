@@ -20,7 +20,7 @@ void addCheckCommand(CLI::App& app) {
   cmd->callback([file, json]() {
     const LoadedProblem loaded(*file);
     const ProblemFile& problem = loaded.file;
-    const RobotModel& robot = loaded.robot;
+    const Robot& robot = loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
     const Environment env = problemEnvironment(problem);
     const PostureCheck c =

@@ -30,7 +30,7 @@ void addGenerateCommand(CLI::App& app) {
     const auto max_iterations = o->search.maxIterationsValue();
     const LoadedProblem loaded(o->file);
     const ProblemFile& problem = loaded.file;
-    const RobotModel& robot = loaded.robot;
+    const Robot& robot = loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
     const Environment env = problemEnvironment(problem);
     NSPGParameters params = problem.parameters;

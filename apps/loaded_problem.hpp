@@ -5,6 +5,7 @@
 #include <iostream>
 #include <string>
 
+#include "nspg/collision/robot.hpp"
 #include "nspg/io/problem.hpp"
 #include "nspg/stance/stance.hpp"
 
@@ -19,7 +20,7 @@ struct LoadedProblem {
   }
 
   ProblemFile file;
-  RobotModel robot;
+  Robot robot;
   Eigen::VectorXd q;
 };
 

@@ -21,7 +21,7 @@ void addProjectCommand(CLI::App& app) {
   cmd->callback([file, json]() {
     const LoadedProblem loaded(*file);
     const ProblemFile& problem = loaded.file;
-    const RobotModel& robot = loaded.robot;
+    const Robot& robot = loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
     HierarchicalIK ik(robot);
     const IKResult& r = ik.solve(problem.stance, q, q);

@@ -10,8 +10,8 @@
 #include "commands.hpp"
 #include "json_output.hpp"
 #include "nspg/collision/contact_candidates.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/robot/robot_catalog.hpp"
-#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::cli {
 namespace {
@@ -35,7 +35,7 @@ struct Candidates {
   std::vector<std::string> warnings;
 };
 
-Candidates findCandidates(const RobotModel& m) {
+Candidates findCandidates(const Robot& m) {
   Candidates c;
   c.posture = m.referencePostures().empty() ? "neutral" : m.referencePostures().front().name;
   c.list = contactCandidates(m, m.defaultPosture());
@@ -43,7 +43,7 @@ Candidates findCandidates(const RobotModel& m) {
   return c;
 }
 
-nlohmann::ordered_json infoJson(const RobotModel& m, const Candidates& cand) {
+nlohmann::ordered_json infoJson(const Robot& m, const Candidates& cand) {
   nlohmann::ordered_json j;
   j["name"] = m.name();
   j["urdf"] = m.urdfPath();
@@ -72,17 +72,17 @@ nlohmann::ordered_json infoJson(const RobotModel& m, const Candidates& cand) {
   for (const auto& p : m.referencePostures())
     postures.push_back({{"name", p.name}, {"q", vectorJson(p.q)}});
   j["reference_postures"] = postures;
-  j["collision_links"] = m.collisionLinks();
+  j["collision_links"] = m.collision().links();
   auto pairs = nlohmann::ordered_json::array();
-  for (const auto& p : m.collisionPairs()) pairs.push_back({p.first, p.second});
+  for (const auto& p : m.collision().pairs()) pairs.push_back({p.first, p.second});
   j["collision_pairs"] = pairs;
   auto disabled = nlohmann::ordered_json::array();
-  for (const auto& d : m.disabledPairs())
+  for (const auto& d : m.collision().disabledPairs())
     disabled.push_back({{"links", {d.links.first, d.links.second}}, {"reason", d.reason}});
   j["disabled_pairs"] = disabled;
-  j["disabled_pairs_source"] = m.disabledPairsSource();
+  j["disabled_pairs_source"] = m.collision().disabledPairsSource();
   auto geometry = nlohmann::ordered_json::array();
-  for (const auto& g : m.collisionGeometry())
+  for (const auto& g : m.collision().geometryInfo())
     geometry.push_back({{"link", g.link},
                         {"mesh", g.mesh},
                         {"kind", toString(g.kind)},
@@ -92,7 +92,7 @@ nlohmann::ordered_json infoJson(const RobotModel& m, const Candidates& cand) {
                         {"hull_volume", volumeJson(g.hull_volume)}});
   j["collision_geometry"] = geometry;
   auto collisions = nlohmann::ordered_json::array();
-  for (const auto& c : m.referencePostureCollisions())
+  for (const auto& c : m.collision().referencePostureCollisions())
     collisions.push_back({{"posture", c.posture},
                           {"links", {c.links.first, c.links.second}},
                           {"meshes_collide", c.meshes_collide},
@@ -117,7 +117,7 @@ nlohmann::ordered_json infoJson(const RobotModel& m, const Candidates& cand) {
   return j;
 }
 
-void printText(const RobotModel& m, const Candidates& cand) {
+void printText(const Robot& m, const Candidates& cand) {
   std::cout << "robot        " << m.name() << "\n"
             << "urdf         " << m.urdfPath() << "\n"
             << "srdf         " << (m.srdfPath().empty() ? "(none)" : m.srdfPath()) << "\n"
@@ -148,35 +148,35 @@ void printText(const RobotModel& m, const Candidates& cand) {
   std::cout << "\n";
   std::size_t n_reason = 0;
   std::map<std::string, int> by_reason;
-  for (const auto& d : m.disabledPairs()) {
+  for (const auto& d : m.collision().disabledPairs()) {
     const std::string key = d.reason.rfind("srdf", 0) == 0 ? "srdf" : d.reason;
     ++by_reason[key];
     ++n_reason;
   }
-  std::cout << "collision    " << m.collisionLinks().size() << " links with geometry, "
-            << m.numCollisionGeometries() << " shapes\n"
-            << "  pairs checked   " << m.collisionPairs().size() << "\n"
+  std::cout << "collision    " << m.collision().links().size() << " links with geometry, "
+            << m.collision().numGeometries() << " shapes\n"
+            << "  pairs checked   " << m.collision().pairs().size() << "\n"
             << "  pairs disabled  " << n_reason << " (";
   bool first = true;
   for (const auto& [k, n] : by_reason) {
     std::cout << (first ? "" : ", ") << k << " " << n;
     first = false;
   }
-  std::cout << "; source: " << m.disabledPairsSource() << ")\n";
+  std::cout << "; source: " << m.collision().disabledPairsSource() << ")\n";
   std::map<std::string, int> kinds;
-  for (const auto& g : m.collisionGeometry()) ++kinds[toString(g.kind)];
+  for (const auto& g : m.collision().geometryInfo()) ++kinds[toString(g.kind)];
   std::cout << "geometry    ";
   for (const auto& [k, n] : kinds) std::cout << " " << k << " " << n;
   std::cout << " (collision elements)\n";
-  for (const auto& g : m.collisionGeometry()) {
+  for (const auto& g : m.collision().geometryInfo()) {
     if (g.kind == CollisionGeometryKind::Primitive) continue;
     std::cout << "  " << std::left << std::setw(24) << g.link << " " << toString(g.kind);
     if (g.kind == CollisionGeometryKind::Decomposition) std::cout << " (" << g.parts << " parts)";
     std::cout << ": " << g.reason << "\n";
   }
-  if (!m.referencePostureCollisions().empty()) {
+  if (!m.collision().referencePostureCollisions().empty()) {
     std::cout << "reference postures in collision (adjacent pairs left out)\n";
-    for (const auto& c : m.referencePostureCollisions())
+    for (const auto& c : m.collision().referencePostureCollisions())
       std::cout << "  " << c.posture << ": " << c.links.first << " / " << c.links.second
                 << (c.meshes_collide ? " (meshes too)" : " (not the meshes)") << ": "
                 << c.resolution << "\n";
@@ -237,9 +237,9 @@ void addRobotCommand(CLI::App& app) {
         throw CLI::ValidationError("--collision", e.what());
       }
     }
-    RobotModelOptions mo;
+    CollisionModelOptions mo;
     mo.self_collision.use_cache = !opts->no_cache;
-    const RobotModel model(src, mo);
+    const Robot model(src, mo);
     const Candidates candidates = findCandidates(model);
     if (!opts->json) {
       for (const auto& w : model.warnings()) std::cerr << "nspg: warning: " << w << "\n";

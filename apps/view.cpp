@@ -31,7 +31,7 @@ struct ViewOptions {
 
 int view(const ViewOptions& o) {
   const RunResult result = readResultFile(o.result);
-  const RobotModel robot(robotSource(result.robot));
+  const Robot robot(robotSource(result.robot));
   const Environment env = loadEnvironment(result.obstacles, o.result);
   const fs::path dir = o.out.empty() ? fs::absolute(o.result).parent_path() : fs::path(o.out);
   checkWritableFolder(dir.string());

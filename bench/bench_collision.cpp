@@ -28,11 +28,11 @@ using nspg::CollisionOptions;
 using nspg::Environment;
 using nspg::Obstacle;
 using nspg::ObstacleType;
-using nspg::RobotModel;
+using nspg::Robot;
 using nspg::Stance;
 
-const RobotModel& centauro() {
-  static const RobotModel m(nspg::robotSource("centauro"));
+const Robot& centauro() {
+  static const Robot m(nspg::robotSource("centauro"));
   return m;
 }
 

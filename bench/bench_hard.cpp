@@ -102,11 +102,11 @@ Hard standing(const std::string& robot, const std::string& name) {
   Hard h;
   h.name = name;
   h.robot = robot;
-  const RobotModel probe(robotSource(robot));
+  const Robot probe(robotSource(robot));
   h.frames = groundFrames(contactCandidates(probe, probe.defaultPosture()));
   RobotSource src = robotSource(robot);
   src.frames = h.frames;
-  const RobotModel m(src);
+  const Robot m(src);
   h.posture = m.referencePostures().front().name;
   const FlatGroundStance s = flatGroundStance(contactCandidates(m, m.defaultPosture()));
   h.stance = s.stance;
@@ -119,16 +119,17 @@ Eigen::AlignedBox3d bounds(const std::string& robot, const std::vector<FrameSpec
                            const std::vector<std::string>& parts = {}) {
   RobotSource src = robotSource(robot);
   src.frames = frames;
-  const RobotModel m(src);
+  const Robot m(src);
   const Environment env;
   CollisionChecker checker(m, env);
   RobotData d(m);
   forwardKinematics(m, d, m.defaultPosture());
   Eigen::AlignedBox3d box;
-  for (int l = 0; l < static_cast<int>(m.collisionLinks().size()); ++l) {
+  for (int l = 0; l < static_cast<int>(m.collision().links().size()); ++l) {
     bool take = parts.empty();
     for (const auto& p : parts)
-      take = take || m.collisionLinks()[static_cast<std::size_t>(l)].find(p) != std::string::npos;
+      take =
+          take || m.collision().links()[static_cast<std::size_t>(l)].find(p) != std::string::npos;
     if (take) box.extend(checker.linkBounds(d, l));
   }
   return box;
@@ -204,7 +205,7 @@ std::vector<Hard> makeProblems() {
 
 struct Loaded {
   ProblemFile file;
-  RobotModel robot;
+  Robot robot;
   Eigen::VectorXd q;
   Environment env;
   explicit Loaded(const std::string& path)

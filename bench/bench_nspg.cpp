@@ -11,8 +11,8 @@
 
 namespace {
 
-const nspg::RobotModel& centauro() {
-  static const nspg::RobotModel m(nspg::robotSource("centauro"));
+const nspg::Robot& centauro() {
+  static const nspg::Robot m(nspg::robotSource("centauro"));
   return m;
 }
 

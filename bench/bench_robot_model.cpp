@@ -11,9 +11,9 @@
 
 namespace {
 
-const nspg::RobotModel& robot(const std::string& name) {
-  static const nspg::RobotModel centauro(nspg::robotSource("centauro"));
-  static const nspg::RobotModel talos(nspg::robotSource("talos"));
+const nspg::Robot& robot(const std::string& name) {
+  static const nspg::Robot centauro(nspg::robotSource("centauro"));
+  static const nspg::Robot talos(nspg::robotSource("talos"));
   return name == "centauro" ? centauro : talos;
 }
 
@@ -56,7 +56,7 @@ void BM_SelfCollisionCheck(benchmark::State& state, const std::string& name, boo
     // all checked pairs, not stopping at the first collision
     colliding += nspg::selfCollisions(m, d, qs[i++ % qs.size()]).size();
   }
-  state.counters["pairs"] = static_cast<double>(m.collisionPairs().size());
+  state.counters["pairs"] = static_cast<double>(m.collision().pairs().size());
   state.counters["colliding/check"] = static_cast<double>(colliding) / static_cast<double>(i);
 }
 

@@ -35,8 +35,8 @@ struct Row {
   double t_med = 0, t_max = 0, it_med = 0;
 };
 
-Row measure(const nspg::RobotModel& m, const nspg::Environment& env,
-            const nspg::FlatGroundStance& s, const std::string& floor, int seeds) {
+Row measure(const nspg::Robot& m, const nspg::Environment& env, const nspg::FlatGroundStance& s,
+            const std::string& floor, int seeds) {
   Row row{m.name(), floor};
   std::vector<double> times, iterations;
   for (int seed = 1; seed <= seeds; ++seed) {
@@ -78,10 +78,10 @@ int main(int argc, char** argv) {
       << "| robot | floor | contacts | found | median t (ms) | max t (ms) | median iterations |\n"
       << "|---|---|---|---|---|---|---|\n";
   for (auto source : sources) {
-    const nspg::RobotModel probe(source);
+    const nspg::Robot probe(source);
     for (const auto& f : nspg::groundFrames(nspg::contactCandidates(probe, probe.defaultPosture())))
       source.frames.push_back(f);
-    const nspg::RobotModel m(source);
+    const nspg::Robot m(source);
     const auto candidates = nspg::contactCandidates(m, m.defaultPosture());
     const nspg::FlatGroundStance s = nspg::flatGroundStance(candidates);
     std::string kinds;

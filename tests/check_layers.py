@@ -16,28 +16,9 @@ from pathlib import Path
 ROOT = Path(__file__).resolve().parent.parent
 SHARED_PRIVATE = {"util"}
 
-# Includes that still run against the order, each with what removes it. Issue 23, part 1 (the
-# robot model apart from its collision model) removes every one of them.
-KNOWN = {
-    # The collision module reads the robot's private model (geometry lives in RobotModel).
-    ("src/collision/collision_checker.cpp", "robot/robot_model_impl.hpp"),
-    ("src/collision/contact_candidates.cpp", "robot/robot_model_impl.hpp"),
-    ("src/collision/robot_geometry.hpp", "robot/robot_model_impl.hpp"),
-    ("src/collision/self_collision.cpp", "robot/collision_detail.hpp"),
-    ("src/collision/self_collision.cpp", "robot/robot_model_impl.hpp"),
-    # Loading a robot computes its self-collision matrix with the collision module.
-    ("src/robot/self_collision_matrix.cpp", "collision/narrow_phase.hpp"),
-    ("src/robot/self_collision_matrix.cpp", "collision/robot_geometry.hpp"),
-    ("src/robot/self_collision_matrix.cpp", "collision/self_pairs.hpp"),
-    # Stances, the directed search, wheels and the viewer read Pinocchio's model directly.
-    ("src/stance/stance.cpp", "robot/robot_model_impl.hpp"),
-    ("src/generator/directed_velocity.cpp", "robot/robot_model_impl.hpp"),
-    ("src/trajectory/wheel.cpp", "robot/robot_model_impl.hpp"),
-    ("src/viewer/scene_export.cpp", "robot/robot_model_impl.hpp"),
-    ("src/viewer/visual_geometry.hpp", "robot/robot_model_impl.hpp"),
-    ("src/viewer/visual_geometry.cpp", "robot/urdf_resources.hpp"),
-    ("src/viewer/environment_scene.cpp", "collision/environment_impl.hpp"),
-}
+# Includes that still run against the order, each with what removes it (the list only
+# shrinks; issue 23 emptied it).
+KNOWN: set = set()
 
 
 def layer_order():

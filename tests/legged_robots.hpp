@@ -8,7 +8,7 @@
 #include <random>
 #include <string>
 
-#include "nspg/robot/robot_model.hpp"
+#include "nspg/collision/robot.hpp"
 
 namespace nspg::test {
 

@@ -18,7 +18,7 @@
 #include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 
@@ -30,7 +30,7 @@ constexpr double kCube = 0.02;  // m, the post's edge
 constexpr long kBudget = 2000;  // iterations per call
 using Names = std::vector<std::string>;
 
-const Chain& chain(const RobotModel& m, const std::string& name) {
+const Chain& chain(const Robot& m, const std::string& name) {
   for (const auto& c : m.chains())
     if (c.name == name) return c;
   ADD_FAILURE() << "no chain " << name;
@@ -38,7 +38,7 @@ const Chain& chain(const RobotModel& m, const std::string& name) {
   return none;
 }
 
-int chainIndex(const RobotModel& m, const std::string& name) {
+int chainIndex(const Robot& m, const std::string& name) {
   for (std::size_t i = 0; i < m.chains().size(); ++i)
     if (m.chains()[i].name == name) return static_cast<int>(i);
   ADD_FAILURE() << "no chain " << name;
@@ -50,15 +50,15 @@ Names concat(Names a, const Names& b) {
   return a;
 }
 
-const RobotModel& coman() {
-  static const RobotModel m(comanSource(cogimonDir()));
+const Robot& coman() {
+  static const Robot m(comanSource(cogimonDir()));
   return m;
 }
 
 /// Each joint's parent is the previous one, the first hangs on the root joint: a path from the
 /// base down to the tip, in order.
-void expectPathFromRoot(const RobotModel& m, const Chain& c) {
-  const auto& model = m.impl().model;
+void expectPathFromRoot(const Robot& m, const Chain& c) {
+  const auto& model = pinocchioModel(m);
   ASSERT_FALSE(c.joint_ids_to_base.empty()) << c.name;
   EXPECT_EQ(model.parents[static_cast<std::size_t>(c.joint_ids_to_base.front())], 1u) << c.name;
   for (std::size_t k = 1; k < c.joint_ids_to_base.size(); ++k)
@@ -175,7 +175,7 @@ TEST(ChainReadingNames, ProblemFilesReadTheKeyAndNameTheBadValue) {
   expectError([&] { readProblemFile(write("torso")); }, {"p.yaml:5", "chains", "torso"});
 }
 
-CandidateState colliding(const RobotModel& m, std::initializer_list<int> chains) {
+CandidateState colliding(const Robot& m, std::initializer_list<int> chains) {
   CandidateState s;
   s.contacts_met = true;
   s.stable = true;
@@ -263,13 +263,13 @@ struct PostScene {
   std::string link;  ///< the link LShSag turns
 };
 
-PostScene postScene(const RobotModel& m, double cube) {
+PostScene postScene(const Robot& m, double cube) {
   PostScene s;
   s.q = m.referencePosture("home");
   RobotData d(m);
   forwardKinematics(m, d, s.q);
   s.stance = solesAt(m, s.q, {"l_sole", "r_sole"});
-  const auto& model = m.impl().model;
+  const auto& model = pinocchioModel(m);
   const auto j = model.getJointId("LShSag");
   for (const auto& f : model.frames)
     if (f.type == pinocchio::BODY && f.parentJoint == j) s.link = f.name;

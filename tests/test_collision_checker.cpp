@@ -14,6 +14,8 @@
 #include <stdexcept>
 
 #include "alloc_counter.hpp"
+#include "collision/collision_detail.hpp"
+#include "collision/collision_model_impl.hpp"
 #include "collision/environment_impl.hpp"
 #include "collision/narrow_phase.hpp"
 #include "nspg/collision/collision_checker.hpp"
@@ -21,8 +23,7 @@
 #include "nspg/ik/hierarchical_ik.hpp"
 #include "nspg/io/point_cloud.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/collision_detail.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 
@@ -45,7 +46,7 @@ coal::ConvexBase* exactHullOf(std::shared_ptr<std::vector<coal::Vec3s>> pts, uns
 
 using Vec3 = Eigen::Vector3d;
 
-const RobotModel& robot() { return test::centauro(); }
+const Robot& robot() { return test::centauro(); }
 
 /// homing_balanced stood on a floor at z = 0. homing_balanced itself is not level (with the
 /// base at 0.780628 m its front contact frames are 4.8 and 5.6 mm below z = 0, its rear ones
@@ -160,22 +161,22 @@ bool hasChain(const CollisionReport& r, const std::string& name) {
 }
 
 int linkIndex(const std::string& link) {
-  const auto& ls = robot().collisionLinks();
+  const auto& ls = robot().collision().links();
   return static_cast<int>(std::find(ls.begin(), ls.end(), link) - ls.begin());
 }
 
 /// World vertices of a link's convex hulls at q (ground truth for box tests).
 std::vector<Vec3> hullVertices(const Eigen::VectorXd& q, const std::string& link) {
-  const auto& r = robot().impl();
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   RobotData d(robot());
-  updateGeometryPlacements(r, d.impl(), q);
+  pinocchio::GeometryData gd(r.geom);
+  updateGeometryPlacements(r, pinocchioData(d), gd, q);
   std::vector<Vec3> out;
   for (std::size_t g = 0; g < r.geom.ngeoms; ++g) {
     if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] != link) continue;
     const auto* c = dynamic_cast<const coal::ConvexBase*>(r.geom.geometryObjects[g].geometry.get());
     if (!c) continue;
-    for (unsigned i = 0; i < c->num_points; ++i)
-      out.push_back(d.impl().geom_data.oMg[g].act((*c->points)[i]));
+    for (unsigned i = 0; i < c->num_points; ++i) out.push_back(gd.oMg[g].act((*c->points)[i]));
   }
   return out;
 }
@@ -188,12 +189,13 @@ bool insideBox(const Vec3& p, const Obstacle& b) {
 /// The world AABB of a link's geometry meets the (axis-aligned) box b: a necessary
 /// condition for a collision.
 bool aabbMeetsBox(const Eigen::VectorXd& q, const std::string& link, const Obstacle& b) {
-  const auto& r = robot().impl();
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   RobotData d(robot());
-  updateGeometryPlacements(r, d.impl(), q);
+  pinocchio::GeometryData gd(r.geom);
+  updateGeometryPlacements(r, pinocchioData(d), gd, q);
   for (std::size_t g = 0; g < r.geom.ngeoms; ++g) {
     if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] != link) continue;
-    const auto& M = d.impl().geom_data.oMg[g];
+    const auto& M = gd.oMg[g];
     const auto& go = *r.geom.geometryObjects[g].geometry;
     Vec3 lo, hi;
     if (const auto* c = dynamic_cast<const coal::ConvexBase*>(&go)) {
@@ -327,7 +329,7 @@ TEST(CollisionChecker, NoisyScannedFloorUnderOffCentreSolesIsExempt) {
   src.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";
   src.srdf = dir + "/cogimon_srdf/srdf/cogimon.srdf";
   src.package_dirs = {dir};
-  const RobotModel coman(src);
+  const Robot coman(src);
   const Eigen::VectorXd q = coman.referencePosture("home");
   RobotData d(coman);
   forwardKinematics(coman, d, q);
@@ -376,8 +378,10 @@ TEST(CollisionChecker, ACloudWallThroughAContactCollidesAboveTheSupportBand) {
   CollisionChecker checker(robot(), env);
   const int wheel = linkIndex("wheel_1");
   EXPECT_LT(checker.linkBoundingRadius(wheel), 0.2);
-  EXPECT_NEAR(checker.linkBoundingRadius(wheel),
-              robot().impl().geom_radius[static_cast<std::size_t>(wheel)], 1e-12);
+  EXPECT_NEAR(
+      checker.linkBoundingRadius(wheel),
+      CollisionModelAccess::impl(robot().collision()).geom_radius[static_cast<std::size_t>(wheel)],
+      1e-12);
   CollisionReport report;
   EXPECT_FALSE(checker.isFree(q, wheelStance(q), &report));
   EXPECT_TRUE(hasPair(report, "ankle2_1", "wall")) << describe(report);
@@ -422,7 +426,7 @@ TEST(CollisionChecker, AWallAgainstTheLeftLegsNamesTheirLinksAndChains) {
   EXPECT_FALSE(checker.isFree(q, wheelStance(q), &report));
   const auto hit = linksHitting(report, "wall");
   std::size_t certain = 0;
-  for (const auto& link : robot().collisionLinks()) {
+  for (const auto& link : robot().collision().links()) {
     const auto v = hullVertices(q, link);
     const bool vertex_inside =
         std::any_of(v.begin(), v.end(), [&](const Vec3& p) { return insideBox(p, wall); });
@@ -483,9 +487,9 @@ TEST(CollisionChecker, AnArmFoldedIntoTheTorsoNamesBothChains) {
 /// Signed distance between two robot geometries at the placements in d, by Coal's GJK/EPA
 /// on the exact hulls of the model's hull vertices (the model's hulls may come with vertex
 /// graphs on which Coal's support search stops early).
-double exactDistance(const RobotData& d, int a, int b) {
+double exactDistance(const pinocchio::GeometryData& gd, int a, int b) {
   static std::vector<std::shared_ptr<coal::CollisionGeometry>> exact;
-  const auto& r = robot().impl();
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   if (exact.empty())
     for (const auto& go : r.geom.geometryObjects) {
       const auto* c = dynamic_cast<const coal::ConvexBase*>(go.geometry.get());
@@ -496,8 +500,8 @@ double exactDistance(const RobotData& d, int a, int b) {
       auto pts = std::make_shared<std::vector<coal::Vec3s>>(*c->points);
       exact.emplace_back(exactHullOf(pts, c->num_points));
     }
-  const auto& Ma = d.impl().geom_data.oMg[static_cast<std::size_t>(a)];
-  const auto& Mb = d.impl().geom_data.oMg[static_cast<std::size_t>(b)];
+  const auto& Ma = gd.oMg[static_cast<std::size_t>(a)];
+  const auto& Mb = gd.oMg[static_cast<std::size_t>(b)];
   coal::DistanceRequest request(false, true);
   coal::DistanceResult result;
   return coal::distance(exact[static_cast<std::size_t>(a)].get(),
@@ -509,8 +513,9 @@ double exactDistance(const RobotData& d, int a, int b) {
 TEST(CollisionChecker, SelfCollisionsMatchExactDistancesOnRandomConfigurations) {
   Environment env;
   CollisionChecker checker(robot(), env);
-  const auto& r = robot().impl();
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   RobotData d(robot());
+  pinocchio::GeometryData gd(r.geom);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   int colliding = 0, free = 0;
@@ -519,11 +524,11 @@ TEST(CollisionChecker, SelfCollisionsMatchExactDistancesOnRandomConfigurations) 
     CollisionReport report;
     const bool f = checker.isFree(q, Stance{}, &report);
     EXPECT_EQ(f, checker.isFree(q, Stance{}));
-    updateGeometryPlacements(r, d.impl(), q);
+    updateGeometryPlacements(r, pinocchioData(d), gd, q);
     std::size_t truth = 0;
     for (const auto& gp : r.geom_pairs) {
       const auto& lp = r.pairs[static_cast<std::size_t>(gp.link_pair)];
-      const double dist = exactDistance(d, gp.first, gp.second);
+      const double dist = exactDistance(gd, gp.first, gp.second);
       if (std::abs(dist) < 1e-6) continue;  // touching: either verdict
       truth += dist < 0;
       EXPECT_EQ(hasPair(report, lp.first, lp.second), dist < 0)
@@ -627,7 +632,7 @@ TEST(CollisionChecker, ThePlacementsOverloadGivesTheSameVerdictsAndReports) {
   EXPECT_GE(free, 5);
   EXPECT_GE(colliding, 5);
   // The data of another robot is refused.
-  const RobotModel walker(test::walkerSource());
+  const Robot walker(test::walkerSource());
   RobotData other(walker);
   forwardKinematics(walker, other, walker.defaultPosture());
   test::expectError([&] { checker.isFree(other, Stance{}); }, {"robot data", robot().name()});
@@ -640,7 +645,7 @@ TEST(CollisionChecker, ABoxAtThePelvisOnlyIsBaseColliding) {
   const Vec3 rear = *std::min_element(v.begin(), v.end(),
                                       [](const Vec3& a, const Vec3& b) { return a.x() < b.x(); });
   const Obstacle block = box("block", rear, {0.04, 0.04, 0.04});
-  for (const auto& link : robot().collisionLinks())
+  for (const auto& link : robot().collision().links())
     if (link != "pelvis") {
       ASSERT_FALSE(aabbMeetsBox(q, link, block)) << link;
     }
@@ -717,10 +722,11 @@ TEST(CollisionChecker, NoisyCloudWallMatchesItsCells) {
   CollisionChecker checker(robot(), env);
   CollisionReport report;
   checker.isFree(q, Stance{}, &report);
-  const auto& g = env.impl().geometry[0];
-  const auto& r = robot().impl();
+  const auto& g = EnvironmentAccess::impl(env).geometry[0];
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   RobotData d(robot());
-  updateGeometryPlacements(r, d.impl(), q);
+  pinocchio::GeometryData gd(r.geom);
+  updateGeometryPlacements(r, pinocchioData(d), gd, q);
   std::set<std::string> truth;
   coal::Box cell(0.05, 0.05, 0.05);
   for (const auto& c : g.cells) {
@@ -731,7 +737,7 @@ TEST(CollisionChecker, NoisyCloudWallMatchesItsCells) {
     coal::Transform3s tc = coal::Transform3s::Identity();
     tc.setTranslation(mid);
     for (std::size_t k = 0; k < r.geom.ngeoms; ++k) {
-      const auto& M = d.impl().geom_data.oMg[k];
+      const auto& M = gd.oMg[k];
       coal::CollisionRequest req;
       coal::CollisionResult res;
       if (coal::collide(r.geom.geometryObjects[k].geometry.get(),
@@ -748,15 +754,16 @@ TEST(CollisionChecker, NoisyCloudWallMatchesItsCells) {
 
 /// A box beside wheel_1, `gap` m from its rim, in the wheel's plane, horizontally.
 Obstacle boxBesideWheel(const Eigen::VectorXd& q, double gap, Vec3* direction = nullptr) {
-  const auto& r = robot().impl();
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   RobotData d(robot());
-  updateGeometryPlacements(r, d.impl(), q);
+  pinocchio::GeometryData gd(r.geom);
+  updateGeometryPlacements(r, pinocchioData(d), gd, q);
   const int link = linkIndex("wheel_1");
   std::size_t g = 0;
   while (r.geom_link[g] != link) ++g;
   const auto* cyl = dynamic_cast<const coal::Cylinder*>(r.geom.geometryObjects[g].geometry.get());
   EXPECT_NE(cyl, nullptr);
-  const auto& M = d.impl().geom_data.oMg[g];
+  const auto& M = gd.oMg[g];
   const Vec3 axis = M.rotation().col(2);
   Vec3 dir = axis.cross(Vec3::UnitZ()).normalized();  // horizontal, in the wheel's plane
   if (dir.x() < 0) dir = -dir;                        // forward
@@ -787,9 +794,9 @@ TEST(CollisionChecker, DistanceFromAWheelToABox) {
     for (const auto& d : ds) {
       EXPECT_LT(d.distance, 0.2);
       // The wheels touch the floor at their contacts: exempt, left out.
-      EXPECT_FALSE(d.obstacle == 1 &&
-                   robot().collisionLinks()[static_cast<std::size_t>(d.link)].rfind("wheel_", 0) ==
-                       0);
+      EXPECT_FALSE(
+          d.obstacle == 1 &&
+          robot().collision().links()[static_cast<std::size_t>(d.link)].rfind("wheel_", 0) == 0);
     }
     // The floor is 6-7 cm below the ankles.
     const auto floor = std::find_if(ds.begin(), ds.end(), [&](const LinkObstacleDistance& d) {
@@ -831,7 +838,7 @@ TEST(CollisionChecker, CloudDistanceIsTheDistanceToItsCells) {
   for (std::size_t i = 0; i < db.size(); ++i) {
     EXPECT_EQ(dc[i].link, db[i].link);
     EXPECT_NEAR(dc[i].distance, db[i].distance, 1e-4)
-        << robot().collisionLinks()[static_cast<std::size_t>(db[i].link)];
+        << robot().collision().links()[static_cast<std::size_t>(db[i].link)];
   }
 }
 
@@ -839,7 +846,7 @@ TEST(CollisionChecker, CloudDistanceIsTheDistanceToItsCells) {
 // The narrow phase's boolean test and support points against Coal's distances and the hulls
 
 TEST(NarrowPhase, WithinMarginAgreesWithCoalDistance) {
-  const auto& r = robot().impl();
+  const auto& r = CollisionModelAccess::impl(robot().collision());
   // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a capsule, a point.
   std::vector<std::shared_ptr<coal::ShapeBase>> shapes;
   for (const char* link : {"pelvis", "ankle2_1", "arm1_4", "ball1"})

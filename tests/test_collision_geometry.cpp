@@ -15,10 +15,10 @@
 
 #include <pinocchio/algorithm/geometry.hpp>
 
+#include "collision/collision_model_impl.hpp"
 #include "nspg/collision/self_collision.hpp"
 #include "nspg/io/problem.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
@@ -90,20 +90,20 @@ struct TestRobot {
   }
 };
 
-RobotModelOptions options(const std::string& cache_dir) {
-  RobotModelOptions o;
+CollisionModelOptions options(const std::string& cache_dir) {
+  CollisionModelOptions o;
   o.self_collision.cache_dir = cache_dir;
   o.self_collision.samples = 50;
   return o;
 }
 
-const CollisionGeometryInfo& infoOf(const RobotModel& m, const std::string& link) {
-  for (const auto& g : m.collisionGeometry())
+const CollisionGeometryInfo& infoOf(const Robot& m, const std::string& link) {
+  for (const auto& g : m.collision().geometryInfo())
     if (g.link == link) return g;
   throw std::runtime_error("no geometry for " + link);
 }
 
-bool hasWarning(const RobotModel& m, const std::vector<std::string>& words) {
+bool hasWarning(const Robot& m, const std::vector<std::string>& words) {
   for (const auto& w : m.warnings())
     if (std::all_of(words.begin(), words.end(),
                     [&](const std::string& x) { return w.find(x) != std::string::npos; }))
@@ -114,7 +114,7 @@ bool hasWarning(const RobotModel& m, const std::vector<std::string>& words) {
 TEST(CollisionGeometry, RuleTakesTheHullOfAConvexMeshAndDecomposesAConcaveOne) {
   TestRobot u(uShape());
   test::TempDir cache;
-  const RobotModel m(u.source, options(cache.path()));
+  const Robot m(u.source, options(cache.path()));
   const auto& base = infoOf(m, "base");
   EXPECT_EQ(base.kind, CollisionGeometryKind::Decomposition) << base.reason;
   EXPECT_GE(base.parts, 3);
@@ -127,17 +127,19 @@ TEST(CollisionGeometry, RuleTakesTheHullOfAConvexMeshAndDecomposesAConcaveOne) {
   EXPECT_EQ(infoOf(m, "arm").kind, CollisionGeometryKind::Primitive);
   // Each part is its own convex object on the link.
   int base_objects = 0;
-  for (std::size_t g = 0; g < m.impl().geom.geometryObjects.size(); ++g)
-    if (m.collisionLinks()[static_cast<std::size_t>(m.impl().geom_link[g])] == "base") {
+  for (std::size_t g = 0; g < CollisionModelAccess::impl(m.collision()).geom.geometryObjects.size();
+       ++g)
+    if (m.collision().links()[static_cast<std::size_t>(
+            CollisionModelAccess::impl(m.collision()).geom_link[g])] == "base") {
       ++base_objects;
-      EXPECT_TRUE(
-          dynamic_cast<const coal::ConvexBase*>(m.impl().geom.geometryObjects[g].geometry.get()));
+      EXPECT_TRUE(dynamic_cast<const coal::ConvexBase*>(
+          CollisionModelAccess::impl(m.collision()).geom.geometryObjects[g].geometry.get()));
     }
   EXPECT_EQ(base_objects, base.parts);
   // The rod between the U's arms: free with the decomposition (its hull would swallow it).
   RobotData d(m);
   EXPECT_TRUE(isSelfCollisionFree(m, d, m.defaultPosture()));
-  EXPECT_TRUE(m.referencePostureCollisions().empty());
+  EXPECT_TRUE(m.collision().referencePostureCollisions().empty());
 }
 
 TEST(CollisionGeometry, OverrideIsHonoured) {
@@ -145,14 +147,14 @@ TEST(CollisionGeometry, OverrideIsHonoured) {
   test::TempDir cache;
   u.source.collision["base"] = CollisionGeometryKind::Hull;
   u.source.collision["rod"] = CollisionGeometryKind::Mesh;
-  const RobotModel m(u.source, options(cache.path()));
+  const Robot m(u.source, options(cache.path()));
   EXPECT_EQ(infoOf(m, "base").kind, CollisionGeometryKind::Hull);
   EXPECT_NE(infoOf(m, "base").reason.find("override"), std::string::npos);
   EXPECT_EQ(infoOf(m, "rod").kind, CollisionGeometryKind::Mesh);
   // The hull of the U swallows the rod: the reference posture collides, in a checked pair
   // (the meshes are apart, so the matrix keeps it), and the warning says what to write.
-  ASSERT_EQ(m.referencePostureCollisions().size(), 1u);
-  const auto& c = m.referencePostureCollisions()[0];
+  ASSERT_EQ(m.collision().referencePostureCollisions().size(), 1u);
+  const auto& c = m.collision().referencePostureCollisions()[0];
   EXPECT_EQ(c.posture, "stand");
   EXPECT_TRUE(c.checked);
   EXPECT_FALSE(c.meshes_collide);
@@ -162,7 +164,7 @@ TEST(CollisionGeometry, OverrideIsHonoured) {
 
   RobotSource bad = u.source;
   bad.collision = {{"no_such_link", CollisionGeometryKind::Hull}};
-  test::expectError([&] { RobotModel(bad, options(cache.path())); }, {"no_such_link", "link"});
+  test::expectError([&] { Robot(bad, options(cache.path())); }, {"no_such_link", "link"});
 }
 
 TEST(CollisionGeometry, ReferencePostureRuleDecomposesAHullThatSwallowsANeighbour) {
@@ -171,7 +173,7 @@ TEST(CollisionGeometry, ReferencePostureRuleDecomposesAHullThatSwallowsANeighbou
                {{0.06, -0.05, 0.0}, {0.15, 0.05, 0.3}},
                {{-0.06, -0.04, 0.0}, {0.06, 0.04, 0.1}}});
   test::TempDir cache;
-  const RobotModel m(u.source, options(cache.path()));
+  const Robot m(u.source, options(cache.path()));
   const auto& base = infoOf(m, "base");
   EXPECT_LT(base.hull_volume / base.mesh_volume, 2.0);
   EXPECT_EQ(base.kind, CollisionGeometryKind::Decomposition) << base.reason;
@@ -183,7 +185,7 @@ TEST(CollisionGeometry, ReferencePostureRuleDecomposesAHullThatSwallowsANeighbou
 TEST(CollisionGeometry, WarningsNameTheLink) {
   TestRobot u(uShape());
   test::TempDir cache;
-  const RobotModel m(u.source, options(cache.path()));
+  const Robot m(u.source, options(cache.path()));
   EXPECT_TRUE(hasWarning(m, {"plate", "flat"}));
   EXPECT_EQ(infoOf(m, "plate").kind, CollisionGeometryKind::Mesh);
   EXPECT_TRUE(hasWarning(m, {"sensor", "no collision geometry"}));
@@ -192,30 +194,30 @@ TEST(CollisionGeometry, WarningsNameTheLink) {
 TEST(CollisionGeometry, ColdAndWarmCacheGiveTheSameGeometry) {
   TestRobot u(uShape());
   test::TempDir cache;
-  const RobotModel cold(u.source, options(cache.path()));
+  const Robot cold(u.source, options(cache.path()));
   std::size_t entries = 0;
   for (const auto& f : std::filesystem::directory_iterator(cache.path()))
     entries += f.path().filename().string().rfind("decomposition-", 0) == 0;
   EXPECT_EQ(entries, 1u);
-  const RobotModel warm(u.source, options(cache.path()));
-  const auto& a = cold.impl().geom.geometryObjects;
-  const auto& b = warm.impl().geom.geometryObjects;
+  const Robot warm(u.source, options(cache.path()));
+  const auto& a = CollisionModelAccess::impl(cold.collision()).geom.geometryObjects;
+  const auto& b = CollisionModelAccess::impl(warm.collision()).geom.geometryObjects;
   ASSERT_EQ(a.size(), b.size());
   for (std::size_t i = 0; i < a.size(); ++i) {
     EXPECT_EQ(a[i].name, b[i].name);
     EXPECT_TRUE(*a[i].geometry == *b[i].geometry) << a[i].name;
   }
-  EXPECT_EQ(warm.disabledPairsSource(), "cache");
-  for (std::size_t i = 0; i < cold.collisionGeometry().size(); ++i) {
-    EXPECT_EQ(cold.collisionGeometry()[i].kind, warm.collisionGeometry()[i].kind);
-    EXPECT_EQ(cold.collisionGeometry()[i].parts, warm.collisionGeometry()[i].parts);
+  EXPECT_EQ(warm.collision().disabledPairsSource(), "cache");
+  for (std::size_t i = 0; i < cold.collision().geometryInfo().size(); ++i) {
+    EXPECT_EQ(cold.collision().geometryInfo()[i].kind, warm.collision().geometryInfo()[i].kind);
+    EXPECT_EQ(cold.collision().geometryInfo()[i].parts, warm.collision().geometryInfo()[i].parts);
   }
 }
 
 TEST(CollisionGeometry, HyqStandsFreeOnceItsTrunkIsDecomposed) {
   // HyQ's trunk mesh is concave: its exact hull swallows the four upper legs, so the SRDF's
   // own standing postures were in self-collision. The reference-posture rule decomposes it.
-  const RobotModel m(robotSource("hyq"));
+  const Robot m(robotSource("hyq"));
   EXPECT_EQ(infoOf(m, "trunk").kind, CollisionGeometryKind::Decomposition)
       << infoOf(m, "trunk").reason;
   RobotData d(m);
@@ -224,11 +226,12 @@ TEST(CollisionGeometry, HyqStandsFreeOnceItsTrunkIsDecomposed) {
     const auto c = selfCollisions(m, d, p.q);
     EXPECT_TRUE(c.empty()) << p.name << ": " << (c.empty() ? "" : c[0].first + "-" + c[0].second);
   }
-  for (const auto& c : m.referencePostureCollisions()) EXPECT_FALSE(c.checked) << c.posture;
+  for (const auto& c : m.collision().referencePostureCollisions())
+    EXPECT_FALSE(c.checked) << c.posture;
   // With the trunk's hull (an override), the standing posture collides, the pairs reported.
   RobotSource hull = robotSource("hyq");
   hull.collision["trunk"] = CollisionGeometryKind::Hull;
-  const RobotModel h(hull);
+  const Robot h(hull);
   RobotData dh(h);
   EXPECT_FALSE(isSelfCollisionFree(h, dh, h.referencePosture("standing")));
   EXPECT_TRUE(hasWarning(h, {"standing", "trunk", "upperleg", "collision: {"}));
@@ -260,17 +263,17 @@ TEST(CollisionGeometry, ProblemFilesTakeACollisionMapping) {
 
 /// No pair is disabled ("default" or "always") that the meshes show apart at the reference
 /// posture and colliding in some sampled posture.
-void expectNoWronglyDisabledPair(const RobotModel& m, int samples) {
-  const RobotModel::Impl view = meshView(m.impl());
+void expectNoWronglyDisabledPair(const Robot& m, int samples) {
+  const CollisionModel::Impl view = meshView(CollisionModelAccess::impl(m.collision()));
   RobotData d(m);
   std::mt19937 rng(11);
   std::uniform_real_distribution<double> u(0, 1);
   std::vector<Eigen::VectorXd> qs;
   for (int i = 0; i < samples; ++i) qs.push_back(randomConfiguration(m, [&] { return u(rng); }));
-  pinocchio::Data data(view.model);
+  pinocchio::Data data(view.model());
   pinocchio::GeometryData gd(view.geom);
   auto meshesCollide = [&](const Eigen::VectorXd& q, const std::string& a, const std::string& b) {
-    pinocchio::updateGeometryPlacements(view.model, data, view.geom, gd, q);
+    pinocchio::updateGeometryPlacements(view.model(), data, view.geom, gd, q);
     for (std::size_t i = 0; i < view.geom.geometryObjects.size(); ++i)
       for (std::size_t j = 0; j < view.geom.geometryObjects.size(); ++j) {
         if (view.collision_links[static_cast<std::size_t>(view.geom_link[i])] != a ||
@@ -287,7 +290,7 @@ void expectNoWronglyDisabledPair(const RobotModel& m, int samples) {
     return false;
   };
   int checked = 0;
-  for (const auto& p : m.disabledPairs()) {
+  for (const auto& p : m.collision().disabledPairs()) {
     if (p.reason != "default" && p.reason != "always") continue;
     ++checked;
     if (meshesCollide(m.defaultPosture(), p.links.first, p.links.second)) continue;
@@ -314,21 +317,21 @@ TEST(SelfCollisionMatrixOnMeshes, NoPairDisabledThatTheMeshesShowApart) {
   // meshes (Coal's BVH test per pair and sample) is this test's cold cost, ~4 min at 150
   // samples on this 2-core machine, ~1/3 of that at 50 (docs/testing.md); warm, ~1 s.
   for (const auto& source : {robotSource("icub"), talos}) {
-    RobotModelOptions o;
+    CollisionModelOptions o;
     o.self_collision.samples = 50;
-    const RobotModel m(source, o);
-    EXPECT_NE(m.disabledPairsSource(), "srdf") << source.name;
+    const Robot m(source, o);
+    EXPECT_NE(m.collision().disabledPairsSource(), "srdf") << source.name;
     expectNoWronglyDisabledPair(m, 150);
     if (source.name != "icub") continue;
     // iCub's pelvis and chest: their hulls overlap at half_sitting, their meshes don't (and
     // collide in other postures): the pair stays checked, and half_sitting is free in the
     // checks' geometry.
-    const auto& pairs = m.collisionPairs();
+    const auto& pairs = m.collision().pairs();
     EXPECT_NE(std::find(pairs.begin(), pairs.end(), LinkPair{"root_link", "chest"}), pairs.end());
     RobotData d(m);
     const auto c = selfCollisions(m, d, m.defaultPosture());
     EXPECT_TRUE(c.empty()) << c[0].first << "-" << c[0].second;
-    for (const auto& pc : m.referencePostureCollisions()) EXPECT_FALSE(pc.checked);
+    for (const auto& pc : m.collision().referencePostureCollisions()) EXPECT_FALSE(pc.checked);
   }
 }
 

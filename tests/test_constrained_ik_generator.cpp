@@ -21,7 +21,7 @@ using test::budget;
 using test::expectFeasibleOnItsOwn;
 using test::floorPlane;
 
-Stance wheelStance(const RobotModel& m, const Eigen::VectorXd& q) {
+Stance wheelStance(const Robot& m, const Eigen::VectorXd& q) {
   RobotData d(m);
   forwardKinematics(m, d, q);
   Stance s;
@@ -35,7 +35,7 @@ Stance wheelStance(const RobotModel& m, const Eigen::VectorXd& q) {
   return s;
 }
 
-int vIndex(const RobotModel& m, const std::string& joint) {
+int vIndex(const Robot& m, const std::string& joint) {
   return m.jointIdxV()[static_cast<std::size_t>(m.jointIndex(joint))];
 }
 
@@ -43,7 +43,7 @@ int vIndex(const RobotModel& m, const std::string& joint) {
 /// a leg joint with the base (columns the contacts tie), one mixes an arm and a leg.
 class FixedRows final : public IKConstraintProvider {
  public:
-  explicit FixedRows(const RobotModel& m) : A_(3, m.nv()), b_(3) {
+  explicit FixedRows(const Robot& m) : A_(3, m.nv()), b_(3) {
     A_.setZero();
     A_(0, vIndex(m, "j_arm1_1")) = 1.0;
     b_[0] = -0.002;  // Δ_arm ≤ −0.002 rad
@@ -188,13 +188,13 @@ std::string examplePath(const std::string& name) {
 
 struct Corridor {
   ProblemFile problem = readProblemFile(examplePath("centauro_corridor.yaml"));
-  const RobotModel& robot = test::centauro();
+  const Robot& robot = test::centauro();
   Environment env = problemEnvironment(problem);
   Eigen::VectorXd q = problemConfiguration(problem, robot);
 };
 
 /// d(q ⊕ Δ) − d(q) ≈ −row·Δ for every damper row, Δ small and random.
-void expectRowsMatchFiniteDifferences(const RobotModel& m, const Environment& env, const Stance& s,
+void expectRowsMatchFiniteDifferences(const Robot& m, const Environment& env, const Stance& s,
                                       const Eigen::VectorXd& q, bool want_penetrating) {
   CollisionChecker checker(m, env);
   VelocityDamperConstraint damper(m, checker);
@@ -225,7 +225,7 @@ void expectRowsMatchFiniteDifferences(const RobotModel& m, const Environment& en
         found = true;
         const double change = a.distance - p.distance;
         EXPECT_NEAR(change, predicted, 1e-8 + 0.02 * std::abs(predicted))
-            << m.collisionLinks()[static_cast<std::size_t>(p.link)] << " / "
+            << m.collision().links()[static_cast<std::size_t>(p.link)] << " / "
             << env.obstacles()[static_cast<std::size_t>(p.obstacle)].name
             << " at d = " << p.distance;
       }
@@ -250,13 +250,13 @@ TEST(VelocityDamper, RowsMatchFiniteDifferencesSeparatedAndPenetrating) {
 }
 
 /// Talos on both feet, as it stands at q.
-Stance twoFeet(const RobotModel& m, const Eigen::VectorXd& q) {
+Stance twoFeet(const Robot& m, const Eigen::VectorXd& q) {
   return test::solesAt(m, q, {"left_sole_link", "right_sole_link"});
 }
 
 /// Talos's left arm from half_sitting (amount 0) to hanging straight down (amount 1): the
 /// gripper comes down into the left thigh, self pairs within d_i on the way, through at 1.
-Eigen::VectorXd armIn(const RobotModel& m, double amount) {
+Eigen::VectorXd armIn(const Robot& m, double amount) {
   Eigen::VectorXd q = m.referencePosture("half_sitting");
   auto set = [&](const char* joint, double v) {
     double& x = q[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex(joint))]];
@@ -269,7 +269,7 @@ Eigen::VectorXd armIn(const RobotModel& m, double amount) {
 }
 
 /// The velocity indices of Talos's left arm joints.
-std::vector<int> leftArm(const RobotModel& m) {
+std::vector<int> leftArm(const Robot& m) {
   std::vector<int> v;
   for (const char* j :
        {"arm_left_1_joint", "arm_left_2_joint", "arm_left_3_joint", "arm_left_4_joint",
@@ -278,8 +278,8 @@ std::vector<int> leftArm(const RobotModel& m) {
   return v;
 }
 
-double selfDistance(const RobotModel& m, CollisionChecker& checker, const Eigen::VectorXd& q,
-                    int first, int second) {
+double selfDistance(const Robot& m, CollisionChecker& checker, const Eigen::VectorXd& q, int first,
+                    int second) {
   RobotData d(m);
   forwardKinematics(m, d, q);
   for (const auto& p : checker.selfDistances(d, 1.0))
@@ -290,7 +290,7 @@ double selfDistance(const RobotModel& m, CollisionChecker& checker, const Eigen:
 /// Talos on both feet with its left gripper near the thigh (armIn 0.7), no obstacle: the
 /// damper's self rows and their workspace at that q.
 struct SelfRowsScene {
-  const RobotModel& m = test::talos();
+  const Robot& m = test::talos();
   const Eigen::VectorXd q = armIn(m, 0.7);
   const Stance s = twoFeet(m, q);
   Environment none;
@@ -333,8 +333,8 @@ TEST(VelocityDamper, SelfRowsMatchFiniteDifferencesOfTheLinkLinkDistance) {
       const double predicted = -A.row(i).dot(dq);
       moving += std::abs(predicted) > 1e-7;
       EXPECT_NEAR(change, predicted, 1e-8 + 0.02 * std::abs(predicted))
-          << m.collisionLinks()[static_cast<std::size_t>(p.first)] << " / "
-          << m.collisionLinks()[static_cast<std::size_t>(p.second)] << " at d = " << p.distance;
+          << m.collision().links()[static_cast<std::size_t>(p.first)] << " / "
+          << m.collision().links()[static_cast<std::size_t>(p.second)] << " at d = " << p.distance;
       EXPECT_NEAR(b[i], 0.05 * (p.distance - 0.01) / 0.09, 1e-15);
     }
   }
@@ -352,7 +352,7 @@ TEST(VelocityDamper, SelfRowsHoldTwoApproachingLinksAtTheSafetyDistance) {
   CollisionChecker checker(m, none);
   // The reference brings the gripper down into the thigh: without rows the IK goes through.
   auto onArm = [&](int link) {
-    const std::string& n = m.collisionLinks()[static_cast<std::size_t>(link)];
+    const std::string& n = m.collision().links()[static_cast<std::size_t>(link)];
     return n.find("arm_left") == 0 || n.find("wrist_left") == 0 || n.find("gripper_left") == 0;
   };
   auto closest = [&](const Eigen::VectorXd& q) {
@@ -480,7 +480,7 @@ TEST(ConstrainedIKGenerator, CorridorPostureIsFeasible) {
 
 /// Talos on its left foot only (unstable), a slab 2 cm under the soles (damper rows).
 struct OneFoot {
-  const RobotModel& robot = test::talos();
+  const Robot& robot = test::talos();
   Eigen::VectorXd q = robot.referencePosture("half_sitting");
   Stance stance;
   Environment env;

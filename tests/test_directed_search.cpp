@@ -39,7 +39,7 @@ std::string hardFile(const std::string& name, const std::string& suffix = ".yaml
 
 struct Loaded {
   ProblemFile file;
-  RobotModel robot;
+  Robot robot;
   Eigen::VectorXd q;
   Environment env;
   explicit Loaded(const std::string& path)
@@ -105,7 +105,7 @@ stance:
 }
 
 TEST(DirectedSearch, DistancesOnRobotDataAgreeWithDistancesAtQ) {
-  const RobotModel& m = centauro();
+  const Robot& m = centauro();
   Environment env;
   env.add(box("wall", Eigen::Vector3d(0.3, 0.45, 0.9), Eigen::Vector3d(2, 0.2, 1.8)));
   CollisionChecker checker(m, env);
@@ -124,7 +124,7 @@ TEST(DirectedSearch, DistancesOnRobotDataAgreeWithDistancesAtQ) {
 }
 
 TEST(DirectedSearch, SelfDistancesAreSignedWithWitnessPointsThatSeparate) {
-  const RobotModel& m = centauro();
+  const Robot& m = centauro();
   const Environment env;
   CollisionChecker checker(m, env);
   Eigen::VectorXd q = m.referencePosture("homing_nominal");

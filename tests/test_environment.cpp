@@ -527,7 +527,7 @@ TEST(Environment, GeometryOfEachObstacleType) {
 
   ASSERT_EQ(env.size(), 4);
   EXPECT_EQ(env.obstacles()[2].name, "cube");
-  const auto& g = env.impl().geometry;
+  const auto& g = EnvironmentAccess::impl(env).geometry;
   // The box rotated by 90° about z: x and y extents swap.
   EXPECT_TRUE(g[0].aabb_min.isApprox(Eigen::Vector3d(0.8, 1.9, 2.5), 1e-12));
   EXPECT_TRUE(g[0].aabb_max.isApprox(Eigen::Vector3d(1.2, 2.1, 3.5), 1e-12));
@@ -591,7 +591,7 @@ TEST(Environment, FlatOctreeMatchesTheCells) {
   cloud.file = dir.write("c.xyz", text);
   Environment env;
   env.add(withPointCloud(cloud));
-  const auto& g = env.impl().geometry[0];
+  const auto& g = EnvironmentAccess::impl(env).geometry[0];
   EXPECT_EQ(g.tree->getNumLeafNodes(), g.cells.size());
   // Walk the flat tree: every leaf's box holds its cell's points; leaves counted once.
   std::size_t leaves = 0;

@@ -24,14 +24,14 @@ namespace {
 /// `nspg robot info` asks for (groundFrames).
 RobotSource standingSource(const RobotSource& source) {
   RobotSource s = source;
-  const RobotModel m(source);
+  const Robot m(source);
   for (const auto& f : groundFrames(contactCandidates(m, m.defaultPosture())))
     s.frames.push_back(f);
   return s;
 }
 
 void expectStands(const RobotSource& source, bool cloud) {
-  const RobotModel m(standingSource(source));
+  const Robot m(standingSource(source));
   const FlatGroundStance s = flatGroundStance(contactCandidates(m, m.defaultPosture()));
   ASSERT_GE(s.stance.size(), 2) << m.name() << ": fewer than two candidate contact frames";
   Environment env;
@@ -86,7 +86,7 @@ INSTANTIATE_TEST_SUITE_P(ExampleRobotData, EveryRobot, kRobotsTested, [](const a
 });
 
 TEST(EveryRobotLimits, ARobotWithoutLegGeometryIsToldWhy) {
-  const RobotModel m(robotSource("simple_humanoid"));
+  const Robot m(robotSource("simple_humanoid"));
   const auto candidates = contactCandidates(m, m.defaultPosture());
   EXPECT_TRUE(candidates.empty());
   const auto warnings = contactCandidateWarnings(m, candidates, "half_sitting");
@@ -97,7 +97,7 @@ TEST(EveryRobotLimits, ARobotWithoutLegGeometryIsToldWhy) {
 
 TEST(EveryRobotLimits, AFootFrameOffTheGroundIsToldTheFrameToAdd) {
   // Go1's foot frames sit at the centres of its 2 cm foot spheres.
-  const RobotModel m(robotSource("go1"));
+  const Robot m(robotSource("go1"));
   const auto candidates = contactCandidates(m, m.defaultPosture());
   ASSERT_EQ(candidates.size(), 4u);
   for (const auto& c : candidates) {
@@ -112,7 +112,7 @@ TEST(EveryRobotLimits, AFootFrameOffTheGroundIsToldTheFrameToAdd) {
             std::string::npos)
       << warnings[0];
   // With the frame the warning gives, the candidate is on the ground.
-  const RobotModel fixed(standingSource(robotSource("go1")));
+  const Robot fixed(standingSource(robotSource("go1")));
   for (const auto& c : contactCandidates(fixed, fixed.defaultPosture())) {
     EXPECT_EQ(c.frame.substr(c.frame.size() - 7), "_ground");
     EXPECT_LT(std::abs(c.clearance), 1e-3);

@@ -131,7 +131,7 @@ void runAndRecheck(const std::string& file, Outcome& o) {
 
 void generateAndRecheck(const std::string& file, Outcome& o) {
   const ProblemFile pf = readProblemFile(file);
-  const RobotModel robot(pf.robot);
+  const Robot robot(pf.robot);
   const Eigen::VectorXd q = problemConfiguration(pf, robot);
   validateProblemStance(pf, robot);
   const Environment env = problemEnvironment(pf);

@@ -13,7 +13,7 @@
 namespace nspg {
 namespace {
 
-Contact contactAt(const RobotModel& m, RobotData& d, const std::string& frame, ContactType type) {
+Contact contactAt(const Robot& m, RobotData& d, const std::string& frame, ContactType type) {
   Contact c;
   c.frame = frame;
   c.type = type;
@@ -26,7 +26,7 @@ Contact contactAt(const RobotModel& m, RobotData& d, const std::string& frame, C
 }
 
 /// The stance realized by q: every listed frame where q puts it.
-Stance stanceAt(const RobotModel& m, const Eigen::VectorXd& q,
+Stance stanceAt(const Robot& m, const Eigen::VectorXd& q,
                 const std::vector<std::pair<std::string, ContactType>>& frames) {
   RobotData d(m);
   forwardKinematics(m, d, q);
@@ -71,7 +71,7 @@ void expectReached(const IKResult& r, double pos = 1e-4, double rot = 1e-3) {
 }
 
 /// The real contact errors of q, measured afresh.
-double worstError(const RobotModel& m, const Stance& s, const Eigen::VectorXd& q) {
+double worstError(const Robot& m, const Stance& s, const Eigen::VectorXd& q) {
   HierarchicalIK ik(m);
   const auto& r = ik.evaluate(s, q);
   return std::max(r.worst_position, r.worst_orientation);
@@ -160,7 +160,7 @@ TEST(IK, SeedMeetingTheContactsStillMovesTowardTheReference) {
 
 /// q0 with the ankle of CENTAURO's front-left leg pitched and its hip yawed: contact_1's z
 /// axis leaves the vertical.
-Eigen::VectorXd tiltedWheel(const RobotModel& m, const Eigen::VectorXd& q0) {
+Eigen::VectorXd tiltedWheel(const Robot& m, const Eigen::VectorXd& q0) {
   Eigen::VectorXd q = q0;
   q[m.jointIdxQ()[m.jointIndex("ankle_pitch_1")]] += 0.35;
   q[m.jointIdxQ()[m.jointIndex("hip_yaw_1")]] += 0.2;
@@ -250,7 +250,7 @@ class IKLimits : public ::testing::TestWithParam<QpBackend> {};
 
 /// q0 with the reference of every bounded joint whose name passes `pick` 0.5 rad beyond
 /// alternately its upper and its lower limit.
-Eigen::VectorXd referenceBeyondLimits(const RobotModel& m, const Eigen::VectorXd& q0,
+Eigen::VectorXd referenceBeyondLimits(const Robot& m, const Eigen::VectorXd& q0,
                                       const std::function<bool(const std::string&)>& pick) {
   Eigen::VectorXd ref = q0;
   for (std::size_t j = 1; j < m.jointNames().size(); ++j) {
@@ -262,7 +262,7 @@ Eigen::VectorXd referenceBeyondLimits(const RobotModel& m, const Eigen::VectorXd
 }
 
 TEST_P(IKLimits, JointLimitsNeverCrossedEvenWithAReferenceBeyondThem) {
-  for (const RobotModel* m : {&test::centauro(), &test::talos()}) {
+  for (const Robot* m : {&test::centauro(), &test::talos()}) {
     const Eigen::VectorXd q0 = m->defaultPosture();
     const Stance s = m == &test::centauro() ? stanceAt(*m, q0, centauroWheels())
                                             : stanceAt(*m, q0, talosFeet(false));

@@ -11,7 +11,7 @@ namespace nspg {
 namespace {
 
 /// A random configuration with a random base pose, from a fixed seed.
-Eigen::VectorXd randomPose(const RobotModel& m, unsigned seed) {
+Eigen::VectorXd randomPose(const Robot& m, unsigned seed) {
   std::mt19937 rng(seed);
   std::uniform_real_distribution<double> u(0, 1);
   Eigen::VectorXd q = randomConfiguration(m, [&] { return u(rng); });
@@ -22,7 +22,7 @@ Eigen::VectorXd randomPose(const RobotModel& m, unsigned seed) {
 
 /// Central differences of the frame's position and orientation along each tangent
 /// direction: ṗ = (p(q ⊕ h e_k) − p(q ⊖ h e_k)) / 2h, ω = log(R₊ R₋ᵀ) / 2h.
-Matrix6Xd finiteDifferenceJacobian(const RobotModel& m, RobotData& d, const Eigen::VectorXd& q,
+Matrix6Xd finiteDifferenceJacobian(const Robot& m, RobotData& d, const Eigen::VectorXd& q,
                                    int frame, double h) {
   Matrix6Xd J(6, m.nv());
   Eigen::VectorXd dq = Eigen::VectorXd::Zero(m.nv()), qp, qm;
@@ -42,7 +42,7 @@ Matrix6Xd finiteDifferenceJacobian(const RobotModel& m, RobotData& d, const Eige
   return J;
 }
 
-void checkFrameJacobians(const RobotModel& m, const std::vector<std::string>& frames) {
+void checkFrameJacobians(const Robot& m, const std::vector<std::string>& frames) {
   RobotData d(m);
   for (unsigned seed = 1; seed <= 3; ++seed) {
     const Eigen::VectorXd q = randomPose(m, seed);
@@ -69,10 +69,10 @@ TEST(Kinematics, FrameJacobiansMatchFiniteDifferencesOnTalos) {
 }
 
 TEST(Kinematics, FrameJacobiansMatchFiniteDifferencesOnContinuousJoints) {
-  checkFrameJacobians(RobotModel(test::walkerSource()), {"wheel", "arm", "l_foot"});
+  checkFrameJacobians(Robot(test::walkerSource()), {"wheel", "arm", "l_foot"});
 }
 
-void checkComJacobian(const RobotModel& m) {
+void checkComJacobian(const Robot& m) {
   RobotData d(m);
   const double h = 1e-6;
   for (unsigned seed = 1; seed <= 3; ++seed) {
@@ -100,7 +100,7 @@ TEST(Kinematics, ComJacobianMatchesFiniteDifferences) {
 }
 
 TEST(Kinematics, IntegrateDifferenceRoundTrip) {
-  for (const RobotModel* m : {&test::centauro(), &test::talos()}) {
+  for (const Robot* m : {&test::centauro(), &test::talos()}) {
     std::mt19937 rng(7);
     std::normal_distribution<double> n(0, 0.5);
     for (unsigned seed = 1; seed <= 5; ++seed) {
@@ -117,7 +117,7 @@ TEST(Kinematics, IntegrateDifferenceRoundTrip) {
 }
 
 TEST(Kinematics, ContinuousJointIntegratesOnTheCircle) {
-  const RobotModel m(test::walkerSource());
+  const Robot m(test::walkerSource());
   const int s = m.jointIndex("shoulder");
   const int iq = m.jointIdxQ()[s], iv = m.jointIdxV()[s];
   Eigen::VectorXd q0 = m.referencePosture("stand"), q1, v = Eigen::VectorXd::Zero(m.nv()), back;

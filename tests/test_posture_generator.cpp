@@ -45,7 +45,7 @@ Stance wheelStance(const Eigen::VectorXd& q, double y_scale = 1.0) {
 }
 
 /// q projected onto the stance: a previous posture that meets its contacts exactly.
-Eigen::VectorXd projected(const RobotModel& m, const Stance& s, const Eigen::VectorXd& q) {
+Eigen::VectorXd projected(const Robot& m, const Stance& s, const Eigen::VectorXd& q) {
   const IKResult r = solveIK(m, s, q, q);
   EXPECT_TRUE(r.converged) << r.message;
   return r.q;

@@ -24,7 +24,7 @@ std::string examples() { return std::string(NSPG_TEST_DATA_DIR) + "/../../exampl
 TEST(ProblemFile, ShippedExamplesLoad) {
   for (const char* f : {"centauro_wheels.yaml", "talos_feet.yaml"}) {
     const ProblemFile p = readProblemFile(examples() + "/" + f);
-    const RobotModel robot(p.robot);
+    const Robot robot(p.robot);
     EXPECT_EQ(problemConfiguration(p, robot).size(), robot.nq());
     EXPECT_NO_THROW(validateProblemStance(p, robot));
     EXPECT_GE(p.stance.size(), 2);
@@ -160,7 +160,7 @@ TEST(ProblemFile, ErrorsFoundOnceTheRobotIsLoaded) {
   TempDir tmp;
   auto load = [&](const std::string& text) {
     const ProblemFile p = readProblemFile(tmp.write("p.yaml", text));
-    const RobotModel robot(p.robot);
+    const Robot robot(p.robot);
     problemConfiguration(p, robot);
     validateProblemStance(p, robot);
   };

@@ -24,16 +24,16 @@ std::string replaced(std::string s, const std::string& from, const std::string& 
 TEST(RobotErrors, MissingUrdf) {
   RobotSource s = walkerSource();
   s.urdf = "/nonexistent/robot.urdf";
-  expectError([&] { RobotModel m(s); }, {"/nonexistent/robot.urdf", "not found"});
+  expectError([&] { Robot m(s); }, {"/nonexistent/robot.urdf", "not found"});
   s.urdf.clear();
-  expectError([&] { RobotModel m(s); }, {"no URDF"});
+  expectError([&] { Robot m(s); }, {"no URDF"});
 }
 
 TEST(RobotErrors, UrdfThatIsNotXml) {
   TempDir tmp;
   RobotSource s = walkerSource(false);
   s.urdf = tmp.write("bad.urdf", "<robot name='x'>\n<link name='a'>\n</robot>\n");
-  expectError([&] { RobotModel m(s); }, {s.urdf, "not valid XML"});
+  expectError([&] { Robot m(s); }, {s.urdf, "not valid XML"});
 }
 
 TEST(RobotErrors, UrdfThatDoesNotParse) {
@@ -41,7 +41,7 @@ TEST(RobotErrors, UrdfThatDoesNotParse) {
   RobotSource s = walkerSource(false);
   s.urdf = tmp.write("bad.urdf", replaced(walkerUrdf(), "<parent link=\"l_thigh\"/>",
                                           "<parent link=\"no_such_link\"/>"));
-  expectError([&] { RobotModel m(s); }, {s.urdf, "not a valid URDF", "no_such_link"});
+  expectError([&] { Robot m(s); }, {s.urdf, "not a valid URDF", "no_such_link"});
 }
 
 TEST(RobotErrors, MissingMeshNamesUriAndEveryDirectoryTried) {
@@ -50,33 +50,32 @@ TEST(RobotErrors, MissingMeshNamesUriAndEveryDirectoryTried) {
   s.urdf = tmp.write("robot.urdf", replaced(walkerUrdf(), "package://nspg_test/meshes/cube.stl",
                                             "package://nspg_test/meshes/missing.stl"));
   s.package_dirs = {test::dataDir(), tmp.path()};
-  expectError([&] { RobotModel m(s); },
-              {s.urdf, "link 'body'", "package://nspg_test/meshes/missing.stl",
-               test::dataDir() + "/nspg_test/meshes/missing.stl",
-               tmp.path() + "/nspg_test/meshes/missing.stl"});
+  expectError([&] { Robot m(s); }, {s.urdf, "link 'body'", "package://nspg_test/meshes/missing.stl",
+                                    test::dataDir() + "/nspg_test/meshes/missing.stl",
+                                    tmp.path() + "/nspg_test/meshes/missing.stl"});
   // No package directory at all.
   s.package_dirs.clear();
-  expectError([&] { RobotModel m(s); },
+  expectError([&] { Robot m(s); },
               {"package://nspg_test/meshes/missing.stl", "no package directory"});
 }
 
 TEST(RobotErrors, MissingPackageDirectory) {
   RobotSource s = walkerSource();
   s.package_dirs = {"/nonexistent/pkgs"};
-  expectError([&] { RobotModel m(s); }, {"/nonexistent/pkgs", "does not exist"});
+  expectError([&] { Robot m(s); }, {"/nonexistent/pkgs", "does not exist"});
 }
 
 TEST(RobotErrors, MissingSrdf) {
   RobotSource s = walkerSource();
   s.srdf = "/nonexistent/robot.srdf";
-  expectError([&] { RobotModel m(s); }, {"/nonexistent/robot.srdf", "not found"});
+  expectError([&] { Robot m(s); }, {"/nonexistent/robot.srdf", "not found"});
 }
 
 TEST(RobotErrors, SrdfNotXml) {
   TempDir tmp;
   RobotSource s = walkerSource();
   s.srdf = tmp.write("bad.srdf", "<robot name='walker'>\n  <group name='a'>\n</robot>\n");
-  expectError([&] { RobotModel m(s); }, {s.srdf, "not valid XML"});
+  expectError([&] { Robot m(s); }, {s.srdf, "not valid XML"});
 }
 
 TEST(RobotErrors, SrdfUnknownLinkInChain) {
@@ -84,18 +83,17 @@ TEST(RobotErrors, SrdfUnknownLinkInChain) {
   RobotSource s = walkerSource();
   s.srdf =
       tmp.write("bad.srdf", replaced(walkerSrdf(), "tip_link=\"l_foot\"", "tip_link=\"l_toe\""));
-  expectError([&] { RobotModel m(s); }, {s.srdf + ":3", "left_leg", "'l_toe'"});
+  expectError([&] { Robot m(s); }, {s.srdf + ":3", "left_leg", "'l_toe'"});
 }
 
 TEST(RobotErrors, SrdfUnknownJointInGroupState) {
   TempDir tmp;
   RobotSource s = walkerSource();
   s.srdf = tmp.write("bad.srdf", replaced(walkerSrdf(), "name=\"l_knee\"", "name=\"l_kne\""));
-  expectError([&] { RobotModel m(s); },
-              {s.srdf + ":8", "group_state 'stand'", "'l_kne'", "l_knee"});
+  expectError([&] { Robot m(s); }, {s.srdf + ":8", "group_state 'stand'", "'l_kne'", "l_knee"});
   // Lenient: skipped with a warning instead.
   s.lenient_srdf = true;
-  const RobotModel m(s);
+  const Robot m(s);
   ASSERT_FALSE(m.warnings().empty());
   EXPECT_NE(m.warnings().back().find("l_kne"), std::string::npos);
 }
@@ -104,18 +102,18 @@ TEST(RobotErrors, SrdfUnknownLinkInDisabledPair) {
   TempDir tmp;
   RobotSource s = walkerSource();
   s.srdf = tmp.write("bad.srdf", replaced(walkerSrdf(), "link2=\"r_foot\"", "link2=\"r_fot\""));
-  expectError([&] { RobotModel m(s); }, {s.srdf + ":14", "disable_collisions", "'r_fot'"});
+  expectError([&] { Robot m(s); }, {s.srdf + ":14", "disable_collisions", "'r_fot'"});
 }
 
 TEST(RobotErrors, SrdfMalformedValue) {
   TempDir tmp;
   RobotSource s = walkerSource();
   s.srdf = tmp.write("bad.srdf", replaced(walkerSrdf(), "value=\"0.6\"", "value=\"abc\""));
-  expectError([&] { RobotModel m(s); }, {s.srdf + ":8", "'abc'", "not a number"});
+  expectError([&] { Robot m(s); }, {s.srdf + ":8", "'abc'", "not a number"});
   s.srdf = tmp.write("bad2.srdf",
                      replaced(walkerSrdf(), "<chain base_link=\"body\" tip_link=\"wheel\"/>",
                               "<chain tip_link=\"wheel\"/>"));
-  expectError([&] { RobotModel m(s); }, {s.srdf + ":5", "base_link"});
+  expectError([&] { Robot m(s); }, {s.srdf + ":5", "base_link"});
 }
 
 /// An SRDF for the walker with these groups (one a line, from line 3).
@@ -124,7 +122,7 @@ std::string srdfWithGroups(const std::string& groups) {
 }
 
 /// The warnings that contain every one of `parts`.
-int warningsWith(const RobotModel& m, std::initializer_list<std::string> parts) {
+int warningsWith(const Robot& m, std::initializer_list<std::string> parts) {
   int n = 0;
   for (const auto& w : m.warnings()) {
     bool all = true;
@@ -134,13 +132,13 @@ int warningsWith(const RobotModel& m, std::initializer_list<std::string> parts) 
   return n;
 }
 
-std::string allWarnings(const RobotModel& m) {
+std::string allWarnings(const Robot& m) {
   std::string out;
   for (const auto& w : m.warnings()) out += w + "\n";
   return out;
 }
 
-const Chain* chainNamed(const RobotModel& m, const std::string& name) {
+const Chain* chainNamed(const Robot& m, const std::string& name) {
   for (const auto& c : m.chains())
     if (c.name == name) return &c;
   return nullptr;
@@ -158,7 +156,7 @@ TEST(RobotErrors, SrdfGroupWhoseJointsAndChainDisagreeUsesTheJoints) {
                      "    <chain base_link=\"body\" tip_link=\"l_foot\"/>\n"
                      "    <joint name=\"r_hip\"/><joint name=\"r_knee\"/>\n"
                      "  </group>\n"));
-  const RobotModel m(s);
+  const Robot m(s);
   EXPECT_EQ(warningsWith(m, {s.srdf + ":4", "group 'right_leg'", "body -> l_foot", "l_hip, l_knee",
                              "r_hip, r_knee", "connected path", "chain body -> r_foot"}),
             1)
@@ -180,7 +178,7 @@ TEST(RobotErrors, SrdfChainsSharingATipAreWarned) {
       srdfWithGroups(
           "  <group name=\"a\"><chain base_link=\"body\" tip_link=\"l_foot\"/></group>\n"
           "  <group name=\"b\"><chain base_link=\"body\" tip_link=\"l_foot\"/></group>\n"));
-  const RobotModel m(s);
+  const Robot m(s);
   EXPECT_EQ(warningsWith(
                 m, {s.srdf + ":4", "group 'b'", "'l_foot'", "group 'a' (line 3)", "share a tip"}),
             1)
@@ -203,7 +201,7 @@ TEST(RobotErrors, SrdfGroupJointsShortOfTheChainOrDisconnected) {
                     // Agreeing: silent.
                     "  <group name=\"arm\"><chain base_link=\"body\" tip_link=\"wheel\"/>"
                     "<joint name=\"shoulder\"/><joint name=\"wheel_joint\"/></group>\n"));
-  const RobotModel m(s);
+  const Robot m(s);
   EXPECT_EQ(warningsWith(m, {s.srdf + ":3", "group 'short'", "moves l_hip, l_knee",
                              "<joint>s are l_knee:", "so they are used: chain l_thigh -> l_foot"}),
             1)
@@ -227,7 +225,7 @@ TEST(RobotErrors, SrdfGroupNamesTheUrdfLacksAreWarned) {
                                               "    <joint name=\"r_kne\"/>\n"
                                               "    <joint name=\"l_hip\"/><joint name=\"l_hip\"/>\n"
                                               "  </group>\n"));
-  const RobotModel m(s);
+  const Robot m(s);
   EXPECT_EQ(warningsWith(m, {s.srdf + ":5", "group 'legs'", "link 'l_tigh'",
                              "not a link of the URDF", "ignored"}),
             1)
@@ -252,7 +250,7 @@ TEST(RobotErrors, AddedFramesAreCheckedAndPlaced) {
   f.parent = "FL_foot";
   f.placement.translation() = Eigen::Vector3d(0, 0, -0.02);
   s.frames = {f};
-  const RobotModel m(s);
+  const Robot m(s);
   ASSERT_TRUE(m.hasFrame("FL_ground"));
   RobotData d(m);
   forwardKinematics(m, d, m.defaultPosture());
@@ -263,11 +261,11 @@ TEST(RobotErrors, AddedFramesAreCheckedAndPlaced) {
 
   RobotSource unknown = s;
   unknown.frames[0].parent = "FL_fot";
-  expectError([&] { RobotModel bad(unknown); },
+  expectError([&] { Robot bad(unknown); },
               {"added frame 'FL_ground'", "parent 'FL_fot'", "not a link or frame"});
   RobotSource twice = s;
   twice.frames[0].name = "FL_foot";
-  expectError([&] { RobotModel bad(twice); }, {"added frame 'FL_foot'", "already has a frame"});
+  expectError([&] { Robot bad(twice); }, {"added frame 'FL_foot'", "already has a frame"});
 }
 
 }  // namespace

@@ -1,4 +1,4 @@
-// RobotModel on real robots (CENTAURO, Talos, COMAN+) and on the small test robot.
+// Robot on real robots (CENTAURO, Talos, COMAN+) and on the small test robot.
 
 #include <coal/shape/geometric_shapes.h>
 #include <tinyxml2.h>
@@ -11,7 +11,9 @@
 #include <set>
 #include <typeinfo>
 
-#include "robot/robot_model_impl.hpp"
+#include "collision/collision_model_impl.hpp"
+#include "nspg/collision/collision_checker.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "test_support.hpp"
 #include "util/file_cache.hpp"
 
@@ -21,7 +23,7 @@ namespace {
 using test::centauro;
 using test::talos;
 
-const Chain* findChain(const RobotModel& m, const std::string& name) {
+const Chain* findChain(const Robot& m, const std::string& name) {
   for (const auto& c : m.chains())
     if (c.name == name) return &c;
   return nullptr;
@@ -136,7 +138,7 @@ TEST(Talos, HalfSittingAndChains) {
   ASSERT_NE(l_leg, nullptr);
   EXPECT_EQ(l_leg->joints.size(), 6u);
   EXPECT_EQ(l_leg->tip, "left_sole_link");
-  EXPECT_EQ(m.disabledPairsSource(), "srdf");
+  EXPECT_EQ(m.collision().disabledPairsSource(), "srdf");
   EXPECT_NEAR(m.mass(), urdfMass(m.urdfPath()), 1e-9);
 }
 
@@ -146,7 +148,7 @@ TEST(Cogimon, LoadsFromItsFilesWithUrdfFloatingRoot) {
   s.urdf = dir + "/cogimon_urdf/urdf/cogimon.urdf";
   s.srdf = dir + "/cogimon_srdf/srdf/cogimon.srdf";
   s.package_dirs = {dir};
-  const RobotModel m(s);
+  const Robot m(s);
   EXPECT_EQ(m.rootJoint(), RootJoint::Urdf);
   EXPECT_EQ(m.jointNames().front(), "reference");  // the URDF's floating joint, no second one
   EXPECT_EQ(m.nv() - 6, 28);
@@ -162,15 +164,15 @@ TEST(Cogimon, IsKnownByNameAsTheSameRobot) {
   EXPECT_NE(std::find(names.begin(), names.end(), "cogimon"), names.end());
   const RobotSource byName = robotSource("cogimon");
   EXPECT_EQ(byName.package_dirs, std::vector<std::string>{test::cogimonDir()});
-  const RobotModel m(byName);
+  const Robot m(byName);
   EXPECT_EQ(m.nq() - 7, 28);
   EXPECT_EQ(m.referencePostures().at(0).name, "home");
   EXPECT_NEAR(m.mass(), urdfMass(test::cogimonDir() + "/cogimon_urdf/urdf/cogimon.urdf"), 1e-9);
-  EXPECT_GT(m.numCollisionGeometries(), 0);
+  EXPECT_GT(m.collision().numGeometries(), 0);
 }
 
 TEST(Walker, ChainsFromTreePartitionTheJoints) {
-  const RobotModel m(test::walkerSource(false));
+  const Robot m(test::walkerSource(false));
   EXPECT_FALSE(m.chainsFromSrdf());
   std::multiset<std::string> seen;
   for (const auto& c : m.chains())
@@ -184,7 +186,7 @@ TEST(Walker, ChainsFromTreePartitionTheJoints) {
 }
 
 TEST(Walker, ContinuousAndUnboundedJointsKeepTheirTypes) {
-  const RobotModel m(test::walkerSource());
+  const Robot m(test::walkerSource());
   const int s = m.jointIndex("shoulder");
   EXPECT_EQ(m.jointNq()[s], 2);  // continuous: cos, sin
   EXPECT_EQ(m.jointNv()[s], 1);
@@ -198,6 +200,111 @@ TEST(Walker, ContinuousAndUnboundedJointsKeepTheirTypes) {
   EXPECT_NEAR(m.mass(), 10 + 2 * (2 + 1.5 + 0.5) + 1 + 0.3, 1e-12);
 }
 
+// ---------------------------------------------------------------------------------------
+// The robot model apart from its collision model
+
+TEST(RobotAndCollisionModel, KinematicModelLoadsAloneAndCollisionModelBuildsOnIt) {
+  const Robot& full = centauro();
+  const RobotModel kin(robotSource("centauro"));
+  EXPECT_EQ(kin.nq(), full.nq());
+  EXPECT_EQ(kin.jointNames(), full.jointNames());
+  EXPECT_EQ(kin.chains().size(), full.chains().size());
+  EXPECT_EQ(kin.modelFiles(), full.modelFiles());
+  EXPECT_EQ(kin.modelFiles().front(), kin.urdfPath());
+  const CollisionModel col(kin);
+  EXPECT_EQ(col.links(), full.collision().links());
+  EXPECT_EQ(col.pairs(), full.collision().pairs());
+  EXPECT_EQ(col.numGeometries(), full.collision().numGeometries());
+  ASSERT_EQ(col.disabledPairs().size(), full.collision().disabledPairs().size());
+  for (std::size_t k = 0; k < col.disabledPairs().size(); ++k)
+    EXPECT_EQ(col.disabledPairs()[k].reason, full.collision().disabledPairs()[k].reason);
+
+  // The same shapes placed at the same q, by either model.
+  const Eigen::VectorXd q = kin.referencePosture("homing_balanced");
+  RobotData dk(kin), df(full);
+  forwardKinematics(kin, dk, q);
+  forwardKinematics(full, df, q);
+  const auto a = col.placements(kin, dk);
+  const auto b = full.collision().placements(full, df);
+  ASSERT_EQ(a.size(), static_cast<std::size_t>(col.numGeometries()));
+  ASSERT_EQ(a.size(), b.size());
+  for (std::size_t g = 0; g < a.size(); ++g) EXPECT_TRUE(a[g].matrix() == b[g].matrix());
+  // A collision model places shapes on its own robot's kinematics only.
+  EXPECT_THROW(col.placements(full, df), Error);
+}
+
+TEST(RobotAndCollisionModel, ShapesPlacedLieInTheCheckersLinkBounds) {
+  const Robot& m = centauro();
+  const Environment env;
+  CollisionChecker checker(m, env);
+  RobotData d(m);
+  const Eigen::VectorXd q = m.referencePosture("homing_balanced");
+  forwardKinematics(m, d, q);
+  const auto shapes = m.collision().shapes();
+  const auto placed = m.collision().placements(m, d);
+  ASSERT_EQ(shapes.size(), placed.size());
+  int hulls = 0;
+  for (std::size_t g = 0; g < shapes.size(); ++g) {
+    const int link = m.collision().geometryLink(static_cast<int>(g));
+    EXPECT_EQ(shapes[g].link, m.collision().links()[static_cast<std::size_t>(link)]);
+    const Eigen::AlignedBox3d box = checker.linkBounds(d, link);
+    for (const auto& v : shapes[g].vertices) {
+      const Eigen::Vector3d p = placed[g] * v;
+      EXPECT_TRUE(box.exteriorDistance(p) < 1e-9) << shapes[g].name;
+      // Within the shape's bounding sphere, placed.
+      EXPECT_LE((p - placed[g] * m.collision().boundingCentre(static_cast<int>(g))).norm(),
+                m.collision().boundingRadius(static_cast<int>(g)) + 1e-9);
+    }
+    hulls += shapes[g].type == CollisionShape::Type::Convex;
+  }
+  EXPECT_GT(hulls, 20);  // CENTAURO keeps hulls everywhere but on its wheels' cylinders
+}
+
+TEST(RobotAndCollisionModel, RobotWarningsAreTheModelsThenTheCollisionModels) {
+  RobotSource src = robotSource("centauro");
+  const Robot m(src);
+  std::vector<std::string> both = m.RobotModel::warnings();
+  EXPECT_FALSE(both.empty());  // the wheels: revolute joints without position limits
+  both.insert(both.end(), m.collision().warnings().begin(), m.collision().warnings().end());
+  EXPECT_EQ(m.warnings(), both);
+}
+
+TEST(RobotAndCollisionModel, SrdfPairsAndCollisionElementsAsTheCollisionModelUsesThem) {
+  for (const Robot* m : {&centauro(), &talos()}) {
+    const auto& links = m->collision().links();
+    std::set<std::string> with(m->linksWithCollisionElements().begin(),
+                               m->linksWithCollisionElements().end());
+    EXPECT_EQ(with, std::set<std::string>(links.begin(), links.end())) << m->name();
+    if (m->srdfDisabledCollisions().empty()) continue;
+    EXPECT_EQ(m->collision().disabledPairsSource(), "srdf") << m->name();
+    for (const auto& p : m->srdfDisabledCollisions()) {
+      EXPECT_EQ(p.reason.rfind("srdf", 0), 0u) << p.reason;
+      const bool has_geometry = with.count(p.links.first) && with.count(p.links.second);
+      bool disabled = false;
+      for (const auto& d : m->collision().disabledPairs())
+        disabled =
+            disabled || ((d.links.first == p.links.first && d.links.second == p.links.second) ||
+                         (d.links.first == p.links.second && d.links.second == p.links.first));
+      if (has_geometry && p.links.first != p.links.second) EXPECT_TRUE(disabled) << p.links.first;
+    }
+  }
+}
+
+TEST(RobotAndCollisionModel, PinocchioModelIsTheRobotsTree) {
+  const Robot& m = centauro();
+  const auto& pm = pinocchioModel(m);
+  EXPECT_EQ(pm.nq, m.nq());
+  ASSERT_EQ(pm.njoints, static_cast<int>(m.jointNames().size()) + 1);
+  for (std::size_t k = 0; k < m.jointNames().size(); ++k)
+    EXPECT_EQ(pm.names[k + 1], m.jointNames()[k]);
+  RobotData d(m);
+  const Eigen::VectorXd q = m.referencePosture("homing_balanced");
+  forwardKinematics(m, d, q);
+  const int f = m.frameId("contact_1");
+  const auto& M = pinocchioData(d).oMf[static_cast<std::size_t>(f)];
+  EXPECT_TRUE(framePlacement(m, d, f).translation() == M.translation());
+}
+
 TEST(Catalog, KnownRobotsIncludeExampleRobotData) {
   const auto names = knownRobots();
   for (const char* n : {"centauro", "talos", "go2", "anymal_c_simple", "panda", "solo"})
@@ -207,10 +314,10 @@ TEST(Catalog, KnownRobotsIncludeExampleRobotData) {
 
 TEST(Catalog, OtherRobotsLoadByName) {
   for (const char* n : {"go2", "solo", "anymal_c_simple"}) {
-    const RobotModel m(robotSource(n));
+    const Robot m(robotSource(n));
     EXPECT_GT(m.nv(), 6) << n;
     EXPECT_FALSE(m.chains().empty()) << n;
-    EXPECT_FALSE(m.collisionPairs().empty()) << n;
+    EXPECT_FALSE(m.collision().pairs().empty()) << n;
   }
 }
 
@@ -225,9 +332,9 @@ std::vector<std::string> hullEntries(const std::string& dir) {
 
 /// The same collision geometry, bit for bit: Coal's own comparison (points, neighbours,
 /// normals, offsets, support warm starts, centre), the dynamic type and the bounding boxes.
-void expectSameGeometry(const RobotModel& a, const RobotModel& b) {
-  const auto& ga = a.impl().geom.geometryObjects;
-  const auto& gb = b.impl().geom.geometryObjects;
+void expectSameGeometry(const Robot& a, const Robot& b) {
+  const auto& ga = CollisionModelAccess::impl(a.collision()).geom.geometryObjects;
+  const auto& gb = CollisionModelAccess::impl(b.collision()).geom.geometryObjects;
   ASSERT_EQ(ga.size(), gb.size());
   int hulls = 0;
   for (std::size_t i = 0; i < ga.size(); ++i) {
@@ -250,8 +357,8 @@ void expectSameGeometry(const RobotModel& a, const RobotModel& b) {
   EXPECT_GT(hulls, 0);
 }
 
-RobotModelOptions cacheIn(const std::string& dir) {
-  RobotModelOptions o;
+CollisionModelOptions cacheIn(const std::string& dir) {
+  CollisionModelOptions o;
   o.self_collision.cache_dir = dir;
   o.self_collision.samples = 0;  // the matrix's "default" rule only: quick
   return o;
@@ -260,26 +367,26 @@ RobotModelOptions cacheIn(const std::string& dir) {
 TEST(HullCache, ColdAndWarmLoadsGiveTheSameHulls) {
   test::TempDir tmp;
   const auto o = cacheIn(tmp.path() + "/cache");
-  const RobotModel cold(robotSource("centauro"), o);
+  const Robot cold(robotSource("centauro"), o);
   const auto entries = hullEntries(o.self_collision.cache_dir);
   EXPECT_GT(entries.size(), 20u);
   std::vector<std::filesystem::file_time_type> times;
   for (const auto& e : entries) times.push_back(std::filesystem::last_write_time(e));
-  const RobotModel warm(robotSource("centauro"), o);
+  const Robot warm(robotSource("centauro"), o);
   expectSameGeometry(cold, warm);
   EXPECT_EQ(hullEntries(o.self_collision.cache_dir), entries);
   for (std::size_t i = 0; i < entries.size(); ++i)  // read, not rewritten
     EXPECT_EQ(std::filesystem::last_write_time(entries[i]), times[i]);
   // Without the cache: computed, and the same again.
-  RobotModelOptions none = o;
+  CollisionModelOptions none = o;
   none.self_collision.use_cache = false;
-  expectSameGeometry(cold, RobotModel(robotSource("centauro"), none));
+  expectSameGeometry(cold, Robot(robotSource("centauro"), none));
 }
 
 TEST(HullCache, DamagedEntriesAreComputedAgain) {
   test::TempDir tmp;
   const auto o = cacheIn(tmp.path() + "/cache");
-  const RobotModel cold(robotSource("centauro"), o);
+  const Robot cold(robotSource("centauro"), o);
   const auto entries = hullEntries(o.self_collision.cache_dir);
   ASSERT_GE(entries.size(), 3u);
   const auto original = test::readFile(entries[0]);
@@ -291,7 +398,7 @@ TEST(HullCache, DamagedEntriesAreComputedAgain) {
   std::ofstream(entries[1], std::ios::binary | std::ios::trunc) << flipped;
   const std::string name2 = std::filesystem::path(entries[2]).filename().string();
   ASSERT_TRUE(FileCache(o.self_collision.cache_dir).write(name2, "not a hull"));
-  const RobotModel again(robotSource("centauro"), o);
+  const Robot again(robotSource("centauro"), o);
   expectSameGeometry(cold, again);
   // ...and rewritten whole.
   EXPECT_EQ(test::readFile(entries[0]), original);
@@ -304,15 +411,15 @@ TEST(HullCache, DamagedEntriesAreComputedAgain) {
 
 TEST(HullCache, UnwritableFolderLoadsTheSameWithAWarning) {
   test::TempDir tmp;
-  const RobotModel reference(robotSource("centauro"), cacheIn(tmp.path() + "/cache"));
+  const Robot reference(robotSource("centauro"), cacheIn(tmp.path() + "/cache"));
   const std::string blocked = tmp.write("a-file", "x") + "/cache";  // can't be created
   testing::internal::CaptureStderr();
-  const RobotModel model(robotSource("centauro"), cacheIn(blocked));
+  const Robot model(robotSource("centauro"), cacheIn(blocked));
   const std::string err = testing::internal::GetCapturedStderr();
   EXPECT_NE(err.find("warning: cache folder " + blocked), std::string::npos) << err;
   EXPECT_EQ(err.find("warning"), err.rfind("warning")) << "more than one warning:\n" << err;
   expectSameGeometry(reference, model);
-  EXPECT_EQ(model.disabledPairs().size(), reference.disabledPairs().size());
+  EXPECT_EQ(model.collision().disabledPairs().size(), reference.collision().disabledPairs().size());
 }
 
 }  // namespace

@@ -62,7 +62,7 @@ void recheck(const Json& r) {
   src.srdf = r["robot"]["srdf"];
   src.package_dirs = r["robot"]["package_dirs"].get<std::vector<std::string>>();
   src.lenient_srdf = true;
-  const RobotModel robot(src);
+  const Robot robot(src);
   ASSERT_EQ(robot.nq(), r["robot"]["nq"].get<int>());
   Environment env;
   for (const auto& o : r["environment"]["obstacles"]) {

@@ -43,8 +43,7 @@ struct TalosWalk {
   }
 };
 
-double configurationDistance(const RobotModel& m, const Eigen::VectorXd& a,
-                             const Eigen::VectorXd& b) {
+double configurationDistance(const Robot& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   Eigen::VectorXd d;
   difference(m, a, b, d);
   return d.lpNorm<Eigen::Infinity>();

@@ -186,7 +186,7 @@ repetitions: 4
   EXPECT_EQ(s.repetitions, 4);
   EXPECT_DOUBLE_EQ(s.parameters.timeout, 1.5);
   EXPECT_EQ(s.parameters.reset_every, 5);
-  const RobotModel& robot = test::talos();
+  const Robot& robot = test::talos();
   const Eigen::VectorXd q = scenarioStart(s, robot);
   EXPECT_TRUE(q.head<3>().isApprox(Eigen::Vector3d(0.1, 0, 1.0)));
   EXPECT_NO_THROW(validateScenarioStances(s, robot));
@@ -210,7 +210,7 @@ TEST(ScenarioFile, ShippedScenariosLoad) {
     if (e.path().extension() != ".yaml") continue;
     SCOPED_TRACE(e.path().string());
     const Scenario s = readScenarioFile(e.path().string());
-    const RobotModel robot(s.robot);
+    const Robot robot(s.robot);
     EXPECT_EQ(scenarioStart(s, robot).size(), robot.nq());
     EXPECT_NO_THROW(validateScenarioStances(s, robot));
     EXPECT_NO_THROW(scenarioEnvironment(s));

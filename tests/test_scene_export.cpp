@@ -17,9 +17,10 @@
 #include <pinocchio/algorithm/geometry.hpp>
 #include <pinocchio/parsers/urdf.hpp>
 
+#include "collision/collision_model_impl.hpp"
 #include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "nspg/viewer/static_server.hpp"
-#include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
 #include "util/file_cache.hpp"
 #include "viewer/mesh_simplify.hpp"
@@ -38,21 +39,21 @@ void expectNear(const Eigen::Isometry3d& a, const pinocchio::SE3& b, double tol 
 }
 
 std::vector<SceneKeyframe> centauroKeyframes() {
-  const RobotModel& r = centauro();
+  const Robot& r = centauro();
   Eigen::VectorXd q1 = r.referencePosture("homing_balanced");
   q1.head<3>() << 0.4, -0.2, 0.1;
   return {{r.defaultPosture(), false}, {q1, true}};
 }
 
 TEST(SceneExport, VisualMeshesAreTheUrdfsAndPlacedAsPinocchioPlacesThem) {
-  const RobotModel& robot = centauro();
+  const Robot& robot = centauro();
   const auto keys = centauroKeyframes();
   SceneOptions options;
   options.frames = {"contact_1", "pelvis"};
   const auto scene = exportRobotScene(robot, keys, options);
 
   // Pinocchio's own reading of the URDF's visual geometry.
-  const auto& m = robot.impl().model;
+  const auto& m = pinocchioModel(robot);
   pinocchio::GeometryModel visual;
   pinocchio::urdf::buildGeom(m, robot.urdfPath(), pinocchio::VISUAL, visual, robot.packageDirs());
   ASSERT_EQ(scene.visual.size(), visual.ngeoms);
@@ -77,11 +78,12 @@ TEST(SceneExport, VisualMeshesAreTheUrdfsAndPlacedAsPinocchioPlacesThem) {
   ASSERT_EQ(scene.com.size(), scene.steps.size());
 
   pinocchio::Data d(m);
-  pinocchio::GeometryData vd(visual), cd(robot.impl().geom);
+  pinocchio::GeometryData vd(visual), cd(CollisionModelAccess::impl(robot.collision()).geom);
   for (std::size_t k = 0; k < keys.size(); ++k) {
     const auto s = static_cast<std::size_t>(scene.keyframe_steps[k]);
     pinocchio::updateGeometryPlacements(m, d, visual, vd, keys[k].q);
-    pinocchio::updateGeometryPlacements(m, d, robot.impl().geom, cd, keys[k].q);
+    pinocchio::updateGeometryPlacements(m, d, CollisionModelAccess::impl(robot.collision()).geom,
+                                        cd, keys[k].q);
     pinocchio::updateFramePlacements(m, d);
     for (std::size_t g = 0; g < visual.ngeoms; ++g)
       expectNear(scene.visual_placements[s][g], vd.oMg[g]);
@@ -95,7 +97,7 @@ TEST(SceneExport, VisualMeshesAreTheUrdfsAndPlacedAsPinocchioPlacesThem) {
 }
 
 TEST(SceneExport, InterpolatedStepsFollowTheConfigurationManifold) {
-  const RobotModel& robot = centauro();
+  const Robot& robot = centauro();
   const auto keys = centauroKeyframes();
   SceneOptions options;
   options.substeps = 4;
@@ -115,9 +117,9 @@ TEST(SceneExport, InterpolatedStepsFollowTheConfigurationManifold) {
 }
 
 TEST(SceneExport, CollisionShapesAreTheCheckersHulls) {
-  const RobotModel& robot = centauro();
+  const Robot& robot = centauro();
   const auto scene = exportRobotScene(robot, {{robot.defaultPosture(), false}});
-  ASSERT_EQ(static_cast<int>(scene.collision.size()), robot.numCollisionGeometries());
+  ASSERT_EQ(static_cast<int>(scene.collision.size()), robot.collision().numGeometries());
   int hulls = 0;
   for (const auto& g : scene.collision) {
     if (g.shape.type != ShapeType::ConvexHull) continue;
@@ -145,7 +147,7 @@ TEST(SceneExport, MissingVisualMeshIsReportedNotThrown) {
           "<visual><geometry><cylinder radius=\"0.1\" length=\"0.3\"/></geometry></visual>");
   RobotSource source = walkerSource();
   source.urdf = dir.write("walker_visual.urdf", urdf);
-  const RobotModel robot(source);
+  const Robot robot(source);
   viewer::RobotScene scene;
   ASSERT_NO_THROW(scene = exportRobotScene(robot, {{robot.defaultPosture(), false}}));
   ASSERT_EQ(scene.visual.size(), 3u);
@@ -178,7 +180,7 @@ TEST(SceneExport, MissingVisualMeshIsReportedNotThrown) {
 }
 
 TEST(SceneExport, SimplificationKeepsWithinTheBudget) {
-  const RobotModel& robot = centauro();
+  const Robot& robot = centauro();
   SceneOptions options;
   options.max_triangles = 20000;
   const auto scene = exportRobotScene(robot, {{robot.defaultPosture(), false}}, options);
@@ -288,7 +290,7 @@ TEST(SceneExport, CachedMeshesAreTheComputedOnes) {
   TempDir tmp;
   const std::string dir = tmp.path() + "/cache";
   const CacheDirScope scope(dir);
-  const RobotModel& robot = centauro();
+  const Robot& robot = centauro();
   SceneOptions options;
   options.max_triangles = 20000;
   const std::vector<SceneKeyframe> keys = {{robot.defaultPosture(), false}};
@@ -330,7 +332,7 @@ TEST(SceneExport, CachedMeshesAreTheComputedOnes) {
 }
 
 TEST(SceneExport, UnknownFrameAndWrongSizeAreErrors) {
-  const RobotModel& robot = centauro();
+  const Robot& robot = centauro();
   SceneOptions options;
   options.frames = {"no_such_frame"};
   expectError(

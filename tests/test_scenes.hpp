@@ -45,7 +45,7 @@ inline NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
 
 /// A generator's success, re-checked afresh by checkPosture against `s` alone.
 /// Surface contacts where `frames` are at q (the soles of a standing robot).
-inline Stance solesAt(const RobotModel& m, const Eigen::VectorXd& q,
+inline Stance solesAt(const Robot& m, const Eigen::VectorXd& q,
                       std::initializer_list<const char*> frames) {
   RobotData d(m);
   forwardKinematics(m, d, q);
@@ -64,7 +64,7 @@ inline Stance solesAt(const RobotModel& m, const Eigen::VectorXd& q,
   return s;
 }
 
-inline void expectFeasibleOnItsOwn(const RobotModel& m, const Environment& env, const Stance& s,
+inline void expectFeasibleOnItsOwn(const Robot& m, const Environment& env, const Stance& s,
                                    const PostureResult& r) {
   ASSERT_TRUE(r.success) << r.message << "\nfirst check: " << r.check.reasons;
   const PostureCheck c = checkPosture(m, &env, s, s, r.q);

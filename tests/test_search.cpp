@@ -18,7 +18,7 @@ namespace {
 using search::CandidateState;
 using test::centauro;
 
-CandidateState state(const RobotModel& m, bool stable, std::initializer_list<int> colliding = {},
+CandidateState state(const Robot& m, bool stable, std::initializer_list<int> colliding = {},
                      bool base = false) {
   CandidateState s;
   s.contacts_met = true;
@@ -45,7 +45,7 @@ Chains centauroChains(const std::vector<char>& constrained) {
   return c;
 }
 
-Stance wheelStance(const RobotModel& m) {
+Stance wheelStance(const Robot& m) {
   Stance s;
   RobotData d(m);
   const Eigen::VectorXd q = m.referencePosture("homing_nominal");
@@ -57,13 +57,13 @@ Stance wheelStance(const RobotModel& m) {
   return s;
 }
 
-double chainNorm(const RobotModel& m, int chain, const Eigen::VectorXd& nu) {
+double chainNorm(const Robot& m, int chain, const Eigen::VectorXd& nu) {
   double n = 0;
   for (int k : m.chains()[static_cast<std::size_t>(chain)].v_indices) n += nu[k] * nu[k];
   return std::sqrt(n);
 }
 
-bool withinVelocityLimits(const RobotModel& m, int chain, const Eigen::VectorXd& nu) {
+bool withinVelocityLimits(const Robot& m, int chain, const Eigen::VectorXd& nu) {
   for (int k : m.chains()[static_cast<std::size_t>(chain)].v_indices)
     if (std::abs(nu[k]) > m.velocityLimits()[k]) return false;
   return true;

@@ -17,8 +17,8 @@ bool hasPair(const std::vector<LinkPair>& pairs, const std::string& a, const std
   });
 }
 
-std::string reasonOf(const RobotModel& m, const std::string& a, const std::string& b) {
-  for (const auto& d : m.disabledPairs())
+std::string reasonOf(const Robot& m, const std::string& a, const std::string& b) {
+  for (const auto& d : m.collision().disabledPairs())
     if ((d.links.first == a && d.links.second == b) || (d.links.first == b && d.links.second == a))
       return d.reason;
   return {};
@@ -27,7 +27,8 @@ std::string reasonOf(const RobotModel& m, const std::string& a, const std::strin
 TEST(SelfCollision, CentauroReferencePosturesAreFree) {
   const auto& m = test::centauro();
   RobotData d(m);
-  EXPECT_NE(m.disabledPairsSource(), "srdf");  // its SRDF disables none: computed or cached
+  EXPECT_NE(m.collision().disabledPairsSource(),
+            "srdf");  // its SRDF disables none: computed or cached
   for (const auto& p : m.referencePostures()) {
     const auto c = selfCollisions(m, d, p.q);
     EXPECT_TRUE(c.empty()) << p.name << ": " << (c.empty() ? "" : c[0].first + "-" + c[0].second);
@@ -56,7 +57,7 @@ TEST(SelfCollision, CentauroComputedPairsFollowTheRules) {
   RobotData d(m);
   const Eigen::VectorXd ref = m.defaultPosture();
   int adjacent = 0;
-  for (const auto& p : m.disabledPairs()) {
+  for (const auto& p : m.collision().disabledPairs()) {
     ASSERT_TRUE(p.reason == "adjacent" || p.reason == "default" || p.reason == "always")
         << p.reason;
     if (p.reason == "adjacent") ++adjacent;
@@ -65,8 +66,8 @@ TEST(SelfCollision, CentauroComputedPairsFollowTheRules) {
     }
   }
   EXPECT_GT(adjacent, 40);  // every joint of the 45 collision links joins two of them
-  const std::size_t n = m.collisionLinks().size();
-  EXPECT_EQ(m.collisionPairs().size() + m.disabledPairs().size(), n * (n - 1) / 2);
+  const std::size_t n = m.collision().links().size();
+  EXPECT_EQ(m.collision().pairs().size() + m.collision().disabledPairs().size(), n * (n - 1) / 2);
   EXPECT_EQ(reasonOf(m, "hip1_1", "hip2_1"), "adjacent");
   EXPECT_EQ(reasonOf(m, "pelvis", "hip1_1"), "adjacent");
 }
@@ -74,11 +75,11 @@ TEST(SelfCollision, CentauroComputedPairsFollowTheRules) {
 TEST(SelfCollision, TalosHalfSittingIsFreeWithSrdfPairs) {
   const auto& m = test::talos();
   RobotData d(m);
-  EXPECT_EQ(m.disabledPairsSource(), "srdf");
+  EXPECT_EQ(m.collision().disabledPairsSource(), "srdf");
   const auto c = selfCollisions(m, d, m.referencePosture("half_sitting"));
   EXPECT_TRUE(c.empty()) << (c.empty() ? "" : c[0].first + "-" + c[0].second);
   bool srdf_reason = false;
-  for (const auto& p : m.disabledPairs()) srdf_reason |= p.reason.rfind("srdf", 0) == 0;
+  for (const auto& p : m.collision().disabledPairs()) srdf_reason |= p.reason.rfind("srdf", 0) == 0;
   EXPECT_TRUE(srdf_reason);
   // Knees folded into each other collide.
   Eigen::VectorXd q = m.referencePosture("half_sitting");
@@ -114,52 +115,54 @@ TEST(SelfCollisionMatrix, DefaultAndAlwaysRulesNeverTheNeverRule) {
   test::TempDir tmp;
   RobotSource s;
   s.urdf = tmp.write("plungers.urdf", plungerUrdf());
-  RobotModelOptions o;
+  CollisionModelOptions o;
   o.self_collision.cache_dir = tmp.path() + "/cache";
-  const RobotModel m(s, o);
-  EXPECT_EQ(m.disabledPairsSource(), "computed");
+  const Robot m(s, o);
+  EXPECT_EQ(m.collision().disabledPairsSource(), "computed");
   EXPECT_EQ(reasonOf(m, "base", "always"), "always");
   EXPECT_EQ(reasonOf(m, "base", "stuck"), "default");
   EXPECT_EQ(reasonOf(m, "base", "sometimes"), "");  // collides in half the samples: checked
-  EXPECT_TRUE(hasPair(m.collisionPairs(), "base", "sometimes"));
+  EXPECT_TRUE(hasPair(m.collision().pairs(), "base", "sometimes"));
   // Pairs never seen colliding stay checked too (the unsafe "never" rule is not applied).
-  EXPECT_TRUE(hasPair(m.collisionPairs(), "always", "sometimes"));
+  EXPECT_TRUE(hasPair(m.collision().pairs(), "always", "sometimes"));
 }
 
 TEST(SelfCollisionMatrix, CachedByModelFilesHash) {
   test::TempDir tmp;
   RobotSource s;
   s.urdf = tmp.write("plungers.urdf", plungerUrdf());
-  RobotModelOptions o;
+  CollisionModelOptions o;
   o.self_collision.cache_dir = tmp.path() + "/cache";
-  const RobotModel first(s, o);
-  const RobotModel second(s, o);
-  EXPECT_EQ(first.disabledPairsSource(), "computed");
-  EXPECT_EQ(second.disabledPairsSource(), "cache");
-  ASSERT_EQ(first.disabledPairs().size(), second.disabledPairs().size());
-  for (std::size_t i = 0; i < first.disabledPairs().size(); ++i) {
-    EXPECT_EQ(first.disabledPairs()[i].links, second.disabledPairs()[i].links);
-    EXPECT_EQ(first.disabledPairs()[i].reason, second.disabledPairs()[i].reason);
+  const Robot first(s, o);
+  const Robot second(s, o);
+  EXPECT_EQ(first.collision().disabledPairsSource(), "computed");
+  EXPECT_EQ(second.collision().disabledPairsSource(), "cache");
+  ASSERT_EQ(first.collision().disabledPairs().size(), second.collision().disabledPairs().size());
+  for (std::size_t i = 0; i < first.collision().disabledPairs().size(); ++i) {
+    EXPECT_EQ(first.collision().disabledPairs()[i].links,
+              second.collision().disabledPairs()[i].links);
+    EXPECT_EQ(first.collision().disabledPairs()[i].reason,
+              second.collision().disabledPairs()[i].reason);
   }
   // A changed model file is a new key: computed again.
   s.urdf = tmp.write("plungers.urdf", plungerUrdf() + "\n<!-- edited -->\n");
-  EXPECT_EQ(RobotModel(s, o).disabledPairsSource(), "computed");
+  EXPECT_EQ(Robot(s, o).collision().disabledPairsSource(), "computed");
   // Other sampling parameters are a new key too.
   o.self_collision.samples = 200;
-  EXPECT_EQ(RobotModel(s, o).disabledPairsSource(), "computed");
+  EXPECT_EQ(Robot(s, o).collision().disabledPairsSource(), "computed");
   // Without the cache it is computed every time.
   o.self_collision.use_cache = false;
-  EXPECT_EQ(RobotModel(s, o).disabledPairsSource(), "computed");
+  EXPECT_EQ(Robot(s, o).collision().disabledPairsSource(), "computed");
 }
 
 TEST(SelfCollisionMatrix, SrdfPairsOfTheWalker) {
-  const RobotModel m(test::walkerSource());
-  EXPECT_EQ(m.disabledPairsSource(), "srdf");
+  const Robot m(test::walkerSource());
+  EXPECT_EQ(m.collision().disabledPairsSource(), "srdf");
   EXPECT_EQ(reasonOf(m, "l_foot", "r_foot"), "srdf: Never");
   EXPECT_EQ(reasonOf(m, "l_thigh", "l_shin"), "adjacent");
   EXPECT_EQ(reasonOf(m, "l_shin", "l_foot"), "adjacent");  // rigidly attached
-  EXPECT_FALSE(hasPair(m.collisionPairs(), "l_foot", "r_foot"));
-  EXPECT_TRUE(hasPair(m.collisionPairs(), "l_shin", "r_shin"));
+  EXPECT_FALSE(hasPair(m.collision().pairs(), "l_foot", "r_foot"));
+  EXPECT_TRUE(hasPair(m.collision().pairs(), "l_shin", "r_shin"));
   RobotData d(m);
   test::expectError([&] { linksInCollision(m, d, m.defaultPosture(), "body", "nolink"); },
                     {"nolink", "no collision geometry"});
@@ -169,12 +172,12 @@ TEST(SelfCollision, MeshesBecomeConvexHullsOrDecompositions) {
   const auto& m = test::centauro();
   // One shape per collision element, or one per part of a decomposition.
   int shapes = 0;
-  for (const auto& g : m.collisionGeometry()) {
+  for (const auto& g : m.collision().geometryInfo()) {
     EXPECT_NE(g.kind, CollisionGeometryKind::Mesh) << g.link;
     shapes += g.parts;
   }
-  EXPECT_EQ(m.numCollisionGeometries(), shapes);
-  EXPECT_EQ(m.collisionGeometry().size(), m.collisionLinks().size());
+  EXPECT_EQ(m.collision().numGeometries(), shapes);
+  EXPECT_EQ(m.collision().geometryInfo().size(), m.collision().links().size());
   // Same verdicts at the same configuration twice (no state leaks between queries).
   RobotData d(m);
   std::mt19937 rng(3);

@@ -8,9 +8,9 @@
 #include <memory>
 #include <string>
 
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/robot/robot_catalog.hpp"
-#include "nspg/robot/robot_model.hpp"
 #include "nspg/stance/stance.hpp"
 
 namespace nspg {
@@ -134,9 +134,9 @@ TEST(Stance, FirstFaultyContactIsReported) {
 
 class StanceWithRobot : public ::testing::Test {
  protected:
-  static void SetUpTestSuite() { robot_ = std::make_unique<RobotModel>(robotSource("centauro")); }
+  static void SetUpTestSuite() { robot_ = std::make_unique<Robot>(robotSource("centauro")); }
   static void TearDownTestSuite() { robot_.reset(); }
-  static std::unique_ptr<RobotModel> robot_;
+  static std::unique_ptr<Robot> robot_;
 
   /// CENTAURO's four wheel contact frames as point contacts.
   static Stance wheels() {
@@ -150,7 +150,7 @@ class StanceWithRobot : public ::testing::Test {
     return s;
   }
 };
-std::unique_ptr<RobotModel> StanceWithRobot::robot_;
+std::unique_ptr<Robot> StanceWithRobot::robot_;
 
 TEST_F(StanceWithRobot, KnownFramesPass) {
   for (const Contact& c : wheels().contacts) ASSERT_TRUE(robot_->hasFrame(c.frame)) << c.frame;
@@ -191,10 +191,10 @@ TEST(Stance, AContactOnALinkWithoutGeometryIsWarned) {
   sole.type = ContactType::Surface;
   sole.half_size = {0.1, 0.05};
   talos.contacts = {sole};
-  const RobotModel talos_model(robotSource("talos"));
+  const Robot talos_model(robotSource("talos"));
   EXPECT_TRUE(stanceWarnings(talos, talos_model).empty());
   // simple_humanoid's legs carry no collision geometry at all.
-  const RobotModel bare(robotSource("simple_humanoid"));
+  const Robot bare(robotSource("simple_humanoid"));
   Stance feet;
   Contact ankle;
   ankle.frame = "l_ankle";

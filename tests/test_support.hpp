@@ -14,9 +14,9 @@
 #include <string>
 #include <vector>
 
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/robot/robot_catalog.hpp"
-#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::test {
 
@@ -33,13 +33,13 @@ constexpr bool kSanitized = false;
 constexpr bool kSanitized = false;
 #endif
 
-inline const RobotModel& centauro() {
-  static const RobotModel m(robotSource("centauro"));
+inline const Robot& centauro() {
+  static const Robot m(robotSource("centauro"));
   return m;
 }
 
-inline const RobotModel& talos() {
-  static const RobotModel m(robotSource("talos"));
+inline const Robot& talos() {
+  static const Robot m(robotSource("talos"));
   return m;
 }
 

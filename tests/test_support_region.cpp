@@ -14,12 +14,13 @@
 #include <sstream>
 #include <stdexcept>
 
+#include "collision/collision_detail.hpp"
+#include "collision/collision_model_impl.hpp"
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
 #include "nspg/io/point_cloud.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/collision_detail.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 
@@ -28,7 +29,7 @@ namespace {
 
 using Vec3 = Eigen::Vector3d;
 
-const RobotModel& centauro() { return test::centauro(); }
+const Robot& centauro() { return test::centauro(); }
 
 /// The four wheel point contacts under homing_balanced's contact frames, at z = -depth.
 Stance floorStance(double depth, bool upright) {
@@ -71,8 +72,7 @@ Eigen::VectorXd balanced() {
   return q;
 }
 
-Eigen::Isometry3d framePose(const RobotModel& m, const Eigen::VectorXd& q,
-                            const std::string& frame) {
+Eigen::Isometry3d framePose(const Robot& m, const Eigen::VectorXd& q, const std::string& frame) {
   RobotData d(m);
   forwardKinematics(m, d, q);
   return framePlacement(m, d, m.frameId(frame));
@@ -159,18 +159,17 @@ std::set<std::string> linksHitting(const CollisionReport& r, const std::string& 
 }
 
 /// World vertices of a link's convex hulls at q.
-std::vector<Vec3> hullVertices(const RobotModel& m, const Eigen::VectorXd& q,
-                               const std::string& link) {
-  const auto& r = m.impl();
+std::vector<Vec3> hullVertices(const Robot& m, const Eigen::VectorXd& q, const std::string& link) {
+  const auto& r = CollisionModelAccess::impl(m.collision());
   RobotData d(m);
-  updateGeometryPlacements(r, d.impl(), q);
+  pinocchio::GeometryData gd(r.geom);
+  updateGeometryPlacements(r, pinocchioData(d), gd, q);
   std::vector<Vec3> out;
   for (std::size_t g = 0; g < r.geom.ngeoms; ++g) {
     if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] != link) continue;
     const auto* c = dynamic_cast<const coal::ConvexBase*>(r.geom.geometryObjects[g].geometry.get());
     if (!c) continue;
-    for (unsigned i = 0; i < c->num_points; ++i)
-      out.push_back(d.impl().geom_data.oMg[g].act((*c->points)[i]));
+    for (unsigned i = 0; i < c->num_points; ++i) out.push_back(gd.oMg[g].act((*c->points)[i]));
   }
   return out;
 }
@@ -188,14 +187,15 @@ Vec3 hullMax(const std::vector<Vec3>& v) {
 
 /// The lowest z of a link's geometries at q (its cylinders exactly, its hulls by their
 /// vertices).
-double lowestZ(const RobotModel& m, const Eigen::VectorXd& q, const std::string& link) {
-  const auto& r = m.impl();
+double lowestZ(const Robot& m, const Eigen::VectorXd& q, const std::string& link) {
+  const auto& r = CollisionModelAccess::impl(m.collision());
   RobotData d(m);
-  updateGeometryPlacements(r, d.impl(), q);
+  pinocchio::GeometryData gd(r.geom);
+  updateGeometryPlacements(r, pinocchioData(d), gd, q);
   double low = 1e9;
   for (std::size_t g = 0; g < r.geom.ngeoms; ++g) {
     if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] != link) continue;
-    const auto& T = d.impl().geom_data.oMg[g];
+    const auto& T = gd.oMg[g];
     const auto* cy = dynamic_cast<const coal::Cylinder*>(r.geom.geometryObjects[g].geometry.get());
     if (cy) {
       const double az = T.rotation()(2, 2);
@@ -298,7 +298,7 @@ TEST(SupportRegion, AnAnkleAgainstAScannedWallBesideTheWheelCollides) {
   // Floor and wall in one scan, the wall 1 cm into the ankle's side (y), then 5 cm clear of
   // everything on that side.
   double clear = -1e9;
-  for (const auto& l : centauro().collisionLinks()) {
+  for (const auto& l : centauro().collision().links()) {
     const auto v = hullVertices(centauro(), q, l);
     if (!v.empty() && hullMin(v).z() < 0.5 && std::abs(hullMin(v).x() - c1.x()) < 0.3)
       clear = std::max(clear, hullMax(v).y());

@@ -9,6 +9,7 @@
 #include <cmath>
 #include <iomanip>
 #include <nlohmann/json.hpp>
+#include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 #include <sstream>
 #include <string>
@@ -16,10 +17,10 @@
 #include "nspg/generator/posture_check.hpp"
 #include "nspg/generator/posture_generator.hpp"
 #include "nspg/robot/kinematics.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "nspg/stance/bound_stance.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 #include "nspg/statics/joint_torques.hpp"
-#include "robot/robot_model_impl.hpp"
 #include "test_support.hpp"
 
 #include "alloc_counter.hpp"
@@ -29,14 +30,14 @@ namespace {
 
 using test::TempDir;
 
-const RobotModel& walker() {
-  static const RobotModel m(test::walkerSource());
+const Robot& walker() {
+  static const Robot m(test::walkerSource());
   return m;
 }
 
 /// The walker with its legs bent by θ: hip −θ, knee 2θ, so each foot stays under its hip
 /// (thigh and shin of 0.3 m), the body level, the feet's soles at z = 0.
-Eigen::VectorXd crouch(const RobotModel& r, double theta) {
+Eigen::VectorXd crouch(const Robot& r, double theta) {
   Eigen::VectorXd q = r.neutralConfiguration();
   for (const char* side : {"l", "r"}) {
     q[r.jointIdxQ()[static_cast<std::size_t>(r.jointIndex(std::string(side) + "_hip"))]] = -theta;
@@ -58,7 +59,7 @@ Contact foot(const std::string& frame, const Eigen::Vector3d& p) {
 }
 
 /// Both feet as surface contacts where they are at q (level ground).
-Stance feetAt(const RobotModel& r, RobotData& d, const Eigen::VectorXd& q) {
+Stance feetAt(const Robot& r, RobotData& d, const Eigen::VectorXd& q) {
   computeFrameJacobians(r, d, q);
   Stance s;
   for (const char* f : {"l_foot", "r_foot"})
@@ -66,12 +67,12 @@ Stance feetAt(const RobotModel& r, RobotData& d, const Eigen::VectorXd& q) {
   return s;
 }
 
-double tauOf(const RobotModel& r, const StaticsResult& res, const std::string& joint) {
+double tauOf(const Robot& r, const StaticsResult& res, const std::string& joint) {
   return res.tau[r.jointIdxV()[static_cast<std::size_t>(r.jointIndex(joint))]];
 }
 
 TEST(JointTorques, EffortLimitsFromTheUrdfBaseUnlimited) {
-  const RobotModel& r = walker();
+  const Robot& r = walker();
   const JointTorques t(r);
   ASSERT_EQ(t.effortLimits().size(), r.nv());
   for (int k = 0; k < 6; ++k) EXPECT_TRUE(std::isinf(t.effortLimits()[k]));
@@ -94,7 +95,7 @@ TEST(JointTorques, EffortLimitsFromTheUrdfBaseUnlimited) {
 }
 
 TEST(JointTorques, CrouchAsksMoreKneeTorqueThanStanding) {
-  const RobotModel& r = walker();
+  const Robot& r = walker();
   RobotData d(r);
   CentroidalStatics cs(r.mass());
   double knee_ratio[2] = {0, 0};
@@ -133,7 +134,7 @@ TEST(JointTorques, CrouchAsksMoreKneeTorqueThanStanding) {
 }
 
 TEST(JointTorques, TorquesMatchPinocchioRneaWithExternalForces) {
-  const RobotModel& r = walker();
+  const Robot& r = walker();
   RobotData d(r);
   CentroidalStatics cs(r.mass());
   Eigen::VectorXd q = crouch(r, 0.6);
@@ -147,7 +148,7 @@ TEST(JointTorques, TorquesMatchPinocchioRneaWithExternalForces) {
 
   // τ = rnea(q, 0, 0, f_ext): each contact's world wrench at its point, moved into the frame
   // of the joint its link hangs on.
-  const auto& m = r.impl().model;
+  const auto& m = pinocchioModel(r);
   pinocchio::Data pd(m);
   pinocchio::forwardKinematics(m, pd, q);
   PINOCCHIO_ALIGNED_STD_VECTOR(pinocchio::Force) fext(m.joints.size(), pinocchio::Force::Zero());
@@ -181,7 +182,7 @@ TEST(JointTorques, TorquesMatchPinocchioRneaWithExternalForces) {
 }
 
 TEST(JointTorques, TightLimitsMakeTheCrouchUnstableNamingTheJoint) {
-  const RobotModel& r = walker();
+  const Robot& r = walker();
   RobotData d(r);
   const Eigen::VectorXd q = crouch(r, 0.8);
   const Stance s = feetAt(r, d, q);
@@ -230,7 +231,7 @@ TEST(JointTorques, TightLimitsMakeTheCrouchUnstableNamingTheJoint) {
 
 TEST(JointTorques, RepeatedSolvesWithTorqueRowsDoNotAllocate) {
   NSPG_REQUIRE_ALLOCATION_COUNTING();
-  const RobotModel& r = walker();
+  const Robot& r = walker();
   RobotData d(r);
   const Eigen::VectorXd q0 = crouch(r, 0.5);
   const Stance s = feetAt(r, d, q0);
@@ -274,7 +275,7 @@ RobotSource walkerWithKneeEffort(const TempDir& tmp, const std::string& knee_eff
 
 TEST(JointTorques, PostureCheckReportsTheRatioAndEnforcesItWhenAsked) {
   TempDir tmp;
-  const RobotModel r(walkerWithKneeEffort(tmp, "4"));
+  const Robot r(walkerWithKneeEffort(tmp, "4"));
   RobotData d(r);
   const Eigen::VectorXd q = crouch(r, 0.5);
   Stance s = feetAt(r, d, q);
@@ -304,7 +305,7 @@ TEST(JointTorques, TheSearchFindsAPostureWithinTheLimits) {
   // at once (ratio 1.25); with it the search moves on (the base's random velocity, Eq. 20)
   // to a posture whose contact wrenches the knees can hold.
   TempDir tmp;
-  const RobotModel r(walkerWithKneeEffort(tmp, "7"));
+  const Robot r(walkerWithKneeEffort(tmp, "7"));
   RobotData d(r);
   const Eigen::VectorXd q = crouch(r, 0.5);
   const Stance s = feetAt(r, d, q);
@@ -343,7 +344,7 @@ std::string yamlVector(const Eigen::VectorXd& v) {
 TEST(JointTorques, CheckCommandReportsTheWorstRatioEitherWay) {
   TempDir tmp;
   const RobotSource src = walkerWithKneeEffort(tmp, "4");
-  const RobotModel r(src);
+  const Robot r(src);
   RobotData d(r);
   const Eigen::VectorXd q = crouch(r, 0.5);
   const Stance s = feetAt(r, d, q);

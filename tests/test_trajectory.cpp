@@ -29,7 +29,7 @@
 namespace nspg::test {
 namespace {
 
-double manifoldDistance(const RobotModel& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
+double manifoldDistance(const Robot& m, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   Eigen::VectorXd d;
   difference(m, a, b, d);
   return d.lpNorm<Eigen::Infinity>();
@@ -38,7 +38,7 @@ double manifoldDistance(const RobotModel& m, const Eigen::VectorXd& a, const Eig
 /// Talos's half_sitting and a posture 0.6 rad away on every arm joint, the base turned and
 /// moved: a segment touching every kind of coordinate.
 struct TalosSegment {
-  const RobotModel& m = talos();
+  const Robot& m = talos();
   Eigen::VectorXd q0 = m.referencePosture("half_sitting"), q1 = q0;
   TalosSegment() {
     for (const char* j : {"arm_left_1_joint", "arm_left_4_joint", "arm_right_2_joint",
@@ -129,7 +129,7 @@ TEST(CubicSegment, TheBaseFollowsTheSE3Geodesic) {
 
 /// Two postures of Talos on the same two feet: standing, and crouched with the torso turned.
 struct Crouch {
-  const RobotModel& m = talos();
+  const Robot& m = talos();
   const Eigen::VectorXd hs = m.referencePosture("half_sitting");
   const Stance stance = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
   Eigen::VectorXd standing, crouched;
@@ -156,7 +156,7 @@ struct Crouch {
 
 TEST(ContactProjection, SamplesDriftAndAreProjectedBackOntoTheContacts) {
   const Crouch c;
-  const RobotModel& m = c.m;
+  const Robot& m = c.m;
   const Stance& stance = c.stance;
   HierarchicalIK ik(m);
   ASSERT_GT(manifoldDistance(m, c.standing, c.crouched), 0.3);
@@ -198,9 +198,9 @@ TEST(TransitionCheck, ACrouchOnTheFloorIsFeasibleAtTheResolution) {
   for (std::size_t i = 0; i < t.times.size(); ++i) {
     seg.configuration(t.times[i], q);
     forwardKinematics(c.m, d, q);
-    for (std::size_t l = 0; l < c.m.collisionLinks().size(); ++l) {
+    for (std::size_t l = 0; l < c.m.collision().links().size(); ++l) {
       const Eigen::Vector3d p =
-          framePlacement(c.m, d, c.m.frameId(c.m.collisionLinks()[l])).translation();
+          framePlacement(c.m, d, c.m.frameId(c.m.collision().links()[l])).translation();
       if (i > 0) {
         EXPECT_LE((p - before[l]).norm(), 0.01 + 1e-12);
       }
@@ -211,7 +211,7 @@ TEST(TransitionCheck, ACrouchOnTheFloorIsFeasibleAtTheResolution) {
 }
 
 TEST(TransitionCheck, ASegmentThroughABoxFailsAtItsFirstCollidingSample) {
-  const RobotModel& m = talos();
+  const Robot& m = talos();
   const Eigen::VectorXd q0 = m.referencePosture("half_sitting");
   const Stance stance = solesAt(m, q0, {"left_sole_link", "right_sole_link"});
   Eigen::VectorXd q1 = q0;  // the left arm swung forward and up
@@ -242,7 +242,7 @@ TEST(TransitionCheck, ASegmentThroughABoxFailsAtItsFirstCollidingSample) {
 // leaves the floor at once while the CoM is still between the feet: infeasible on the right
 // foot alone, caught at the first sample after the start; the ends are feasible on their own.
 TEST(TransitionCheck, AStraightLiftFailsAndALiftOffPostureRepairsIt) {
-  const RobotModel& m = talos();
+  const Robot& m = talos();
   const Eigen::VectorXd hs = m.referencePosture("half_sitting");
   const Stance both = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
   const Stance right = solesAt(m, hs, {"right_sole_link"});
@@ -291,7 +291,7 @@ namespace {
 
 /// CENTAURO at homing_balanced on its four wheels.
 struct Wheels {
-  const RobotModel& m = centauro();
+  const Robot& m = centauro();
   Eigen::VectorXd q = m.referencePosture("homing_balanced");
   Stance stance;
   Wheels() {
@@ -432,7 +432,7 @@ TEST(TransitionRepair, ACentauroRollIsSteeredRolledThenSteeredBack) {
 // single support sweeps the left foot through the bar; the repair raises it above the bar
 // (two swing postures), and every segment then checks.
 TEST(TransitionRepair, AFootSwungOverABarIsRepairedWithRaisedPostures) {
-  const RobotModel& m = talos();
+  const Robot& m = talos();
   const Eigen::VectorXd hs = m.referencePosture("half_sitting");
   const Stance both = solesAt(m, hs, {"left_sole_link", "right_sole_link"});
   Stance single = solesAt(m, hs, {"right_sole_link"});
@@ -506,7 +506,7 @@ TEST(Trajectory, PosturesAreReachedOnTimeAndSampledAtTheRate) {
 }
 
 TEST(Trajectory, CsvNamesEveryCoordinateAndRoundTrips) {
-  const RobotModel& m = centauro();
+  const Robot& m = centauro();
   const auto names = configurationNames(m);
   ASSERT_EQ(static_cast<int>(names.size()), m.nq());
   EXPECT_EQ(names[0], "base_x");

@@ -37,8 +37,7 @@ const LoadedScenario& scenario() {
 }
 
 /// The posture a waypoint is made of here: halfway from a to b on the configuration manifold.
-Eigen::VectorXd midway(const RobotModel& robot, const Eigen::VectorXd& a,
-                       const Eigen::VectorXd& b) {
+Eigen::VectorXd midway(const Robot& robot, const Eigen::VectorXd& a, const Eigen::VectorXd& b) {
   Eigen::VectorXd v, q;
   difference(robot, a, b, v);
   integrate(robot, a, v, 0.5, q);
@@ -58,7 +57,7 @@ const RunResult& runWithTransitions() {
     if (run.postures.size() < 14) throw Error("the test needs 14 postures");
     run.postures[10].result.success = false;
     run.postures[10].result.message = "test: no posture found";
-    const RobotModel& robot = scenario().robot;
+    const Robot& robot = scenario().robot;
     for (std::size_t i = 0; i < run.postures.size(); ++i) {
       PostureRecord& p = run.postures[i];
       if (p.result.success)
@@ -152,7 +151,7 @@ TEST(ViewerTrajectory, DecimationKeepsKeyframesEndsAndTheBudget) {
 }
 
 TEST(ViewerTrajectory, PlacementsAreForwardKinematicsAtTheKeptSamples) {
-  const RobotModel& robot = scenario().robot;
+  const Robot& robot = scenario().robot;
   const RunTrajectory& t = trajectory();
   viewer::TrajectorySceneOptions options;
   options.max_steps = 80;

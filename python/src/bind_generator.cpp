@@ -113,7 +113,7 @@ void bindGenerator(nb::module_& m) {
                                "The NSPG (Algorithm 1) for a robot in an environment.")
       .def(
           "__init__",
-          [](PostureGenerator* g, const RobotModel& robot, const Environment* environment,
+          [](PostureGenerator* g, const Robot& robot, const Environment* environment,
              const NSPGParameters& parameters) {
             new (g) PostureGenerator(robot, environment, parameters);
           },
@@ -138,7 +138,7 @@ void bindGenerator(nb::module_& m) {
 
   m.def(
       "check",
-      [](const RobotModel& robot, const Environment* environment, const Stance& stance,
+      [](const Robot& robot, const Environment* environment, const Stance& stance,
          const Eigen::VectorXd& q, const std::optional<Stance>& stability_stance) {
         nb::gil_scoped_release release;
         return checkPosture(robot, environment, stance,
@@ -159,7 +159,7 @@ void bindGenerator(nb::module_& m) {
 
   m.def(
       "project",
-      [](const RobotModel& robot, const Stance& stance, const Eigen::VectorXd& q,
+      [](const Robot& robot, const Stance& stance, const Eigen::VectorXd& q,
          const std::optional<Eigen::VectorXd>& reference) {
         validateConfiguration(robot, q, "q");
         if (reference) validateConfiguration(robot, *reference, "reference");
@@ -174,7 +174,7 @@ void bindGenerator(nb::module_& m) {
   nb::class_<LoadedProblem>(m, "Problem", "A problem file loaded (load_problem).")
       .def_prop_ro("path", [](const LoadedProblem& p) { return p.file.path; })
       .def_prop_ro(
-          "robot", [](const LoadedProblem& p) -> const RobotModel& { return *p.robot; },
+          "robot", [](const LoadedProblem& p) -> const Robot& { return *p.robot; },
           nb::rv_policy::reference_internal)
       .def_prop_ro(
           "environment",

@@ -3,14 +3,15 @@
 #include <nanobind/eigen/dense.h>
 #include <nanobind/stl/array.h>
 #include <nanobind/stl/map.h>
+#include <nanobind/stl/pair.h>
 #include <nanobind/stl/string.h>
 #include <nanobind/stl/vector.h>
 
 #include "bindings.hpp"
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/io/point_cloud.hpp"
 #include "nspg/robot/robot_catalog.hpp"
-#include "nspg/robot/robot_model.hpp"
 #include "nspg/stance/contact.hpp"
 #include "nspg/stance/stance.hpp"
 
@@ -49,40 +50,40 @@ RobotSource sourceFromPaths(const std::string& urdf, const std::string& srdf,
 void bindRobot(nb::module_& m) {
   m.def("robot_names", &knownRobots, "The robots known by name (example-robot-data).");
 
-  nb::class_<RobotModel>(m, "Robot",
-                         "A robot: URDF + SRDF, chains, limits, reference postures, collision "
-                         "geometry. q is in Pinocchio's order (a free-flyer first: x y z qx qy "
-                         "qz qw).")
+  nb::class_<Robot>(m, "Robot",
+                    "A robot: URDF + SRDF, chains, limits, reference postures, collision "
+                    "geometry. q is in Pinocchio's order (a free-flyer first: x y z qx qy "
+                    "qz qw).")
       .def(
           "__init__",
-          [](RobotModel* self, const std::string& name) {
+          [](Robot* self, const std::string& name) {
             const RobotSource src = robotSource(name);
             nb::gil_scoped_release release;
-            new (self) RobotModel(src);
+            new (self) Robot(src);
           },
           "name"_a, "A robot of the catalog by name (robot_names()).")
       .def(
           "__init__",
-          [](RobotModel* self, const std::string& urdf, const std::string& srdf,
+          [](Robot* self, const std::string& urdf, const std::string& srdf,
              const std::vector<std::string>& package_dirs, const std::string& name) {
             const RobotSource src = sourceFromPaths(urdf, srdf, package_dirs, name);
             nb::gil_scoped_release release;
-            new (self) RobotModel(src);
+            new (self) Robot(src);
           },
           nb::kw_only(), "urdf"_a, "srdf"_a = "", "package_dirs"_a = std::vector<std::string>{},
           "name"_a = "", "A robot from its files (package://NAME/ resolved in package_dirs).")
-      .def_prop_ro("name", &RobotModel::name)
-      .def_prop_ro("urdf", &RobotModel::urdfPath)
-      .def_prop_ro("srdf", &RobotModel::srdfPath)
-      .def_prop_ro("package_dirs", &RobotModel::packageDirs)
-      .def_prop_ro("nq", &RobotModel::nq)
-      .def_prop_ro("nv", &RobotModel::nv)
-      .def_prop_ro("mass", &RobotModel::mass)
-      .def_prop_ro("joint_names", [](const RobotModel& r) { return r.jointNames(); })
-      .def_prop_ro("warnings", &RobotModel::warnings)
+      .def_prop_ro("name", [](const Robot& r) { return r.name(); })
+      .def_prop_ro("urdf", [](const Robot& r) { return r.urdfPath(); })
+      .def_prop_ro("srdf", [](const Robot& r) { return r.srdfPath(); })
+      .def_prop_ro("package_dirs", [](const Robot& r) { return r.packageDirs(); })
+      .def_prop_ro("nq", [](const Robot& r) { return r.nq(); })
+      .def_prop_ro("nv", [](const Robot& r) { return r.nv(); })
+      .def_prop_ro("mass", [](const Robot& r) { return r.mass(); })
+      .def_prop_ro("joint_names", [](const Robot& r) { return r.jointNames(); })
+      .def_prop_ro("warnings", &Robot::warnings)
       .def_prop_ro(
           "reference_postures",
-          [](const RobotModel& r) {
+          [](const Robot& r) {
             std::map<std::string, Eigen::VectorXd> out;
             for (const auto& p : r.referencePostures()) out[p.name] = p.q;
             return out;
@@ -90,10 +91,21 @@ void bindRobot(nb::module_& m) {
           "The SRDF's group states as {name: q}.")
       .def(
           "reference_posture",
-          [](const RobotModel& r, const std::string& name) { return r.referencePosture(name); },
+          [](const Robot& r, const std::string& name) { return r.referencePosture(name); },
           "name"_a)
-      .def("has_frame", [](const RobotModel& r, const std::string& f) { return r.hasFrame(f); })
-      .def("__repr__", [](const RobotModel& r) {
+      .def("has_frame", [](const Robot& r, const std::string& f) { return r.hasFrame(f); })
+      .def_prop_ro(
+          "collision_links", [](const Robot& r) { return r.collision().links(); },
+          "The links that carry collision geometry (the collision model's).")
+      .def_prop_ro(
+          "collision_pairs",
+          [](const Robot& r) {
+            std::vector<std::pair<std::string, std::string>> out;
+            for (const auto& p : r.collision().pairs()) out.emplace_back(p.first, p.second);
+            return out;
+          },
+          "The link pairs checked for self-collision.")
+      .def("__repr__", [](const Robot& r) {
         return "<nspg.Robot " + r.name() + " nq=" + std::to_string(r.nq()) + ">";
       });
 
@@ -148,7 +160,7 @@ void bindRobot(nb::module_& m) {
       .def_rw("contacts", &Stance::contacts, "the contacts (a copy: assign a new list)")
       .def("__len__", &Stance::size)
       .def(
-          "validate", [](const Stance& s, const RobotModel& r) { validateStance(s, r); }, "robot"_a,
+          "validate", [](const Stance& s, const Robot& r) { validateStance(s, r); }, "robot"_a,
           "Raises nspg.Error naming the contact and field at fault.");
 
   nb::enum_<ObstacleType>(m, "ObstacleType")

@@ -76,7 +76,7 @@ void bindTransitions(nb::module_& m) {
 void bindTrajectory(nb::module_& m) {
   m.def(
       "trajectory",
-      [](const RobotModel& robot, const RunResult& result, int repetition, double rate) {
+      [](const Robot& robot, const RunResult& result, int repetition, double rate) {
         nb::gil_scoped_release release;
         TrajectoryOptions o;
         o.rate = rate;
@@ -91,7 +91,7 @@ void bindTrajectory(nb::module_& m) {
       "posture), q one row per sample in Pinocchio's order.");
   m.def(
       "write_trajectory",
-      [](const RobotModel& robot, const RunResult& result, const std::string& dir, int repetition) {
+      [](const Robot& robot, const RunResult& result, const std::string& dir, int repetition) {
         nb::gil_scoped_release release;
         writeTrajectoryFiles(robot, runTrajectory(robot, result, repetition), dir);
       },

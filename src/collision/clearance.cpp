@@ -7,9 +7,9 @@ namespace nspg {
 Clearance measureClearance(CollisionChecker& checker, RobotData& data, const Eigen::VectorXd& q,
                            const Stance& stance, double range) {
   Clearance c;
-  const RobotModel& robot = checker.robot();
+  const Robot& robot = checker.robot();
   forwardKinematics(robot, data, q);
-  const auto& links = robot.collisionLinks();
+  const auto& links = robot.collision().links();
   for (const auto& d : checker.distances(data, stance, range))
     if (d.distance < c.environment) {
       c.environment = d.distance;

@@ -12,6 +12,7 @@
 #include <string>
 
 #include "collision/bounding_volumes.hpp"
+#include "collision/collision_model_impl.hpp"
 #include "collision/contact_exemption.hpp"
 #include "collision/environment_impl.hpp"
 #include "collision/narrow_phase.hpp"
@@ -19,7 +20,7 @@
 #include "collision/robot_geometry.hpp"
 #include "collision/self_pairs.hpp"
 #include "nspg/core/error.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 
 namespace nspg {
 
@@ -27,14 +28,15 @@ using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 
 struct CollisionChecker::Impl {
-  Impl(const RobotModel& r, const Environment& e, const CollisionOptions& o);
+  Impl(const Robot& r, const Environment& e, const CollisionOptions& o);
 
-  const RobotModel& robot;
+  const Robot& robot;
   const Environment& env;
-  const RobotModel::Impl& rm;
+  const CollisionModel::Impl& rm;
   const Environment::Impl& em;
   CollisionOptions options;
-  RobotData data;  ///< kinematics of isFree(q) and distances; geometry placements of all
+  RobotData data;                ///< kinematics of isFree(q) and distances
+  CollisionData collision_data;  ///< geometry placements of all checks
   CollisionStats stats;
   NarrowPhase narrow;
   RobotGeometry geometry;
@@ -65,16 +67,17 @@ struct CollisionChecker::Impl {
   bool cellCollides(int g, const NodeRef& leaf, double margin, coal::Box& box);
 };
 
-CollisionChecker::Impl::Impl(const RobotModel& r, const Environment& e, const CollisionOptions& o)
+CollisionChecker::Impl::Impl(const Robot& r, const Environment& e, const CollisionOptions& o)
     : robot(r),
       env(e),
-      rm(r.impl()),
-      em(e.impl()),
+      rm(CollisionModelAccess::impl(r.collision())),
+      em(EnvironmentAccess::impl(e)),
       options(o),
       data(r),
-      geometry(r.impl()),
-      self(geometry, r.impl().geom_pairs, static_cast<int>(r.impl().pairs.size())),
-      exemption(e.impl(), geometry, narrow, o, stats) {
+      collision_data(r.collision()),
+      geometry(rm),
+      self(geometry, rm.geom_pairs, static_cast<int>(rm.pairs.size())),
+      exemption(em, geometry, narrow, o, stats) {
   if (!std::isfinite(o.touch_tolerance) || o.touch_tolerance <= 0)
     throw Error("collision options: touch_tolerance " + std::to_string(o.touch_tolerance) +
                 " must be positive");
@@ -131,21 +134,22 @@ CollisionChecker::Impl::Impl(const RobotModel& r, const Environment& e, const Co
 }
 
 void CollisionChecker::Impl::checkConfiguration(const Eigen::VectorXd& q) const {
-  if (q.size() != rm.model.nq)
+  if (q.size() != rm.model().nq)
     throw Error("collision checker: q has " + std::to_string(q.size()) + " entries, robot '" +
-                rm.name + "' has nq = " + std::to_string(rm.model.nq));
+                robot.name() + "' has nq = " + std::to_string(rm.model().nq));
   if (!q.allFinite()) throw Error("collision checker: q has a non-finite entry");
 }
 
 void CollisionChecker::Impl::placeGeometries(const RobotData& data) {
-  if (data.impl().data.oMi.size() != static_cast<std::size_t>(rm.model.njoints))
-    throw Error("collision checker: the robot data does not belong to robot '" + rm.name + "'");
-  placeGeometries(data.impl().data);
+  if (pinocchioData(data).oMi.size() != static_cast<std::size_t>(rm.model().njoints))
+    throw Error("collision checker: the robot data does not belong to robot '" + robot.name() +
+                "'");
+  placeGeometries(pinocchioData(data));
 }
 
 void CollisionChecker::Impl::placeGeometries(const pinocchio::Data& kinematics) {
-  auto& gd = data.impl().geom_data;
-  pinocchio::updateGeometryPlacements(rm.model, kinematics, rm.geom, gd);
+  auto& gd = CollisionModelAccess::impl(collision_data).geom_data;
+  pinocchio::updateGeometryPlacements(rm.model(), kinematics, rm.geom, gd);
   geometry.place(gd);
 }
 
@@ -292,7 +296,7 @@ bool CollisionChecker::Impl::check(const Stance& stance, CollisionReport* report
   return free;
 }
 
-CollisionChecker::CollisionChecker(const RobotModel& robot, const Environment& environment,
+CollisionChecker::CollisionChecker(const Robot& robot, const Environment& environment,
                                    const CollisionOptions& options)
     : impl_(std::make_unique<Impl>(robot, environment, options)) {}
 
@@ -302,7 +306,7 @@ bool CollisionChecker::isFree(const Eigen::VectorXd& q, const Stance& stance,
                               CollisionReport* report) {
   Impl& s = *impl_;
   s.checkConfiguration(q);
-  pinocchio::forwardKinematics(s.rm.model, s.data.impl().data, q);
+  pinocchio::forwardKinematics(s.rm.model(), pinocchioData(s.data), q);
   return isFree(s.data, stance, report);
 }
 
@@ -318,7 +322,7 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::distances(const Eigen
                                                                      double max_distance) {
   Impl& s = *impl_;
   s.checkConfiguration(q);
-  pinocchio::forwardKinematics(s.rm.model, s.data.impl().data, q);
+  pinocchio::forwardKinematics(s.rm.model(), pinocchioData(s.data), q);
   return distances(s.data, stance, max_distance);
 }
 
@@ -439,7 +443,7 @@ const std::vector<LinkObstacleDistance>& CollisionChecker::Impl::obstacleDistanc
 }
 
 const CollisionOptions& CollisionChecker::options() const { return impl_->options; }
-const RobotModel& CollisionChecker::robot() const { return impl_->robot; }
+const Robot& CollisionChecker::robot() const { return impl_->robot; }
 const Environment& CollisionChecker::environment() const { return impl_->env; }
 
 int CollisionChecker::chainOfLink(int link) const {

@@ -11,11 +11,12 @@
 #include <pinocchio/algorithm/geometry.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 
+#include "collision/collision_model_impl.hpp"
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 
 namespace nspg {
 
@@ -36,8 +37,8 @@ namespace {
 /// The world-aligned Jacobian of joint j's placement (6 × nv: linear, then angular).
 Eigen::Matrix<double, 6, Eigen::Dynamic> jointJacobianWorld(const RobotModel& model,
                                                             RobotData& data, std::size_t j) {
-  const auto& m = model.impl().model;
-  auto& d = data.impl().data;
+  const auto& m = pinocchioModel(model);
+  auto& d = pinocchioData(data);
   Eigen::Matrix<double, 6, Eigen::Dynamic> J(6, m.nv);
   J.setZero();
   pinocchio::computeJointJacobians(m, d);
@@ -102,18 +103,18 @@ void extents(const std::vector<Eigen::Vector3d>& foot, const pinocchio::SE3& M, 
 }
 
 /// A wheel turns on an unbounded joint about a horizontal axis through its geometry's centre.
-bool isWheel(const RobotModel& model, RobotData& data, const RobotGeometry& geometry, int link) {
-  const RobotModel::Impl& rm = model.impl();
+bool isWheel(const Robot& model, RobotData& data, const RobotGeometry& geometry, int link) {
+  const CollisionModel::Impl& rm = CollisionModelAccess::impl(model.collision());
   const auto joint = static_cast<std::size_t>(
-      jointOfLink(rm.model, rm.collision_links[static_cast<std::size_t>(link)]));
+      jointOfLink(rm.model(), rm.collision_links[static_cast<std::size_t>(link)]));
   const auto& unbounded = model.unboundedRevoluteJoints();
-  if (rm.model.joints[joint].nv() != 1) return false;
-  if (rm.model.joints[joint].nq() != 2 &&
-      std::find(unbounded.begin(), unbounded.end(), rm.model.names[joint]) == unbounded.end())
+  if (rm.model().joints[joint].nv() != 1) return false;
+  if (rm.model().joints[joint].nq() != 2 &&
+      std::find(unbounded.begin(), unbounded.end(), rm.model().names[joint]) == unbounded.end())
     return false;
   const Eigen::Matrix<double, 6, Eigen::Dynamic> J = jointJacobianWorld(model, data, joint);
-  const Eigen::Vector3d axis = J.block<3, 1>(3, rm.model.joints[joint].idx_v()).normalized();
-  const Eigen::Vector3d origin = data.impl().data.oMi[joint].translation();
+  const Eigen::Vector3d axis = J.block<3, 1>(3, rm.model().joints[joint].idx_v()).normalized();
+  const Eigen::Vector3d origin = pinocchioData(data).oMi[joint].translation();
   const auto& gs = geometry.linkGeometries(link);
   Eigen::Vector3d centre = Eigen::Vector3d::Zero();
   double radius = 0;
@@ -127,19 +128,21 @@ bool isWheel(const RobotModel& model, RobotData& data, const RobotGeometry& geom
 
 }  // namespace
 
-std::vector<ContactCandidate> contactCandidates(const RobotModel& model, const Eigen::VectorXd& q,
+std::vector<ContactCandidate> contactCandidates(const Robot& model, const Eigen::VectorXd& q,
                                                 const ContactCandidateOptions& options) {
   if (q.size() != model.nq())
     throw Error("contact candidates: q has " + std::to_string(q.size()) + " entries, robot '" +
                 model.name() + "' has nq = " + std::to_string(model.nq()));
   if (!q.allFinite()) throw Error("contact candidates: q has a non-finite entry");
-  const RobotModel::Impl& rm = model.impl();
+  const CollisionModel::Impl& rm = CollisionModelAccess::impl(model.collision());
   RobotData data(model);
+  CollisionData cdata(model.collision());
+  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
   forwardKinematics(model, data, q);
-  pinocchio::updateFramePlacements(rm.model, data.impl().data);
-  pinocchio::updateGeometryPlacements(rm.model, data.impl().data, rm.geom, data.impl().geom_data);
+  pinocchio::updateFramePlacements(rm.model(), pinocchioData(data));
+  pinocchio::updateGeometryPlacements(rm.model(), pinocchioData(data), rm.geom, gd);
   RobotGeometry geometry(rm);
-  geometry.place(data.impl().geom_data);
+  geometry.place(gd);
   NarrowPhase narrow;
 
   // Each collision link's lowest points and lowest height.
@@ -158,7 +161,7 @@ std::vector<ContactCandidate> contactCandidates(const RobotModel& model, const E
     const auto it = std::find(rm.collision_links.begin(), rm.collision_links.end(), name);
     return it == rm.collision_links.end() ? -1 : static_cast<int>(it - rm.collision_links.begin());
   };
-  const auto& oMf = data.impl().data.oMf;
+  const auto& oMf = pinocchioData(data).oMf;
 
   std::vector<ContactCandidate> out;
   const auto& chains = model.chains();
@@ -177,7 +180,7 @@ std::vector<ContactCandidate> contactCandidates(const RobotModel& model, const E
       if (std::find(links.begin(), links.end(), model.frameLink(f)) != links.end())
         frames.push_back(f);
     auto isBody = [&](int f) {
-      return rm.model.frames[static_cast<std::size_t>(f)].type == pinocchio::BODY;
+      return rm.model().frames[static_cast<std::size_t>(f)].type == pinocchio::BODY;
     };
 
     ContactCandidate cc;

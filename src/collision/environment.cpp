@@ -326,11 +326,39 @@ const std::vector<Obstacle>& Environment::obstacles() const { return impl_->obst
 
 int Environment::size() const { return static_cast<int>(impl_->obstacles.size()); }
 
-std::size_t Environment::numPoints(int obstacle) const {
-  if (obstacle < 0 || obstacle >= size())
+namespace {
+void checkObstacleIndex(const Environment& env, int obstacle) {
+  if (obstacle < 0 || obstacle >= env.size())
     throw Error("environment: obstacle index " + std::to_string(obstacle) + " out of range [0, " +
-                std::to_string(size()) + ")");
+                std::to_string(env.size()) + ")");
+}
+}  // namespace
+
+std::size_t Environment::numPoints(int obstacle) const {
+  checkObstacleIndex(*this, obstacle);
   return impl_->geometry[static_cast<std::size_t>(obstacle)].file_points;
+}
+
+void Environment::meshTriangles(int obstacle, std::vector<Eigen::Vector3d>& vertices,
+                                std::vector<Eigen::Vector3i>& triangles) const {
+  checkObstacleIndex(*this, obstacle);
+  vertices.clear();
+  triangles.clear();
+  const auto* m = dynamic_cast<const coal::BVHModelBase*>(
+      impl_->geometry[static_cast<std::size_t>(obstacle)].geometry.get());
+  if (!m || impl_->obstacles[static_cast<std::size_t>(obstacle)].type != ObstacleType::Mesh) return;
+  for (unsigned v = 0; m->vertices && v < m->num_vertices; ++v)
+    vertices.push_back((*m->vertices)[v]);
+  for (unsigned t = 0; m->tri_indices && t < m->num_tris; ++t) {
+    const auto& tri = (*m->tri_indices)[t];
+    triangles.emplace_back(static_cast<int>(tri[0]), static_cast<int>(tri[1]),
+                           static_cast<int>(tri[2]));
+  }
+}
+
+const std::vector<Eigen::Vector3d>& Environment::cloudPoints(int obstacle) const {
+  checkObstacleIndex(*this, obstacle);
+  return impl_->geometry[static_cast<std::size_t>(obstacle)].points;
 }
 
 }  // namespace nspg

@@ -108,4 +108,9 @@ struct Environment::Impl {
   std::vector<ObstacleGeometry> geometry;  ///< one per obstacle, same order
 };
 
+/// The one way into the pimpl, for the collision module's own sources.
+struct EnvironmentAccess {
+  static const Environment::Impl& impl(const Environment& e) { return *e.impl_; }
+};
+
 }  // namespace nspg

@@ -4,7 +4,7 @@
 
 namespace nspg {
 
-RobotGeometry::RobotGeometry(const RobotModel::Impl& robot) : robot_(robot) {
+RobotGeometry::RobotGeometry(const CollisionModel::Impl& robot) : robot_(robot) {
   std::vector<std::shared_ptr<coal::CollisionGeometry>> sources;
   for (const auto& go : robot.geom.geometryObjects) sources.push_back(go.geometry);
   prepared_ = sharedPreparedGeometries(sources);

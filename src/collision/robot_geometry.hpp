@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "collision/bounding_volumes.hpp"
+#include "collision/collision_model_impl.hpp"
 #include "collision/prepared_geometry.hpp"
-#include "robot/robot_model_impl.hpp"
 
 namespace nspg {
 
@@ -25,7 +25,7 @@ struct GeometryWorld {
 
 class RobotGeometry {
  public:
-  explicit RobotGeometry(const RobotModel::Impl& robot);
+  explicit RobotGeometry(const CollisionModel::Impl& robot);
 
   /// World placements and bounds from the geometry placements in `data` (allocation-free).
   void place(const pinocchio::GeometryData& data);
@@ -40,10 +40,10 @@ class RobotGeometry {
   const std::vector<int>& linkGeometries(int link) const {
     return link_geoms_[static_cast<std::size_t>(link)];
   }
-  const RobotModel::Impl& robot() const { return robot_; }
+  const CollisionModel::Impl& robot() const { return robot_; }
 
  private:
-  const RobotModel::Impl& robot_;
+  const CollisionModel::Impl& robot_;
   std::vector<std::shared_ptr<const PreparedGeometry>> prepared_;
   std::vector<GeometryWorld> world_;
   std::vector<Eigen::Vector3d> centres_;

@@ -4,28 +4,30 @@
 
 #include <algorithm>
 
+#include "collision/collision_detail.hpp"
+#include "collision/collision_model_impl.hpp"
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "collision/self_pairs.hpp"
 #include "nspg/core/error.hpp"
-#include "robot/collision_detail.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 
 namespace nspg {
 
-void updateGeometryPlacements(const RobotModel::Impl& robot, RobotData::Impl& data,
-                              const Eigen::VectorXd& q) {
-  pinocchio::updateGeometryPlacements(robot.model, data.data, robot.geom, data.geom_data, q);
+void updateGeometryPlacements(const CollisionModel::Impl& collision, pinocchio::Data& data,
+                              pinocchio::GeometryData& geometry, const Eigen::VectorXd& q) {
+  pinocchio::updateGeometryPlacements(collision.model(), data, collision.geom, geometry, q);
 }
 
-std::vector<LinkPair> selfCollisions(const RobotModel& model, RobotData& data,
-                                     const Eigen::VectorXd& q, bool stop_at_first) {
-  validateConfiguration(model, q, "self-collision query");
-  const auto& r = model.impl();
-  auto& d = data.impl();
-  updateGeometryPlacements(r, d, q);
+std::vector<LinkPair> selfCollisions(const Robot& robot, RobotData& data, const Eigen::VectorXd& q,
+                                     bool stop_at_first) {
+  validateConfiguration(robot, q, "self-collision query");
+  const auto& r = CollisionModelAccess::impl(robot.collision());
+  CollisionData cdata(robot.collision());
+  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
+  updateGeometryPlacements(r, pinocchioData(data), gd, q);
   RobotGeometry geometry(r);
-  geometry.place(d.geom_data);
+  geometry.place(gd);
   SelfCollisionPairs pairs(geometry, r.geom_pairs, static_cast<int>(r.pairs.size()));
   NarrowPhase narrow;
   std::size_t tests = 0;
@@ -41,20 +43,22 @@ std::vector<LinkPair> selfCollisions(const RobotModel& model, RobotData& data,
   return out;
 }
 
-bool linksInCollision(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
+bool linksInCollision(const Robot& robot, RobotData& data, const Eigen::VectorXd& q,
                       const std::string& a, const std::string& b) {
-  const auto& r = model.impl();
+  const auto& r = CollisionModelAccess::impl(robot.collision());
   auto index = [&](const std::string& link) {
     const auto it = std::find(r.collision_links.begin(), r.collision_links.end(), link);
     if (it == r.collision_links.end())
-      throw Error("robot '" + r.name + "': link '" + link + "' has no collision geometry");
+      throw Error("robot '" + robot.name() + "': link '" + link + "' has no collision geometry");
     return static_cast<int>(it - r.collision_links.begin());
   };
   const int la = index(a), lb = index(b);
-  validateConfiguration(model, q, "self-collision query");
-  updateGeometryPlacements(r, data.impl(), q);
+  validateConfiguration(robot, q, "self-collision query");
+  CollisionData cdata(robot.collision());
+  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
+  updateGeometryPlacements(r, pinocchioData(data), gd, q);
   RobotGeometry geometry(r);
-  geometry.place(data.impl().geom_data);
+  geometry.place(gd);
   std::vector<GeometryPair> both;
   for (int ga : geometry.linkGeometries(la))
     for (int gb : geometry.linkGeometries(lb)) both.push_back({ga, gb, 0});
@@ -64,8 +68,8 @@ bool linksInCollision(const RobotModel& model, RobotData& data, const Eigen::Vec
   return pairs.collide(narrow, 0, SelfCollisionPairs::Mode::FirstHit, tests);
 }
 
-bool isSelfCollisionFree(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-  return selfCollisions(model, data, q, true).empty();
+bool isSelfCollisionFree(const Robot& robot, RobotData& data, const Eigen::VectorXd& q) {
+  return selfCollisions(robot, data, q, true).empty();
 }
 
 }  // namespace nspg

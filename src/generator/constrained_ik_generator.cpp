@@ -11,8 +11,7 @@ namespace nspg {
 using search::CandidateState;
 
 struct ConstrainedIKGenerator::Impl : search::SearchCore {
-  Impl(const RobotModel& r, const Environment* e, const NSPGParameters& p,
-       const ConstrainedIKOptions& o)
+  Impl(const Robot& r, const Environment* e, const NSPGParameters& p, const ConstrainedIKOptions& o)
       : SearchCore(r, e, p, ikOptions(p, o)), options(o), damper(r, checker, o.damper) {
     checkSafetyDistance();
     ik.setInequalityProvider(&damper);
@@ -63,15 +62,14 @@ struct ConstrainedIKGenerator::Impl : search::SearchCore {
   long relaxed_steps = 0, inequality_failures = 0;
 };
 
-ConstrainedIKGenerator::ConstrainedIKGenerator(const RobotModel& robot,
-                                               const Environment* environment,
+ConstrainedIKGenerator::ConstrainedIKGenerator(const Robot& robot, const Environment* environment,
                                                const NSPGParameters& parameters,
                                                const ConstrainedIKOptions& options)
     : impl_(std::make_unique<Impl>(robot, environment, parameters, options)) {}
 
 ConstrainedIKGenerator::~ConstrainedIKGenerator() = default;
 
-const RobotModel& ConstrainedIKGenerator::robot() const { return impl_->robot; }
+const Robot& ConstrainedIKGenerator::robot() const { return impl_->robot; }
 const NSPGParameters& ConstrainedIKGenerator::parameters() const { return impl_->params; }
 NSPGParameters& ConstrainedIKGenerator::parameters() { return impl_->params; }
 const ConstrainedIKOptions& ConstrainedIKGenerator::options() const { return impl_->options; }

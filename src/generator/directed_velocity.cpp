@@ -6,7 +6,7 @@
 #include <cmath>
 #include <pinocchio/algorithm/jacobian.hpp>
 
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 
 namespace nspg::search {
 namespace {
@@ -17,7 +17,7 @@ constexpr double kClearance = 0.002;  // m pushed beyond contact
 
 }  // namespace
 
-DirectedVelocity::DirectedVelocity(const RobotModel& robot, double dt)
+DirectedVelocity::DirectedVelocity(const Robot& robot, double dt)
     : robot_(robot),
       dt_(dt),
       data_(robot),
@@ -26,16 +26,14 @@ DirectedVelocity::DirectedVelocity(const RobotModel& robot, double dt)
       point_jacobian_(3, robot.nv()),
       frame_jacobian_(6, robot.nv()),
       v_(robot.nv()) {
-  const auto& rm = robot.impl();
-  for (const auto& link : rm.collision_links) link_joint_.push_back(jointOfLink(rm.model, link));
-  link_chain_.assign(rm.collision_links.size(), -1);
+  const auto& links = robot.collision().links();
+  for (const auto& link : links) link_joint_.push_back(jointOfLink(pinocchioModel(robot), link));
+  link_chain_.assign(links.size(), -1);
   for (std::size_t c = 0; c < robot.chains().size(); ++c)
     for (const auto& name : robot.chains()[c].links) {
-      const auto it = std::find(rm.collision_links.begin(), rm.collision_links.end(), name);
-      if (it != rm.collision_links.end() &&
-          link_chain_[static_cast<std::size_t>(it - rm.collision_links.begin())] < 0)
-        link_chain_[static_cast<std::size_t>(it - rm.collision_links.begin())] =
-            static_cast<int>(c);
+      const auto it = std::find(links.begin(), links.end(), name);
+      if (it != links.end() && link_chain_[static_cast<std::size_t>(it - links.begin())] < 0)
+        link_chain_[static_cast<std::size_t>(it - links.begin())] = static_cast<int>(c);
     }
 }
 
@@ -52,12 +50,11 @@ void DirectedVelocity::push(int link, const Eigen::Vector3d& p, const Eigen::Vec
     return;
   }
   // ṗ = J_p ν on the chain's joints: J_p = J_lin − [p − o_j]× J_ang (world-aligned).
-  const auto& rm = robot_.impl();
   const auto j = static_cast<pinocchio::JointIndex>(link_joint_[static_cast<std::size_t>(link)]);
   joint_jacobian_.setZero();
-  pinocchio::getJointJacobian(rm.model, data_.impl().data, j, pinocchio::LOCAL_WORLD_ALIGNED,
-                              joint_jacobian_);
-  const Eigen::Vector3d r = p - data_.impl().data.oMi[j].translation();
+  pinocchio::getJointJacobian(pinocchioModel(robot_), pinocchioData(data_), j,
+                              pinocchio::LOCAL_WORLD_ALIGNED, joint_jacobian_);
+  const Eigen::Vector3d r = p - pinocchioData(data_).oMi[j].translation();
   const auto& v = robot_.chains()[static_cast<std::size_t>(chain)].velocityIndices(reading_);
   double norm2 = 0;
   for (int k : v) {

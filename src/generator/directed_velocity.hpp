@@ -27,7 +27,7 @@ namespace nspg::search {
 
 class DirectedVelocity {
  public:
-  DirectedVelocity(const RobotModel& robot, double dt);
+  DirectedVelocity(const Robot& robot, double dt);
 
   /// ν_dir at candidate q (its collisions measured by `checker` against `stance`; stability
   /// `stable` on `stability`), chains constrained by a contact flagged in `constrained`.
@@ -48,7 +48,7 @@ class DirectedVelocity {
   void basePush(const Eigen::Vector3d& n, double speed);
   void projectOnContacts(const Eigen::VectorXd& q, const BoundStance& stance);
 
-  const RobotModel& robot_;
+  const Robot& robot_;
   double dt_;
   RobotData data_;
   Eigen::VectorXd nu_;

@@ -10,7 +10,7 @@
 namespace nspg {
 
 struct PostureChecker::Impl {
-  Impl(const RobotModel& r, const Environment* e, const PostureCheckOptions& o)
+  Impl(const Robot& r, const Environment* e, const PostureCheckOptions& o)
       : robot(r),
         options(o),
         ik(r, ikOptions(o)),
@@ -25,7 +25,7 @@ struct PostureChecker::Impl {
     return io;
   }
 
-  const RobotModel& robot;
+  const Robot& robot;
   PostureCheckOptions options;
   HierarchicalIK ik;
   RobotData data;
@@ -33,7 +33,7 @@ struct PostureChecker::Impl {
   CollisionChecker checker;
 };
 
-PostureChecker::PostureChecker(const RobotModel& robot, const Environment* environment,
+PostureChecker::PostureChecker(const Robot& robot, const Environment* environment,
                                const PostureCheckOptions& options)
     : impl_(std::make_unique<Impl>(robot, environment, options)) {}
 
@@ -93,9 +93,9 @@ PostureCheck PostureChecker::check(const Stance& stance, const Stance& stability
   return c;
 }
 
-PostureCheck checkPosture(const RobotModel& robot, const Environment* environment,
-                          const Stance& stance, const Stance& stability_stance,
-                          const Eigen::VectorXd& q, const PostureCheckOptions& options) {
+PostureCheck checkPosture(const Robot& robot, const Environment* environment, const Stance& stance,
+                          const Stance& stability_stance, const Eigen::VectorXd& q,
+                          const PostureCheckOptions& options) {
   return PostureChecker(robot, environment, options).check(stance, stability_stance, q);
 }
 

@@ -29,7 +29,7 @@ constexpr long kMaxPeriods = 8;         // N lengthens up to 8 N while the searc
 }  // namespace
 
 struct PostureGenerator::Impl : search::SearchCore {
-  Impl(const RobotModel& r, const Environment* e, const NSPGParameters& p)
+  Impl(const Robot& r, const Environment* e, const NSPGParameters& p)
       : SearchCore(r, e, p, p.ik), directed_nu(r, p.dt), nu_random(r.nv()) {
     report.with_pairs = false;  // the colliding chains are what ν needs
   }
@@ -117,13 +117,13 @@ struct PostureGenerator::Impl : search::SearchCore {
   double period_progress = 0;
 };
 
-PostureGenerator::PostureGenerator(const RobotModel& robot, const Environment* environment,
+PostureGenerator::PostureGenerator(const Robot& robot, const Environment* environment,
                                    const NSPGParameters& parameters)
     : impl_(std::make_unique<Impl>(robot, environment, parameters)) {}
 
 PostureGenerator::~PostureGenerator() = default;
 
-const RobotModel& PostureGenerator::robot() const { return impl_->robot; }
+const Robot& PostureGenerator::robot() const { return impl_->robot; }
 const NSPGParameters& PostureGenerator::parameters() const { return impl_->params; }
 NSPGParameters& PostureGenerator::parameters() { return impl_->params; }
 

@@ -5,7 +5,7 @@
 
 namespace nspg::search {
 
-SearchCore::SearchCore(const RobotModel& r, const Environment* e, const NSPGParameters& p,
+SearchCore::SearchCore(const Robot& r, const Environment* e, const NSPGParameters& p,
                        const IKOptions& ik_options)
     : robot(r),
       env(e ? e : &emptyEnvironment()),

@@ -80,7 +80,7 @@ inline void integrateVelocity(const RobotModel& robot, const Eigen::VectorXd& nu
 /// afresh re-check of a success, the random generator, ν and the candidate buffers, and the
 /// call's stances bound once.
 struct SearchCore {
-  SearchCore(const RobotModel& r, const Environment* e, const NSPGParameters& p,
+  SearchCore(const Robot& r, const Environment* e, const NSPGParameters& p,
              const IKOptions& ik_options);
 
   /// generate()'s prologue: σ_i and the stability stance validated and bound once, the seed
@@ -104,7 +104,7 @@ struct SearchCore {
   /// Lines 27–29: after an IK failure the paper keeps q_old and ν.
   void ikFailed() {}
 
-  const RobotModel& robot;
+  const Robot& robot;
   const Environment* env;
   NSPGParameters params;
   HierarchicalIK ik;

@@ -43,19 +43,18 @@ void validateVelocityDamper(const VelocityDamperOptions& o) {
     throw Error("velocity damper: gain must be finite and positive, got " + std::to_string(o.gain));
 }
 
-VelocityDamperConstraint::VelocityDamperConstraint(const RobotModel& robot,
-                                                   CollisionChecker& checker,
+VelocityDamperConstraint::VelocityDamperConstraint(const Robot& robot, CollisionChecker& checker,
                                                    const VelocityDamperOptions& options)
     : robot_(robot),
       checker_(checker),
       options_(options),
-      nlinks_(static_cast<int>(robot.collisionLinks().size())),
+      nlinks_(static_cast<int>(robot.collision().links().size())),
       nobstacles_(checker.environment().size()),
-      nself_(static_cast<int>(robot.collisionPairs().size())),
+      nself_(static_cast<int>(robot.collision().pairs().size())),
       J_(6, robot.nv()),
       J2_(6, robot.nv()) {
   validateVelocityDamper(options_);
-  for (const auto& link : robot.collisionLinks()) link_frames_.push_back(robot.frameId(link));
+  for (const auto& link : robot.collision().links()) link_frames_.push_back(robot.frameId(link));
   const auto pairs = static_cast<std::size_t>(nlinks_) * static_cast<std::size_t>(nobstacles_);
   pairs_.reserve(pairs);
   previous_normal_.assign(pairs, Eigen::Vector3d::UnitZ());

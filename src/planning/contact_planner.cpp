@@ -26,7 +26,7 @@ Eigen::Vector2d rotate(double psi, const Eigen::Vector2d& v) {
 }  // namespace
 
 struct ContactPlanner::Impl {
-  const RobotModel& robot;
+  const Robot& robot;
   const Environment* environment;
   PlannerSpec spec;
   NSPGParameters parameters;
@@ -48,7 +48,7 @@ struct Node {
 /// The stance space (contact_planner.hpp) and the tree the planner grows in it.
 class Search final : public planning::StanceSearchProblem {
  public:
-  Search(const RobotModel& robot, const PlannerSpec& spec, PostureGenerator& generator,
+  Search(const Robot& robot, const PlannerSpec& spec, PostureGenerator& generator,
          const Stance& start_stance, double start_heading, std::uint64_t seed,
          const CancellationToken* cancel, const PlanProgress& progress, PlanResult& out)
       : robot_(robot),
@@ -262,7 +262,7 @@ class Search final : public planning::StanceSearchProblem {
     out_.stats.tree_size = static_cast<long>(nodes_.size());
   }
 
-  const RobotModel& robot_;
+  const Robot& robot_;
   const PlannerSpec& spec_;
   PostureGenerator& generator_;
   std::mt19937_64 rng_;
@@ -280,8 +280,8 @@ class Search final : public planning::StanceSearchProblem {
 
 }  // namespace
 
-ContactPlanner::ContactPlanner(const RobotModel& robot, const Environment* environment,
-                               PlannerSpec spec, const NSPGParameters& parameters)
+ContactPlanner::ContactPlanner(const Robot& robot, const Environment* environment, PlannerSpec spec,
+                               const NSPGParameters& parameters)
     : impl_(new Impl{robot, environment, std::move(spec), parameters, RobotData(robot)}) {
   validatePlannerSpec(impl_->spec, robot);
 }

@@ -3,49 +3,57 @@
 #include <cmath>
 #include <pinocchio/algorithm/center-of-mass.hpp>
 #include <pinocchio/algorithm/frames.hpp>
-#include <pinocchio/algorithm/geometry.hpp>
 #include <pinocchio/algorithm/jacobian.hpp>
 #include <pinocchio/algorithm/joint-configuration.hpp>
 #include <pinocchio/algorithm/kinematics.hpp>
 #include <pinocchio/algorithm/rnea.hpp>
 
 #include "nspg/core/error.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "robot/robot_model_impl.hpp"
 
 namespace nspg {
 
-RobotData::Impl::Impl(const RobotModel::Impl& m)
-    : data(m.model), geom_data(m.geom), q_tmp(m.model.nq) {}
+RobotData::Impl::Impl(const RobotModel::Impl& m) : data(m.model), q_tmp(m.model.nq) {}
 
-RobotData::RobotData(const RobotModel& model) : impl_(std::make_unique<Impl>(model.impl())) {}
+RobotData::RobotData(const RobotModel& model)
+    : impl_(std::make_unique<Impl>(RobotModelAccess::impl(model))) {}
 RobotData::~RobotData() = default;
 RobotData::RobotData(RobotData&&) noexcept = default;
 RobotData& RobotData::operator=(RobotData&&) noexcept = default;
 
+const pinocchio::Model& pinocchioModel(const RobotModel& model) {
+  return RobotModelAccess::impl(model).model;
+}
+pinocchio::Data& pinocchioData(RobotData& data) { return RobotModelAccess::impl(data).data; }
+const pinocchio::Data& pinocchioData(const RobotData& data) {
+  return RobotModelAccess::impl(data).data;
+}
+
 void forwardKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-  const auto& m = model.impl().model;
-  auto& d = data.impl().data;
+  const auto& m = pinocchioModel(model);
+  auto& d = pinocchioData(data);
   pinocchio::forwardKinematics(m, d, q);
   pinocchio::updateFramePlacements(m, d);
 }
 
 void computeKinematics(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-  const auto& m = model.impl().model;
-  auto& d = data.impl().data;
+  const auto& m = pinocchioModel(model);
+  auto& d = pinocchioData(data);
   pinocchio::computeJointJacobians(m, d, q);  // includes forward kinematics
   pinocchio::updateFramePlacements(m, d);
   pinocchio::jacobianCenterOfMass(m, d, false);  // from the placements just computed
 }
 
 void computeFrameJacobians(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-  const auto& m = model.impl().model;
-  auto& d = data.impl().data;
+  const auto& m = pinocchioModel(model);
+  auto& d = pinocchioData(data);
   pinocchio::computeJointJacobians(m, d, q);
   pinocchio::updateFramePlacements(m, d);
 }
 
 Eigen::Isometry3d framePlacement(const RobotModel&, const RobotData& data, int frame_id) {
-  const auto& M = data.impl().data.oMf[static_cast<std::size_t>(frame_id)];
+  const auto& M = pinocchioData(data).oMf[static_cast<std::size_t>(frame_id)];
   Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
   T.linear() = M.rotation();
   T.translation() = M.translation();
@@ -55,23 +63,24 @@ Eigen::Isometry3d framePlacement(const RobotModel&, const RobotData& data, int f
 void frameJacobian(const RobotModel& model, RobotData& data, int frame_id,
                    Eigen::Ref<Matrix6Xd> J) {
   J.setZero();
-  pinocchio::getFrameJacobian(model.impl().model, data.impl().data,
+  pinocchio::getFrameJacobian(pinocchioModel(model), pinocchioData(data),
                               static_cast<pinocchio::FrameIndex>(frame_id),
                               pinocchio::LOCAL_WORLD_ALIGNED, J);
 }
 
-Eigen::Vector3d centerOfMass(const RobotData& data) { return data.impl().data.com[0]; }
+Eigen::Vector3d centerOfMass(const RobotData& data) { return pinocchioData(data).com[0]; }
 
 void centerOfMassJacobian(const RobotData& data, Eigen::Ref<Matrix3Xd> J) {
-  J = data.impl().data.Jcom;
+  J = pinocchioData(data).Jcom;
 }
 
 Eigen::Vector3d updateCenterOfMass(const RobotModel& model, RobotData& data) {
-  return pinocchio::centerOfMass(model.impl().model, data.impl().data, pinocchio::POSITION, false);
+  return pinocchio::centerOfMass(pinocchioModel(model), pinocchioData(data), pinocchio::POSITION,
+                                 false);
 }
 
 Eigen::Vector3d centerOfMass(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q) {
-  return pinocchio::centerOfMass(model.impl().model, data.impl().data, q, false);
+  return pinocchio::centerOfMass(pinocchioModel(model), pinocchioData(data), q, false);
 }
 
 void generalizedGravity(const RobotModel& model, RobotData& data, const Eigen::VectorXd& q,
@@ -79,27 +88,27 @@ void generalizedGravity(const RobotModel& model, RobotData& data, const Eigen::V
   if (q.size() != model.nq())
     throw Error("generalizedGravity: q has " + std::to_string(q.size()) +
                 " entries, nq = " + std::to_string(model.nq()));
-  g = pinocchio::computeGeneralizedGravity(model.impl().model, data.impl().data, q);
+  g = pinocchio::computeGeneralizedGravity(pinocchioModel(model), pinocchioData(data), q);
 }
 
 Eigen::VectorXd effortLimits(const RobotModel& model) {
-  return model.impl().model.upperEffortLimit;
+  return pinocchioModel(model).upperEffortLimit;
 }
 
 void integrate(const RobotModel& model, const Eigen::VectorXd& q, const Eigen::VectorXd& v,
                double dt, Eigen::VectorXd& q_out) {
   q_out.resize(model.nq());  // a no-op once sized
-  pinocchio::integrate(model.impl().model, q, v * dt, q_out);
+  pinocchio::integrate(pinocchioModel(model), q, v * dt, q_out);
 }
 
 void difference(const RobotModel& model, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
                 Eigen::VectorXd& v) {
   v.resize(model.nv());
-  pinocchio::difference(model.impl().model, q0, q1, v);
+  pinocchio::difference(pinocchioModel(model), q0, q1, v);
 }
 
 void normalize(const RobotModel& model, Eigen::VectorXd& q) {
-  pinocchio::normalize(model.impl().model, q);
+  pinocchio::normalize(pinocchioModel(model), q);
 }
 
 void validateConfiguration(const RobotModel& model, const Eigen::VectorXd& q,
@@ -124,7 +133,7 @@ void validateConfiguration(const RobotModel& model, const Eigen::VectorXd& q,
 
 namespace detail {
 void fillRandomJointsFromUniform(const RobotModel& model, const double* u, Eigen::VectorXd& q) {
-  randomConfigurationFromUniform(model.impl(), u, q);
+  randomConfigurationFromUniform(RobotModelAccess::impl(model), u, q);
 }
 }  // namespace detail
 

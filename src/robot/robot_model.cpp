@@ -14,13 +14,10 @@
 #include <sstream>
 
 #include "nspg/core/error.hpp"
-#include "robot/collision_geometry.hpp"
 #include "robot/robot_model_impl.hpp"
-#include "robot/self_collision_matrix.hpp"
 #include "robot/srdf.hpp"
-#include "robot/urdf_resources.hpp"
-#include "util/file_cache.hpp"
 #include "util/numeric.hpp"
+#include "util/urdf_resources.hpp"
 
 namespace fs = std::filesystem;
 
@@ -264,13 +261,17 @@ void readPostures(RobotModel::Impl& r, const SrdfDocument& srdf) {
 }
 
 /// Links with mass but no collision geometry (in the URDF): the checks can't see them.
-void warnLinksWithoutGeometry(RobotModel::Impl& r, const urdf::ModelInterface& urdf) {
-  for (const auto& [name, link] : urdf.links_)
+/// Records the links that have some (collision_element_links).
+void readCollisionElementLinks(RobotModel::Impl& r, const urdf::ModelInterface& urdf) {
+  for (const auto& [name, link] : urdf.links_) {
+    if (link && (!link->collision_array.empty() || link->collision))
+      r.collision_element_links.push_back(name);
     if (link && link->collision_array.empty() && !link->collision && link->inertial &&
         link->inertial->mass > 0)
       r.warnings.push_back(r.urdf + ": link '" + name + "' (" +
                            std::to_string(link->inertial->mass) +
                            " kg) has no collision geometry: the checks don't see it");
+  }
 }
 
 }  // namespace
@@ -307,9 +308,9 @@ void addFrames(RobotModel::Impl& r, const std::vector<FrameSpec>& frames) {
   }
 }
 
-RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& options)
-    : impl_(std::make_unique<Impl>()) {
+RobotModel::RobotModel(const RobotSource& source) : impl_(std::make_unique<Impl>()) {
   Impl& r = *impl_;
+  r.source = source;
   if (source.urdf.empty()) throw Error("robot: no URDF file given");
   r.urdf = absolutePath(source.urdf);
   r.srdf = absolutePath(source.srdf);
@@ -341,23 +342,12 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
 
   addFrames(r, source.frames);
 
-  try {
-    pinocchio::urdf::buildGeom(r.model, r.urdf, pinocchio::COLLISION, r.geom, r.package_dirs);
-  } catch (const std::exception& e) {
-    throw Error(r.urdf + ": loading the collision geometry failed: " + e.what());
-  }
-  const FileCache cache(options.self_collision.use_cache
-                            ? selfCollisionCacheDir(options.self_collision)
-                            : std::string());
-  auto elements =
-      chooseCollisionGeometry(r, source.collision, options.max_hull_volume_ratio, cache);
-
   r.mass = pinocchio::computeTotalMass(r.model);
   readJoints(r);
   for (const auto& j : r.unbounded_revolute)
     r.warnings.push_back(r.urdf + ": revolute joint '" + j +
                          "' has no position limits (lower = upper): treated as unbounded");
-  warnLinksWithoutGeometry(r, *urdf);
+  readCollisionElementLinks(r, *urdf);
 
   SrdfDocument srdf;
   if (!r.srdf.empty()) {
@@ -365,7 +355,9 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
     reconcileSrdfGroups(srdf, r);  // group <joint>s against <chain>s, shared tips: warnings
     readSrdfChains(r, srdf);
     readPostures(r, srdf);
-    for (const auto& d : srdf.disabled)
+    for (const auto& d : srdf.disabled) {
+      r.srdf_disabled.push_back(
+          {{d.link1, d.link2}, "srdf" + (d.reason.empty() ? std::string() : ": " + d.reason)});
       for (const auto* link : {&d.link1, &d.link2})
         if (!isBodyFrame(r.model, *link)) {
           const std::string msg = r.srdf + ":" + std::to_string(d.line) +
@@ -374,15 +366,13 @@ RobotModel::RobotModel(const RobotSource& source, const RobotModelOptions& optio
           if (!r.lenient_srdf) throw Error(msg);
           r.warnings.push_back(msg + "; pair skipped");
         }
+    }
   }
   if (r.chains.empty()) chainsFromTree(r);
 
-  std::vector<std::string> model_files{r.urdf};
-  if (!r.srdf.empty()) model_files.push_back(r.srdf);
-  for (const auto& mesh : meshes) model_files.push_back(mesh.path);
-  buildSelfCollisionPairs(r, srdf, model_files, options.self_collision);
-  applyReferencePostureRule(r, elements, cache);
-  buildGeometryPairs(r);
+  r.model_files.push_back(r.urdf);
+  if (!r.srdf.empty()) r.model_files.push_back(r.srdf);
+  for (const auto& mesh : meshes) r.model_files.push_back(mesh.path);
 }
 
 RobotModel::~RobotModel() = default;
@@ -395,6 +385,8 @@ const std::string& RobotModel::srdfPath() const { return impl_->srdf; }
 const std::vector<std::string>& RobotModel::packageDirs() const { return impl_->package_dirs; }
 RootJoint RobotModel::rootJoint() const { return impl_->root; }
 const std::string& RobotModel::rootLink() const { return impl_->root_link; }
+const RobotSource& RobotModel::source() const { return impl_->source; }
+const std::vector<std::string>& RobotModel::modelFiles() const { return impl_->model_files; }
 int RobotModel::nq() const { return impl_->model.nq; }
 int RobotModel::nv() const { return impl_->model.nv; }
 double RobotModel::mass() const { return impl_->mass; }
@@ -490,36 +482,33 @@ std::string RobotModel::parentLink(int frame_id) const {
   return m.frames[start].type == pinocchio::BODY ? m.frames[f].name : frameLink(frame_id);
 }
 
-const std::vector<std::string>& RobotModel::collisionLinks() const {
-  return impl_->collision_links;
+const std::vector<std::string>& RobotModel::linksWithCollisionElements() const {
+  return impl_->collision_element_links;
 }
-int RobotModel::numCollisionGeometries() const { return static_cast<int>(impl_->geom.ngeoms); }
-const std::vector<LinkPair>& RobotModel::collisionPairs() const { return impl_->pairs; }
-const std::vector<DisabledPair>& RobotModel::disabledPairs() const { return impl_->disabled; }
-const std::string& RobotModel::disabledPairsSource() const { return impl_->disabled_source; }
+const std::vector<DisabledPair>& RobotModel::srdfDisabledCollisions() const {
+  return impl_->srdf_disabled;
+}
 const std::vector<std::string>& RobotModel::warnings() const { return impl_->warnings; }
-const std::vector<CollisionGeometryInfo>& RobotModel::collisionGeometry() const {
-  return impl_->geometry_info;
-}
-const std::vector<PostureCollision>& RobotModel::referencePostureCollisions() const {
-  return impl_->posture_collisions;
+
+const char* toString(CollisionGeometryKind kind) {
+  switch (kind) {
+    case CollisionGeometryKind::Primitive:
+      return "primitive";
+    case CollisionGeometryKind::Hull:
+      return "hull";
+    case CollisionGeometryKind::Decomposition:
+      return "decomposition";
+    case CollisionGeometryKind::Mesh:
+      return "mesh";
+  }
+  return "?";
 }
 
-bool adjacentLinks(const RobotModel::Impl& r, int la, int lb) {
-  const int ja = r.link_joint[static_cast<std::size_t>(la)];
-  const int jb = r.link_joint[static_cast<std::size_t>(lb)];
-  return ja == jb || static_cast<int>(r.model.parents[static_cast<std::size_t>(ja)]) == jb ||
-         static_cast<int>(r.model.parents[static_cast<std::size_t>(jb)]) == ja;
-}
-
-RobotModel::Impl meshView(const RobotModel::Impl& r) {
-  RobotModel::Impl v = r;
-  v.geom = r.mesh_geom;
-  v.geom_source.resize(v.geom.geometryObjects.size());
-  for (std::size_t g = 0; g < v.geom_source.size(); ++g) v.geom_source[g] = static_cast<int>(g);
-  computeGeometryBounds(v);
-  v.geom_pairs.clear();
-  return v;
+CollisionGeometryKind collisionGeometryKindFromString(const std::string& s) {
+  if (s == "hull") return CollisionGeometryKind::Hull;
+  if (s == "decomposition") return CollisionGeometryKind::Decomposition;
+  if (s == "mesh") return CollisionGeometryKind::Mesh;
+  throw Error("unknown collision geometry '" + s + "' (expected hull, decomposition or mesh)");
 }
 
 }  // namespace nspg

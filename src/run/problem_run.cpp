@@ -10,7 +10,7 @@ namespace nspg {
 LoadedProblem loadProblem(const std::string& path) {
   LoadedProblem p;
   p.file = readProblemFile(path);
-  auto robot = std::make_shared<const RobotModel>(p.file.robot);
+  auto robot = std::make_shared<const Robot>(p.file.robot);
   p.q = problemConfiguration(p.file, *robot);
   validateProblemStance(p.file, *robot);
   p.environment = std::make_shared<const Environment>(problemEnvironment(p.file));
@@ -31,7 +31,7 @@ PostureResult generateProblem(const LoadedProblem& problem, const CancellationTo
 
 LoadedScenario loadProblemScenario(const std::string& path) {
   ProblemFile file = readProblemFile(path);
-  RobotModel robot(file.robot);
+  Robot robot(file.robot);
   Eigen::VectorXd q = problemConfiguration(file, robot);
   validateProblemStance(file, robot);
   Environment environment = problemEnvironment(file);

@@ -69,7 +69,7 @@ Method methodFromString(const std::string& name) {
 
 LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& options) {
   Scenario sc = readScenarioFile(path, options);
-  RobotModel robot(sc.robot);
+  Robot robot(sc.robot);
   Eigen::VectorXd q_start = scenarioStart(sc, robot);
   validateScenarioStances(sc, robot);
   Environment env = scenarioEnvironment(sc);
@@ -119,7 +119,7 @@ NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {
 RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
                       const ProgressCallback& progress, const CancellationToken* cancel) {
   const Scenario& sc = ls.scenario;
-  const RobotModel& robot = ls.robot;
+  const Robot& robot = ls.robot;
   if (sc.stances.empty())
     throw Error(sc.path +
                 ": no 'stances' to run: a planning scenario ('planner', 'goal') is run by "

@@ -67,7 +67,7 @@ TransitionSummary summarizeTransitions(const RunResult& result) {
 void checkTransitions(const LoadedScenario& ls, RunResult& result,
                       const TransitionRunOptions& options, const TransitionProgress& progress,
                       const CancellationToken* cancel) {
-  const RobotModel& robot = ls.robot;
+  const Robot& robot = ls.robot;
   const int reps = std::clamp(options.repetitions, 0, result.repetitions);
   result.transitions.clear();
   result.transition_repetitions = 0;

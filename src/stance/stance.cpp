@@ -5,8 +5,8 @@
 #include <string>
 
 #include "nspg/core/error.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "nspg/robot/robot_model.hpp"
-#include "robot/robot_model_impl.hpp"
 
 namespace nspg {
 
@@ -104,11 +104,13 @@ void validateStance(const Stance& stance, const RobotModel& robot) {
 
 std::string contactFrameWarning(const RobotModel& robot, const std::string& frame) {
   if (!robot.hasFrame(frame)) return "";
-  const auto& rm = robot.impl();
-  const auto joint = rm.model.frames[static_cast<std::size_t>(robot.frameId(frame))].parentJoint;
-  for (const auto& g : rm.geom.geometryObjects)
-    if (g.parentJoint == joint) return "";
-  return "no link moving with it has collision geometry (joint '" + rm.model.names[joint] +
+  const auto& model = pinocchioModel(robot);
+  const auto joint = model.frames[static_cast<std::size_t>(robot.frameId(frame))].parentJoint;
+  for (const auto& link : robot.linksWithCollisionElements())
+    if (model.existFrame(link, pinocchio::BODY) &&
+        static_cast<pinocchio::JointIndex>(jointOfLink(model, link)) == joint)
+      return "";
+  return "no link moving with it has collision geometry (joint '" + model.names[joint] +
          "'): the checks can't see what touches this contact";
 }
 

@@ -15,7 +15,7 @@
 namespace nspg {
 
 struct TransitionChecker::Impl {
-  const RobotModel& robot;
+  const Robot& robot;
   TransitionCheckOptions options;
   Environment none;
   CollisionChecker geometry;                    // only for the links' world boxes
@@ -31,7 +31,7 @@ struct TransitionChecker::Impl {
     return c;
   }
 
-  Impl(const RobotModel& r, const Environment* env, const TransitionCheckOptions& o)
+  Impl(const Robot& r, const Environment* env, const TransitionCheckOptions& o)
       : robot(r),
         options(o),
         geometry(r, none),
@@ -44,7 +44,7 @@ struct TransitionChecker::Impl {
     if (!(o.max_contact_drift > 0) || !std::isfinite(o.max_contact_drift))
       throw Error("transition check: max_contact_drift must be positive, got " +
                   std::to_string(o.max_contact_drift));
-    for (const auto& link : r.collisionLinks()) link_frames.push_back(r.frameId(link));
+    for (const auto& link : r.collision().links()) link_frames.push_back(r.frameId(link));
     if (o.clearance_stride < 1)
       throw Error("transition check: clearance_stride must be at least 1, got " +
                   std::to_string(o.clearance_stride));
@@ -94,7 +94,7 @@ Stance commonStance(const Stance& from, const Stance& to) {
   return common;
 }
 
-TransitionChecker::TransitionChecker(const RobotModel& robot, const Environment* environment,
+TransitionChecker::TransitionChecker(const Robot& robot, const Environment* environment,
                                      const TransitionCheckOptions& options)
     : impl_(std::make_unique<Impl>(robot, environment, options)) {}
 

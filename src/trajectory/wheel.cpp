@@ -8,7 +8,7 @@
 #include <pinocchio/algorithm/kinematics.hpp>
 
 #include "nspg/core/error.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 
 namespace nspg {
 namespace {
@@ -52,7 +52,7 @@ bool revolute1(const pinocchio::Model& model, pinocchio::JointIndex j) {
 std::vector<WheelJoints> findWheels(const RobotModel& robot, const Stance& stance,
                                     const Eigen::VectorXd& q) {
   validateConfiguration(robot, q, "wheels: q");
-  const auto& model = robot.impl().model;
+  const auto& model = pinocchioModel(robot);
   Axes at(model, q);
   const auto& unbounded = robot.unboundedRevoluteJoints();
   std::vector<WheelJoints> out;
@@ -89,7 +89,7 @@ WheelMove wheelMove(const RobotModel& robot, const WheelJoints& wheel, const Eig
                     const Eigen::Vector3d& from, const Eigen::Vector3d& to) {
   if (!(wheel.radius > 0)) throw Error("wheels: '" + wheel.contact_frame + "' has no radius");
   validateConfiguration(robot, q, "wheels: q");
-  const auto& model = robot.impl().model;
+  const auto& model = pinocchioModel(robot);
   Axes at(model, q);
   const auto steer = static_cast<pinocchio::JointIndex>(model.getJointId(wheel.steering_joint));
   const auto roll = static_cast<pinocchio::JointIndex>(model.getJointId(wheel.rolling_joint));

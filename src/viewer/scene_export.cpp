@@ -1,16 +1,12 @@
 #include "nspg/viewer/scene_export.hpp"
 
-#include <coal/BVH/BVH_model.h>
-#include <coal/shape/geometric_shapes.h>
 #include <meshoptimizer.h>
 
 #include <algorithm>
-#include <pinocchio/algorithm/frames.hpp>
-#include <pinocchio/algorithm/geometry.hpp>
 
 #include "nspg/core/error.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/robot_model_impl.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "util/file_cache.hpp"
 #include "util/hash.hpp"
 #include "viewer/mesh_simplify.hpp"
@@ -19,46 +15,40 @@
 namespace nspg::viewer {
 namespace {
 
-Shape primitive(ShapeType type, const Eigen::Vector3d& size) {
-  Shape s;
-  s.type = type;
-  s.size = size;
-  return s;
-}
-
-void appendPoints(const std::vector<coal::Vec3s>& points, std::size_t n, Shape& s) {
-  for (std::size_t i = 0; i < n; ++i)
-    for (int a = 0; a < 3; ++a) s.vertices.push_back(static_cast<float>(points[i][a]));
-}
-
 /// The shape of a collision geometry as the checker has it: a hull's vertices, a
 /// primitive's dimensions, a mesh's triangles (an unknown shape: its bounding box).
-Shape collisionShape(const coal::CollisionGeometry& g) {
-  if (const auto* c = dynamic_cast<const coal::ConvexBase*>(&g)) {
-    Shape s;
-    s.type = ShapeType::ConvexHull;
-    if (c->points) appendPoints(*c->points, c->num_points, s);
-    return s;
+Shape collisionShape(const CollisionShape& c) {
+  using Type = CollisionShape::Type;
+  Shape s;
+  switch (c.type) {
+    case Type::Convex:
+      s.type = ShapeType::ConvexHull;
+      break;
+    case Type::Box:
+      s.type = ShapeType::Box;
+      break;
+    case Type::Cylinder:
+      s.type = ShapeType::Cylinder;
+      break;
+    case Type::Capsule:
+      s.type = ShapeType::Capsule;
+      break;
+    case Type::Sphere:
+      s.type = ShapeType::Sphere;
+      break;
+    case Type::Mesh:
+      s.type = ShapeType::Mesh;
+      break;
   }
-  if (const auto* b = dynamic_cast<const coal::Box*>(&g))
-    return primitive(ShapeType::Box, 2 * b->halfSide);
-  if (const auto* c = dynamic_cast<const coal::Cylinder*>(&g))
-    return primitive(ShapeType::Cylinder, Eigen::Vector3d(c->radius, c->radius, 2 * c->halfLength));
-  if (const auto* c = dynamic_cast<const coal::Capsule*>(&g))
-    return primitive(ShapeType::Capsule, Eigen::Vector3d(c->radius, c->radius, 2 * c->halfLength));
-  if (const auto* sp = dynamic_cast<const coal::Sphere*>(&g))
-    return primitive(ShapeType::Sphere, Eigen::Vector3d::Constant(sp->radius));
-  if (const auto* m = dynamic_cast<const coal::BVHModelBase*>(&g); m && m->vertices) {
-    Shape s;
-    s.type = ShapeType::Mesh;
-    appendPoints(*m->vertices, m->num_vertices, s);
-    for (unsigned i = 0; m->tri_indices && i < m->num_tris; ++i)
-      for (unsigned k = 0; k < 3; ++k)
-        s.triangles.push_back(static_cast<std::uint32_t>((*m->tri_indices)[i][k]));
-    return s;
+  if (c.type == Type::Convex || c.type == Type::Mesh) {
+    for (const auto& v : c.vertices)
+      for (int a = 0; a < 3; ++a) s.vertices.push_back(static_cast<float>(v[a]));
+    for (const auto& t : c.triangles)
+      for (int k = 0; k < 3; ++k) s.triangles.push_back(static_cast<std::uint32_t>(t[k]));
+  } else {
+    s.size = c.size;
   }
-  return primitive(ShapeType::Box,
-                   2 * g.aabb_local.max_.cwiseAbs().cwiseMax(g.aabb_local.min_.cwiseAbs()));
+  return s;
 }
 
 std::size_t triangleCount(const std::vector<viewer::VisualGeometry>& visuals) {
@@ -138,9 +128,8 @@ const char* toString(ShapeType type) {
   return "?";
 }
 
-RobotScene exportRobotScene(const RobotModel& robot, const std::vector<SceneKeyframe>& keyframes,
+RobotScene exportRobotScene(const Robot& robot, const std::vector<SceneKeyframe>& keyframes,
                             const SceneOptions& options) {
-  const RobotModel::Impl& r = robot.impl();
   RobotScene scene;
   std::vector<int> frame_ids;
   for (const auto& f : options.frames) frame_ids.push_back(robot.frameId(f));
@@ -149,23 +138,22 @@ RobotScene exportRobotScene(const RobotModel& robot, const std::vector<SceneKeyf
     validateConfiguration(robot, keyframes[k].q, "keyframe " + std::to_string(k));
   // The meshes depend on the robot's files only: cached in the cache folder.
   const FileCache cache(defaultCacheDir());
-  std::vector<VisualGeometry> visuals = loadVisualGeometry(r, scene.missing_meshes, cache);
+  std::vector<VisualGeometry> visuals = loadVisualGeometry(robot, scene.missing_meshes, cache);
   scene.visual_triangles_loaded = triangleCount(visuals);
   fitTriangleBudget(visuals, options.max_triangles, cache);
   scene.visual_triangles = triangleCount(visuals);
   for (const auto& v : visuals) scene.visual.push_back(v.geometry);
-  for (const auto& go : r.geom.geometryObjects) {
+  for (const auto& c : robot.collision().shapes()) {
     SceneGeometry g;
-    g.name = go.name;
-    g.link = r.model.frames[go.parentFrame].name;
-    g.shape = collisionShape(*go.geometry);
+    g.name = c.name;
+    g.link = c.link;
+    g.shape = collisionShape(c);
     scene.collision.push_back(std::move(g));
   }
 
   buildSteps(keyframes, options.substeps, scene);
   RobotData data(robot);
-  pinocchio::Data& d = data.impl().data;
-  pinocchio::GeometryData& gd = data.impl().geom_data;
+  const pinocchio::Data& d = pinocchioData(data);
   Eigen::VectorXd q(robot.nq()), v(robot.nv());
   for (const SceneStep& step : scene.steps) {
     const Eigen::VectorXd& qa = keyframes[static_cast<std::size_t>(step.keyframe)].q;
@@ -175,12 +163,11 @@ RobotScene exportRobotScene(const RobotModel& robot, const std::vector<SceneKeyf
       difference(robot, qa, keyframes[static_cast<std::size_t>(step.keyframe) + 1].q, v);
       integrate(robot, qa, v, step.t, q);
     }
-    pinocchio::updateGeometryPlacements(r.model, d, r.geom, gd, q);
-    pinocchio::updateFramePlacements(r.model, d);
+    forwardKinematics(robot, data, q);
     std::vector<Eigen::Isometry3d> vis, col, frames;
     for (const auto& vg : visuals)
       vis.push_back(toEigen(d.oMf[static_cast<std::size_t>(vg.frame_id)]) * vg.origin);
-    for (const auto& M : gd.oMg) col.push_back(toEigen(M));
+    col = robot.collision().placements(robot, data);
     for (const int f : frame_ids) frames.push_back(toEigen(d.oMf[static_cast<std::size_t>(f)]));
     scene.visual_placements.push_back(std::move(vis));
     scene.collision_placements.push_back(std::move(col));

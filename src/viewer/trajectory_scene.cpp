@@ -83,7 +83,7 @@ std::vector<TrajectoryStep> decimateTrajectory(const RunTrajectory& trajectory, 
   return out;
 }
 
-TrajectoryScene exportTrajectoryScene(const RobotModel& robot, const RunTrajectory& trajectory,
+TrajectoryScene exportTrajectoryScene(const Robot& robot, const RunTrajectory& trajectory,
                                       const TrajectorySceneOptions& options) {
   TrajectoryScene out;
   out.steps = decimateTrajectory(trajectory, options.max_rate, options.max_steps);

@@ -86,8 +86,8 @@ std::vector<SceneKeyframe> keyframesOf(const RunResult& result, Json& labels) {
 
 /// The posture timeline (a run without transitions): the start and each posture, with
 /// interpolated steps between consecutive ones; sets s["keyframes"] and returns `steps`.
-Json postureSteps(const RunResult& result, const RobotModel& robot, const SceneOptions& options,
-                  Json& s, RobotScene& scene) {
+Json postureSteps(const RunResult& result, const Robot& robot, const SceneOptions& options, Json& s,
+                  RobotScene& scene) {
   Json labels = Json::array();
   const std::vector<SceneKeyframe> keys = keyframesOf(result, labels);
   scene = exportRobotScene(robot, keys, options);
@@ -127,7 +127,7 @@ Json plotLinks(const std::filesystem::path& dir) {
 }
 
 /// The contact frames of every stance (postures' and waypoints'), in order of appearance.
-std::vector<std::string> contactFrames(const RunResult& result, const RobotModel& robot) {
+std::vector<std::string> contactFrames(const RunResult& result, const Robot& robot) {
   std::vector<std::string> frames;
   auto add = [&](const Stance& s) {
     for (const auto& c : s.contacts)
@@ -205,7 +205,7 @@ std::string fileUrl(const fs::path& path) {
   return out.str();
 }
 
-ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
+ViewerFiles writeViewer(const RunResult& result, const Robot& robot, const Environment& env,
                         const fs::path& dir) {
   checkDrawable(result);
   SceneOptions options;

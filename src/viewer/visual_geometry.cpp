@@ -9,8 +9,9 @@
 #include <filesystem>
 #include <string>
 
-#include "robot/urdf_resources.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "util/hash.hpp"
+#include "util/urdf_resources.hpp"
 
 namespace fs = std::filesystem;
 
@@ -144,13 +145,13 @@ bool decodeMesh(const std::string& bytes, Shape& mesh) {
   return true;
 }
 
-std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
+std::vector<VisualGeometry> loadVisualGeometry(const RobotModel& robot,
                                                std::vector<MissingMesh>& missing,
                                                const FileCache& cache) {
-  const auto urdf = readUrdf(robot.urdf);
-  const std::string urdf_dir = fs::path(robot.urdf).parent_path().string();
+  const auto urdf = readUrdf(robot.urdfPath());
+  const std::string urdf_dir = fs::path(robot.urdfPath()).parent_path().string();
   std::vector<VisualGeometry> out;
-  const auto& frames = robot.model.frames;
+  const auto& frames = pinocchioModel(robot).frames;
   for (std::size_t f = 0; f < frames.size(); ++f) {
     if (frames[f].type != pinocchio::BODY) continue;
     const auto link = urdf->getLink(frames[f].name);
@@ -172,7 +173,8 @@ std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
       }
       MissingMesh miss;
       miss.link = link->name;
-      g.shape = visualShape(*v.geometry, urdf_dir, robot.package_dirs, cache, g, vg.mesh_key, miss);
+      g.shape =
+          visualShape(*v.geometry, urdf_dir, robot.packageDirs(), cache, g, vg.mesh_key, miss);
       if (g.missing) missing.push_back(miss);
       out.push_back(std::move(vg));
     }

@@ -5,8 +5,8 @@
 #include <Eigen/Geometry>
 #include <vector>
 
+#include "nspg/robot/robot_model.hpp"
 #include "nspg/viewer/scene_export.hpp"
-#include "robot/robot_model_impl.hpp"
 #include "util/file_cache.hpp"
 
 namespace nspg::viewer {
@@ -26,7 +26,7 @@ struct VisualGeometry {
 /// loader, scale applied; one that can't be found or read becomes a placeholder box and is
 /// appended to `missing`. A mesh is read from `cache` when it holds the same file's triangles
 /// (entries "visual-mesh-KEY.bin"), and stored there after loading otherwise.
-std::vector<VisualGeometry> loadVisualGeometry(const RobotModel::Impl& robot,
+std::vector<VisualGeometry> loadVisualGeometry(const RobotModel& robot,
                                                std::vector<MissingMesh>& missing,
                                                const FileCache& cache);
 

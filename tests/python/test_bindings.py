@@ -87,6 +87,11 @@ def test_generator_from_parts(problem):
     g = nspg.Generator(robot, env, params)
     r = g.generate(stance, problem.q)  # no walls here: its q is feasible as it is
     assert r.success and r.q.shape == (46,)
+    # The collision model's links and pairs: every checked pair between two of its links.
+    links = set(robot.collision_links)
+    assert "wheel_1" in links and "pelvis" in links
+    assert robot.collision_pairs and all(a in links and b in links and a != b
+                                         for a, b in robot.collision_pairs)
 
 
 def test_bad_input_raises(tmp_path, problem):

@@ -19,8 +19,8 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "nspg/robot/robot_model.hpp"
 #include "nspg/stance/stance.hpp"
 
 namespace nspg {
@@ -60,7 +60,7 @@ struct CollisionReport {
 };
 
 struct LinkObstacleDistance {
-  int link = -1;            ///< index in RobotModel::collisionLinks()
+  int link = -1;            ///< index in CollisionModel::links()
   int obstacle = -1;        ///< index in Environment::obstacles()
   double distance = 0.0;    ///< m, negative when penetrating
   Eigen::Vector3d on_link;  ///< closest points, world frame
@@ -68,7 +68,7 @@ struct LinkObstacleDistance {
 };
 
 struct LinkLinkDistance {
-  int first = -1, second = -1;  ///< indices in RobotModel::collisionLinks() (a checked pair)
+  int first = -1, second = -1;  ///< indices in CollisionModel::links() (a checked pair)
   double distance = 0.0;        ///< m, negative when penetrating
   Eigen::Vector3d on_first;     ///< closest (witness) points, world frame
   Eigen::Vector3d on_second;
@@ -101,7 +101,7 @@ struct CollisionStats {
 /// Not thread-safe (one checker per thread).
 class CollisionChecker {
  public:
-  CollisionChecker(const RobotModel& robot, const Environment& environment,
+  CollisionChecker(const Robot& robot, const Environment& environment,
                    const CollisionOptions& options = {});
   ~CollisionChecker();
 
@@ -134,11 +134,11 @@ class CollisionChecker {
   const std::vector<LinkLinkDistance>& selfDistances(const RobotData& data, double max_distance);
 
   const CollisionOptions& options() const;
-  const RobotModel& robot() const;
+  const Robot& robot() const;
   const Environment& environment() const;
 
   /// The chain a link belongs to (index in robot.chains()), -1 for none. `link` indexes
-  /// RobotModel::collisionLinks(); the first chain is returned when several hold the link.
+  /// CollisionModel::links(); the first chain is returned when several hold the link.
   int chainOfLink(int link) const;
 
   /// The world box of the link's collision geometry at the placements `data` holds (the

@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "nspg/robot/robot_model.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/stance/contact.hpp"
 #include "nspg/stance/stance.hpp"
 
@@ -47,7 +47,7 @@ struct ContactCandidateOptions {
 
 /// The candidates at posture q (world z up), one per chain that reaches the ground, in chain
 /// order. Throws nspg::Error when q has the wrong size or is not finite.
-std::vector<ContactCandidate> contactCandidates(const RobotModel& model, const Eigen::VectorXd& q,
+std::vector<ContactCandidate> contactCandidates(const Robot& model, const Eigen::VectorXd& q,
                                                 const ContactCandidateOptions& options = {});
 
 /// The contact a candidate makes on a level floor at its position: normal +z, the frame's yaw

@@ -52,10 +52,19 @@ class Environment {
   /// 0 for other obstacles. Throws nspg::Error for an index out of range.
   std::size_t numPoints(int obstacle) const;
 
+  /// A mesh obstacle's triangles as loaded (scale applied, in the obstacle's frame); empty for
+  /// other obstacles. Throws nspg::Error for an index out of range.
+  void meshTriangles(int obstacle, std::vector<Eigen::Vector3d>& vertices,
+                     std::vector<Eigen::Vector3i>& triangles) const;
+  /// A point-cloud obstacle's points as the checks hold them (world frame, grouped by octree
+  /// cell, NaN points skipped); empty for other obstacles. Throws nspg::Error for an index out of
+  /// range.
+  const std::vector<Eigen::Vector3d>& cloudPoints(int obstacle) const;
+
   struct Impl;
-  const Impl& impl() const { return *impl_; }
 
  private:
+  friend struct EnvironmentAccess;
   std::unique_ptr<Impl> impl_;
 };
 

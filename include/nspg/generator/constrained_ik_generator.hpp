@@ -51,7 +51,7 @@ class ConstrainedIKGenerator {
   /// `environment` may be null (no rows then: self-collisions only are checked); both must
   /// outlive the generator. Throws nspg::Error when d_i ≤ d_s, ξ ≤ 0, or d_s is not above
   /// the collision security margin.
-  ConstrainedIKGenerator(const RobotModel& robot, const Environment* environment,
+  ConstrainedIKGenerator(const Robot& robot, const Environment* environment,
                          const NSPGParameters& parameters = {},
                          const ConstrainedIKOptions& options = {});
   ~ConstrainedIKGenerator();
@@ -62,7 +62,7 @@ class ConstrainedIKGenerator {
                          const Stance* stability_stance = nullptr,
                          const CancellationToken* cancel = nullptr);
 
-  const RobotModel& robot() const;
+  const Robot& robot() const;
   const NSPGParameters& parameters() const;
   /// As PostureGenerator::parameters(): `check.statics` and `check.collision` are fixed at
   /// construction.

@@ -51,7 +51,7 @@ struct PostureCheckOptions {
 class PostureChecker {
  public:
   /// `environment` null: self-collisions only. Both must outlive the checker.
-  PostureChecker(const RobotModel& robot, const Environment* environment,
+  PostureChecker(const Robot& robot, const Environment* environment,
                  const PostureCheckOptions& options = {});
   ~PostureChecker();
 
@@ -68,8 +68,8 @@ class PostureChecker {
 };
 
 /// One-shot PostureChecker(robot, environment, options).check(stance, stability_stance, q).
-PostureCheck checkPosture(const RobotModel& robot, const Environment* environment,
-                          const Stance& stance, const Stance& stability_stance,
-                          const Eigen::VectorXd& q, const PostureCheckOptions& options = {});
+PostureCheck checkPosture(const Robot& robot, const Environment* environment, const Stance& stance,
+                          const Stance& stability_stance, const Eigen::VectorXd& q,
+                          const PostureCheckOptions& options = {});
 
 }  // namespace nspg

@@ -25,6 +25,7 @@
 #include <memory>
 #include <string>
 
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
 #include "nspg/generator/posture_check.hpp"
 
@@ -88,7 +89,7 @@ struct PostureResult {
 class PostureGenerator {
  public:
   /// `environment` may be null (self-collisions only); both must outlive the generator.
-  PostureGenerator(const RobotModel& robot, const Environment* environment,
+  PostureGenerator(const Robot& robot, const Environment* environment,
                    const NSPGParameters& parameters = {});
   ~PostureGenerator();
 
@@ -99,7 +100,7 @@ class PostureGenerator {
                          const Stance* stability_stance = nullptr,
                          const CancellationToken* cancel = nullptr);
 
-  const RobotModel& robot() const;
+  const Robot& robot() const;
   const NSPGParameters& parameters() const;
   /// Changes take effect at the next generate(), except `check.statics` and
   /// `check.collision`, which the checkers are built with at construction.

@@ -51,7 +51,7 @@ struct VelocityDamperOptions {
 /// CollisionChecker (which must outlive it). Row i belongs to pairs()[i].
 class VelocityDamperConstraint final : public IKConstraintProvider {
  public:
-  VelocityDamperConstraint(const RobotModel& robot, CollisionChecker& checker,
+  VelocityDamperConstraint(const Robot& robot, CollisionChecker& checker,
                            const VelocityDamperOptions& options = {});
 
   /// Collision links × obstacles, plus the checked self-collision pairs (whether or not
@@ -79,7 +79,7 @@ class VelocityDamperConstraint final : public IKConstraintProvider {
                              const Eigen::Vector3d& origin_second);
   int selfRows(RobotData& data, int row, Eigen::MatrixXd& A, Eigen::VectorXd& b);
 
-  const RobotModel& robot_;
+  const Robot& robot_;
   CollisionChecker& checker_;
   VelocityDamperOptions options_;
   int nlinks_ = 0, nobstacles_ = 0, nself_ = 0;

@@ -20,11 +20,11 @@
 #include <memory>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
 #include "nspg/generator/posture_generator.hpp"
 #include "nspg/planning/plan_result.hpp"
 #include "nspg/planning/planner_spec.hpp"
-#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 
@@ -32,7 +32,7 @@ class ContactPlanner {
  public:
   /// `environment` may be null; robot and environment must outlive the planner. Throws
   /// nspg::Error for a bad spec (validatePlannerSpec).
-  ContactPlanner(const RobotModel& robot, const Environment* environment, PlannerSpec spec,
+  ContactPlanner(const Robot& robot, const Environment* environment, PlannerSpec spec,
                  const NSPGParameters& parameters);
   ~ContactPlanner();
 

@@ -15,7 +15,7 @@ namespace nspg {
 using Matrix6Xd = Eigen::Matrix<double, 6, Eigen::Dynamic>;
 using Matrix3Xd = Eigen::Matrix<double, 3, Eigen::Dynamic>;
 
-/// Scratch space for one thread: Pinocchio's Data and Coal's collision data.
+/// Scratch space for one thread: Pinocchio's Data (the collision model's: CollisionData).
 class RobotData {
  public:
   explicit RobotData(const RobotModel& model);
@@ -24,10 +24,9 @@ class RobotData {
   RobotData& operator=(RobotData&&) noexcept;
 
   struct Impl;
-  Impl& impl() { return *impl_; }
-  const Impl& impl() const { return *impl_; }
 
  private:
+  friend struct RobotModelAccess;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -1,10 +1,11 @@
 #pragma once
 /// \file robot_model.hpp
-/// A floating-base robot loaded from URDF + SRDF: kinematic tree (Pinocchio), collision
-/// geometry (Coal: convex hulls, convex decompositions where a hull is not faithful), kinematic
-/// chains, reference postures, joint limits and the self-collision pairs. The model is constant
-/// once loaded; scratch space lives in RobotData (kinematics.hpp), as Pinocchio keeps Model and
-/// Data apart.
+/// A floating-base robot loaded from URDF + SRDF: kinematic tree (Pinocchio), joint limits,
+/// kinematic chains, reference postures, frames and the SRDF's disabled collision pairs. Its
+/// collision geometry is a model of its own (nspg/collision/collision_model.hpp), as Pinocchio
+/// keeps Model apart from GeometryModel; nspg/collision/robot.hpp holds both. The model is
+/// constant once loaded; scratch space lives in RobotData (kinematics.hpp), as Pinocchio keeps
+/// Model and Data apart.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -52,37 +53,7 @@ struct RobotSource {
   std::vector<FrameSpec> frames;
 };
 
-/// How the self-collision matrix is computed when the SRDF disables no pair (MoveIt's
-/// setup-assistant "default" and "always" rules; never its unsafe "never" rule).
-struct SelfCollisionMatrixOptions {
-  int samples = 1000;             ///< random configurations for the "always" rule
-  double always_fraction = 0.95;  ///< colliding in at least this fraction: "always"
-  unsigned seed = 0;              ///< sampling is deterministic
-  std::string cache_dir;          ///< empty: $NSPG_CACHE_DIR, $XDG_CACHE_HOME/nspg, ~/.cache/nspg
-  bool use_cache = true;
-};
-
-struct RobotModelOptions {
-  SelfCollisionMatrixOptions self_collision;
-  double convex_hull_tolerance = 0.0;  ///< reserved; hulls are exact (qhull "Qt")
-  /// The automatic rule's threshold: a closed mesh whose convex hull has more than this
-  /// times its volume is decomposed (docs/robots.md).
-  double max_hull_volume_ratio = 2.0;
-};
-
 enum class RootJoint { FreeFlyer, Urdf };
-
-/// What loading chose for one collision element of a link, and why.
-struct CollisionGeometryInfo {
-  std::string link;
-  std::string mesh;  ///< the mesh file; empty for a primitive shape
-  CollisionGeometryKind kind = CollisionGeometryKind::Primitive;
-  int parts = 1;       ///< convex shapes in the checks (a decomposition's parts; 1 otherwise)
-  std::string reason;  ///< why this representation (the rule that chose it, or the override)
-  /// Volumes (m³) of the mesh (NaN when it is not closed) and of its convex hull (NaN: none).
-  double mesh_volume = std::numeric_limits<double>::quiet_NaN();
-  double hull_volume = std::numeric_limits<double>::quiet_NaN();
-};
 
 /// Which joints a chain's random velocity moves (docs/design.md, "Chains: the two readings"):
 /// `TipToBase`, the paper's (§5.2.1: "the set of links and joints moving from the tip link to
@@ -141,19 +112,10 @@ struct DisabledPair {
   std::string reason;
 };
 
-/// Two links in collision at a reference posture, in the geometry the checks use.
-struct PostureCollision {
-  std::string posture;
-  LinkPair links;
-  bool meshes_collide = false;  ///< the meshes (primitives as they are) collide too
-  bool checked = false;         ///< the pair is checked: the checks find the posture colliding
-  std::string resolution;       ///< how it is resolved, or what to write to resolve it
-};
-
 class RobotModel {
  public:
   /// Loads and validates the robot; throws nspg::Error naming the file and element at fault.
-  explicit RobotModel(const RobotSource& source, const RobotModelOptions& options = {});
+  explicit RobotModel(const RobotSource& source);
   ~RobotModel();
   RobotModel(RobotModel&&) noexcept;
   RobotModel& operator=(RobotModel&&) noexcept;
@@ -166,6 +128,11 @@ class RobotModel {
   const std::vector<std::string>& packageDirs() const;
   RootJoint rootJoint() const;
   const std::string& rootLink() const;  ///< the link the root joint moves (the base link)
+  /// The source it was loaded from (paths as given; the collision overrides are read from it).
+  const RobotSource& source() const;
+  /// The URDF, the SRDF and every collision mesh the URDF names, resolved: what a cache
+  /// keyed on the robot's files hashes.
+  const std::vector<std::string>& modelFiles() const;
 
   int nq() const;
   int nv() const;
@@ -213,31 +180,21 @@ class RobotModel {
   /// moving, that attaches it); for any other frame, the link it is attached to.
   std::string parentLink(int frame_id) const;
 
-  /// Links that carry collision geometry, and the number of geometry objects.
-  const std::vector<std::string>& collisionLinks() const;
-  int numCollisionGeometries() const;
-  /// Link pairs checked for self-collision, and the disabled ones with their reasons.
-  const std::vector<LinkPair>& collisionPairs() const;
-  const std::vector<DisabledPair>& disabledPairs() const;
-  /// Where the disabled pairs came from: "srdf", "computed", or "cache" (computed earlier).
-  const std::string& disabledPairsSource() const;
+  /// Links whose URDF gives `<collision>` elements, in the URDF's order of links.
+  const std::vector<std::string>& linksWithCollisionElements() const;
+  /// The SRDF's `<disable_collisions>`, as read (reason "srdf" or "srdf: <reason>"); names
+  /// unknown to the URDF stay in (a lenient SRDF's: warned about).
+  const std::vector<DisabledPair>& srdfDisabledCollisions() const;
 
-  /// Per collision element (URDF `<collision>`, in URDF order): the representation chosen
-  /// and why (docs/robots.md, "Collision geometry").
-  const std::vector<CollisionGeometryInfo>& collisionGeometry() const;
-  /// Link pairs in collision at the reference postures (adjacent pairs left out), in the
-  /// geometry the checks use, each with its resolution.
-  const std::vector<PostureCollision>& referencePostureCollisions() const;
-
-  /// What loading skipped, adapted or suspects, each naming the link, posture or file: lenient
-  /// SRDF names, unbounded revolute joints, links without collision geometry, flat meshes,
-  /// meshes that could not be decomposed, reference postures in self-collision.
+  /// What loading skipped, adapted or suspects, each naming the link, group or file: lenient
+  /// SRDF names, unbounded revolute joints, links with mass but no collision geometry.
+  /// (The collision model's findings: CollisionModel::warnings().)
   const std::vector<std::string>& warnings() const;
 
   struct Impl;
-  const Impl& impl() const { return *impl_; }
 
  private:
+  friend struct RobotModelAccess;
   std::unique_ptr<Impl> impl_;
 };
 

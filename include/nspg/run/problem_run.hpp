@@ -10,10 +10,10 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
 #include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
-#include "nspg/robot/robot_model.hpp"
 #include "nspg/run/run_scenario.hpp"
 
 namespace nspg {
@@ -22,7 +22,7 @@ namespace nspg {
 /// changed once loaded): copies of a problem, and problems made from one, use the same ones.
 struct LoadedProblem {
   ProblemFile file;
-  std::shared_ptr<const RobotModel> robot;
+  std::shared_ptr<const Robot> robot;
   std::shared_ptr<const Environment> environment;
   Eigen::VectorXd q;  ///< q_{i−1}: the seed posture
   /// The file's `parameters`; what a call uses (change them to override the file's).

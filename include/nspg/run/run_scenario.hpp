@@ -12,11 +12,11 @@
 #include <string>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
 #include "nspg/generator/constrained_ik_generator.hpp"
 #include "nspg/io/run_result.hpp"
 #include "nspg/io/scenario.hpp"
-#include "nspg/robot/robot_model.hpp"
 
 namespace nspg {
 
@@ -32,7 +32,7 @@ Method methodFromString(const std::string& name);
 /// stance checked against the robot.
 struct LoadedScenario {
   Scenario scenario;
-  RobotModel robot;
+  Robot robot;
   Environment environment;
   Eigen::VectorXd q_start;
   /// Contacts that can't work as meant (stanceWarnings), once per frame, naming the file.

@@ -21,9 +21,9 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
 #include "nspg/generator/posture_check.hpp"
-#include "nspg/robot/robot_model.hpp"
 #include "nspg/stance/stance.hpp"
 #include "nspg/trajectory/contact_projection.hpp"
 #include "nspg/trajectory/cubic_segment.hpp"
@@ -81,7 +81,7 @@ struct TransitionCheck {
 class TransitionChecker {
  public:
   /// `environment` null: self-collisions only. Both must outlive the checker.
-  TransitionChecker(const RobotModel& robot, const Environment* environment,
+  TransitionChecker(const Robot& robot, const Environment* environment,
                     const TransitionCheckOptions& options = {});
   ~TransitionChecker();
 

@@ -13,7 +13,7 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
-#include "nspg/robot/robot_model.hpp"
+#include "nspg/collision/robot.hpp"
 
 namespace nspg::viewer {
 
@@ -89,7 +89,7 @@ struct RobotScene {
 /// The robot's geometry and its placements along the keyframes. A visual mesh that can't be
 /// found or read is not an error: its geometry gets a placeholder box and is listed in
 /// `missing_meshes`. Throws nspg::Error for a keyframe of the wrong size or an unknown frame.
-RobotScene exportRobotScene(const RobotModel& robot, const std::vector<SceneKeyframe>& keyframes,
+RobotScene exportRobotScene(const Robot& robot, const std::vector<SceneKeyframe>& keyframes,
                             const SceneOptions& options = {});
 
 /// One obstacle of the environment, ready to draw.

@@ -41,7 +41,7 @@ struct TrajectoryScene {
 };
 
 /// The robot's geometry and its placements at the kept samples of `trajectory`.
-TrajectoryScene exportTrajectoryScene(const RobotModel& robot, const RunTrajectory& trajectory,
+TrajectoryScene exportTrajectoryScene(const Robot& robot, const RunTrajectory& trajectory,
                                       const TrajectorySceneOptions& options = {});
 
 }  // namespace nspg::viewer

@@ -10,8 +10,8 @@
 #include <vector>
 
 #include "nspg/collision/environment.hpp"
+#include "nspg/collision/robot.hpp"
 #include "nspg/io/run_result.hpp"
-#include "nspg/robot/robot_model.hpp"
 
 namespace nspg::viewer {
 
@@ -32,7 +32,7 @@ struct ViewerFiles {
 /// the postures); otherwise the start posture and each posture, with interpolated steps
 /// between consecutive ones. Throws nspg::Error naming the posture and the field when a q
 /// can't be drawn (not finite, or beyond ±1e6).
-ViewerFiles writeViewer(const RunResult& result, const RobotModel& robot, const Environment& env,
+ViewerFiles writeViewer(const RunResult& result, const Robot& robot, const Environment& env,
                         const std::filesystem::path& dir);
 
 /// "file:///abs/path" of a local file, with the characters URLs reserve escaped.

@@ -10,7 +10,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/coacd.hpp"
+#include "collision/coacd.hpp"
 
 namespace nspg {
 

@@ -6,17 +6,17 @@
 #include <string>
 #include <vector>
 
-#include "robot/robot_model_impl.hpp"
-#include "robot/srdf.hpp"
+#include "collision/collision_model_impl.hpp"
 
 namespace nspg {
 
-void buildSelfCollisionPairs(RobotModel::Impl& robot, const SrdfDocument& srdf,
-                             const std::vector<std::string>& model_files,
+/// robot.pairs and robot.disabled of `robot`'s collision links (collision.collision_links);
+/// the matrix's cache is keyed by a hash of robot.modelFiles().
+void buildSelfCollisionPairs(const RobotModel& robot, CollisionModel::Impl& collision,
                              const SelfCollisionMatrixOptions& options);
 
 /// The geometry pairs of robot.pairs on robot.geom (after the geometry is final).
-void buildGeometryPairs(RobotModel::Impl& robot);
+void buildGeometryPairs(CollisionModel::Impl& robot);
 
 /// The cache directory in use for `options` (may not exist yet).
 std::string selfCollisionCacheDir(const SelfCollisionMatrixOptions& options);

@@ -1,4 +1,4 @@
-#include "robot/urdf_resources.hpp"
+#include "util/urdf_resources.hpp"
 
 #include <console_bridge/console.h>
 #include <tinyxml2.h>

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "robot/robot_model_impl.hpp"
+#include "collision/collision_model_impl.hpp"
 #include "util/file_cache.hpp"
 
 namespace nspg {
@@ -29,20 +29,20 @@ struct CollisionElement {
 /// and applies the volume rule and the overrides: robot.geom holds the result, one object
 /// per element, or per part of a decomposition. Needs robot.collision_links (computeLinks).
 std::vector<CollisionElement> chooseCollisionGeometry(
-    RobotModel::Impl& robot, const std::map<std::string, CollisionGeometryKind>& overrides,
+    CollisionModel::Impl& robot, const std::map<std::string, CollisionGeometryKind>& overrides,
     double max_hull_volume_ratio, const FileCache& cache);
 
 /// The reference-posture rule: an element kept as a hull whose hull collides, at a reference
 /// posture, with the geometry of a link it is checked against where their meshes don't, is
 /// decomposed (unless overridden). Then records every collision at the reference postures
 /// (robot.posture_collisions) and warns about the checked ones. Needs robot.pairs.
-void applyReferencePostureRule(RobotModel::Impl& robot, std::vector<CollisionElement>& elements,
+void applyReferencePostureRule(CollisionModel::Impl& robot, std::vector<CollisionElement>& elements,
                                const FileCache& cache);
 
 /// collision_links, link_joint, mesh_geom_link from robot.mesh_geom.
-void computeCollisionLinks(RobotModel::Impl& robot);
+void computeCollisionLinks(CollisionModel::Impl& robot);
 
 /// geom_link, geom_center, geom_radius from robot.geom and geom_source.
-void computeGeometryBounds(RobotModel::Impl& robot);
+void computeGeometryBounds(CollisionModel::Impl& robot);
 
 }  // namespace nspg

@@ -1,7 +1,7 @@
 // The checks' collision geometry per URDF collision element: primitive, exact convex hull,
 // convex decomposition (CoACD) or the mesh itself; the rule that chooses; their cache entries.
 
-#include "robot/collision_geometry.hpp"
+#include "collision/collision_geometry.hpp"
 
 #include <coal/BVH/BVH_model.h>
 #include <coal/collision.h>
@@ -20,10 +20,10 @@
 #include <set>
 #include <sstream>
 
+#include "collision/coacd.hpp"
+#include "collision/hull_cache.hpp"
+#include "collision/mesh_analysis.hpp"
 #include "nspg/core/error.hpp"
-#include "robot/coacd.hpp"
-#include "robot/hull_cache.hpp"
-#include "robot/mesh_analysis.hpp"
 #include "util/hash.hpp"
 #include "util/numeric.hpp"
 
@@ -38,8 +38,8 @@ CoacdParameters decompositionParameters() {
 
 using Element = CollisionElement;
 
-const std::string& linkOf(const RobotModel::Impl& r, const pinocchio::GeometryObject& go) {
-  return r.model.frames[go.parentFrame].name;
+const std::string& linkOf(const CollisionModel::Impl& r, const pinocchio::GeometryObject& go) {
+  return r.model().frames[go.parentFrame].name;
 }
 
 std::string fmt(double x, int precision = 3) {
@@ -50,7 +50,7 @@ std::string fmt(double x, int precision = 3) {
 }
 
 /// The decomposition of element i (cached): true when made, else a warning says why.
-bool decompose(RobotModel::Impl& r, int i, Element& e, const FileCache& cache) {
+bool decompose(CollisionModel::Impl& r, int i, Element& e, const FileCache& cache) {
   const auto& go = r.mesh_geom.geometryObjects[static_cast<std::size_t>(i)];
   const CoacdParameters params = decompositionParameters();
   const std::string entry = cache.enabled() ? decompositionEntryName(*e.mesh, params) : "";
@@ -98,7 +98,7 @@ bool decompose(RobotModel::Impl& r, int i, Element& e, const FileCache& cache) {
 }
 
 /// robot.geom from the elements: one object per element, per part of a decomposition.
-void rebuildGeometry(RobotModel::Impl& r, const std::vector<Element>& elements) {
+void rebuildGeometry(CollisionModel::Impl& r, const std::vector<Element>& elements) {
   pinocchio::GeometryModel geom;
   r.geom_source.clear();
   for (std::size_t i = 0; i < elements.size(); ++i) {
@@ -133,10 +133,10 @@ void rebuildGeometry(RobotModel::Impl& r, const std::vector<Element>& elements) 
 }
 
 /// World placements of every object of gm at q.
-std::vector<coal::Transform3s> placements(const RobotModel::Impl& r, pinocchio::Data& data,
+std::vector<coal::Transform3s> placements(const CollisionModel::Impl& r, pinocchio::Data& data,
                                           const pinocchio::GeometryModel& gm,
                                           const Eigen::VectorXd& q) {
-  pinocchio::forwardKinematics(r.model, data, q);
+  pinocchio::forwardKinematics(r.model(), data, q);
   std::vector<coal::Transform3s> out;
   for (const auto& go : gm.geometryObjects) {
     const pinocchio::SE3 M = data.oMi[go.parentJoint] * go.placement;
@@ -173,35 +173,14 @@ bool linksCollide(const pinocchio::GeometryModel& gm, const std::vector<int>& li
   return any;
 }
 
-std::vector<ReferencePosture> referencePostures(const RobotModel::Impl& r) {
+std::vector<ReferencePosture> referencePostures(const CollisionModel::Impl& r) {
   if (!r.postures.empty()) return r.postures;
-  return {{"neutral", pinocchio::neutral(r.model)}};
+  return {{"neutral", pinocchio::neutral(r.model())}};
 }
 
 }  // namespace
 
-const char* toString(CollisionGeometryKind kind) {
-  switch (kind) {
-    case CollisionGeometryKind::Primitive:
-      return "primitive";
-    case CollisionGeometryKind::Hull:
-      return "hull";
-    case CollisionGeometryKind::Decomposition:
-      return "decomposition";
-    case CollisionGeometryKind::Mesh:
-      return "mesh";
-  }
-  return "?";
-}
-
-CollisionGeometryKind collisionGeometryKindFromString(const std::string& s) {
-  if (s == "hull") return CollisionGeometryKind::Hull;
-  if (s == "decomposition") return CollisionGeometryKind::Decomposition;
-  if (s == "mesh") return CollisionGeometryKind::Mesh;
-  throw Error("unknown collision geometry '" + s + "' (expected hull, decomposition or mesh)");
-}
-
-void computeCollisionLinks(RobotModel::Impl& r) {
+void computeCollisionLinks(CollisionModel::Impl& r) {
   std::map<std::string, int> index;
   r.collision_links.clear();
   r.link_joint.clear();
@@ -219,7 +198,7 @@ void computeCollisionLinks(RobotModel::Impl& r) {
   }
 }
 
-void computeGeometryBounds(RobotModel::Impl& r) {
+void computeGeometryBounds(CollisionModel::Impl& r) {
   r.geom_link.clear();
   r.geom_center.clear();
   r.geom_radius.clear();
@@ -233,10 +212,10 @@ void computeGeometryBounds(RobotModel::Impl& r) {
 }
 
 std::vector<CollisionElement> chooseCollisionGeometry(
-    RobotModel::Impl& r, const std::map<std::string, CollisionGeometryKind>& overrides,
+    CollisionModel::Impl& r, const std::map<std::string, CollisionGeometryKind>& overrides,
     double max_ratio, const FileCache& cache) {
   for (const auto& [link, kind] : overrides) {
-    if (!r.model.existFrame(link, pinocchio::BODY))
+    if (!r.model().existFrame(link, pinocchio::BODY))
       throw Error(r.urdf + ": collision override: '" + link + "' is not a link of the URDF");
     if (kind == CollisionGeometryKind::Primitive)
       throw Error(r.urdf + ": collision override of link '" + link +
@@ -333,13 +312,13 @@ std::vector<CollisionElement> chooseCollisionGeometry(
   return elements;
 }
 
-void applyReferencePostureRule(RobotModel::Impl& r, std::vector<CollisionElement>& elements,
+void applyReferencePostureRule(CollisionModel::Impl& r, std::vector<CollisionElement>& elements,
                                const FileCache& cache) {
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < r.collision_links.size(); ++i)
     index[r.collision_links[i]] = static_cast<int>(i);
   const auto postures = referencePostures(r);
-  pinocchio::Data data(r.model);
+  pinocchio::Data data(r.model());
   // 1. Hulls colliding where the meshes don't, in checked pairs: decompose them; a
   // decomposition (made by the rule) that still does: the mesh itself. At most two rounds.
   for (int round = 0; round < 2; ++round) {

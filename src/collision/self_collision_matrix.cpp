@@ -1,16 +1,17 @@
-#include "robot/self_collision_matrix.hpp"
+#include "collision/self_collision_matrix.hpp"
 
 #include <map>
 #include <random>
 #include <set>
 #include <sstream>
 
+#include "collision/collision_detail.hpp"
 #include "collision/narrow_phase.hpp"
 #include "collision/robot_geometry.hpp"
 #include "collision/self_pairs.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/robot/kinematics.hpp"
-#include "robot/collision_detail.hpp"
+#include "nspg/robot/pinocchio.hpp"
 #include "util/file_cache.hpp"
 #include "util/hash.hpp"
 
@@ -36,7 +37,7 @@ std::string cacheKey(const std::vector<std::string>& files, const SelfCollisionM
 using PairReasons = std::map<std::pair<int, int>, std::string>;
 
 /// The pairs of a cache entry, false when it names links this robot doesn't have.
-bool parseCache(const std::string& text, const RobotModel::Impl& r, PairReasons& out) {
+bool parseCache(const std::string& text, const CollisionModel::Impl& r, PairReasons& out) {
   std::istringstream in(text);
   std::string line;
   if (!std::getline(in, line) || line != kCacheHeader) return false;
@@ -56,7 +57,7 @@ bool parseCache(const std::string& text, const RobotModel::Impl& r, PairReasons&
   return true;
 }
 
-std::string formatCache(const RobotModel::Impl& r, const PairReasons& pairs) {
+std::string formatCache(const CollisionModel::Impl& r, const PairReasons& pairs) {
   std::ostringstream out;
   out << kCacheHeader << "\n";
   for (const auto& [p, reason] : pairs)
@@ -80,17 +81,19 @@ std::vector<GeometryPair> geometryPairs(const RobotGeometry& geometry,
 /// collision in at least `always_fraction` of random configurations), tested as the
 /// collision checker tests self pairs, on the URDF's meshes (`mesh_view`): a pair whose hulls
 /// overlap where its meshes don't stays checked.
-PairReasons computeDisabled(const RobotModel::Impl& mesh_view,
+PairReasons computeDisabled(const RobotModel& robot, const CollisionModel::Impl& mesh_view,
                             const std::vector<std::pair<int, int>>& cand,
                             const Eigen::VectorXd& reference, const SelfCollisionMatrixOptions& o) {
-  const RobotModel::Impl& r = mesh_view;
-  RobotData::Impl data(r);
+  const CollisionModel::Impl& r = mesh_view;
+  RobotData kinematics(robot);
+  pinocchio::Data& data = pinocchioData(kinematics);
+  pinocchio::GeometryData geometry_data(r.geom);
   RobotGeometry geometry(r);
   NarrowPhase narrow;
   std::size_t tests = 0;
   PairReasons out;
-  updateGeometryPlacements(r, data, reference);
-  geometry.place(data.geom_data);
+  updateGeometryPlacements(r, data, geometry_data, reference);
+  geometry.place(geometry_data);
   SelfCollisionPairs all(geometry, geometryPairs(geometry, cand), static_cast<int>(cand.size()));
   all.collide(narrow, 0, SelfCollisionPairs::Mode::AllPairs, tests);
   std::vector<std::pair<int, int>> rest;
@@ -104,13 +107,13 @@ PairReasons computeDisabled(const RobotModel::Impl& mesh_view,
   std::mt19937_64 rng(o.seed);
   std::uniform_real_distribution<double> u(0.0, 1.0);
   std::vector<int> hits(rest.size(), 0);
-  const int nq = r.model.nq;
+  const int nq = r.model().nq;
   Eigen::VectorXd uq(nq), q(nq);
   for (int s = 0; s < o.samples; ++s) {
     for (int i = 0; i < nq; ++i) uq[i] = u(rng);
-    randomConfigurationFromUniform(r, uq.data(), q);
-    updateGeometryPlacements(r, data, q);
-    geometry.place(data.geom_data);
+    detail::fillRandomJointsFromUniform(robot, uq.data(), q);
+    updateGeometryPlacements(r, data, geometry_data, q);
+    geometry.place(geometry_data);
     others.collide(narrow, 0, SelfCollisionPairs::Mode::AllPairs, tests);
     for (std::size_t k = 0; k < rest.size(); ++k) hits[k] += others.hits()[k];
   }
@@ -125,9 +128,9 @@ std::string selfCollisionCacheDir(const SelfCollisionMatrixOptions& o) {
   return o.cache_dir.empty() ? defaultCacheDir() : o.cache_dir;
 }
 
-void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
-                             const std::vector<std::string>& model_files,
+void buildSelfCollisionPairs(const RobotModel& robot, CollisionModel::Impl& r,
                              const SelfCollisionMatrixOptions& o) {
+  const auto& srdf_disabled = robot.srdfDisabledCollisions();
   const int nl = static_cast<int>(r.collision_links.size());
   std::map<std::string, int> index;
   for (int i = 0; i < nl; ++i) index[r.collision_links[i]] = i;
@@ -142,27 +145,27 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
         candidates.emplace_back(a, b);
     }
 
-  if (!srdf.disabled.empty()) {
+  if (!srdf_disabled.empty()) {
     r.disabled_source = "srdf";
-    for (const auto& d : srdf.disabled) {
-      const auto ia = index.find(d.link1), ib = index.find(d.link2);
+    for (const auto& d : srdf_disabled) {
+      const auto ia = index.find(d.links.first), ib = index.find(d.links.second);
       if (ia == index.end() || ib == index.end()) continue;  // a link without geometry
       const auto key = std::minmax(ia->second, ib->second);
       if (key.first == key.second) continue;
-      if (!disabled.count(key))
-        disabled[key] = "srdf" + (d.reason.empty() ? std::string() : ": " + d.reason);
+      if (!disabled.count(key)) disabled[key] = d.reason;
     }
   } else {
     const FileCache cache(o.use_cache ? selfCollisionCacheDir(o) : std::string());
-    const std::string entry = "self-collision-" + cacheKey(model_files, o) + ".tsv";
+    const std::string entry = "self-collision-" + cacheKey(robot.modelFiles(), o) + ".tsv";
     PairReasons computed;
     const auto text = cache.read(entry);
     if (text && parseCache(*text, r, computed)) {
       r.disabled_source = "cache";
     } else {
-      const Eigen::VectorXd reference =
-          r.postures.empty() ? Eigen::VectorXd(pinocchio::neutral(r.model)) : r.postures.front().q;
-      computed = computeDisabled(meshView(r), candidates, reference, o);
+      const Eigen::VectorXd reference = r.postures.empty()
+                                            ? Eigen::VectorXd(pinocchio::neutral(r.model()))
+                                            : r.postures.front().q;
+      computed = computeDisabled(robot, meshView(r), candidates, reference, o);
       r.disabled_source = "computed";
       cache.write(entry, formatCache(r, computed));
     }
@@ -176,7 +179,7 @@ void buildSelfCollisionPairs(RobotModel::Impl& r, const SrdfDocument& srdf,
       r.pairs.push_back({r.collision_links[p.first], r.collision_links[p.second]});
 }
 
-void buildGeometryPairs(RobotModel::Impl& r) {
+void buildGeometryPairs(CollisionModel::Impl& r) {
   std::map<std::string, int> index;
   for (std::size_t i = 0; i < r.collision_links.size(); ++i)
     index[r.collision_links[i]] = static_cast<int>(i);

@@ -1,4 +1,4 @@
-#include "robot/mesh_analysis.hpp"
+#include "collision/mesh_analysis.hpp"
 
 #include <Eigen/Eigenvalues>
 #include <cmath>

@@ -1,4 +1,4 @@
-#include "robot/hull_cache.hpp"
+#include "collision/hull_cache.hpp"
 
 #include <coal/config.hh>
 #include <cstdint>

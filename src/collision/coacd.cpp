@@ -1,6 +1,6 @@
 // CoACD through its C API, loaded with dlopen from the wheel in .venv.
 
-#include "robot/coacd.hpp"
+#include "collision/coacd.hpp"
 
 #include <dlfcn.h>
 
