@@ -27,7 +27,7 @@ namespace nspg::cli {
 namespace {
 
 struct PlanCommandOptions {
-  std::string scenario, out, planner, repetitions, time_limit, max_calls;
+  std::string scenario, out, method = "nspg", planner, repetitions, time_limit, max_calls;
   SearchOptions search;
   TransitionsOption transitions;
   bool quiet = false, verbose = false;
@@ -96,6 +96,7 @@ void printSummary(const RunResult& r) {
 
 int plan(const PlanCommandOptions& o) {
   PlanOptions options;
+  options.run.method = methodFromString(o.method);
   options.run.repetitions = positiveInt(o.repetitions, "--repetitions");
   options.run.seed = o.search.seedValue();
   options.run.timeout = o.search.timeoutValue();
@@ -146,6 +147,8 @@ void addPlanCommand(CLI::App& app) {
                   "scenario file with 'planner' and 'goal' (docs/planning.md)")
       ->required();
   cmd->add_option("--out", o->out, "output folder (result.json, viewer)")->required();
+  cmd->add_option("--method", o->method, "posture generator validating the stances")
+      ->check(CLI::IsMember({"nspg", "constrained-ik"}));
   cmd->add_option("--planner", o->planner, "planner (overrides the file)")
       ->check(CLI::IsMember(contactPlannerNames()));
   cmd->add_option("--repetitions", o->repetitions, "plans, seeds S, S+1, ... (overrides the file)");

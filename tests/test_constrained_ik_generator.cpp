@@ -1,6 +1,6 @@
 // The constrained-IK baseline (paper Table 4): inequality rows A Δ ≤ b held by every IK step,
-// the velocity-damper row against finite differences of the distance, and the generator:
-// feasible in the corridor, repeatable with a seed, failing with reasons when it must.
+// the velocity-damper row against finite differences of the distance, and the generator's own
+// options (what it shares with the NSPG: test_generator.cpp).
 
 #include <Eigen/Geometry>
 #include <chrono>
@@ -464,80 +464,19 @@ TEST(VelocityDamper, StepsHoldTheRowsAndPushTheHandOut) {
   EXPECT_LT(ik.evaluate(c.problem.stance, q).worst_position, 1e-5);
 }
 
-TEST(ConstrainedIKGenerator, CorridorPostureIsFeasible) {
-  Corridor c;
-  ASSERT_FALSE(
-      checkPosture(c.robot, &c.env, c.problem.stance, c.problem.stance, c.q).collision_free);
-  ConstrainedIKGenerator gen(c.robot, &c.env, budget(200));
-  const PostureResult r = gen.generate(c.problem.stance, c.q);
-  expectFeasibleOnItsOwn(c.robot, c.env, c.problem.stance, r);
-  EXPECT_GT(r.ik_calls, 0);
-  EXPECT_EQ(r.cc_calls, r.cs_calls);
-  std::printf("corridor: %ld iterations, %ld IK solves, %.3f ms per constrained IK solve, %.3f s\n",
-              r.iterations, r.ik_calls, 1e3 * r.ik_time_s / static_cast<double>(r.ik_calls),
-              r.time_s);
-}
-
-/// Talos on its left foot only (unstable), a slab 2 cm under the soles (damper rows).
-struct OneFoot {
-  const Robot& robot = test::talos();
-  Eigen::VectorXd q = robot.referencePosture("half_sitting");
-  Stance stance;
-  Environment env;
-  OneFoot() {
-    RobotData d(robot);
-    forwardKinematics(robot, d, q);
-    Contact foot;
-    foot.frame = "left_sole_link";
-    foot.type = ContactType::Surface;
-    const Eigen::Isometry3d T = framePlacement(robot, d, robot.frameId(foot.frame));
-    foot.position = T.translation();
-    foot.orientation = Eigen::Quaterniond(T.linear());
-    foot.friction = 0.8;
-    foot.half_size = {0.1, 0.05};
-    stance.contacts.push_back(foot);
-    env.add(box("slab", {0.0, 0.0, T.translation().z() - 0.04}, {4.0, 4.0, 0.04}));
-  }
-};
-
-TEST(ConstrainedIKGenerator, SameSeedSameResultAndTheBaseMovesForStability) {
-  OneFoot f;
-  ASSERT_FALSE(checkPosture(f.robot, &f.env, f.stance, f.stance, f.q).statics.stable);
-  ConstrainedIKGenerator a(f.robot, &f.env, budget(300, 7)), b(f.robot, &f.env, budget(300, 7)),
-      c(f.robot, &f.env, budget(300, 8));
-  const PostureResult ra = a.generate(f.stance, f.q), rb = b.generate(f.stance, f.q),
-                      rc = c.generate(f.stance, f.q);
-  EXPECT_EQ(ra.iterations, rb.iterations);
-  EXPECT_TRUE(ra.q == rb.q);  // bit for bit
-  EXPECT_EQ(ra.success, rb.success);
-  EXPECT_GT(ra.failures.stability, 0);
-  EXPECT_FALSE(ra.q == rc.q);  // another seed explores differently
-  expectFeasibleOnItsOwn(f.robot, f.env, f.stance, ra);
-  EXPECT_NE(ra.q.head<3>(), f.q.head<3>());  // the base moved over the foot
-  // The same generator again: the same answer (state reset per call).
-  const PostureResult again = a.generate(f.stance, f.q);
-  EXPECT_TRUE(again.q == ra.q);
-}
-
-TEST(ConstrainedIKGenerator, ImpossibleRequestsFailWithReasons) {
+TEST(ConstrainedIKGenerator, BadDamperOptionsAreErrors) {
   const auto& m = test::centauro();
-  Corridor c;
-  Environment cage;
-  cage.add(box("cage", {0.1, 0.0, 0.6}, {2.0, 2.0, 1.6}));
-  ConstrainedIKGenerator trapped(m, &cage, budget(10));
-  const PostureResult r = trapped.generate(c.problem.stance, c.q);
-  EXPECT_FALSE(r.success);
-  EXPECT_EQ(r.iterations, 10);
-  EXPECT_GT(r.failures.collision, 0);
-  EXPECT_FALSE(r.check.feasible);
-  EXPECT_NE(r.message.find("iteration budget"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("in collision"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("cage"), std::string::npos) << r.message;
-
+  const Environment none;
   ConstrainedIKOptions bad;
   bad.damper.safety_distance = 0.2;  // above d_i
-  test::expectError([&] { ConstrainedIKGenerator g(m, &cage, {}, bad); },
+  test::expectError([&] { ConstrainedIKGenerator g(m, &none, {}, bad); },
                     {"influence_distance", "safety_distance"});
+  bad = {};
+  bad.damper.safety_distance = 0.001;  // not above the collision security margin
+  NSPGParameters p;
+  p.check.collision.security_margin = 0.005;
+  test::expectError([&] { ConstrainedIKGenerator g(m, &none, p, bad); },
+                    {"safety_distance", "security margin"});
 }
 
 }  // namespace

@@ -4,6 +4,7 @@
 // the budget, result.json's planner section read back, malformed keys naming file, line, key.
 
 #include <gtest/gtest.h>
+#include <cstdio>
 
 #include <filesystem>
 #include <sstream>
@@ -121,6 +122,27 @@ TEST(ContactPlanner, SameSeedSamePlan) {
   while (first < c.postures.size() && c.postures[first].repetition == 0) ++first;
   ASSERT_EQ(first, a.postures.size());
   for (std::size_t i = 0; i < first; ++i) EXPECT_EQ(c.postures[i].result.q, a.postures[i].result.q);
+}
+
+TEST(ContactPlanner, TheConstrainedIKBaselineValidatesTheStancesToo) {
+  TempDir tmp;
+  const std::string file = tmp.write("scene.yaml", centauroScene(0.2));
+  const LoadedScenario sc = loadScenario(file);
+  PlanOptions o;
+  o.run.method = Method::ConstrainedIK;
+  o.run.max_iterations = 20;  // a failing call of the baseline costs ~0.1 s per iteration here
+  // eiquadprog: the baseline's default qpOASES does not meet the start stance's contacts here
+  // (its factorisation fails; docs/planning.md).
+  o.run.ik_backend = QpBackend::Eiquadprog;
+  const RunResult r = planScenario(sc, o);
+  EXPECT_EQ(r.method, "constrained-ik");
+  ASSERT_TRUE(r.planner.has_value());
+  const PlannerStats& s = r.planner->runs[0].stats;
+  EXPECT_TRUE(s.goal_reached) << s.message;
+  EXPECT_GE(r.postures.size(), 2u);
+  std::printf("baseline plan: %ld calls, %zu path postures, %.1f s\n", s.nspg_calls,
+              r.postures.size(), s.planning_time_s);
+  expectFeasiblePath(sc, r);
 }
 
 TEST(ContactPlanner, UnreachableGoalFailsWithItsReasonWithinTheBudget) {

@@ -1,6 +1,6 @@
-// The NSPG (Algorithm 1): a colliding free chain moves alone; a wheeled robot squeezes
-// between walls; an unstable biped moves its base; impossible requests fail with reasons;
-// runs repeat with a seed and an iteration budget; every success passes every check.
+// The NSPG (Algorithm 1) beyond what every generator promises (test_generator.cpp): a
+// colliding free chain moves alone; the timeout stops a search whose contacts can't be met;
+// a sequence's statistics and stability stances.
 
 #include <Eigen/Geometry>
 
@@ -51,21 +51,6 @@ Eigen::VectorXd projected(const Robot& m, const Stance& s, const Eigen::VectorXd
   return r.q;
 }
 
-TEST(NSPG, FeasibleNominalIsReturnedAsIs) {
-  const auto& m = test::centauro();
-  const Stance s = wheelStance(centauroOnFloor());
-  const Eigen::VectorXd q = projected(m, s, centauroOnFloor());
-  Environment env;
-  env.add(floorPlane());
-  PostureGenerator nspg(m, &env, budget(100));
-  const PostureResult r = nspg.generate(s, q);
-  expectFeasibleOnItsOwn(m, env, s, r);
-  EXPECT_EQ(r.iterations, 0);
-  Eigen::VectorXd dq;
-  difference(m, q, r.q, dq);
-  EXPECT_LT(dq.norm(), 1e-3);
-}
-
 TEST(NSPG, ArmInCollisionMovesOnlyThatArmAndTheTorsoBetweenItAndTheBase) {
   const auto& m = test::centauro();
   const Stance s = wheelStance(centauroOnFloor());
@@ -101,52 +86,7 @@ TEST(NSPG, ArmInCollisionMovesOnlyThatArmAndTheTorsoBetweenItAndTheBase) {
   EXPECT_GT(arm_motion, 0.01);
 }
 
-// examples/centauro_corridor.yaml: homing_balanced narrowed for a 0.7 m corridor (legs turned
-// to point forward and back, arms raised in), the left shoulder rolled out so that the left
-// hand is 4 cm into the left wall.
-TEST(NSPG, CentauroFitsBetweenWallsSevenTenthsApart) {
-  const auto& m = test::centauro();
-  const ProblemFile problem =
-      readProblemFile(test::sourceDir() + "/examples/centauro_corridor.yaml");
-  const Eigen::VectorXd q = problemConfiguration(problem, m);
-  const Stance& s = problem.stance;
-  const Environment env = problemEnvironment(problem);
-  for (const auto& c : s.contacts) EXPECT_LT(std::abs(c.position.y()), 0.35 - 0.02) << c.frame;
-  const PostureCheck nominal = checkPosture(m, &env, s, s, q);
-  ASSERT_FALSE(nominal.collision_free);  // the nominal posture touches the left wall
-  bool left_wall = false;
-  for (const auto& p : nominal.collisions.pairs) left_wall |= p.second == "wall_left";
-  EXPECT_TRUE(left_wall) << nominal.reasons;
-  PostureGenerator nspg(m, &env, budget(5000));
-  const PostureResult r = nspg.generate(s, q);
-  expectFeasibleOnItsOwn(m, env, s, r);
-}
-
-TEST(NSPG, UnstableBipedMovesItsBase) {
-  const auto& m = test::talos();
-  const Eigen::VectorXd q = m.referencePosture("half_sitting");
-  RobotData d(m);
-  forwardKinematics(m, d, q);
-  Stance s;
-  Contact foot;
-  foot.frame = "left_sole_link";
-  foot.type = ContactType::Surface;
-  const Eigen::Isometry3d T = framePlacement(m, d, m.frameId(foot.frame));
-  foot.position = T.translation();
-  foot.orientation = Eigen::Quaterniond(T.linear());
-  foot.friction = 0.8;
-  foot.half_size = {0.1, 0.05};
-  s.contacts.push_back(foot);
-  Environment none;
-  ASSERT_FALSE(checkPosture(m, &none, s, s, q).statics.stable);  // CoM between the feet
-  PostureGenerator nspg(m, &none, budget(5000));
-  const PostureResult r = nspg.generate(s, q);
-  expectFeasibleOnItsOwn(m, none, s, r);
-  EXPECT_GT(r.failures.stability, 0);
-  EXPECT_NE(r.q.head<3>(), q.head<3>());  // the base moved over the foot
-}
-
-TEST(NSPG, ImpossibleRequestsFailWithReasons) {
+TEST(NSPG, StopsAtTheTimeoutWhenTheContactsCannotBeMet) {
   const auto& m = test::centauro();
   const Eigen::VectorXd q = centauroOnFloor();
   Stance far = wheelStance(q);
@@ -156,7 +96,7 @@ TEST(NSPG, ImpossibleRequestsFailWithReasons) {
   NSPGParameters p;
   p.timeout = 0.3;
   PostureGenerator nspg(m, &env, p);
-  PostureResult r = nspg.generate(far, q);
+  const PostureResult r = nspg.generate(far, q);
   EXPECT_FALSE(r.success);
   // Stops at T: the deadline is checked every iteration (~30 µs; the last iteration and the
   // re-check overshoot T by under 1 ms here). The bound is a safety net a loaded machine can't
@@ -165,33 +105,6 @@ TEST(NSPG, ImpossibleRequestsFailWithReasons) {
   EXPECT_GT(r.failures.ik, 0);
   EXPECT_NE(r.message.find("timeout"), std::string::npos) << r.message;
   EXPECT_NE(r.message.find("contacts not met"), std::string::npos) << r.message;
-
-  Environment cage;
-  cage.add(box("cage", {0.1, 0.0, 0.6}, {2.0, 2.0, 1.6}));
-  PostureGenerator trapped(m, &cage, budget(200));
-  r = trapped.generate(wheelStance(q), q);
-  EXPECT_FALSE(r.success);
-  EXPECT_GT(r.failures.collision, 0);
-  EXPECT_NE(r.message.find("in collision"), std::string::npos) << r.message;
-  EXPECT_NE(r.message.find("cage"), std::string::npos) << r.message;
-}
-
-TEST(NSPG, SameSeedSameResultOtherSeedsExploreDifferently) {
-  const auto& m = test::centauro();
-  const Stance s = wheelStance(centauroOnFloor());
-  const Eigen::VectorXd q = projected(m, s, centauroOnFloor());
-  RobotData d(m);
-  forwardKinematics(m, d, q);
-  Environment env;
-  env.add(
-      box("crate", framePlacement(m, d, m.frameId("arm1_8")).translation(), {0.12, 0.12, 0.12}));
-  PostureGenerator a(m, &env, budget(3000, 7)), b(m, &env, budget(3000, 7)),
-      c(m, &env, budget(3000, 8));
-  const PostureResult ra = a.generate(s, q), rb = b.generate(s, q), rc = c.generate(s, q);
-  ASSERT_TRUE(ra.success && rb.success && rc.success) << ra.message << rb.message << rc.message;
-  EXPECT_EQ(ra.iterations, rb.iterations);
-  EXPECT_TRUE(ra.q == rb.q);  // bit for bit
-  EXPECT_FALSE(ra.q == rc.q);
 }
 
 TEST(NSPG, SequenceStatisticsAndStabilityStance) {

@@ -241,7 +241,7 @@ ScriptedSearch scripted(long budget, int reset_every, std::vector<bool> met = {}
 TEST(SearchLoop, EveryNIterationsQOldIsResetToTheSeedAndNuRedrawn) {
   ScriptedSearch s = scripted(12, 5);
   const Eigen::VectorXd q_prev = Eigen::VectorXd::Zero(2);
-  const PostureResult r = search::run(s, q_prev);
+  const PostureResult r = search::run(s, s, q_prev);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.iterations, 12);
   ASSERT_EQ(s.integrated_from.size(), 12u);
@@ -258,7 +258,7 @@ TEST(SearchLoop, AnIKFailureKeepsQOldNuAndTheCandidate) {
   // Solve 0 is the nominal projection; solves 2 and 3 (iterations 2 and 3) fail.
   ScriptedSearch s = scripted(6, 0, {true, true, false, false});
   const Eigen::VectorXd q_prev = Eigen::VectorXd::Zero(2);
-  const PostureResult r = search::run(s, q_prev);
+  const PostureResult r = search::run(s, s, q_prev);
   EXPECT_EQ(r.iterations, 6);
   EXPECT_EQ(r.failures.ik, 2);
   EXPECT_EQ(r.ik_calls, 7);
@@ -279,7 +279,7 @@ TEST(SearchLoop, ACancelledTokenEndsTheSearchAtOnce) {
   CancellationToken token;
   token.cancel(15);
   s.cancel = &token;
-  const PostureResult r = search::run(s, Eigen::VectorXd::Zero(2));
+  const PostureResult r = search::run(s, s, Eigen::VectorXd::Zero(2));
   EXPECT_TRUE(r.cancelled);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.iterations, 0);

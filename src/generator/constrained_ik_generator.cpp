@@ -3,13 +3,13 @@
 #include <string>
 
 #include "generator/search.hpp"
-
 #include "nspg/core/error.hpp"
 
 namespace nspg {
 
 using search::CandidateState;
 
+/// The search's core and its policy (search::run): ν a base velocity for stability only.
 struct ConstrainedIKGenerator::Impl : search::SearchCore {
   Impl(const Robot& r, const Environment* e, const NSPGParameters& p, const ConstrainedIKOptions& o)
       : SearchCore(r, e, p, ikOptions(p, o)), options(o), damper(r, checker, o.damper) {
@@ -48,6 +48,9 @@ struct ConstrainedIKGenerator::Impl : search::SearchCore {
                               nu);
   }
 
+  /// After an IK failure, q_old and ν are kept (lines 27–29).
+  void ikFailed() {}
+
   void solved(const IKResult& r) {
     relaxed_steps += r.relaxed_steps;
     inequality_failures += r.inequality_failures;
@@ -85,7 +88,7 @@ PostureResult ConstrainedIKGenerator::generate(const Stance& stance, const Eigen
   s.relaxed_steps = s.inequality_failures = 0;
   s.begin(stance, stability_stance, q_prev, "constrained IK seed q_{i-1}",
           Impl::ikOptions(s.params, s.options), cancel);
-  return search::run(s, q_prev);
+  return search::run(s, s, q_prev);
 }
 
 }  // namespace nspg

@@ -14,7 +14,7 @@
 
 #include "nspg/collision/collision_checker.hpp"
 #include "nspg/core/cancellation.hpp"
-#include "nspg/generator/posture_generator.hpp"
+#include "nspg/generator/generator.hpp"
 #include "nspg/stance/bound_stance.hpp"
 #include "nspg/statics/centroidal_statics.hpp"
 
@@ -97,12 +97,10 @@ struct SearchCore {
     integrateVelocity(robot, nu, params.dt, from, v, to);
   }
 
-  /// Line 9: q_old is reset every N iterations (a generator may decide otherwise).
-  bool resetDue(long iteration) {
+  /// Line 9: q_old is reset every N iterations (a policy may decide otherwise).
+  bool resetDue(long iteration) const {
     return iteration > 0 && params.reset_every > 0 && iteration % params.reset_every == 0;
   }
-  /// Lines 27–29: after an IK failure the paper keeps q_old and ν.
-  void ikFailed() {}
 
   const Robot& robot;
   const Environment* env;
@@ -122,11 +120,14 @@ struct SearchCore {
 /// checks and the afresh re-check (`final_check`), the timeout, the budget or a cancellation:
 /// q_new = I(q_old, ν, dt), q_pose = IK(seed q_pose, ref q_new), q_old ← q_new when the
 /// contacts are met, ν adapted (§5.4), q_old reset to q_{i−1} and ν redrawn every N
-/// iterations. `S` derives from SearchCore and provides evaluate(met, state, out),
-/// initialVelocity(state), updateVelocity(was, now), solved(IKResult) and describe(std::ostream&)
-/// (what it adds to a failure's message); it may replace resetDue(iteration) and ikFailed().
-template <class S>
-PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
+/// iterations. `Core` is a SearchCore (its members by name: a test scripts them); the
+/// null-space velocity is the policy's: it provides evaluate(met, state, out),
+/// initialVelocity(state), updateVelocity(was, now), resetDue(iteration), ikFailed(),
+/// solved(IKResult) and describe(std::ostream&) (what it adds to a failure's message):
+/// PaperVelocity and DirectedStrategy for the NSPG, the base-only velocity of the
+/// constrained-IK baseline.
+template <class Core, class Policy>
+PostureResult run(Core& s, Policy& policy, const Eigen::VectorXd& q_prev) {
   const NSPGParameters& p = s.params;
   const auto& stance = *s.stance;
   PostureResult out;
@@ -141,7 +142,7 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
     const IKResult& r = s.ik.solve(stance, seed, ref, limits);
     out.ik_time_s += seconds(t0, Clock::now());
     ++out.ik_calls;
-    s.solved(r);
+    policy.solved(r);
     s.q_pose = r.q;
     if (!r.contacts_met) ++out.failures.ik;
     return r.contacts_met;
@@ -159,10 +160,10 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
   };
 
   const bool met = solve(q_prev, q_prev);
-  s.evaluate(met, s.current, out);
+  policy.evaluate(met, s.current, out);
   if (s.current.feasible() && accept()) return finish(true, "");
 
-  s.initialVelocity(s.current);
+  policy.initialVelocity(s.current);
   s.q_old = q_prev;
   for (;;) {
     if (s.cancel && s.cancel->cancelled()) {
@@ -171,22 +172,22 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
     }
     if (p.max_iterations >= 0 && out.iterations >= p.max_iterations) break;
     if (p.timeout > 0 && Clock::now() >= limits.deadline) break;
-    if (s.resetDue(out.iterations)) {
+    if (policy.resetDue(out.iterations)) {
       s.q_old = q_prev;  // line 10
-      s.initialVelocity(s.current);
+      policy.initialVelocity(s.current);
     }
     s.integrate(s.q_old, s.q_new);  // line 25
     ++out.iterations;
     s.seed = s.q_pose;
     if (!solve(s.seed, s.q_new)) {  // lines 26–30: keep q_old and the candidate
       s.q_pose = s.seed;
-      s.ikFailed();
+      policy.ikFailed();
       continue;
     }
     s.q_old = s.q_new;  // line 32
-    s.evaluate(true, s.next, out);
+    policy.evaluate(true, s.next, out);
     if (s.next.feasible() && accept()) return finish(true, "");
-    s.updateVelocity(s.current, s.next);  // line 33
+    policy.updateVelocity(s.current, s.next);  // line 33
     std::swap(s.current, s.next);
   }
   std::ostringstream msg;
@@ -200,7 +201,7 @@ PostureResult run(S& s, const Eigen::VectorXd& q_prev) {
       << " iterations (" << out.failures.collision << " candidates in collision, "
       << out.failures.stability << " unstable, " << out.failures.ik
       << " IK solves not meeting the contacts";
-  s.describe(msg);
+  policy.describe(msg);
   msg << "); last candidate: " << out.check.reasons;
   return finish(false, msg.str());
 }

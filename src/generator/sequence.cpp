@@ -61,16 +61,16 @@ SequenceStats computeStats(const std::vector<PostureResult>& results) {
   return s;
 }
 
-SequenceResult generateSequence(const RobotModel& robot, const GenerateFunction& generate,
-                                const std::vector<Stance>& stances, const Eigen::VectorXd& q_start,
-                                const SequenceProgress& progress) {
+SequenceResult generateSequence(Generator& generator, const std::vector<Stance>& stances,
+                                const Eigen::VectorXd& q_start, const SequenceProgress& progress,
+                                const CancellationToken* cancel) {
   SequenceResult out;
   Eigen::VectorXd seed = q_start, dq;
   for (std::size_t i = 0; i < stances.size(); ++i) {
     const Stance stab = i == 0 ? stances[0] : stabilityStance(stances[i - 1], stances[i]);
-    PostureResult r = generate(stances[i], seed, &stab);
+    PostureResult r = generator.generate(stances[i], seed, &stab, cancel);
     out.stability_stances.push_back(stab);
-    difference(robot, seed, r.q, dq);
+    difference(generator.robot(), seed, r.q, dq);
     out.displacement.push_back(dq.norm());
     if (r.success) seed = r.q;
     if (progress) progress(i, r);
@@ -78,16 +78,6 @@ SequenceResult generateSequence(const RobotModel& robot, const GenerateFunction&
   }
   out.stats = computeStats(out.postures);
   return out;
-}
-
-SequenceResult generateSequence(PostureGenerator& generator, const std::vector<Stance>& stances,
-                                const Eigen::VectorXd& q_start) {
-  return generateSequence(
-      generator.robot(),
-      [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
-        return generator.generate(st, q, stab);
-      },
-      stances, q_start);
 }
 
 }  // namespace nspg

@@ -30,6 +30,8 @@ struct ContactPlanner::Impl {
   const Environment* environment;
   PlannerSpec spec;
   NSPGParameters parameters;
+  Method method;
+  ConstrainedIKOptions constrained_ik;
   mutable RobotData data;
 };
 
@@ -48,7 +50,7 @@ struct Node {
 /// The stance space (contact_planner.hpp) and the tree the planner grows in it.
 class Search final : public planning::StanceSearchProblem {
  public:
-  Search(const Robot& robot, const PlannerSpec& spec, PostureGenerator& generator,
+  Search(const Robot& robot, const PlannerSpec& spec, Generator& generator,
          const Stance& start_stance, double start_heading, std::uint64_t seed,
          const CancellationToken* cancel, const PlanProgress& progress, PlanResult& out)
       : robot_(robot),
@@ -264,7 +266,7 @@ class Search final : public planning::StanceSearchProblem {
 
   const Robot& robot_;
   const PlannerSpec& spec_;
-  PostureGenerator& generator_;
+  Generator& generator_;
   std::mt19937_64 rng_;
   const CancellationToken* cancel_;
   const PlanProgress& progress_;
@@ -281,8 +283,10 @@ class Search final : public planning::StanceSearchProblem {
 }  // namespace
 
 ContactPlanner::ContactPlanner(const Robot& robot, const Environment* environment, PlannerSpec spec,
-                               const NSPGParameters& parameters)
-    : impl_(new Impl{robot, environment, std::move(spec), parameters, RobotData(robot)}) {
+                               const NSPGParameters& parameters, Method method,
+                               const ConstrainedIKOptions& constrained_ik)
+    : impl_(new Impl{robot, environment, std::move(spec), parameters, method, constrained_ik,
+                     RobotData(robot)}) {
   validatePlannerSpec(impl_->spec, robot);
 }
 
@@ -321,8 +325,8 @@ PlanResult ContactPlanner::plan(const Eigen::VectorXd& q_start, std::uint64_t se
     heading = yawOf(Eigen::Quaterniond(q_start.segment<4>(3)).normalized().toRotationMatrix());
   NSPGParameters p = m.parameters;
   p.seed = seed;
-  PostureGenerator generator(m.robot, m.environment, p);
-  Search search(m.robot, m.spec, generator, start, heading, seed, cancel, progress, out);
+  const auto generator = makeGenerator(m.method, m.robot, m.environment, p, m.constrained_ik);
+  Search search(m.robot, m.spec, *generator, start, heading, seed, cancel, progress, out);
 
   if (!search.addStart(start, q_start)) {
     out.path.push_back({start, start, out.calls.back()});

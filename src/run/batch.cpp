@@ -20,13 +20,13 @@ bool historyFree(const NSPGParameters& p) {
 
 std::vector<PostureResult> generateBatch(const std::vector<LoadedProblem>& problems,
                                          const std::vector<std::uint64_t>& seeds, int threads,
-                                         const CancellationToken* cancel) {
+                                         const CancellationToken* cancel, Method method) {
   const std::size_t per_problem = seeds.empty() ? 1 : seeds.size();
   std::vector<PostureResult> results(problems.size() * per_problem);
   // Per worker: its generator and the problem it was made for (building one costs more than
   // a short search, so consecutive calls of one problem on a worker share it).
   const int workers = workerThreads(threads, results.size());
-  std::vector<std::unique_ptr<PostureGenerator>> generators(static_cast<std::size_t>(workers));
+  std::vector<std::unique_ptr<Generator>> generators(static_cast<std::size_t>(workers));
   std::vector<std::size_t> made_for(static_cast<std::size_t>(workers), problems.size());
   parallelFor(results.size(), workers, [&](std::size_t k, int worker) {
     const std::size_t i = k / per_problem;
@@ -37,9 +37,10 @@ std::vector<PostureResult> generateBatch(const std::vector<LoadedProblem>& probl
     NSPGParameters parameters = problem.parameters;
     if (!seeds.empty()) parameters.seed = seeds[k % per_problem];
     auto& generator = generators[static_cast<std::size_t>(worker)];
-    if (!generator || made_for[static_cast<std::size_t>(worker)] != i || !historyFree(parameters)) {
-      generator =
-          std::make_unique<PostureGenerator>(*problem.robot, problem.environment.get(), parameters);
+    // The baseline's IK (qpOASES by default) keeps warm starts: a fresh one per call.
+    const bool reusable = method == Method::NSPG && historyFree(parameters);
+    if (!generator || made_for[static_cast<std::size_t>(worker)] != i || !reusable) {
+      generator = makeGenerator(method, *problem.robot, problem.environment.get(), parameters);
       made_for[static_cast<std::size_t>(worker)] = i;
     }
     generator->parameters() = parameters;

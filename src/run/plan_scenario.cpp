@@ -28,8 +28,6 @@ PlannerSpec planSpec(const Scenario& sc, const PlanOptions& o) {
 
 RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
                        const PlanProgressCallback& progress, const CancellationToken* cancel) {
-  if (o.run.method != Method::NSPG)
-    throw Error("plan option method: the planner validates its stances with the NSPG only");
   const PlannerSpec spec = planSpec(ls.scenario, o);
   RunResult out = resultHeader(ls, o.run);
   PlannerSummary summary;
@@ -38,7 +36,9 @@ RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
   summary.goal = spec.goal;
   summary.max_calls = spec.max_calls;
   summary.time_limit = spec.time_limit;
-  ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters);
+  ConstrainedIKOptions co = o.run.constrained_ik;
+  if (o.run.ik_backend) co.backend = *o.run.ik_backend;
+  ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters, o.run.method, co);
   std::vector<PostureResult> calls;
   for (int rep = 0; rep < out.repetitions; ++rep) {
     const std::uint64_t seed = out.seed + static_cast<std::uint64_t>(rep);

@@ -51,22 +51,6 @@ RunResult resultHeader(const LoadedScenario& ls, const RunOptions& o) {
   return out;
 }
 
-const char* toString(Method method) {
-  switch (method) {
-    case Method::NSPG:
-      return "nspg";
-    case Method::ConstrainedIK:
-      return "constrained-ik";
-  }
-  return "unknown";
-}
-
-Method methodFromString(const std::string& name) {
-  if (name == "nspg") return Method::NSPG;
-  if (name == "constrained-ik") return Method::ConstrainedIK;
-  throw Error("'" + name + "' is not a method (nspg, constrained-ik)");
-}
-
 LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& options) {
   Scenario sc = readScenarioFile(path, options);
   Robot robot(sc.robot);
@@ -138,24 +122,12 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
     const int rep = static_cast<int>(k);
     NSPGParameters p = out.parameters;
     p.seed = out.seed + static_cast<std::uint64_t>(rep);
-    std::unique_ptr<PostureGenerator> nspg;
-    std::unique_ptr<ConstrainedIKGenerator> cik;
-    GenerateFunction generate;
-    if (o.method == Method::NSPG) {
-      nspg = std::make_unique<PostureGenerator>(robot, &ls.environment, p);
-      generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
-        return nspg->generate(st, q, stab, cancel);
-      };
-    } else {
-      ConstrainedIKOptions co = o.constrained_ik;
-      if (o.ik_backend) co.backend = *o.ik_backend;
-      cik = std::make_unique<ConstrainedIKGenerator>(robot, &ls.environment, p, co);
-      generate = [&](const Stance& st, const Eigen::VectorXd& q, const Stance* stab) {
-        return cik->generate(st, q, stab, cancel);
-      };
-    }
+    ConstrainedIKOptions co = o.constrained_ik;
+    if (o.ik_backend) co.backend = *o.ik_backend;
+    const auto generator = makeGenerator(o.method, robot, &ls.environment, p, co);
     SequenceResult seq = generateSequence(
-        robot, generate, sc.stances, ls.q_start, [&](std::size_t i, const PostureResult& r) {
+        *generator, sc.stances, ls.q_start,
+        [&](std::size_t i, const PostureResult& r) {
           if (r.cancelled || (cancel && cancel->cancelled()))
             throw Cancelled(cancel ? cancel->signal() : 0);
           if (!progress) return;
@@ -163,7 +135,8 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
           ++done;
           progress({rep, out.repetitions, i, n, done, n * static_cast<std::size_t>(out.repetitions),
                     &r});
-        });
+        },
+        cancel);
     sequences[k] = std::move(seq);
   });
   std::vector<PostureResult> all;

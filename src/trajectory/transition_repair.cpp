@@ -18,7 +18,7 @@ Stance with(const Stance& stance, const Contact& extra) {
 
 }  // namespace
 
-TransitionRepair::TransitionRepair(TransitionChecker& checker, PostureGenerator& generator,
+TransitionRepair::TransitionRepair(TransitionChecker& checker, Generator& generator,
                                    const TransitionRepairOptions& options)
     : checker_(checker), generator_(generator), options_(options) {
   if (!(options.swing_height >= 0))

@@ -46,7 +46,7 @@ struct ConstrainedIKOptions {
   QpBackend backend = QpBackend::QpOases;
 };
 
-class ConstrainedIKGenerator {
+class ConstrainedIKGenerator final : public Generator {
  public:
   /// `environment` may be null (no rows then: self-collisions only are checked); both must
   /// outlive the generator. Throws nspg::Error when d_i ≤ d_s, ξ ≤ 0, or d_s is not above
@@ -54,19 +54,19 @@ class ConstrainedIKGenerator {
   ConstrainedIKGenerator(const Robot& robot, const Environment* environment,
                          const NSPGParameters& parameters = {},
                          const ConstrainedIKOptions& options = {});
-  ~ConstrainedIKGenerator();
+  ~ConstrainedIKGenerator() override;
 
   /// A posture for `stance` near `q_prev`, stable on `stability_stance` (null: `stance`),
   /// as PostureGenerator::generate.
   PostureResult generate(const Stance& stance, const Eigen::VectorXd& q_prev,
                          const Stance* stability_stance = nullptr,
-                         const CancellationToken* cancel = nullptr);
+                         const CancellationToken* cancel = nullptr) override;
 
-  const Robot& robot() const;
-  const NSPGParameters& parameters() const;
+  const Robot& robot() const override;
+  const NSPGParameters& parameters() const override;
   /// As PostureGenerator::parameters(): `check.statics` and `check.collision` are fixed at
   /// construction.
-  NSPGParameters& parameters();
+  NSPGParameters& parameters() override;
   const ConstrainedIKOptions& options() const;
   ConstrainedIKOptions& options();
 

@@ -25,86 +25,27 @@
 #include <memory>
 #include <string>
 
-#include "nspg/collision/robot.hpp"
-#include "nspg/core/cancellation.hpp"
-#include "nspg/generator/posture_check.hpp"
+#include "nspg/generator/generator.hpp"
 
 namespace nspg {
 
-/// How the search draws the null-space velocity ν: the paper's Algorithm 1 (random, adapted to
-/// the colliding chains and to stability, §5.2–5.4), or directed by what the checks report
-/// (each colliding link pushed out along its witness points, the CoM toward the support, a
-/// share of the paper's random ν kept, a reset period that lengthens while the search makes
-/// progress, a new ν after an IK failure). docs/design.md, "Search strategies".
-enum class SearchStrategy { Paper, Directed };
-
-const char* toString(SearchStrategy strategy);
-/// "paper" or "directed"; throws nspg::Error naming both.
-SearchStrategy searchStrategyFromString(const std::string& name);
-
-struct NSPGParameters {
-  double dt = 0.005;         ///< s, integration step of ν (line 25)
-  int reset_every = 10;      ///< N: q_old reset to q_{i-1} every N iterations
-  double timeout = 0.5;      ///< T, s (≤ 0: none)
-  long max_iterations = -1;  ///< iteration budget (< 0: none); with it, runs repeat bit for bit
-  /// Bounds of the random base linear velocity, world frame, m/s (the paper's ±50).
-  Eigen::Vector3d base_velocity_bound = Eigen::Vector3d::Constant(50.0);
-  std::uint64_t seed = 0;  ///< of the random generator
-  SearchStrategy strategy = SearchStrategy::Paper;
-  /// Which joints a colliding free chain's random velocity moves (Chain::velocityIndices):
-  /// the paper's tip-to-base chains or the SRDF's (docs/design.md, "Chains: the two readings").
-  /// A chain collides when one of its own links does, under either reading.
-  ChainReading chains = ChainReading::TipToBase;
-  /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
-  /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
-  IKOptions ik = [] {
-    IKOptions o;
-    o.settle_postural = false;
-    return o;
-  }();
-  PostureCheckOptions check;
-};
-
-struct FailureCounts {
-  long collision = 0;          ///< candidates in collision
-  long stability = 0;          ///< candidates not statically stable
-  long ik = 0;                 ///< IK solves that did not meet the contacts
-  long failed_candidates = 0;  ///< candidates that failed any check (the %CC/%CS denominator)
-};
-
-struct PostureResult {
-  bool success = false;
-  bool cancelled = false;  ///< stopped by the cancellation token (no posture)
-  Eigen::VectorXd q;       ///< the posture (the last candidate on failure)
-  double time_s = 0;
-  long iterations = 0;  ///< NSPG iterations (the nominal projection is iteration 0)
-  FailureCounts failures;
-  PostureCheck check;   ///< the final check of q (wrenches, residuals, collisions)
-  std::string message;  ///< on failure, why
-  // Timing of the pieces, for the paper's statistics (t̄_HIK, t̄_CS, t̄_CC).
-  long ik_calls = 0, cs_calls = 0, cc_calls = 0;
-  double ik_time_s = 0, cs_time_s = 0, cc_time_s = 0;
-};
-
-class PostureGenerator {
+class PostureGenerator final : public Generator {
  public:
   /// `environment` may be null (self-collisions only); both must outlive the generator.
   PostureGenerator(const Robot& robot, const Environment* environment,
                    const NSPGParameters& parameters = {});
-  ~PostureGenerator();
+  ~PostureGenerator() override;
 
   /// NSPG(s_{i-1}, σ_i): a posture for `stance` near `q_prev`, stable on `stability_stance`
   /// (null: `stance` itself). The search polls `cancel` before every iteration and IK step:
   /// once it is cancelled the call returns at once with `cancelled` set.
   PostureResult generate(const Stance& stance, const Eigen::VectorXd& q_prev,
                          const Stance* stability_stance = nullptr,
-                         const CancellationToken* cancel = nullptr);
+                         const CancellationToken* cancel = nullptr) override;
 
-  const Robot& robot() const;
-  const NSPGParameters& parameters() const;
-  /// Changes take effect at the next generate(), except `check.statics` and
-  /// `check.collision`, which the checkers are built with at construction.
-  NSPGParameters& parameters();
+  const Robot& robot() const override;
+  const NSPGParameters& parameters() const override;
+  NSPGParameters& parameters() override;
 
  private:
   struct Impl;

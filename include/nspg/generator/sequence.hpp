@@ -8,7 +8,7 @@
 #include <functional>
 #include <vector>
 
-#include "nspg/generator/posture_generator.hpp"
+#include "nspg/generator/generator.hpp"
 
 namespace nspg {
 
@@ -41,20 +41,14 @@ struct SequenceResult {
   SequenceStats stats;
 };
 
-/// A posture generator: (σ_i, q_{i−1}, stability stance) → result. PostureGenerator::generate
-/// and ConstrainedIKGenerator::generate fit.
-using GenerateFunction =
-    std::function<PostureResult(const Stance&, const Eigen::VectorXd&, const Stance*)>;
 /// Called after each posture with its index and result.
 using SequenceProgress = std::function<void(std::size_t, const PostureResult&)>;
 
-/// One posture per stance, each seeded by the previous successful one (q_start first).
-SequenceResult generateSequence(PostureGenerator& generator, const std::vector<Stance>& stances,
-                                const Eigen::VectorXd& q_start);
-
-/// The same with any generator of `robot`, reporting progress.
-SequenceResult generateSequence(const RobotModel& robot, const GenerateFunction& generate,
-                                const std::vector<Stance>& stances, const Eigen::VectorXd& q_start,
-                                const SequenceProgress& progress = {});
+/// One posture per stance, each seeded by the previous successful one (q_start first), each
+/// stable on its stability stance; `cancel` is passed to every call.
+SequenceResult generateSequence(Generator& generator, const std::vector<Stance>& stances,
+                                const Eigen::VectorXd& q_start,
+                                const SequenceProgress& progress = {},
+                                const CancellationToken* cancel = nullptr);
 
 }  // namespace nspg

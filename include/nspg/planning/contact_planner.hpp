@@ -22,7 +22,7 @@
 #include "nspg/collision/environment.hpp"
 #include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
-#include "nspg/generator/posture_generator.hpp"
+#include "nspg/generator/make_generator.hpp"
 #include "nspg/planning/plan_result.hpp"
 #include "nspg/planning/planner_spec.hpp"
 
@@ -30,10 +30,12 @@ namespace nspg {
 
 class ContactPlanner {
  public:
-  /// `environment` may be null; robot and environment must outlive the planner. Throws
-  /// nspg::Error for a bad spec (validatePlannerSpec).
+  /// `environment` may be null; robot and environment must outlive the planner. Each plan
+  /// validates its stances with a generator of `method` (the NSPG, or the constrained-IK
+  /// baseline with `constrained_ik`). Throws nspg::Error for a bad spec (validatePlannerSpec).
   ContactPlanner(const Robot& robot, const Environment* environment, PlannerSpec spec,
-                 const NSPGParameters& parameters);
+                 const NSPGParameters& parameters, Method method = Method::NSPG,
+                 const ConstrainedIKOptions& constrained_ik = {});
   ~ContactPlanner();
 
   /// The stance of the planner's contacts at a posture: each frame's x, y (and heading for a
@@ -41,7 +43,7 @@ class ContactPlanner {
   /// support.
   Stance startStance(const Eigen::VectorXd& q_start) const;
 
-  /// Plans from q_start (its start stance's posture is the first NSPG call) with the planner's
+  /// Plans from q_start (its start stance's posture is the first generator call) with the planner's
   /// random generators seeded by `seed`: with an NSPG iteration budget (T = 0) and no time
   /// limit the same seed gives the same plan. Stops at the goal, the call budget, the time
   /// limit or `cancel` (then `cancelled` is set).

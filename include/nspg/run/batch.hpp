@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "nspg/core/cancellation.hpp"
-#include "nspg/generator/posture_generator.hpp"
+#include "nspg/generator/make_generator.hpp"
 #include "nspg/run/problem_run.hpp"
 
 namespace nspg {
@@ -20,9 +20,11 @@ namespace nspg {
 /// `seeds` empty: each once with its own), on `threads` threads (0: one per core). Results in
 /// order: problem-major, result [i · seeds + j] is problem i with seed j. Once `cancel` is
 /// set the calls stop within one IK step and nspg::Cancelled is thrown; an nspg::Error of
-/// one call is rethrown after the running calls end.
+/// one call is rethrown after the running calls end. `method`: the generator of every call
+/// (the constrained-IK baseline with its default options).
 std::vector<PostureResult> generateBatch(const std::vector<LoadedProblem>& problems,
                                          const std::vector<std::uint64_t>& seeds, int threads,
-                                         const CancellationToken* cancel = nullptr);
+                                         const CancellationToken* cancel = nullptr,
+                                         Method method = Method::NSPG);
 
 }  // namespace nspg

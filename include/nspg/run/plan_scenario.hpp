@@ -18,7 +18,7 @@ namespace nspg {
 
 /// What a plan may override of its scenario file.
 struct PlanOptions {
-  RunOptions run;  ///< method must be NSPG; repetitions, seed, T, iteration budget, strategy
+  RunOptions run;  ///< the method, repetitions, seed, T, iteration budget, strategy
   std::optional<double> time_limit;  ///< s of planning per plan (0: none)
   std::optional<long> max_calls;     ///< NSPG calls per plan
   std::optional<std::string> planner;

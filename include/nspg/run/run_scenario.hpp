@@ -14,19 +14,11 @@
 #include "nspg/collision/environment.hpp"
 #include "nspg/collision/robot.hpp"
 #include "nspg/core/cancellation.hpp"
-#include "nspg/generator/constrained_ik_generator.hpp"
+#include "nspg/generator/make_generator.hpp"
 #include "nspg/io/run_result.hpp"
 #include "nspg/io/scenario.hpp"
 
 namespace nspg {
-
-/// The posture generator a run uses: the NSPG (Algorithm 1) or the paper's constrained-IK
-/// baseline (§6.3, Table 4).
-enum class Method { NSPG, ConstrainedIK };
-
-const char* toString(Method method);  ///< `nspg`, `constrained-ik`
-/// Throws nspg::Error naming the accepted spellings.
-Method methodFromString(const std::string& name);
 
 /// A scenario with everything it needs built: the robot, the environment and q_start, each
 /// stance checked against the robot.

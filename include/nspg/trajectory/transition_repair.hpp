@@ -51,7 +51,7 @@ struct RepairedTransition {
 class TransitionRepair {
  public:
   /// `checker` and `generator` (its robot and environment the checker's) must outlive it.
-  TransitionRepair(TransitionChecker& checker, PostureGenerator& generator,
+  TransitionRepair(TransitionChecker& checker, Generator& generator,
                    const TransitionRepairOptions& options = {});
 
   /// The NSPG calls poll `cancel`: once cancelled, repair throws nspg::Cancelled.
@@ -72,7 +72,7 @@ class TransitionRepair {
             const std::vector<RollingContact>& rolling, RepairedTransition& out);
 
   TransitionChecker& checker_;
-  PostureGenerator& generator_;
+  Generator& generator_;
   TransitionRepairOptions options_;
   const CancellationToken* cancel_ = nullptr;
 };
