@@ -14,12 +14,11 @@
 #include "nspg/core/error.hpp"
 #include "nspg/core/input_limits.hpp"
 #include "nspg/io/atomic_file.hpp"
-#include "nspg/io/result_file.hpp"
+#include "nspg/pipeline/pipeline.hpp"
 #include "nspg/run/plan_scenario.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
 #include "transitions_output.hpp"
-#include "viewer_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -108,26 +107,29 @@ int plan(const PlanCommandOptions& o) {
     options.max_calls = limits::parseInteger(o.max_calls, 1, 10000000, "--max-calls");
   if (!o.planner.empty()) options.planner = o.planner;
   const int transition_repetitions = o.transitions.repetitions();
-  const fs::path out_dir(o.out);
   checkWritableFolder(o.out);
 
-  const LoadedScenario sc = loadScenario(o.scenario);
-  for (const auto& w : sc.robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
-  for (const auto& w : sc.warnings) std::cerr << "nspg: warning: " << w << "\n";
-  planSpec(sc.scenario, options);  // the overrides checked before any work
+  Pipeline pipeline = Pipeline::fromScenario(o.scenario);
+  pipeline.options().run = options.run;
+  pipeline.options().time_limit = options.time_limit;
+  pipeline.options().max_calls = options.max_calls;
+  pipeline.options().planner = options.planner;
+  pipeline.options().transition_repetitions = transition_repetitions;
+  for (const auto& w : pipeline.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+  pipeline.validate();  // the overrides checked before any work
 
   PlanProgressLine progress(o.quiet, o.verbose);
-  RunResult result = planScenario(
-      sc, options, [&](const PlanRunProgress& e) { progress.update(e); }, cancelOnSignals());
+  pipeline.setPlanProgress([&](const PlanRunProgress& e) { progress.update(e); });
+  pipeline.setTransitionProgress(
+      [&](std::size_t done, std::size_t total, const TransitionRecord& t) {
+        progress.finish();
+        if (const auto line = transitionProgressLine(o.quiet)) line(done, total, t);
+      });
+  pipeline.setCancel(cancelOnSignals());
+  const RunResult& result = pipeline.plan();
   progress.finish();
-  checkRunTransitions(sc, result, transition_repetitions, 1, o.quiet);
-  if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
-  const fs::path file = out_dir / "result.json";
-  writeResultFile(result, file.string());
-  if (!o.quiet) printSummary(result);
-  std::cout << "wrote " << fs::absolute(file).lexically_normal().string() << "\n";
-  writeTrajectoryBeside(result, sc, out_dir, o.quiet);
-  writeViewerBeside(result, sc, out_dir);
+  const PipelineFiles files = pipeline.write(o.out);
+  printWritten(result, files, o.quiet, [&] { printSummary(result); });
   if (!result.planner->goalReached()) {
     for (const auto& run : result.planner->runs)
       if (!run.stats.goal_reached)

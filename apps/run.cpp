@@ -11,13 +11,11 @@
 #include "nspg/core/error.hpp"
 #include "nspg/core/input_limits.hpp"
 #include "nspg/io/atomic_file.hpp"
-#include "nspg/io/result_file.hpp"
-#include "nspg/run/run_scenario.hpp"
+#include "nspg/pipeline/pipeline.hpp"
 #include "progress.hpp"
 #include "search_options.hpp"
 #include "signals.hpp"
 #include "transitions_output.hpp"
-#include "viewer_output.hpp"
 
 namespace fs = std::filesystem;
 
@@ -72,35 +70,28 @@ int run(const RunCommandOptions& o) {
   if (const auto m = positiveInt(o.max_stances, "--max-stances"))
     read.max_stances = static_cast<std::size_t>(*m);
   const int transition_repetitions = o.transitions.repetitions();
-  const fs::path out_dir(o.out);
   checkWritableFolder(o.out);
 
-  const LoadedScenario sc = loadScenario(o.scenario, read);
-  for (const auto& w : sc.robot.warnings()) std::cerr << "nspg: warning: " << w << "\n";
-  for (const auto& w : sc.warnings) std::cerr << "nspg: warning: " << w << "\n";
-  const NSPGParameters params = runParameters(sc.scenario, options);
+  Pipeline pipeline = Pipeline::fromScenario(o.scenario, read);
+  pipeline.options().run = options;
+  pipeline.options().transition_repetitions = transition_repetitions;
+  for (const auto& w : pipeline.warnings()) std::cerr << "nspg: warning: " << w << "\n";
+  const NSPGParameters params = pipeline.parameters();
   if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))
     std::cerr << "nspg: warning: " << *w << " (Ctrl-C stops it)\n";
 
+  const LoadedScenario& sc = pipeline.scenario();
   const int repetitions = options.repetitions.value_or(sc.scenario.repetitions);
   Progress progress(sc.scenario.stances.size() * static_cast<std::size_t>(repetitions), o.quiet);
-  RunResult result = runScenario(
-      sc, options,
-      [&](const RunProgress& e) {
-        progress.update(e.repetition, e.repetitions, e.index, e.stances, e.result->success,
-                        e.result->time_s, e.result->iterations, e.result->message);
-      },
-      cancelOnSignals());
-
-  // A signal after the last call but before the file: still nothing written.
-  checkRunTransitions(sc, result, transition_repetitions, options.jobs, o.quiet);
-  if (interruptToken().cancelled()) throw Cancelled(interruptToken().signal());
-  const fs::path file = out_dir / "result.json";
-  writeResultFile(result, file.string());
-  if (!o.quiet) printSummary(result, sc.scenario.stances.size());
-  std::cout << "wrote " << fs::absolute(file).lexically_normal().string() << "\n";
-  writeTrajectoryBeside(result, sc, out_dir, o.quiet);
-  writeViewerBeside(result, sc, out_dir);  // result.json, written before, stays the output
+  pipeline.setProgress([&](const RunProgress& e) {
+    progress.update(e.repetition, e.repetitions, e.index, e.stances, e.result->success,
+                    e.result->time_s, e.result->iterations, e.result->message);
+  });
+  pipeline.setTransitionProgress(transitionProgressLine(o.quiet));
+  pipeline.setCancel(cancelOnSignals());
+  const RunResult& result = pipeline.generate();
+  const PipelineFiles files = pipeline.write(o.out);
+  printWritten(result, files, o.quiet, [&] { printSummary(result, sc.scenario.stances.size()); });
   return result.failed() > 0 && o.strict ? 1 : 0;
 }
 

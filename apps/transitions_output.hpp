@@ -1,7 +1,7 @@
 #pragma once
 // `--transitions N|all|none` of `nspg run` and `nspg plan`: the first N repetitions'
-// transitions checked and repaired (run/run_transitions.hpp) before result.json is written,
-// then trajectory.json and trajectory.csv of the first repetition beside it.
+// transitions checked and repaired by the pipeline before result.json is written, then
+// trajectory.json and trajectory.csv of the first repetition beside it; what was written.
 
 #include <CLI/CLI.hpp>
 #include <filesystem>
@@ -10,11 +10,10 @@
 #include <limits>
 #include <string>
 
+#include <functional>
+
 #include "nspg/core/input_limits.hpp"
-#include "nspg/io/trajectory_file.hpp"
-#include "nspg/run/run_trajectory.hpp"
-#include "nspg/run/run_transitions.hpp"
-#include "signals.hpp"
+#include "nspg/pipeline/pipeline.hpp"
 
 namespace nspg::cli {
 
@@ -35,39 +34,35 @@ struct TransitionsOption {
   }
 };
 
-/// The transitions into `result`, with a line of progress on stderr unless quiet.
-inline void checkRunTransitions(const LoadedScenario& sc, RunResult& result, int repetitions,
-                                int jobs, bool quiet) {
-  if (repetitions == 0) return;
-  TransitionRunOptions options;
-  options.repetitions = repetitions;
-  options.jobs = jobs;
-  checkTransitions(
-      sc, result, options,
-      [&](std::size_t done, std::size_t total, const TransitionRecord&) {
-        if (!quiet)
-          std::cerr << "\rnspg: transitions " << done << "/" << total << (done == total ? "\n" : "")
-                    << std::flush;
-      },
-      cancelOnSignals());
+/// A line of progress on stderr per checked transition, unless quiet.
+inline TransitionProgress transitionProgressLine(bool quiet) {
+  if (quiet) return {};
+  return [](std::size_t done, std::size_t total, const TransitionRecord&) {
+    std::cerr << "\rnspg: transitions " << done << "/" << total << (done == total ? "\n" : "")
+              << std::flush;
+  };
 }
 
-/// The transitions' summary line, and the first repetition's trajectory files.
-inline void writeTrajectoryBeside(const RunResult& result, const LoadedScenario& sc,
-                                  const std::filesystem::path& dir, bool quiet) {
-  if (result.transition_repetitions == 0) return;
-  const TransitionSummary s = summarizeTransitions(result);
-  if (!quiet)
-    std::cout << "transitions: " << s.feasible << " of " << s.interpolated << " feasible at a "
-              << result.transition_resolution * 100 << " cm resolution (" << s.waypoints
-              << " postures inserted, " << s.splits << " split(s) at missing postures)"
-              << "\n";
-  const RunTrajectory t = runTrajectory(sc.robot, result, 0);
-  writeTrajectoryFiles(sc.robot, t, dir.string());
-  std::cout << "wrote "
-            << std::filesystem::absolute(dir / "trajectory.json").lexically_normal().string()
-            << " and trajectory.csv (" << std::defaultfloat << std::setprecision(4) << t.duration()
-            << " s at " << t.options.rate << " Hz)\n";
+/// What a pipeline wrote, as `nspg run` and `nspg plan` print it: result.json, the
+/// transitions' summary line and the trajectory files, the viewer page; its warnings on stderr.
+inline void printWritten(const RunResult& result, const PipelineFiles& files, bool quiet,
+                         const std::function<void()>& summary) {
+  if (!quiet) summary();
+  std::cout << "wrote " << files.result << "\n";
+  if (!files.trajectory_json.empty()) {
+    const TransitionSummary s = summarizeTransitions(result);
+    if (!quiet)
+      std::cout << "transitions: " << s.feasible << " of " << s.interpolated << " feasible at a "
+                << result.transition_resolution * 100 << " cm resolution (" << s.waypoints
+                << " postures inserted, " << s.splits << " split(s) at missing postures)"
+                << "\n";
+    std::cout << "wrote " << files.trajectory_json << " and trajectory.csv (" << std::defaultfloat
+              << std::setprecision(4) << files.trajectory_duration << " s at "
+              << files.trajectory_rate << " Hz)\n";
+  }
+  for (const auto& w : files.warnings) std::cerr << "nspg: warning: " << w << "\n";
+  if (!files.viewer.empty())
+    std::cout << "wrote " << files.viewer << " (viewer, " << files.viewer_bytes / 1024 << " KiB)\n";
 }
 
 }  // namespace nspg::cli

@@ -64,6 +64,19 @@ foreach(src IN LISTS NSPG_TEST_SOURCES)
   nspg_test(${name} ${src})
 endforeach()
 
+# The README's C++ example (examples/cpp/run_scenario.cpp, quoted there verbatim: the Readme
+# test checks it), built against the library and run on a shipped scenario.
+add_executable(example_run_scenario ${CMAKE_SOURCE_DIR}/examples/cpp/run_scenario.cpp)
+target_link_libraries(example_run_scenario PRIVATE nspg::nspg)
+target_compile_options(example_run_scenario PRIVATE ${NSPG_WARNINGS})
+add_test(NAME Example.RunScenarioFromTheReadme
+         COMMAND example_run_scenario scenarios/coman_stairs.yaml
+                 ${CMAKE_CURRENT_BINARY_DIR}/example_run_scenario_out
+         WORKING_DIRECTORY ${CMAKE_SOURCE_DIR})
+set_tests_properties(Example.RunScenarioFromTheReadme PROPERTIES TIMEOUT 600
+  ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}" PASS_REGULAR_EXPRESSION "wrote .*result.json")
+add_test(NAME Readme.CppExampleIsTheBuiltOne COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.py)
+
 # Every #include against docs/design.md's layer order (and no private header of another module).
 add_test(NAME Layers.IncludesFollowTheLayerOrder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)
 

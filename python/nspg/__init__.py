@@ -25,6 +25,7 @@ from ._nspg import (  # noqa: F401
     Obstacle,
     ObstacleType,
     Parameters,
+    Pipeline,
     PostureCheck,
     PostureRecord,
     PostureResult,

@@ -11,6 +11,7 @@
 #include "bindings.hpp"
 #include "cancellable.hpp"
 #include "nspg/io/result_file.hpp"
+#include "nspg/pipeline/pipeline.hpp"
 #include "nspg/run/merge_results.hpp"
 #include "nspg/run/plan_scenario.hpp"
 #include "nspg/run/problem_run.hpp"
@@ -181,6 +182,81 @@ void bindRun(nb::module_& m) {
       "timeout"_a = nb::none(), "max_iterations"_a = nb::none(), "time_limit"_a = nb::none(),
       "max_calls"_a = nb::none(), "planner"_a = nb::none(),
       "`nspg plan`: stances planned with OMPL, every motion an NSPG call.");
+
+  nb::class_<Pipeline>(
+      m, "Pipeline",
+      "The whole job, as `nspg run` / `nspg plan` do it: a scenario (or a problem) "
+      "loaded, its postures generated or planned, the transitions checked, every "
+      "output written.")
+      .def(
+          "__init__",
+          [](Pipeline* self, const std::string& path, bool problem,
+             std::optional<std::size_t> limit) {
+            ScenarioReadOptions read;
+            if (limit) read.stance_limit = *limit;
+            nb::gil_scoped_release release;
+            new (self) Pipeline(problem ? Pipeline::fromProblem(path)
+                                        : Pipeline::fromScenario(path, read));
+          },
+          "path"_a, nb::kw_only(), "problem"_a = false, "limit"_a = nb::none(),
+          "A scenario file (`problem=True`: a problem file, as a one-stance scenario).")
+      .def_prop_ro(
+          "scenario", [](const Pipeline& p) -> const LoadedScenario& { return p.scenario(); },
+          nb::rv_policy::reference_internal)
+      .def_prop_ro("warnings", &Pipeline::warnings)
+      .def_prop_ro("plans", &Pipeline::plans, "the scenario has a planner: solve() plans")
+      .def(
+          "solve",
+          [](Pipeline& p, const std::string& method, std::optional<int> repetitions,
+             std::optional<std::uint64_t> seed, std::optional<double> timeout,
+             std::optional<long> max_iterations, std::optional<std::string> strategy, int jobs,
+             int transitions, std::optional<double> time_limit, std::optional<long> max_calls,
+             std::optional<std::string> planner) {
+            PipelineOptions& o = p.options();
+            o.run = runOptions(method, repetitions, seed, timeout, max_iterations, strategy, jobs);
+            o.transition_repetitions = transitions;
+            o.time_limit = time_limit;
+            o.max_calls = max_calls;
+            o.planner = planner;
+            p.validate();
+            RunResult r = cancellable([&](const CancellationToken* cancel) {
+              p.setCancel(cancel);
+              try {
+                RunResult out = p.solve();
+                p.setCancel(nullptr);
+                return out;
+              } catch (...) {
+                p.setCancel(nullptr);
+                throw;
+              }
+            });
+            return r;
+          },
+          nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(), "seed"_a = nb::none(),
+          "timeout"_a = nb::none(), "max_iterations"_a = nb::none(), "strategy"_a = nb::none(),
+          "jobs"_a = 1, "transitions"_a = 1, "time_limit"_a = nb::none(),
+          "max_calls"_a = nb::none(), "planner"_a = nb::none(),
+          "Generates (or plans, for a planning scenario), then checks and repairs the first "
+          "`transitions` repetitions' transitions; the result. Ctrl-C stops it.")
+      .def(
+          "write",
+          [](const Pipeline& p, const std::string& dir) {
+            PipelineFiles f;
+            {
+              nb::gil_scoped_release release;
+              f = p.write(dir);
+            }
+            nb::dict out;
+            out["result"] = f.result;
+            out["trajectory_json"] = f.trajectory_json;
+            out["trajectory_csv"] = f.trajectory_csv;
+            out["viewer"] = f.viewer;
+            out["warnings"] = f.warnings;
+            return out;
+          },
+          "dir"_a,
+          "result.json, trajectory.json/.csv (when transitions were checked) and the viewer page "
+          "in `dir`; their paths ('' when not written) and the warnings.");
 
   m.def(
       "read_result",

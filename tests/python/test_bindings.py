@@ -151,6 +151,24 @@ def test_run_scenario_equals_cli_and_round_trips(cli, tmp_path):
     assert np.array_equal(two.q, r.q)
 
 
+def test_pipeline_is_the_cli(cli, tmp_path):
+    """nspg.Pipeline does what `nspg run` does: the same result, trajectory and files."""
+    p = nspg.Pipeline(WALK_SCENARIO, limit=3)
+    assert not p.plans and p.scenario.name
+    r = p.solve(seed=5, **BUDGET)
+    assert r.transition_repetitions == 1 and len(r.transitions) == 3
+    files = p.write(str(tmp_path / "py"))
+    run_cli(cli, "run", WALK_SCENARIO, "--limit", "3", "--seed", "5", "--max-iterations", "400",
+            "--timeout", "0", "--out", str(tmp_path / "cli"), "--quiet")
+    from_cli = nspg.read_result(str(tmp_path / "cli" / "result.json"))
+    assert np.array_equal(r.q, from_cli.q)
+    assert (tmp_path / "py" / "trajectory.csv").read_bytes() == \
+        (tmp_path / "cli" / "trajectory.csv").read_bytes()
+    assert files["result"] == str(tmp_path / "py" / "result.json")
+    assert files["viewer"].endswith("index.html") and files["trajectory_csv"].endswith(".csv")
+    assert p.solve(seed=5, transitions=0, **BUDGET).transition_repetitions == 0
+
+
 def test_transitions_and_trajectory_equal_the_clis(cli, tmp_path):
     sc = nspg.load_scenario(WALK_SCENARIO, limit=4)
     r = nspg.run_scenario(sc, seed=5, **BUDGET)
