@@ -94,7 +94,7 @@ void printSummary(const RunResult& r) {
 }
 
 int plan(const PlanCommandOptions& o) {
-  PlanOptions options;
+  PipelineOptions options;
   options.run.method = methodFromString(o.method);
   options.run.repetitions = positiveInt(o.repetitions, "--repetitions");
   options.run.seed = o.search.seedValue();
@@ -106,15 +106,11 @@ int plan(const PlanCommandOptions& o) {
   if (!o.max_calls.empty())
     options.max_calls = limits::parseInteger(o.max_calls, 1, 10000000, "--max-calls");
   if (!o.planner.empty()) options.planner = o.planner;
-  const int transition_repetitions = o.transitions.repetitions();
+  options.transition_repetitions = o.transitions.repetitions();
   checkWritableFolder(o.out);
 
   Pipeline pipeline = Pipeline::fromScenario(o.scenario);
-  pipeline.options().run = options.run;
-  pipeline.options().time_limit = options.time_limit;
-  pipeline.options().max_calls = options.max_calls;
-  pipeline.options().planner = options.planner;
-  pipeline.options().transition_repetitions = transition_repetitions;
+  pipeline.options() = options;
   for (const auto& w : pipeline.warnings()) std::cerr << "nspg: warning: " << w << "\n";
   pipeline.validate();  // the overrides checked before any work
 

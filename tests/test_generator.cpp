@@ -50,32 +50,13 @@ class GeneratorContract : public ::testing::Test {
 using Generators = ::testing::Types<PostureGenerator, ConstrainedIKGenerator>;
 TYPED_TEST_SUITE(GeneratorContract, Generators);
 
-constexpr double kCentauroHeight = 0.780628;  // base z with homing_balanced's wheels on z = 0
-
 /// CENTAURO on its wheels, point contacts where they touch z = 0, q projected onto them.
 struct OnFloor {
   const Robot& robot = test::centauro();
-  Stance stance;
-  Eigen::VectorXd q;
+  Stance stance = test::wheelStance(robot, test::centauroOnFloor(robot));
+  Eigen::VectorXd q = test::projected(robot, stance, test::centauroOnFloor(robot));
   Environment env;
-  OnFloor() {
-    q = robot.referencePosture("homing_balanced");
-    q[2] = kCentauroHeight;
-    RobotData d(robot);
-    forwardKinematics(robot, d, q);
-    for (int i = 1; i <= 4; ++i) {
-      Contact c;
-      c.frame = "contact_" + std::to_string(i);
-      c.position = framePlacement(robot, d, robot.frameId(c.frame)).translation();
-      c.position.z() = 0.0;
-      c.friction = 0.7;
-      stance.contacts.push_back(c);
-    }
-    const IKResult r = solveIK(robot, stance, q, q);
-    EXPECT_TRUE(r.converged) << r.message;
-    q = r.q;
-    env.add(floorPlane());
-  }
+  OnFloor() { env.add(floorPlane()); }
 };
 
 /// Talos on its left foot only, as it stands in half_sitting: the CoM between the feet.

@@ -18,38 +18,11 @@ using test::budget;
 using test::expectFeasibleOnItsOwn;
 using test::floorPlane;
 
-constexpr double kCentauroHeight = 0.780628;  // base z with homing_balanced's wheels on z = 0
+using test::projected;
 
-Eigen::VectorXd centauroOnFloor() {
-  Eigen::VectorXd q = test::centauro().referencePosture("homing_balanced");
-  q[2] = kCentauroHeight;
-  return q;
-}
+Eigen::VectorXd centauroOnFloor() { return test::centauroOnFloor(test::centauro()); }
 
-/// Point contacts at the frames' current positions (projected onto z = 0 for the wheels).
-Stance wheelStance(const Eigen::VectorXd& q, double y_scale = 1.0) {
-  const auto& m = test::centauro();
-  RobotData d(m);
-  forwardKinematics(m, d, q);
-  Stance s;
-  for (int i = 1; i <= 4; ++i) {
-    Contact c;
-    c.frame = "contact_" + std::to_string(i);
-    c.position = framePlacement(m, d, m.frameId(c.frame)).translation();
-    c.position.y() *= y_scale;
-    c.position.z() = 0.0;
-    c.friction = 0.7;
-    s.contacts.push_back(c);
-  }
-  return s;
-}
-
-/// q projected onto the stance: a previous posture that meets its contacts exactly.
-Eigen::VectorXd projected(const Robot& m, const Stance& s, const Eigen::VectorXd& q) {
-  const IKResult r = solveIK(m, s, q, q);
-  EXPECT_TRUE(r.converged) << r.message;
-  return r.q;
-}
+Stance wheelStance(const Eigen::VectorXd& q) { return test::wheelStance(test::centauro(), q); }
 
 TEST(NSPG, ArmInCollisionMovesOnlyThatArmAndTheTorsoBetweenItAndTheBase) {
   const auto& m = test::centauro();

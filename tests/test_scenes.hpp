@@ -43,6 +43,36 @@ inline NSPGParameters budget(long iterations, std::uint64_t seed = 1) {
   return p;
 }
 
+/// CENTAURO's homing_balanced with its wheels on z = 0 (the base 0.780628 m high).
+inline Eigen::VectorXd centauroOnFloor(const Robot& centauro) {
+  Eigen::VectorXd q = centauro.referencePosture("homing_balanced");
+  q[2] = 0.780628;
+  return q;
+}
+
+/// Point contacts at CENTAURO's wheel frames at q, projected onto z = 0.
+inline Stance wheelStance(const Robot& centauro, const Eigen::VectorXd& q) {
+  RobotData d(centauro);
+  forwardKinematics(centauro, d, q);
+  Stance s;
+  for (int i = 1; i <= 4; ++i) {
+    Contact c;
+    c.frame = "contact_" + std::to_string(i);
+    c.position = framePlacement(centauro, d, centauro.frameId(c.frame)).translation();
+    c.position.z() = 0.0;
+    c.friction = 0.7;
+    s.contacts.push_back(c);
+  }
+  return s;
+}
+
+/// q projected onto the stance: a previous posture that meets its contacts exactly.
+inline Eigen::VectorXd projected(const Robot& m, const Stance& s, const Eigen::VectorXd& q) {
+  const IKResult r = solveIK(m, s, q, q);
+  EXPECT_TRUE(r.converged) << r.message;
+  return r.q;
+}
+
 /// A generator's success, re-checked afresh by checkPosture against `s` alone.
 /// Surface contacts where `frames` are at q (the soles of a standing robot).
 inline Stance solesAt(const Robot& m, const Eigen::VectorXd& q,

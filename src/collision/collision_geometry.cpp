@@ -60,15 +60,7 @@ bool decompose(CollisionModel::Impl& r, int i, Element& e, const FileCache& cach
   }
   std::string failure;
   try {
-    std::vector<Eigen::Vector3d> vertices(e.mesh->vertices->begin(),
-                                          e.mesh->vertices->begin() + e.mesh->num_vertices);
-    std::vector<Eigen::Vector3i> triangles;
-    for (unsigned t = 0; t < e.mesh->num_tris; ++t) {
-      const auto& tri = (*e.mesh->tri_indices)[t];
-      triangles.emplace_back(static_cast<int>(tri[0]), static_cast<int>(tri[1]),
-                             static_cast<int>(tri[2]));
-    }
-    const auto parts = coacdDecompose(vertices, triangles, params);
+    const auto parts = coacdDecompose(meshVertices(*e.mesh), meshTriangles(*e.mesh), params);
     PayloadWriter w;
     w.put(static_cast<std::uint32_t>(parts.size()));
     std::vector<std::shared_ptr<coal::ConvexBase>> hulls;

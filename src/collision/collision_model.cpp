@@ -9,6 +9,7 @@
 
 #include "collision/collision_geometry.hpp"
 #include "collision/collision_model_impl.hpp"
+#include "collision/mesh_analysis.hpp"
 #include "collision/self_collision_matrix.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/robot/pinocchio.hpp"
@@ -67,16 +68,14 @@ int CollisionModel::geometryLink(int g) const {
 
 namespace {
 
-std::vector<Eigen::Vector3d> shapePoints(const std::vector<coal::Vec3s>& p, std::size_t n) {
-  return std::vector<Eigen::Vector3d>(p.begin(), p.begin() + static_cast<std::ptrdiff_t>(n));
-}
-
 /// A Coal shape as a CollisionShape (an unknown kind: its local bounding box).
 void describeShape(const coal::CollisionGeometry& g, CollisionShape& s) {
   using Type = CollisionShape::Type;
   if (const auto* c = dynamic_cast<const coal::ConvexBase*>(&g)) {
     s.type = Type::Convex;
-    if (c->points) s.vertices = shapePoints(*c->points, c->num_points);
+    if (c->points)
+      s.vertices.assign(c->points->begin(),
+                        c->points->begin() + static_cast<std::ptrdiff_t>(c->num_points));
   } else if (const auto* b = dynamic_cast<const coal::Box*>(&g)) {
     s.type = Type::Box;
     s.size = 2 * b->halfSide;
@@ -91,12 +90,8 @@ void describeShape(const coal::CollisionGeometry& g, CollisionShape& s) {
     s.size = Eigen::Vector3d::Constant(sp->radius);
   } else if (const auto* m = dynamic_cast<const coal::BVHModelBase*>(&g); m && m->vertices) {
     s.type = Type::Mesh;
-    s.vertices = shapePoints(*m->vertices, m->num_vertices);
-    for (unsigned i = 0; m->tri_indices && i < m->num_tris; ++i) {
-      const auto& t = (*m->tri_indices)[i];
-      s.triangles.emplace_back(static_cast<int>(t[0]), static_cast<int>(t[1]),
-                               static_cast<int>(t[2]));
-    }
+    s.vertices = meshVertices(*m);
+    s.triangles = meshTriangles(*m);
   } else {
     s.type = Type::Box;
     s.size = 2 * g.aabb_local.max_.cwiseAbs().cwiseMax(g.aabb_local.min_.cwiseAbs());

@@ -12,6 +12,7 @@
 #include <sstream>
 
 #include "collision/environment_impl.hpp"
+#include "collision/mesh_analysis.hpp"
 #include "nspg/core/error.hpp"
 #include "util/numeric.hpp"
 
@@ -347,13 +348,8 @@ void Environment::meshTriangles(int obstacle, std::vector<Eigen::Vector3d>& vert
   const auto* m = dynamic_cast<const coal::BVHModelBase*>(
       impl_->geometry[static_cast<std::size_t>(obstacle)].geometry.get());
   if (!m || impl_->obstacles[static_cast<std::size_t>(obstacle)].type != ObstacleType::Mesh) return;
-  for (unsigned v = 0; m->vertices && v < m->num_vertices; ++v)
-    vertices.push_back((*m->vertices)[v]);
-  for (unsigned t = 0; m->tri_indices && t < m->num_tris; ++t) {
-    const auto& tri = (*m->tri_indices)[t];
-    triangles.emplace_back(static_cast<int>(tri[0]), static_cast<int>(tri[1]),
-                           static_cast<int>(tri[2]));
-  }
+  vertices = meshVertices(*m);
+  triangles = nspg::meshTriangles(*m);
 }
 
 const std::vector<Eigen::Vector3d>& Environment::cloudPoints(int obstacle) const {

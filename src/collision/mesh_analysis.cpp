@@ -92,4 +92,19 @@ bool isFlat(const coal::BVHModelBase& bvh) {
   return !(e[0] > 1e-18 * e[2]);
 }
 
+std::vector<Eigen::Vector3d> meshVertices(const coal::BVHModelBase& bvh) {
+  if (!bvh.vertices) return {};
+  return std::vector<Eigen::Vector3d>(bvh.vertices->begin(),
+                                      bvh.vertices->begin() + bvh.num_vertices);
+}
+
+std::vector<Eigen::Vector3i> meshTriangles(const coal::BVHModelBase& bvh) {
+  std::vector<Eigen::Vector3i> out;
+  for (unsigned t = 0; bvh.tri_indices && t < bvh.num_tris; ++t) {
+    const auto& tri = (*bvh.tri_indices)[t];
+    out.emplace_back(static_cast<int>(tri[0]), static_cast<int>(tri[1]), static_cast<int>(tri[2]));
+  }
+  return out;
+}
+
 }  // namespace nspg

@@ -19,15 +19,26 @@ void updateGeometryPlacements(const CollisionModel::Impl& collision, pinocchio::
   pinocchio::updateGeometryPlacements(collision.model(), data, collision.geom, geometry, q);
 }
 
-std::vector<LinkPair> selfCollisions(const Robot& robot, RobotData& data, const Eigen::VectorXd& q,
-                                     bool stop_at_first) {
-  validateConfiguration(robot, q, "self-collision query");
+namespace {
+
+/// The robot's geometries placed at q (forward kinematics into `data`), for a one-off query.
+RobotGeometry placedGeometry(const Robot& robot, RobotData& data, const Eigen::VectorXd& q) {
   const auto& r = CollisionModelAccess::impl(robot.collision());
   CollisionData cdata(robot.collision());
   auto& gd = CollisionModelAccess::impl(cdata).geom_data;
   updateGeometryPlacements(r, pinocchioData(data), gd, q);
   RobotGeometry geometry(r);
   geometry.place(gd);
+  return geometry;
+}
+
+}  // namespace
+
+std::vector<LinkPair> selfCollisions(const Robot& robot, RobotData& data, const Eigen::VectorXd& q,
+                                     bool stop_at_first) {
+  validateConfiguration(robot, q, "self-collision query");
+  const auto& r = CollisionModelAccess::impl(robot.collision());
+  const RobotGeometry geometry = placedGeometry(robot, data, q);
   SelfCollisionPairs pairs(geometry, r.geom_pairs, static_cast<int>(r.pairs.size()));
   NarrowPhase narrow;
   std::size_t tests = 0;
@@ -54,11 +65,7 @@ bool linksInCollision(const Robot& robot, RobotData& data, const Eigen::VectorXd
   };
   const int la = index(a), lb = index(b);
   validateConfiguration(robot, q, "self-collision query");
-  CollisionData cdata(robot.collision());
-  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
-  updateGeometryPlacements(r, pinocchioData(data), gd, q);
-  RobotGeometry geometry(r);
-  geometry.place(gd);
+  const RobotGeometry geometry = placedGeometry(robot, data, q);
   std::vector<GeometryPair> both;
   for (int ga : geometry.linkGeometries(la))
     for (int gb : geometry.linkGeometries(lb)) both.push_back({ga, gb, 0});

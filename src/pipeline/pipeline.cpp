@@ -23,14 +23,6 @@ struct Pipeline::Impl {
   const CancellationToken* cancel = nullptr;
   std::optional<RunResult> result;
 
-  PlanOptions planOptions() const {
-    PlanOptions o;
-    o.run = options.run;
-    o.time_limit = options.time_limit;
-    o.max_calls = options.max_calls;
-    o.planner = options.planner;
-    return o;
-  }
   /// The transitions of a run or plan checked and repaired; the pipeline's result.
   const RunResult& finish(RunResult r) {
     if (options.transition_repetitions > 0) {
@@ -87,7 +79,7 @@ void Pipeline::setCancel(const CancellationToken* cancel) { impl_->cancel = canc
 
 void Pipeline::validate() const {
   parameters();
-  if (plans()) planSpec(impl_->scenario.scenario, impl_->planOptions());
+  if (plans()) planSpec(impl_->scenario.scenario, impl_->options);
 }
 
 const RunResult& Pipeline::generate() {
@@ -99,7 +91,7 @@ const RunResult& Pipeline::generate() {
 const RunResult& Pipeline::plan() {
   Impl& m = *impl_;
   m.result.reset();
-  return m.finish(planScenario(m.scenario, m.planOptions(), m.plan_progress, m.cancel));
+  return m.finish(planScenario(m.scenario, m.options, m.plan_progress, m.cancel));
 }
 
 const RunResult& Pipeline::solve() { return plans() ? plan() : generate(); }

@@ -36,9 +36,8 @@ RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
   summary.goal = spec.goal;
   summary.max_calls = spec.max_calls;
   summary.time_limit = spec.time_limit;
-  ConstrainedIKOptions co = o.run.constrained_ik;
-  if (o.run.ik_backend) co.backend = *o.run.ik_backend;
-  ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters, o.run.method, co);
+  ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters, o.run.method,
+                         constrainedIKOptions(o.run));
   std::vector<PostureResult> calls;
   for (int rep = 0; rep < out.repetitions; ++rep) {
     const std::uint64_t seed = out.seed + static_cast<std::uint64_t>(rep);

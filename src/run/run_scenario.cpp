@@ -51,6 +51,12 @@ RunResult resultHeader(const LoadedScenario& ls, const RunOptions& o) {
   return out;
 }
 
+ConstrainedIKOptions constrainedIKOptions(const RunOptions& options) {
+  ConstrainedIKOptions o = options.constrained_ik;
+  if (options.ik_backend) o.backend = *options.ik_backend;
+  return o;
+}
+
 LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& options) {
   Scenario sc = readScenarioFile(path, options);
   Robot robot(sc.robot);
@@ -118,13 +124,12 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
   std::size_t done = 0;
   // Repetitions are independent (each from q_start, its own generator and seed): run at once.
   std::vector<SequenceResult> sequences(static_cast<std::size_t>(out.repetitions));
+  const ConstrainedIKOptions constrained_ik = constrainedIKOptions(o);
   parallelFor(sequences.size(), o.jobs, [&](std::size_t k, int) {
     const int rep = static_cast<int>(k);
     NSPGParameters p = out.parameters;
     p.seed = out.seed + static_cast<std::uint64_t>(rep);
-    ConstrainedIKOptions co = o.constrained_ik;
-    if (o.ik_backend) co.backend = *o.ik_backend;
-    const auto generator = makeGenerator(o.method, robot, &ls.environment, p, co);
+    const auto generator = makeGenerator(o.method, robot, &ls.environment, p, constrained_ik);
     SequenceResult seq = generateSequence(
         *generator, sc.stances, ls.q_start,
         [&](std::size_t i, const PostureResult& r) {

@@ -25,16 +25,9 @@
 
 namespace nspg {
 
-/// Everything a pipeline may override of its file, and what it does after the search.
-struct PipelineOptions {
-  /// The generator and its overrides: method, repetitions, seed, T, budget, strategy, chains,
-  /// jobs (repetitions at once, for the search and the transitions).
-  RunOptions run;
-  /// A planning scenario's overrides: planning time per plan (0: none), calls per plan,
-  /// planner name.
-  std::optional<double> time_limit;
-  std::optional<long> max_calls;
-  std::optional<std::string> planner;
+/// Everything a pipeline may override of its file (a PlanOptions: the generator's overrides in
+/// `run`, a planning scenario's in the rest), and what it does after the search.
+struct PipelineOptions : PlanOptions {
   /// Repetitions whose transitions are checked and repaired, from the first (0: none; more
   /// than there are: all). The first repetition's trajectory is written when checked.
   int transition_repetitions = 1;

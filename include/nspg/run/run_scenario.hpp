@@ -70,6 +70,9 @@ using ProgressCallback = std::function<void(const RunProgress&)>;
 /// The parameters a run uses: the scenario's, with `options`' overrides (checked with the
 /// file's rules, core/input_limits.hpp; throws nspg::Error naming the option).
 NSPGParameters runParameters(const Scenario& scenario, const RunOptions& options);
+/// The constrained-IK baseline's options a run uses: `options.constrained_ik` with
+/// `options.ik_backend` in force.
+ConstrainedIKOptions constrainedIKOptions(const RunOptions& options);
 
 /// Generates the scenario's postures. `cancel` is polled by the search (before every
 /// iteration and IK step): once cancelled, the run stops within one IK step and throws
