@@ -18,11 +18,11 @@ void addCheckCommand(CLI::App& app) {
   cmd->add_option("file", *file, "problem file (YAML)")->required();
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([file, json]() {
-    const LoadedProblem loaded(*file);
+    const LoadedProblem loaded = loadProblemPrintingWarnings(*file);
     const ProblemFile& problem = loaded.file;
-    const Robot& robot = loaded.robot;
+    const Robot& robot = *loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
-    const Environment env = problemEnvironment(problem);
+    const Environment& env = *loaded.environment;
     const PostureCheck c =
         checkPosture(robot, &env, problem.stance, problem.stance, q, problem.parameters.check);
     if (*json) {

@@ -12,5 +12,6 @@ void addGenerateCommand(CLI::App& app);
 void addRunCommand(CLI::App& app);
 void addPlanCommand(CLI::App& app);
 void addViewCommand(CLI::App& app);
+void addSchemaCommand(CLI::App& app);
 
 }  // namespace nspg::cli

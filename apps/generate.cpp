@@ -1,5 +1,5 @@
-// `nspg generate FILE [--json] [--seed S] [--max-iterations N] [--timeout T]`: runs the NSPG on
-// a problem file; its q is the seed posture q_{i-1}.
+// `nspg generate FILE [--json] [--seed S] [--PARAMETER VALUE ...]`: runs the NSPG on a problem
+// file; its q is the seed posture q_{i-1}.
 
 #include <iomanip>
 #include <iostream>
@@ -26,19 +26,15 @@ void addGenerateCommand(CLI::App& app) {
   o->search.add(cmd, "random seed (overrides parameters.seed)");
   cmd->callback([o]() {
     const auto seed = o->search.seedValue();
-    const auto timeout = o->search.timeoutValue();
-    const auto max_iterations = o->search.maxIterationsValue();
-    const LoadedProblem loaded(o->file);
+    const schema::ParameterOverrides overrides = o->search.overrides();
+    const LoadedProblem loaded = loadProblemPrintingWarnings(o->file);
     const ProblemFile& problem = loaded.file;
-    const Robot& robot = loaded.robot;
+    const Robot& robot = *loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
-    const Environment env = problemEnvironment(problem);
+    const Environment& env = *loaded.environment;
     NSPGParameters params = problem.parameters;
+    overrides.apply(params);
     if (seed) params.seed = *seed;
-    if (max_iterations) params.max_iterations = *max_iterations;
-    if (timeout) params.timeout = *timeout;
-    if (const auto st = o->search.strategyValue()) params.strategy = *st;
-    if (const auto ch = o->search.chainsValue()) params.chains = *ch;
     // The handlers before the warning that says Ctrl-C stops the search.
     const CancellationToken* cancel = cancelOnSignals();
     if (const auto w = limits::budgetWarning(params.timeout, params.max_iterations))

@@ -1,27 +1,18 @@
 #pragma once
-// A problem file read, its robot loaded, its q and stance checked against the robot: what
-// `project`, `check` and `generate` start from.
+// A problem file loaded (nspg::loadProblem: its robot, q, environment, the stance checked), the
+// stance's warnings printed: what `project`, `check` and `generate` start from.
 
 #include <iostream>
 #include <string>
 
-#include "nspg/collision/robot.hpp"
-#include "nspg/io/problem.hpp"
-#include "nspg/stance/stance.hpp"
+#include "nspg/run/problem_run.hpp"
 
 namespace nspg::cli {
 
-struct LoadedProblem {
-  explicit LoadedProblem(const std::string& path)
-      : file(readProblemFile(path)), robot(file.robot), q(problemConfiguration(file, robot)) {
-    validateProblemStance(file, robot);
-    for (const auto& w : stanceWarnings(file.stance, robot))
-      std::cerr << "nspg: warning: " << path << ": " << w << "\n";
-  }
-
-  ProblemFile file;
-  Robot robot;
-  Eigen::VectorXd q;
-};
+inline LoadedProblem loadProblemPrintingWarnings(const std::string& path) {
+  LoadedProblem p = loadProblem(path);
+  for (const auto& w : p.warnings) std::cerr << "nspg: warning: " << w << "\n";
+  return p;
+}
 
 }  // namespace nspg::cli

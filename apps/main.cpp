@@ -16,6 +16,7 @@ int main(int argc, char** argv) {
   nspg::cli::addRunCommand(app);
   nspg::cli::addPlanCommand(app);
   nspg::cli::addViewCommand(app);
+  nspg::cli::addSchemaCommand(app);
   try {
     app.parse(argc, argv);
   } catch (const CLI::RuntimeError& e) {  // a command's own status (1: infeasible)

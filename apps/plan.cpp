@@ -98,10 +98,7 @@ int plan(const PlanCommandOptions& o) {
   options.run.method = methodFromString(o.method);
   options.run.repetitions = positiveInt(o.repetitions, "--repetitions");
   options.run.seed = o.search.seedValue();
-  options.run.timeout = o.search.timeoutValue();
-  options.run.max_iterations = o.search.maxIterationsValue();
-  options.run.strategy = o.search.strategyValue();
-  options.run.chains = o.search.chainsValue();
+  options.run.parameters = o.search.overrides();
   if (!o.time_limit.empty()) options.time_limit = limits::parseNumber(o.time_limit, "--time-limit");
   if (!o.max_calls.empty())
     options.max_calls = limits::parseInteger(o.max_calls, 1, 10000000, "--max-calls");

@@ -19,9 +19,9 @@ void addProjectCommand(CLI::App& app) {
   cmd->add_option("file", *file, "problem file (YAML)")->required();
   cmd->add_flag("--json", *json, "print one JSON object");
   cmd->callback([file, json]() {
-    const LoadedProblem loaded(*file);
+    const LoadedProblem loaded = loadProblemPrintingWarnings(*file);
     const ProblemFile& problem = loaded.file;
-    const Robot& robot = loaded.robot;
+    const Robot& robot = *loaded.robot;
     const Eigen::VectorXd& q = loaded.q;
     HierarchicalIK ik(robot);
     const IKResult& r = ik.solve(problem.stance, q, q);

@@ -58,10 +58,7 @@ int run(const RunCommandOptions& o) {
   options.method = methodFromString(o.method);
   options.repetitions = positiveInt(o.repetitions, "--repetitions");
   options.seed = o.search.seedValue();
-  options.timeout = o.search.timeoutValue();
-  options.max_iterations = o.search.maxIterationsValue();
-  options.strategy = o.search.strategyValue();
-  options.chains = o.search.chainsValue();
+  options.parameters = o.search.overrides();
   if (!o.jobs.empty())
     options.jobs = static_cast<int>(limits::parseInteger(o.jobs, 0, 1024, "--jobs"));
   ScenarioReadOptions read;

@@ -1,57 +1,54 @@
 #pragma once
-// The options that override a search's numbers (--seed, --timeout, --max-iterations), taken
-// as text and parsed with the input files' rules (core/input_limits.hpp), so that a value the
-// files refuse is refused here too, with the option named.
+// The options that override a search's parameters: `--seed`, and one option per parameter of
+// schema::parameters() (`--max-iterations`, `--timeout`, `--strategy`, ...), each taken as text
+// and parsed with the input files' rules (core/input_limits.hpp), so that a value the files
+// refuse is refused here too, with the option named.
 
 #include <CLI/CLI.hpp>
 #include <cstdint>
 #include <limits>
+#include <map>
 #include <optional>
 #include <string>
 
 #include "nspg/core/input_limits.hpp"
-#include "nspg/generator/posture_generator.hpp"
+#include "nspg/io/schema.hpp"
 
 namespace nspg::cli {
 
+/// `--max-iterations` for `max_iterations`.
+inline std::string optionName(const std::string& key) {
+  std::string s = "--" + key;
+  for (char& c : s)
+    if (c == '_') c = '-';
+  return s;
+}
+
 struct SearchOptions {
-  std::string seed, timeout, max_iterations, strategy, chains;
+  std::string seed;
+  std::map<std::string, std::string> values;  ///< parameter → its option's text (empty: unset)
 
   void add(CLI::App* cmd, const std::string& seed_help) {
     cmd->add_option("--seed", seed, seed_help + " (an integer in [0, 2^64 - 1])");
-    cmd->add_option("--strategy", strategy,
-                    "search strategy: paper or directed (overrides the file)")
-        ->check(CLI::IsMember({"paper", "directed"}));
-    cmd->add_option("--chains", chains,
-                    "the chains a collision moves: tip_to_base (the paper's) or srdf (overrides "
-                    "the file)")
-        ->check(CLI::IsMember({"tip_to_base", "srdf"}));
-    cmd->add_option("--timeout", timeout, "timeout T in seconds (0: none)");
-    cmd->add_option("--max-iterations", max_iterations, "iteration budget per call (-1: none)");
+    for (const auto& f : schema::parameters().fields) {
+      if (!f.overridable) continue;
+      auto* opt = cmd->add_option(
+          optionName(f.key), values[f.key],
+          f.doc + " [" + schema::describe(f) + "; overrides parameters." + f.key + "]");
+      if (f.type == schema::Type::Choice) opt->check(CLI::IsMember(f.choices));
+    }
   }
 
   std::optional<std::uint64_t> seedValue() const {
     if (seed.empty()) return std::nullopt;
     return limits::parseUnsigned(seed, std::numeric_limits<std::uint64_t>::max(), "--seed");
   }
-  std::optional<SearchStrategy> strategyValue() const {
-    if (strategy.empty()) return std::nullopt;
-    return searchStrategyFromString(strategy);
-  }
-  std::optional<ChainReading> chainsValue() const {
-    if (chains.empty()) return std::nullopt;
-    return chainReadingFromString(chains);
-  }
-  std::optional<double> timeoutValue() const {
-    if (timeout.empty()) return std::nullopt;
-    return limits::checkTimeout(limits::parseNumber(timeout, "--timeout"), "--timeout");
-  }
-  std::optional<long> maxIterationsValue() const {
-    if (max_iterations.empty()) return std::nullopt;
-    return limits::checkIterationBudget(
-        limits::parseInteger(max_iterations, std::numeric_limits<long>::min(),
-                             std::numeric_limits<long>::max(), "--max-iterations"),
-        "--max-iterations");
+  /// The options given, checked (nspg::Error naming the option).
+  schema::ParameterOverrides overrides() const {
+    schema::ParameterOverrides o;
+    for (const auto& [key, text] : values)
+      if (!text.empty()) o.setText(key, text, optionName(key));
+    return o;
   }
 };
 

@@ -68,8 +68,8 @@ int main(int argc, char** argv) {
   nspg::RunOptions run;
   run.repetitions = 4;
   run.seed = 1;
-  run.timeout = 0.0;
-  run.max_iterations = 400;
+  run.parameters.set("timeout", 0.0);
+  run.parameters.set("max_iterations", 400);
 
   Row batch{"generateBatch (corridor problem)", static_cast<double>(seeds), {}, {}, true};
   Row reps{"runScenario, talos_corridor x 4",

@@ -50,7 +50,7 @@ struct Runs {
 Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int seeds,
               RunOptions o = {}) {
   o.method = methodFromString(method);
-  o.timeout = timeout;
+  o.parameters.set("timeout", timeout);
   o.seed = 1;
   o.repetitions = seeds;
   const RunResult run = runScenario(l, o, [](const RunProgress& e) {
@@ -140,7 +140,7 @@ int main(int argc, char** argv) {
   int seeds = 10;
   bool t3 = false, t4 = false, stairs = false;
   RunOptions cik;  // the baseline's run options (Table 4)
-  std::optional<QpBackend> nspg_backend;
+  std::optional<std::string> nspg_backend;
   std::string gain_label = "0.05 m (k 0.556)";
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
@@ -156,10 +156,11 @@ int main(int argc, char** argv) {
       t4 = true;
     else if (a == "--stairs")
       stairs = true;
-    else if (a == "--ik-backend" && i + 1 < argc)
-      nspg_backend = cik.ik_backend = qpBackendFromString(argv[++i]);
-    else if (a == "--cik-backend" && i + 1 < argc)
-      cik.ik_backend = qpBackendFromString(argv[++i]);
+    else if (a == "--ik-backend" && i + 1 < argc) {
+      nspg_backend = argv[++i];
+      cik.parameters.set("ik_backend", *nspg_backend, "--ik-backend");
+    } else if (a == "--cik-backend" && i + 1 < argc)
+      cik.parameters.set("ik_backend", std::string(argv[++i]), "--cik-backend");
     else if (a == "--bound-scaling" && i + 1 < argc) {
       cik.constrained_ik.damper.setBoundScaling(std::stod(argv[++i]));
       std::ostringstream g;
@@ -191,8 +192,10 @@ int main(int argc, char** argv) {
     std::cout << "\n";
   }
   if (t4) {
-    const char* nb = toString(nspg_backend ? *nspg_backend : IKOptions{}.backend);
-    const char* cb = toString(cik.ik_backend ? *cik.ik_backend : cik.constrained_ik.backend);
+    const std::string nb = nspg_backend ? *nspg_backend : toString(IKOptions{}.backend);
+    const auto* cik_backend = cik.parameters.find("ik_backend");
+    const std::string cb =
+        cik_backend ? std::get<std::string>(*cik_backend) : toString(cik.constrained_ik.backend);
     const bool self_rows = cik.constrained_ik.damper.self_collision;
     std::cout << "## Table 4: NSPG against the constrained IK, point-cloud corridor, T = 1 s\n\n"
               << "IK QP backend: nspg " << nb << ", constrained-ik " << cb << "; damper gain "
@@ -208,7 +211,7 @@ int main(int argc, char** argv) {
       std::unique_ptr<Loaded> l;
       if (!available(dir + "/" + name + ".yaml", l)) continue;
       RunOptions no;
-      no.ik_backend = nspg_backend;
+      if (nspg_backend) no.parameters.set("ik_backend", *nspg_backend, "--ik-backend");
       const Runs a = runSeeds(*l, "nspg", 1.0, seeds, no);
       const Runs b = runSeeds(*l, "constrained-ik", 1.0, seeds, cik);
       row(*l, "nspg", 1.0, a);

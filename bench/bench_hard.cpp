@@ -27,6 +27,7 @@
 #include "nspg/io/problem.hpp"
 #include "nspg/robot/kinematics.hpp"
 #include "nspg/robot/robot_catalog.hpp"
+#include "nspg/run/problem_run.hpp"
 
 namespace fs = std::filesystem;
 using Clock = std::chrono::steady_clock;
@@ -203,26 +204,12 @@ std::vector<Hard> makeProblems() {
   return out;
 }
 
-struct Loaded {
-  ProblemFile file;
-  Robot robot;
-  Eigen::VectorXd q;
-  Environment env;
-  explicit Loaded(const std::string& path)
-      : file(readProblemFile(path)),
-        robot(file.robot),
-        q(problemConfiguration(file, robot)),
-        env(problemEnvironment(file)) {
-    validateProblemStance(file, robot);
-  }
-};
-
 int make(const fs::path& dir) {
   fs::create_directories(dir);
   for (const Hard& h : makeProblems()) {
     const fs::path problem = dir / (h.name + ".yaml");
     std::ofstream(problem) << problemYaml(h, h.posture);
-    Loaded l(problem.string());
+    const LoadedProblem l = loadProblem(problem.string());
     PostureResult found;
     std::string how;
     for (const auto strategy : {SearchStrategy::Directed, SearchStrategy::Paper}) {
@@ -232,13 +219,14 @@ int make(const fs::path& dir) {
         p.seed = seed;
         p.timeout = 0;
         p.max_iterations = 20000;
-        PostureGenerator gen(l.robot, &l.env, p);
+        PostureGenerator gen(*l.robot, l.environment.get(), p);
         found = gen.generate(l.file.stance, l.q);
         if (found.success) how = std::string(toString(strategy)) + ", seed " + std::to_string(seed);
       }
       if (found.success) break;
     }
-    const PostureCheck c = checkPosture(l.robot, &l.env, l.file.stance, l.file.stance, found.q);
+    const PostureCheck c =
+        checkPosture(*l.robot, l.environment.get(), l.file.stance, l.file.stance, found.q);
     if (!found.success || !c.feasible) {
       std::cout << h.name << ": no witness found (" << found.message << ")\n";
       continue;
@@ -263,7 +251,7 @@ int bench(const fs::path& dir, int seeds) {
   std::cout << "| problem | strategy | found (T = 0.5 s) | t̄ (ms, successes) | median t (ms) | "
                "median iterations |\n|---|---|---|---|---|---|\n";
   for (const auto& path : problems) {
-    const Loaded l(path.string());
+    const LoadedProblem l = loadProblem(path.string());
     for (const auto strategy : {SearchStrategy::Paper, SearchStrategy::Directed}) {
       int found = 0;
       double sum = 0;
@@ -274,7 +262,7 @@ int bench(const fs::path& dir, int seeds) {
         p.seed = static_cast<std::uint64_t>(seed);
         p.timeout = 0.5;
         p.max_iterations = -1;
-        PostureGenerator gen(l.robot, &l.env, p);
+        PostureGenerator gen(*l.robot, l.environment.get(), p);
         const auto t0 = Clock::now();
         const PostureResult r = gen.generate(l.file.stance, l.q);
         const double dt = std::chrono::duration<double>(Clock::now() - t0).count();
@@ -296,9 +284,10 @@ int bench(const fs::path& dir, int seeds) {
       std::cout << "| " << path.stem().string() << " | (no witness) | |\n";
       continue;
     }
-    const Loaded l(witness.string());
+    const LoadedProblem l = loadProblem(witness.string());
     PostureCheckOptions o = l.file.parameters.check;
-    const PostureCheck c = checkPosture(l.robot, &l.env, l.file.stance, l.file.stance, l.q, o);
+    const PostureCheck c =
+        checkPosture(*l.robot, l.environment.get(), l.file.stance, l.file.stance, l.q, o);
     std::cout << "| " << path.stem().string() << " | " << (c.feasible ? "yes" : "NO") << " | "
               << std::setprecision(2) << c.torque_ratio << " (" << c.torque_joint << ") |\n";
   }

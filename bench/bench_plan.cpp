@@ -37,7 +37,7 @@ int main(int argc, char** argv) {
   int seeds = 10;
   std::vector<std::string> timeouts = {"0.5"}, strategies = {"paper", "directed"};
   double time_limit = -1;
-  std::optional<nspg::ChainReading> chains;
+  std::string chains;
   for (int i = 1; i < argc; ++i) {
     const std::string a = argv[i];
     if (a == "--seeds" && i + 1 < argc)
@@ -49,7 +49,7 @@ int main(int argc, char** argv) {
     else if (a == "--time-limit" && i + 1 < argc)
       time_limit = std::atof(argv[++i]);
     else if (a == "--chains" && i + 1 < argc)
-      chains = nspg::chainReadingFromString(argv[++i]);
+      chains = argv[++i];
     else
       scenarios.push_back(a);
   }
@@ -67,10 +67,10 @@ int main(int argc, char** argv) {
         nspg::PlanOptions o;
         o.run.repetitions = seeds;
         o.run.seed = 1;
-        o.run.timeout = std::atof(T.c_str());
-        o.run.strategy = nspg::searchStrategyFromString(strategy);
+        o.run.parameters.setText("timeout", T, "--timeouts");
+        o.run.parameters.set("strategy", strategy, "--strategies");
         if (time_limit >= 0) o.time_limit = time_limit;
-        o.run.chains = chains;
+        if (!chains.empty()) o.run.parameters.set("chains", chains, "--chains");
         const nspg::RunResult r = nspg::planScenario(sc, o);
         std::vector<double> t_plan, nearest;
         int reached = 0;

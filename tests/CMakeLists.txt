@@ -76,6 +76,9 @@ add_test(NAME Example.RunScenarioFromTheReadme
 set_tests_properties(Example.RunScenarioFromTheReadme PROPERTIES TIMEOUT 600
   ENVIRONMENT "NSPG_CACHE_DIR=${NSPG_TEST_CACHE_DIR}" PASS_REGULAR_EXPRESSION "wrote .*result.json")
 add_test(NAME Readme.CppExampleIsTheBuiltOne COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_readme_example.py)
+# docs/*.schema.json's records are `nspg schema RECORD` (scripts/update_schemas.py writes them).
+add_test(NAME Schema.ShippedFilesAreCurrent
+  COMMAND python3 ${PROJECT_SOURCE_DIR}/scripts/update_schemas.py $<TARGET_FILE:nspg_cli> --check)
 
 # Every #include against docs/design.md's layer order (and no private header of another module).
 add_test(NAME Layers.IncludesFollowTheLayerOrder COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check_layers.py)

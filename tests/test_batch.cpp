@@ -88,8 +88,8 @@ TEST(ProblemScenario, ARunOfAProblemIsItsNSPGCallPerSeed) {
   RunOptions o;
   o.seed = 2;
   o.repetitions = 3;
-  o.timeout = 0.0;
-  o.max_iterations = 300;
+  o.parameters.set("timeout", 0.0);
+  o.parameters.set("max_iterations", 300);
   const RunResult run = runScenario(sc, o);
   const auto batch = generateBatch({problem}, {2, 3, 4}, 1);
   ASSERT_EQ(run.postures.size(), 3u);
@@ -111,8 +111,8 @@ RunOptions budgeted(int repetitions, std::uint64_t seed) {
   RunOptions o;
   o.repetitions = repetitions;
   o.seed = seed;
-  o.timeout = 0.0;
-  o.max_iterations = 300;
+  o.parameters.set("timeout", 0.0);
+  o.parameters.set("max_iterations", 300);
   return o;
 }
 
@@ -168,7 +168,7 @@ TEST(MergeResults, PiecesOfARunMergeIntoTheWholeRun) {
       },
       {"piece 1", "gap"});
   RunOptions other = budgeted(1, 7);
-  other.max_iterations = 10;
+  other.parameters.set("max_iterations", 10);
   test::expectError(
       [&] {
         mergeResults({first, runScenario(sc, other)});

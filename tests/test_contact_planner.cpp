@@ -130,10 +130,11 @@ TEST(ContactPlanner, TheConstrainedIKBaselineValidatesTheStancesToo) {
   const LoadedScenario sc = loadScenario(file);
   PlanOptions o;
   o.run.method = Method::ConstrainedIK;
-  o.run.max_iterations = 20;  // a failing call of the baseline costs ~0.1 s per iteration here
+  // a failing call of the baseline costs ~0.1 s per iteration here
+  o.run.parameters.set("max_iterations", 20);
   // eiquadprog: the baseline's default qpOASES does not meet the start stance's contacts here
   // (its factorisation fails; docs/planning.md).
-  o.run.ik_backend = QpBackend::Eiquadprog;
+  o.run.parameters.set("ik_backend", "eiquadprog");
   const RunResult r = planScenario(sc, o);
   EXPECT_EQ(r.method, "constrained-ik");
   ASSERT_TRUE(r.planner.has_value());

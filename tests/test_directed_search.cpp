@@ -14,6 +14,7 @@
 #include "nspg/generator/posture_generator.hpp"
 #include "nspg/io/problem.hpp"
 #include "nspg/robot/kinematics.hpp"
+#include "nspg/run/problem_run.hpp"
 #include "test_scenes.hpp"
 #include "test_support.hpp"
 
@@ -37,38 +38,26 @@ std::string hardFile(const std::string& name, const std::string& suffix = ".yaml
   return std::string(NSPG_SOURCE_DIR) + "/examples/hard/" + name + suffix;
 }
 
-struct Loaded {
-  ProblemFile file;
-  Robot robot;
-  Eigen::VectorXd q;
-  Environment env;
-  explicit Loaded(const std::string& path)
-      : file(readProblemFile(path)),
-        robot(file.robot),
-        q(problemConfiguration(file, robot)),
-        env(problemEnvironment(file)) {}
-};
-
 class HardProblem : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(HardProblem, TheWitnessIsFeasibleAndTheStartIsNot) {
-  const Loaded witness(hardFile(GetParam(), ".witness.yaml"));
-  const PostureCheck w = checkPosture(witness.robot, &witness.env, witness.file.stance,
-                                      witness.file.stance, witness.q);
+  const LoadedProblem witness = loadProblem(hardFile(GetParam(), ".witness.yaml"));
+  const PostureCheck w = checkPosture(*witness.robot, witness.environment.get(),
+                                      witness.file.stance, witness.file.stance, witness.q);
   EXPECT_TRUE(w.feasible) << w.reasons;
-  const Loaded start(hardFile(GetParam()));
-  const PostureCheck s =
-      checkPosture(start.robot, &start.env, start.file.stance, start.file.stance, start.q);
+  const LoadedProblem start = loadProblem(hardFile(GetParam()));
+  const PostureCheck s = checkPosture(*start.robot, start.environment.get(), start.file.stance,
+                                      start.file.stance, start.q);
   EXPECT_FALSE(s.feasible) << "the start posture is already feasible: not a hard problem";
 }
 
 TEST_P(HardProblem, DirectedSolvesItWithinABudget) {
-  const Loaded l(hardFile(GetParam()));
+  const LoadedProblem l = loadProblem(hardFile(GetParam()));
   NSPGParameters p = budget(500);
   p.strategy = SearchStrategy::Directed;
-  PostureGenerator gen(l.robot, &l.env, p);
+  PostureGenerator gen(*l.robot, l.environment.get(), p);
   const PostureResult r = gen.generate(l.file.stance, l.q);
-  expectFeasibleOnItsOwn(l.robot, l.env, l.file.stance, r);
+  expectFeasibleOnItsOwn(*l.robot, *l.environment, l.file.stance, r);
   // Deterministic: the same seed and budget give the same posture, bit for bit.
   const PostureResult again = gen.generate(l.file.stance, l.q);
   EXPECT_EQ(again.iterations, r.iterations);
@@ -81,8 +70,8 @@ INSTANTIATE_TEST_SUITE_P(Examples, HardProblem, ::testing::ValuesIn(hardProblems
 TEST(DirectedSearch, ThePaperStrategyStillFailsTheCeilingsWithinTheSameBudget) {
   // What the directed strategy adds: under a ceiling the paper's random base velocity does not
   // find the crouch in 500 iterations (the same budget the directed search needs 14 of).
-  const Loaded l(hardFile("go1_low_ceiling"));
-  PostureGenerator gen(l.robot, &l.env, budget(500));
+  const LoadedProblem l = loadProblem(hardFile("go1_low_ceiling"));
+  PostureGenerator gen(*l.robot, l.environment.get(), budget(500));
   const PostureResult r = gen.generate(l.file.stance, l.q);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.iterations, 500);

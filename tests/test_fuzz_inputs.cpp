@@ -114,8 +114,8 @@ void runAndRecheck(const std::string& file, Outcome& o) {
   read.stance_limit = 2;
   LoadedScenario sc = loadScenario(file, read);
   RunOptions options;
-  options.max_iterations = 30;
-  options.timeout = 0.5;
+  options.parameters.set("max_iterations", 30);
+  options.parameters.set("timeout", 0.5);
   options.repetitions = 1;
   const RunResult r = runScenario(sc, options);
   ++o.ran;

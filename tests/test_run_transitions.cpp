@@ -32,8 +32,8 @@ struct TalosWalk {
   RunResult result;
   TalosWalk() : sc(load()) {
     RunOptions o;
-    o.timeout = 0;
-    o.max_iterations = 3000;
+    o.parameters.set("timeout", 0);
+    o.parameters.set("max_iterations", 3000);
     result = runScenario(sc, o);
   }
   static LoadedScenario load() {
@@ -154,8 +154,8 @@ TEST(RunTransitions, CentaurosCorridorRollsAreSteeredRolledAndSteeredBack) {
   const LoadedScenario sc =
       loadScenario(std::string(NSPG_SOURCE_DIR) + "/scenarios/centauro_corridor.yaml", read);
   RunOptions o;
-  o.timeout = 0;
-  o.max_iterations = 3000;
+  o.parameters.set("timeout", 0);
+  o.parameters.set("max_iterations", 3000);
   RunResult r = runScenario(sc, o);
   ASSERT_TRUE(r.success);
   checkTransitions(sc, r);
@@ -222,8 +222,8 @@ TEST(RunTransitions, NoneCheckedLeavesTheResultAsItWasAndTheTrajectoryRefused) {
 TEST(RunTransitions, TheSameRecordsOnAnyNumberOfThreads) {
   TalosWalk one;
   RunOptions o;
-  o.timeout = 0;
-  o.max_iterations = 3000;
+  o.parameters.set("timeout", 0);
+  o.parameters.set("max_iterations", 3000);
   o.repetitions = 2;
   RunResult a = runScenario(one.sc, o), b = a;
   TransitionRunOptions t;

@@ -51,8 +51,8 @@ const RunResult& runWithTransitions() {
   static const RunResult r = [] {
     RunOptions options;
     options.repetitions = 1;
-    options.timeout = 0.0;
-    options.max_iterations = 2000;
+    options.parameters.set("timeout", 0.0);
+    options.parameters.set("max_iterations", 2000);
     RunResult run = runScenario(scenario(), options);
     if (run.postures.size() < 14) throw Error("the test needs 14 postures");
     run.postures[10].result.success = false;

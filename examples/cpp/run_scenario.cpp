@@ -8,8 +8,10 @@ int main(int argc, char** argv) {
   const std::string scenario = argc > 1 ? argv[1] : "scenarios/centauro_corridor.yaml";
   const std::string out = argc > 2 ? argv[2] : "out";
   nspg::Pipeline p = nspg::Pipeline::fromScenario(scenario);  // throws nspg::Error naming the key
-  p.options().run.max_iterations = 2000;  // with timeout 0 a run repeats bit for bit
-  p.options().run.timeout = 0.0;
+  // Any key of the file's `parameters`, checked as the file's are; with timeout 0 and a budget
+  // a run repeats bit for bit.
+  p.options().run.parameters.set("max_iterations", 2000);
+  p.options().run.parameters.set("timeout", 0.0);
   nspg::CancellationToken cancel;  // cancel.cancel() stops the search within one IK step
   p.setCancel(&cancel);
   const nspg::RunResult& run = p.solve();  // the postures (or a plan), then the transitions

@@ -34,7 +34,6 @@ from ._nspg import (  # noqa: F401
     RobotDescription,
     RunResult,
     Scenario,
-    SearchStrategy,
     Stance,
     Stats,
     TransitionRecord,

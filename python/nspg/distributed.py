@@ -74,6 +74,29 @@ def start_ray(address, num_cpus):
     return ray
 
 
+def _text_type(default):
+    """The argparse type of a parameter whose default is `default` (its rule is checked by the
+    task, as nspg.run_scenario checks it)."""
+    if isinstance(default, bool):
+        return lambda t: {"true": True, "false": False}.get(t, t)
+    if isinstance(default, (int, float, str)):
+        return type(default)
+    return lambda t: [float(x) for x in t.replace(",", " ").split()]
+
+
+def add_parameter_options(parser):
+    """`--timeout`, `--max-iterations`, ...: one option per key of nspg.Parameters but the seed
+    (--seeds), as `nspg run` has."""
+    for key, default in nspg.Parameters().to_dict().items():
+        if key != "seed":
+            parser.add_argument("--" + key.replace("_", "-"), dest=key, type=_text_type(default),
+                                help=f"overrides parameters.{key} (nspg run --help)")
+
+
+def parameter_overrides(args):
+    return {k: v for k, v in vars(args).items() if k in nspg.Parameters().to_dict() and v is not None}
+
+
 def main(argv=None):
     parser = argparse.ArgumentParser(prog="python -m nspg.distributed", description=__doc__.split("\n")[0])
     parser.add_argument("scenarios", nargs="*", metavar="SCENARIO", help="scenario files (YAML)")
@@ -85,8 +108,7 @@ def main(argv=None):
     parser.add_argument("--num-cpus", type=int, default=os.cpu_count(), help="local runtime's workers")
     parser.add_argument("--piece", type=int, default=0, help="seeds per task (default: ~4 tasks per worker)")
     parser.add_argument("--method", default="nspg", choices=["nspg", "constrained-ik"])
-    parser.add_argument("--timeout", type=float, help="T, s (0: none)")
-    parser.add_argument("--max-iterations", type=int, help="iteration budget per call")
+    add_parameter_options(parser)
     parser.add_argument("--limit", type=int, help="only the first K stances")
     args = parser.parse_args(argv)
     runs = [(path, False) for path in args.scenarios] + [(path, True) for path in args.problems]
@@ -110,7 +132,7 @@ def main(argv=None):
     try:
         workers = max(1, int(ray.cluster_resources().get("CPU", 1)))
         size = args.piece or max(1, -(-count // (4 * workers)))
-        options = {"method": args.method, "timeout": args.timeout, "max_iterations": args.max_iterations}
+        options = {"method": args.method, **parameter_overrides(args)}
         task = ray.remote(num_cpus=1, max_retries=0)(run_piece)
         started = time.monotonic()
         futures = {

@@ -17,6 +17,7 @@
 #include "nspg/robot/kinematics.hpp"
 #include "nspg/run/batch.hpp"
 #include "nspg/run/problem_run.hpp"
+#include "schema_values.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -26,16 +27,6 @@ namespace {
 
 // The stability stance argument: None means the stance itself.
 const Stance* orSelf(const std::optional<Stance>& s) { return s ? &*s : nullptr; }
-
-// Overrides of a problem's parameters, checked by the files' rules (naming the argument).
-NSPGParameters overridden(NSPGParameters p, std::optional<std::uint64_t> seed,
-                          std::optional<long> max_iterations, std::optional<double> timeout) {
-  if (seed) p.seed = *seed;
-  if (max_iterations)
-    p.max_iterations = limits::checkIterationBudget(*max_iterations, "max_iterations");
-  if (timeout) p.timeout = limits::checkTimeout(*timeout, "timeout");
-  return p;
-}
 
 // One NSPG call of a problem; nspg.Cancelled when its token stopped it.
 PostureResult generateChecked(const LoadedProblem& problem, const CancellationToken* cancel) {
@@ -47,19 +38,40 @@ PostureResult generateChecked(const LoadedProblem& problem, const CancellationTo
 }  // namespace
 
 void bindGenerator(nb::module_& m) {
-  nb::enum_<SearchStrategy>(m, "SearchStrategy")
-      .value("Paper", SearchStrategy::Paper)
-      .value("Directed", SearchStrategy::Directed);
-
-  nb::class_<NSPGParameters>(m, "Parameters", "The NSPG's parameters (docs/problem-format.md).")
-      .def(nb::init<>())
-      .def_rw("dt", &NSPGParameters::dt)
-      .def_rw("reset_every", &NSPGParameters::reset_every, "N")
-      .def_rw("timeout", &NSPGParameters::timeout, "T, s (0: none)")
-      .def_rw("max_iterations", &NSPGParameters::max_iterations, "budget per call (-1: none)")
-      .def_rw("seed", &NSPGParameters::seed)
-      .def_rw("strategy", &NSPGParameters::strategy)
-      .def_rw("base_velocity_bound", &NSPGParameters::base_velocity_bound);
+  nb::class_<NSPGParameters> parameters(
+      m, "Parameters",
+      "The NSPG's parameters, the keys of a file's `parameters` (docs/problem-format.md): "
+      "Parameters(timeout=0, max_iterations=400, ...).");
+  parameters
+      .def(
+          "__init__",
+          [](NSPGParameters* p, const nb::kwargs& kwargs) {
+            NSPGParameters out;
+            for (auto [k, v] : kwargs) {
+              if (v.is_none()) continue;
+              const std::string key = nb::cast<std::string>(k);
+              const auto* f = schema::parameters().find(key);
+              if (!f) throw Error("Parameters: no parameter '" + key + "'");
+              const std::string where = "Parameters(" + key + "=...)";
+              f->set(out, schema::checked(*f, fromPython(v, where), where));
+            }
+            new (p) NSPGParameters(out);
+          },
+          "A record of the defaults, the keywords' keys set.")
+      .def("to_dict",
+           [](const NSPGParameters& p) {
+             nb::dict d;
+             for (const auto& f : schema::parameters().fields)
+               d[f.key.c_str()] = toPython(f.get(p));
+             return d;
+           })
+      .def("__repr__", [](const NSPGParameters& p) {
+        std::string s = "nspg.Parameters(";
+        for (const auto& f : schema::parameters().fields)
+          s += (s.back() == '(' ? "" : ", ") + f.key + "=" + schema::toText(f.get(p));
+        return s + ")";
+      });
+  defSchemaProperties(parameters, schema::parameters(), "Parameters");
 
   nb::class_<FailureCounts>(m, "FailureCounts")
       .def_ro("collision", &FailureCounts::collision)
@@ -185,7 +197,12 @@ void bindGenerator(nb::module_& m) {
           "stance", [](const LoadedProblem& p) { return p.file.stance; },
           [](LoadedProblem& p, const Stance& s) { p.file.stance = s; })
       .def_rw("parameters", &LoadedProblem::parameters)
-      .def_ro("warnings", &LoadedProblem::warnings)
+      .def_prop_ro("warnings",
+                   [](const LoadedProblem& p) {
+                     std::vector<std::string> w = p.file.warnings;
+                     w.insert(w.end(), p.warnings.begin(), p.warnings.end());
+                     return w;
+                   })
       .def("__copy__", [](const LoadedProblem& p) { return p; });
 
   m.def(
@@ -200,16 +217,16 @@ void bindGenerator(nb::module_& m) {
 
   m.def(
       "generate",
-      [](const LoadedProblem& problem, std::optional<std::uint64_t> seed,
-         std::optional<long> max_iterations, std::optional<double> timeout) {
+      [](const LoadedProblem& problem, std::optional<std::uint64_t> seed, const nb::kwargs& kw) {
         LoadedProblem p = problem;
-        p.parameters = overridden(p.parameters, seed, max_iterations, timeout);
+        overridesFrom(kw, "generate").apply(p.parameters);
+        if (seed) p.parameters.seed = *seed;
         return cancellable(
             [&](const CancellationToken* cancel) { return generateChecked(p, cancel); });
       },
-      "problem"_a, nb::kw_only(), "seed"_a = nb::none(), "max_iterations"_a = nb::none(),
-      "timeout"_a = nb::none(),
-      "NSPG on a problem (`nspg generate FILE`), its parameters overridden by the arguments.");
+      "problem"_a, nb::kw_only(), "seed"_a = nb::none(), "kwargs"_a,
+      "NSPG on a problem (`nspg generate FILE`), its parameters overridden by the keywords "
+      "(any key of nspg.Parameters: max_iterations=400, timeout=0, strategy='directed', ...).");
 
   m.def(
       "generate_batch",

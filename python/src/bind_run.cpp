@@ -16,6 +16,7 @@
 #include "nspg/run/plan_scenario.hpp"
 #include "nspg/run/problem_run.hpp"
 #include "nspg/run/run_scenario.hpp"
+#include "schema_values.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -32,17 +33,24 @@ Eigen::MatrixXd postureRows(const RunResult& r) {
   return q;
 }
 
+// `--limit` and `--max-stances`.
+ScenarioReadOptions readOptions(std::optional<std::size_t> limit,
+                                std::optional<std::size_t> max_stances) {
+  ScenarioReadOptions read;
+  if (limit) read.stance_limit = *limit;
+  if (max_stances) read.max_stances = *max_stances;
+  return read;
+}
+
+// `nspg run`'s options; the keywords: the parameters they override (`fn` names the call).
 RunOptions runOptions(const std::string& method, std::optional<int> repetitions,
-                      std::optional<std::uint64_t> seed, std::optional<double> timeout,
-                      std::optional<long> max_iterations, std::optional<std::string> strategy,
-                      int jobs) {
+                      std::optional<std::uint64_t> seed, int jobs, const nb::kwargs& parameters,
+                      const std::string& fn) {
   RunOptions o;
   o.method = methodFromString(method);
   o.repetitions = repetitions;
   o.seed = seed;
-  o.timeout = timeout;
-  o.max_iterations = max_iterations;
-  if (strategy) o.strategy = searchStrategyFromString(*strategy);
+  o.parameters = overridesFrom(parameters, fn);
   o.jobs = jobs;
   return o;
 }
@@ -71,14 +79,16 @@ void bindRun(nb::module_& m) {
 
   m.def(
       "load_scenario",
-      [](const std::string& path, std::optional<std::size_t> limit) {
-        ScenarioReadOptions read;
-        if (limit) read.stance_limit = *limit;
+      [](const std::string& path, std::optional<std::size_t> limit,
+         std::optional<std::size_t> max_stances) {
+        const ScenarioReadOptions read = readOptions(limit, max_stances);
         nb::gil_scoped_release release;
         return loadScenario(path, read);
       },
-      "path"_a, "limit"_a = nb::none(),
-      "Reads and loads a scenario file (docs/scenarios.md); `limit` K: only its first K stances.");
+      "path"_a, "limit"_a = nb::none(), "max_stances"_a = nb::none(),
+      "Reads and loads a scenario file (docs/scenarios.md); `limit` K: only its first K stances "
+      "(`nspg run --limit`); `max_stances`: the most a generator may expand to (`--max-stances`, "
+      "default 100,000).");
 
   m.def(
       "load_problem_scenario",
@@ -90,19 +100,8 @@ void bindRun(nb::module_& m) {
       "A problem file as a scenario of one stance: run_scenario(it, seed=s, repetitions=R) "
       "makes the postures of `nspg generate FILE --seed s + r`.");
 
-  nb::class_<SequenceStats>(m, "Stats", "The paper's statistics (Eqs. 22–23, Tables 2–3).")
-      .def_ro("calls", &SequenceStats::calls)
-      .def_ro("t_mean_s", &SequenceStats::t_mean_s)
-      .def_ro("t_success_mean_s", &SequenceStats::t_success_mean_s)
-      .def_ro("t_hik_ms", &SequenceStats::t_hik_ms)
-      .def_ro("t_cs_ms", &SequenceStats::t_cs_ms)
-      .def_ro("t_cc_ms", &SequenceStats::t_cc_ms)
-      .def_ro("iterations_mean", &SequenceStats::iterations_mean)
-      .def_ro("iterations_eq23", &SequenceStats::iterations_eq23)
-      .def_ro("iterations_per_s", &SequenceStats::iterations_per_s)
-      .def_ro("success_rate", &SequenceStats::success_rate, "%")
-      .def_ro("fail_cc_pct", &SequenceStats::fail_cc_pct, "%CC")
-      .def_ro("fail_cs_pct", &SequenceStats::fail_cs_pct, "%CS");
+  nb::class_<SequenceStats> stats(m, "Stats", "The paper's statistics (Eqs. 22–23, Tables 2–3).");
+  defSchemaProperties(stats, schema::stats(), "Stats", false);
 
   nb::class_<PostureRecord>(m, "PostureRecord", "One NSPG call of a run.")
       .def_ro("index", &PostureRecord::index, "the stance's index in the sequence")
@@ -151,37 +150,37 @@ void bindRun(nb::module_& m) {
   m.def(
       "run_scenario",
       [](const LoadedScenario& scenario, const std::string& method, std::optional<int> repetitions,
-         std::optional<std::uint64_t> seed, std::optional<double> timeout,
-         std::optional<long> max_iterations, std::optional<std::string> strategy, int jobs) {
+         std::optional<std::uint64_t> seed, int jobs, const nb::kwargs& parameters) {
         const RunOptions o =
-            runOptions(method, repetitions, seed, timeout, max_iterations, strategy, jobs);
+            runOptions(method, repetitions, seed, jobs, parameters, "run_scenario");
         return cancellable(
             [&](const CancellationToken* cancel) { return runScenario(scenario, o, {}, cancel); });
       },
       "scenario"_a, nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(),
-      "seed"_a = nb::none(), "timeout"_a = nb::none(), "max_iterations"_a = nb::none(),
-      "strategy"_a = nb::none(), "jobs"_a = 1,
+      "seed"_a = nb::none(), "jobs"_a = 1, "parameters"_a,
       "`nspg run`: the scenario's postures, repetition r seeded seed + r; `jobs` repetitions at "
-      "once (0: one per core). Ctrl-C stops it (KeyboardInterrupt).");
+      "once (0: one per core); the other keywords override parameters (any key of "
+      "nspg.Parameters). Ctrl-C stops it (KeyboardInterrupt).");
 
   m.def(
       "plan",
-      [](const LoadedScenario& scenario, std::optional<int> repetitions,
-         std::optional<std::uint64_t> seed, std::optional<double> timeout,
-         std::optional<long> max_iterations, std::optional<double> time_limit,
-         std::optional<long> max_calls, std::optional<std::string> planner) {
+      [](const LoadedScenario& scenario, const std::string& method, std::optional<int> repetitions,
+         std::optional<std::uint64_t> seed, std::optional<double> time_limit,
+         std::optional<long> max_calls, std::optional<std::string> planner,
+         const nb::kwargs& parameters) {
         PlanOptions o;
-        o.run = runOptions("nspg", repetitions, seed, timeout, max_iterations, std::nullopt, 1);
+        o.run = runOptions(method, repetitions, seed, 1, parameters, "plan");
         o.time_limit = time_limit;
         o.max_calls = max_calls;
         o.planner = planner;
         return cancellable(
             [&](const CancellationToken* cancel) { return planScenario(scenario, o, {}, cancel); });
       },
-      "scenario"_a, nb::kw_only(), "repetitions"_a = nb::none(), "seed"_a = nb::none(),
-      "timeout"_a = nb::none(), "max_iterations"_a = nb::none(), "time_limit"_a = nb::none(),
-      "max_calls"_a = nb::none(), "planner"_a = nb::none(),
-      "`nspg plan`: stances planned with OMPL, every motion an NSPG call.");
+      "scenario"_a, nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(),
+      "seed"_a = nb::none(), "time_limit"_a = nb::none(), "max_calls"_a = nb::none(),
+      "planner"_a = nb::none(), "parameters"_a,
+      "`nspg plan`: stances planned with OMPL, every motion a generator call (`method`: nspg "
+      "or constrained-ik); the other keywords override parameters.");
 
   nb::class_<Pipeline>(
       m, "Pipeline",
@@ -191,14 +190,14 @@ void bindRun(nb::module_& m) {
       .def(
           "__init__",
           [](Pipeline* self, const std::string& path, bool problem,
-             std::optional<std::size_t> limit) {
-            ScenarioReadOptions read;
-            if (limit) read.stance_limit = *limit;
+             std::optional<std::size_t> limit, std::optional<std::size_t> max_stances) {
+            const ScenarioReadOptions read = readOptions(limit, max_stances);
             nb::gil_scoped_release release;
             new (self) Pipeline(problem ? Pipeline::fromProblem(path)
                                         : Pipeline::fromScenario(path, read));
           },
           "path"_a, nb::kw_only(), "problem"_a = false, "limit"_a = nb::none(),
+          "max_stances"_a = nb::none(),
           "A scenario file (`problem=True`: a problem file, as a one-stance scenario).")
       .def_prop_ro(
           "scenario", [](const Pipeline& p) -> const LoadedScenario& { return p.scenario(); },
@@ -208,12 +207,11 @@ void bindRun(nb::module_& m) {
       .def(
           "solve",
           [](Pipeline& p, const std::string& method, std::optional<int> repetitions,
-             std::optional<std::uint64_t> seed, std::optional<double> timeout,
-             std::optional<long> max_iterations, std::optional<std::string> strategy, int jobs,
-             int transitions, std::optional<double> time_limit, std::optional<long> max_calls,
-             std::optional<std::string> planner) {
+             std::optional<std::uint64_t> seed, int jobs, int transitions,
+             std::optional<double> time_limit, std::optional<long> max_calls,
+             std::optional<std::string> planner, const nb::kwargs& parameters) {
             PipelineOptions& o = p.options();
-            o.run = runOptions(method, repetitions, seed, timeout, max_iterations, strategy, jobs);
+            o.run = runOptions(method, repetitions, seed, jobs, parameters, "Pipeline.solve");
             o.transition_repetitions = transitions;
             o.time_limit = time_limit;
             o.max_calls = max_calls;
@@ -233,11 +231,11 @@ void bindRun(nb::module_& m) {
             return r;
           },
           nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(), "seed"_a = nb::none(),
-          "timeout"_a = nb::none(), "max_iterations"_a = nb::none(), "strategy"_a = nb::none(),
           "jobs"_a = 1, "transitions"_a = 1, "time_limit"_a = nb::none(),
-          "max_calls"_a = nb::none(), "planner"_a = nb::none(),
+          "max_calls"_a = nb::none(), "planner"_a = nb::none(), "parameters"_a,
           "Generates (or plans, for a planning scenario), then checks and repairs the first "
-          "`transitions` repetitions' transitions; the result. Ctrl-C stops it.")
+          "`transitions` repetitions' transitions; the result. The other keywords override "
+          "parameters (any key of nspg.Parameters). Ctrl-C stops it.")
       .def(
           "write",
           [](const Pipeline& p, const std::string& dir) {

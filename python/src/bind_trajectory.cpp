@@ -13,6 +13,7 @@
 #include "nspg/io/trajectory_file.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/run/run_transitions.hpp"
+#include "schema_values.hpp"
 
 namespace nb = nanobind;
 using namespace nb::literals;
@@ -33,12 +34,10 @@ Eigen::VectorXd column(const std::vector<double>& v) {
 }  // namespace
 
 void bindTransitions(nb::module_& m) {
-  nb::class_<Clearance>(m, "Clearance", "A posture's nearest obstacle and self pair, m.")
-      .def_ro("environment", &Clearance::environment, "m; inf: none within the range")
-      .def_ro("link", &Clearance::environment_link)
-      .def_ro("obstacle", &Clearance::obstacle)
-      .def_ro("self", &Clearance::self, "m; inf: none within the range")
-      .def_ro("self_pair", &Clearance::self_pair);
+  nb::class_<Clearance> clearance(m, "Clearance",
+                                  "A posture's nearest obstacle and self pair, m (inf: none "
+                                  "within the range).");
+  defSchemaProperties(clearance, schema::clearance(), "Clearance", false);
   nb::class_<Waypoint>(m, "Waypoint", "A posture a transition's repair inserted.")
       .def_ro("q", &Waypoint::q)
       .def_ro("kind", &Waypoint::kind, "lift-off, swing, midpoint, steer or roll")

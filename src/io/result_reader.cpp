@@ -3,6 +3,7 @@
 #include <sstream>
 
 #include "io/json_reader.hpp"
+#include "io/record_io.hpp"
 #include "io/result_json.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/io/result_file.hpp"
@@ -22,26 +23,9 @@ class Reader : public io::JsonReader {
     Stance s;
     const Json& a = array(j, key, path);
     for (std::size_t i = 0; i < a.size(); ++i) {
-      const std::string k = index(join(path, key), i);
-      const Json& c = a[i];
-      Contact ct;
-      ct.frame = str(c, "frame", k);
-      const std::string type = str(c, "type", k);
-      if (type == "point")
-        ct.type = ContactType::Point;
-      else if (type == "surface")
-        ct.type = ContactType::Surface;
-      else
-        fail(join(k, "type"), "'" + type + "' is not a contact type (point, surface)");
-      ct.position = vec(c, "position", k, 3);
-      const Eigen::VectorXd q = vec(c, "quaternion", k, 4);
-      ct.orientation = Eigen::Quaterniond(q[3], q[0], q[1], q[2]);
-      ct.friction = num(c, "friction", k);
-      ct.half_size = vec(c, "half_size", k, 2);
-      ct.min_normal_force = num(c, "min_normal_force", k);
-      ct.max_normal_force = num(c, "max_normal_force", k, std::numeric_limits<double>::infinity());
-      if (c.contains("upright")) ct.upright = boolean(c, "upright", k);
-      s.contacts.push_back(std::move(ct));
+      Contact c;
+      schema::readJson(*this, a[i], index(join(path, key), i), schema::contact(), c);
+      s.contacts.push_back(std::move(c));
     }
     try {
       validateStance(s);
@@ -84,14 +68,8 @@ class Reader : public io::JsonReader {
     c.statics.moment_residual = num(cs, "moment", join(k, "statics_residual"), kInf);
     rec.displacement = num(p, "displacement", k, kInf);
     if (p.contains("clearance") && !p["clearance"].is_null()) {
-      const Json& c = p["clearance"];
-      const std::string ck = join(k, "clearance");
       Clearance cl;
-      cl.environment = num(c, "environment", ck, kInf);
-      cl.environment_link = str(c, "link", ck);
-      cl.obstacle = str(c, "obstacle", ck);
-      cl.self = num(c, "self", ck, kInf);
-      cl.self_pair = str(c, "self_pair", ck);
+      schema::readJson(*this, p["clearance"], join(k, "clearance"), schema::clearance(), cl);
       rec.clearance = cl;
     }
     const Json& collisions = array(p, "collisions", k);
@@ -124,18 +102,7 @@ class Reader : public io::JsonReader {
 
 SequenceStats readStats(const Reader& in, const Json& s, const std::string& k) {
   SequenceStats st;
-  st.calls = in.integer<int>(s, "calls", k);
-  st.t_mean_s = in.num(s, "t_mean_s", k);
-  st.t_success_mean_s = in.num(s, "t_success_mean_s", k);
-  st.t_hik_ms = in.num(s, "t_hik_ms", k);
-  st.t_cs_ms = in.num(s, "t_cs_ms", k);
-  st.t_cc_ms = in.num(s, "t_cc_ms", k);
-  st.iterations_mean = in.num(s, "iterations_mean", k);
-  st.iterations_eq23 = in.num(s, "iterations_eq23", k);
-  st.iterations_per_s = in.num(s, "iterations_per_s", k);
-  st.success_rate = in.num(s, "success_rate", k);
-  st.fail_cc_pct = in.num(s, "fail_cc_pct", k);
-  st.fail_cs_pct = in.num(s, "fail_cs_pct", k);
+  schema::readJson(in, s, k, schema::stats(), st);
   return st;
 }
 
@@ -192,21 +159,8 @@ PlannerSummary readPlanner(const Reader& in, const Json& p) {
   out.time_limit = in.num(p, "time_limit", k);
   const Json& runs = in.array(p, "runs", k);
   for (std::size_t i = 0; i < runs.size(); ++i) {
-    const std::string rk = Reader::index(k + ".runs", i);
     PlannerRun r;
-    r.repetition = in.integer<int>(runs[i], "repetition", rk);
-    r.seed = in.integer<std::uint64_t>(runs[i], "seed", rk);
-    PlannerStats& s = r.stats;
-    s.goal_reached = in.boolean(runs[i], "goal_reached", rk);
-    s.message = in.str(runs[i], "message", rk);
-    s.states_sampled = in.integer<long>(runs[i], "states_sampled", rk);
-    s.motions_checked = in.integer<long>(runs[i], "motions_checked", rk);
-    s.nspg_calls = in.integer<long>(runs[i], "nspg_calls", rk);
-    s.nspg_successes = in.integer<long>(runs[i], "nspg_successes", rk);
-    s.tree_size = in.integer<long>(runs[i], "tree_size", rk);
-    s.planning_time_s = in.num(runs[i], "planning_time_s", rk);
-    s.goal_distance = in.num(runs[i], "goal_distance", rk, std::numeric_limits<double>::infinity());
-    r.path_postures = in.integer<std::size_t>(runs[i], "path_postures", rk);
+    schema::readJson(in, runs[i], Reader::index(k + ".runs", i), schema::plannerRun(), r);
     out.runs.push_back(std::move(r));
   }
   out.calls = readStats(in, in.at(p, "calls", k), k + ".calls");
@@ -299,39 +253,9 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
 
   const Json& p = in.at(j, "parameters", "");
   NSPGParameters& np = r.parameters;
-  np.dt = in.num(p, "dt", "parameters");
-  np.reset_every = in.integer<int>(p, "reset_every", "parameters");
-  np.timeout = in.num(p, "timeout", "parameters");
-  np.max_iterations = in.integer<long>(p, "max_iterations", "parameters");
-  np.base_velocity_bound = in.vec(p, "base_velocity_bound", "parameters", 3);
-  try {
-    np.ik.backend = qpBackendFromString(in.str(p, "ik_backend", "parameters"));
-    np.check.statics.backend = qpBackendFromString(in.str(p, "statics_backend", "parameters"));
-  } catch (const Error& e) {
-    in.fail("parameters", e.what());
-  }
-  np.check.eps_position = in.num(p, "eps_ik_position", "parameters");
-  np.check.eps_orientation = in.num(p, "eps_ik_orientation", "parameters");
-  np.check.statics.eps_force = in.num(p, "eps_cs_force", "parameters");
-  np.check.statics.eps_moment = in.num(p, "eps_cs_moment", "parameters");
-  np.check.collision.touch_tolerance = in.num(p, "touch_tolerance", "parameters");
-  np.ik.max_iterations = in.integer<int>(p, "ik_max_iterations", "parameters");
-  if (p.contains("strategy")) {  // absent from results written before it existed
-    try {
-      np.strategy = searchStrategyFromString(in.str(p, "strategy", "parameters"));
-    } catch (const Error& e) {
-      in.fail("parameters", e.what());
-    }
-  }
   // Absent from results written before it existed: those ran the SRDF's chains.
   np.chains = ChainReading::Srdf;
-  if (p.contains("chains")) {
-    try {
-      np.chains = chainReadingFromString(in.str(p, "chains", "parameters"));
-    } catch (const Error& e) {
-      in.fail("parameters", e.what());
-    }
-  }
+  schema::readJson(in, p, "parameters", schema::parameters(), np);
   r.seed = in.integer<std::uint64_t>(j, "seed", "");
   np.seed = r.seed;
   r.repetitions = in.integer<int>(j, "repetitions", "");

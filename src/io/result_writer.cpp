@@ -4,6 +4,7 @@
 #include <limits>
 #include <sstream>
 
+#include "io/record_io.hpp"
 #include "io/result_json.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/io/atomic_file.hpp"
@@ -20,17 +21,7 @@ Json pose(const Eigen::Isometry3d& T) {
 
 Json stance(const Stance& s) {
   auto a = Json::array();
-  for (const auto& c : s.contacts) {
-    a.push_back({{"frame", c.frame},
-                 {"type", toString(c.type)},
-                 {"position", vector(c.position)},
-                 {"quaternion", vector(c.orientation.coeffs())},
-                 {"friction", c.friction},
-                 {"half_size", vector(c.half_size)},
-                 {"min_normal_force", c.min_normal_force},
-                 {"max_normal_force", number(c.max_normal_force)}});
-    if (c.upright) a.back()["upright"] = true;
-  }
+  for (const auto& c : s.contacts) a.push_back(schema::writeJson(schema::contact(), c));
   return a;
 }
 
@@ -69,31 +60,9 @@ Json environment(const std::vector<Obstacle>& obstacles) {
   return {{"obstacles", list}, {"point_clouds", clouds}};
 }
 
-Json parameters(const NSPGParameters& p) {
-  return {{"dt", p.dt},
-          {"reset_every", p.reset_every},
-          {"timeout", p.timeout},
-          {"max_iterations", p.max_iterations},
-          {"base_velocity_bound", vector(p.base_velocity_bound)},
-          {"ik_backend", toString(p.ik.backend)},
-          {"statics_backend", toString(p.check.statics.backend)},
-          {"eps_ik_position", p.check.eps_position},
-          {"eps_ik_orientation", p.check.eps_orientation},
-          {"eps_cs_force", p.check.statics.eps_force},
-          {"eps_cs_moment", p.check.statics.eps_moment},
-          {"touch_tolerance", p.check.collision.touch_tolerance},
-          {"ik_max_iterations", p.ik.max_iterations},
-          {"strategy", toString(p.strategy)},
-          {"chains", toString(p.chains)}};
-}
+Json parameters(const NSPGParameters& p) { return schema::writeJson(schema::parameters(), p); }
 
-Json clearance(const Clearance& c) {
-  return {{"environment", number(c.environment)},
-          {"link", c.environment_link},
-          {"obstacle", c.obstacle},
-          {"self", number(c.self)},
-          {"self_pair", c.self_pair}};
-}
+Json clearance(const Clearance& c) { return schema::writeJson(schema::clearance(), c); }
 
 Json transition(const TransitionRecord& t) {
   auto waypoints = Json::array();
@@ -165,44 +134,13 @@ Json posture(const PostureRecord& rec) {
             {"cc_time_s", r.cc_time_s}}}};
 }
 
-Json stats(const SequenceStats& s) {
-  return {{"calls", s.calls},
-          {"t_mean_s", s.t_mean_s},
-          {"t_success_mean_s", s.t_success_mean_s},
-          {"t_hik_ms", s.t_hik_ms},
-          {"t_cs_ms", s.t_cs_ms},
-          {"t_cc_ms", s.t_cc_ms},
-          {"iterations_mean", s.iterations_mean},
-          {"iterations_eq23", s.iterations_eq23},
-          {"iterations_per_s", s.iterations_per_s},
-          {"success_rate", s.success_rate},
-          {"fail_cc_pct", s.fail_cc_pct},
-          {"fail_cs_pct", s.fail_cs_pct}};
-}
+Json stats(const SequenceStats& s) { return schema::writeJson(schema::stats(), s); }
 
 /// `nspg plan`'s section: the planner, its goal and budgets, one record per plan, and the
 /// statistics over every NSPG call.
 Json planner(const PlannerSummary& p) {
   auto runs = Json::array();
-  for (const auto& r : p.runs) {
-    const PlannerStats& s = r.stats;
-    runs.push_back(
-        {{"repetition", r.repetition},
-         {"seed", r.seed},
-         {"goal_reached", s.goal_reached},
-         {"message", s.message},
-         {"states_sampled", s.states_sampled},
-         {"motions_checked", s.motions_checked},
-         {"nspg_calls", s.nspg_calls},
-         {"nspg_successes", s.nspg_successes},
-         {"nspg_success_rate", s.nspg_calls ? 100.0 * static_cast<double>(s.nspg_successes) /
-                                                  static_cast<double>(s.nspg_calls)
-                                            : 0.0},
-         {"tree_size", s.tree_size},
-         {"planning_time_s", s.planning_time_s},
-         {"goal_distance", number(s.goal_distance)},
-         {"path_postures", r.path_postures}});
-  }
+  for (const auto& r : p.runs) runs.push_back(schema::writeJson(schema::plannerRun(), r));
   return {{"name", p.planner},
           {"motion", p.motion},
           {"goal",

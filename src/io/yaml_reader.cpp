@@ -8,8 +8,10 @@
 #include <map>
 #include <sstream>
 
+#include "io/record_io.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/core/input_limits.hpp"
+#include "nspg/io/schema.hpp"
 #include "nspg/robot/robot_catalog.hpp"
 
 namespace nspg::yaml {
@@ -317,67 +319,8 @@ std::vector<Obstacle> readEnvironment(const Field& f, const std::string& base_di
 }
 
 void readParameters(const Field& f, NSPGParameters& p) {
-  f.requireMap({"dt", "reset_every", "timeout", "max_iterations", "base_velocity_bound", "seed",
-                "ik_backend", "statics_backend", "eps_ik_position", "eps_ik_orientation",
-                "eps_cs_force", "eps_cs_moment", "touch_tolerance", "ik_max_iterations",
-                "torque_limits", "strategy", "chains"});
-  if (f.has("dt")) p.dt = f.child("dt").positiveNumber();
-  if (f.has("reset_every"))
-    p.reset_every = static_cast<int>(f.child("reset_every").integer(1, INT_MAX));
-  if (f.has("timeout")) {
-    const Field t = f.child("timeout");
-    const double v = t.number();
-    p.timeout = t.checked([&](const std::string& w) { return limits::checkTimeout(v, w); });
-  }
-  if (f.has("max_iterations")) {
-    const Field m = f.child("max_iterations");
-    const long long v = m.integer(LLONG_MIN, LLONG_MAX);
-    p.max_iterations =
-        m.checked([&](const std::string& w) { return limits::checkIterationBudget(v, w); });
-  }
-  if (f.has("base_velocity_bound")) {
-    const Field b = f.child("base_velocity_bound");
-    p.base_velocity_bound = b.vector(3);
-    if (p.base_velocity_bound.minCoeff() < 0) b.fail("bounds must be >= 0");
-  }
-  if (f.has("seed")) p.seed = f.child("seed").unsignedInteger(UINT64_MAX);
-  auto backend = [&](const char* key) {
-    const Field b = f.child(key);
-    try {
-      return qpBackendFromString(b.string());
-    } catch (const Error& e) {
-      b.fail(e.what());
-    }
-  };
-  if (f.has("ik_backend")) p.ik.backend = backend("ik_backend");
-  if (f.has("statics_backend")) p.check.statics.backend = backend("statics_backend");
-  if (f.has("eps_ik_position")) p.check.eps_position = f.child("eps_ik_position").positiveNumber();
-  if (f.has("eps_ik_orientation"))
-    p.check.eps_orientation = f.child("eps_ik_orientation").positiveNumber();
-  if (f.has("eps_cs_force")) p.check.statics.eps_force = f.child("eps_cs_force").positiveNumber();
-  if (f.has("eps_cs_moment"))
-    p.check.statics.eps_moment = f.child("eps_cs_moment").positiveNumber();
-  if (f.has("touch_tolerance"))
-    p.check.collision.touch_tolerance = f.child("touch_tolerance").positiveLength();
-  if (f.has("ik_max_iterations"))
-    p.ik.max_iterations = static_cast<int>(f.child("ik_max_iterations").integer(1, INT_MAX));
-  if (f.has("torque_limits")) p.check.statics.torque_limits = f.child("torque_limits").boolean();
-  if (f.has("strategy")) {
-    const Field st = f.child("strategy");
-    try {
-      p.strategy = searchStrategyFromString(st.string());
-    } catch (const Error& e) {
-      st.fail(e.what());
-    }
-  }
-  if (f.has("chains")) {
-    const Field ch = f.child("chains");
-    try {
-      p.chains = chainReadingFromString(ch.string());
-    } catch (const Error& e) {
-      ch.fail(e.what());
-    }
-  }
+  f.requireMap(schema::allowedKeys(schema::parameters()));
+  schema::readYaml(f, schema::parameters(), p);
 }
 
 std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParameters& p) {
@@ -389,51 +332,23 @@ std::vector<std::string> budgetWarnings(const Field& parameters, const NSPGParam
 }
 
 Contact readContact(const Field& f, bool with_position, std::initializer_list<const char*> extra) {
-  std::vector<const char*> keys = {"frame",
-                                   "type",
-                                   "quaternion",
-                                   "friction",
-                                   "half_size",
-                                   "min_normal_force",
-                                   "max_normal_force",
-                                   "upright"};
-  if (with_position) keys.push_back("position");
-  keys.insert(keys.end(), extra.begin(), extra.end());
-  f.requireMap(keys);
+  const std::vector<std::string> skip =
+      with_position ? std::vector<std::string>{} : std::vector<std::string>{"position"};
+  f.requireMap(schema::allowedKeys(schema::contact(), skip, extra));
   Contact c;
-  c.frame = f.child("frame").string();
-  const Field type = f.child("type");
-  const std::string t = type.string();
-  if (t == "point")
-    c.type = ContactType::Point;
-  else if (t == "surface")
-    c.type = ContactType::Surface;
-  else
-    type.fail("'" + t + "' is not a contact type (point or surface)");
-  if (with_position) c.position = f.child("position").lengths(3);
-  if (f.has("quaternion")) c.orientation = f.child("quaternion").quaternion();
-  const Field mu = f.child("friction");
-  const double friction = mu.number();
-  c.friction = mu.checked([&](const std::string& w) { return limits::checkFriction(friction, w); });
+  schema::readYaml(f, schema::contact(), c, skip);
+  // The rules between keys.
   if (c.type == ContactType::Surface) {
     const Field hs = f.child("half_size");
-    c.half_size = hs.vector(2);
+    if (!hs.node.IsDefined()) hs.fail("missing (expected a list of numbers)");
     if (!(c.half_size.minCoeff() > 0)) hs.fail("half-sizes of a surface contact must be > 0");
-    for (std::size_t i = 0; i < 2; ++i) hs.at(i).positiveLength();
-  } else if (f.has("half_size") && !f.child("half_size").vector(2).isZero()) {
+  } else if (!c.half_size.isZero()) {
     // [0, 0] is accepted: result.json writes it for point contacts
     f.child("half_size").fail("only a surface contact has a half_size");
   }
-  if (f.has("min_normal_force")) c.min_normal_force = f.child("min_normal_force").number();
-  // null: unbounded (as result.json writes it)
-  if (f.has("max_normal_force") && !f.child("max_normal_force").node.IsNull())
-    c.max_normal_force = f.child("max_normal_force").positiveNumber();
-  if (f.has("upright")) {
-    const Field u = f.child("upright");
-    c.upright = u.boolean();
-    if (c.upright && c.type != ContactType::Point)
-      u.fail("only a point contact can be upright (a surface contact holds its whole orientation)");
-  }
+  if (c.upright && c.type != ContactType::Point)
+    f.child("upright").fail(
+        "only a point contact can be upright (a surface contact holds its whole orientation)");
   return c;
 }
 

@@ -7,18 +7,41 @@
 
 namespace nspg {
 
+namespace {
+
+/// A problem file read, its robot, q and environment loaded, its stance checked against the
+/// robot: what loadProblem and loadProblemScenario hold, each in its own form.
+struct ProblemParts {
+  ProblemFile file;
+  Robot robot;
+  Eigen::VectorXd q;
+  Environment environment;
+  std::vector<std::string> warnings;  ///< the stance's, "FILE: ..."
+};
+
+ProblemParts loadParts(const std::string& path) {
+  ProblemFile file = readProblemFile(path);
+  Robot robot(file.robot);
+  Eigen::VectorXd q = problemConfiguration(file, robot);
+  validateProblemStance(file, robot);
+  Environment environment = problemEnvironment(file);
+  std::vector<std::string> warnings;
+  for (const auto& w : stanceWarnings(file.stance, robot)) warnings.push_back(file.path + ": " + w);
+  return {std::move(file), std::move(robot), std::move(q), std::move(environment),
+          std::move(warnings)};
+}
+
+}  // namespace
+
 LoadedProblem loadProblem(const std::string& path) {
+  ProblemParts parts = loadParts(path);
   LoadedProblem p;
-  p.file = readProblemFile(path);
-  auto robot = std::make_shared<const Robot>(p.file.robot);
-  p.q = problemConfiguration(p.file, *robot);
-  validateProblemStance(p.file, *robot);
-  p.environment = std::make_shared<const Environment>(problemEnvironment(p.file));
-  p.parameters = p.file.parameters;
-  p.warnings = p.file.warnings;
-  for (const auto& w : stanceWarnings(p.file.stance, *robot))
-    p.warnings.push_back(p.file.path + ": " + w);
-  p.robot = std::move(robot);
+  p.robot = std::make_shared<const Robot>(std::move(parts.robot));
+  p.environment = std::make_shared<const Environment>(std::move(parts.environment));
+  p.q = std::move(parts.q);
+  p.parameters = parts.file.parameters;
+  p.warnings = std::move(parts.warnings);
+  p.file = std::move(parts.file);
   return p;
 }
 
@@ -30,17 +53,14 @@ PostureResult generateProblem(const LoadedProblem& problem, const CancellationTo
 }
 
 LoadedScenario loadProblemScenario(const std::string& path) {
-  ProblemFile file = readProblemFile(path);
-  Robot robot(file.robot);
-  Eigen::VectorXd q = problemConfiguration(file, robot);
-  validateProblemStance(file, robot);
-  Environment environment = problemEnvironment(file);
+  ProblemParts parts = loadParts(path);
+  const ProblemFile& file = parts.file;
   Scenario sc;
   sc.path = file.path;
   sc.name = std::filesystem::path(file.path).stem().string();
   sc.description = "problem file " + file.path + ": its stance from its q";
   sc.robot = file.robot;
-  sc.start_values = q;
+  sc.start_values = parts.q;
   sc.obstacles = file.obstacles;
   sc.stances = {file.stance};
   sc.stance_keys = {"stance"};
@@ -48,10 +68,8 @@ LoadedScenario loadProblemScenario(const std::string& path) {
   sc.parameters = file.parameters;
   sc.seed = file.parameters.seed;
   sc.warnings = file.warnings;
-  std::vector<std::string> warnings;
-  for (const auto& w : stanceWarnings(file.stance, robot)) warnings.push_back(file.path + ": " + w);
-  return LoadedScenario{std::move(sc), std::move(robot), std::move(environment), std::move(q),
-                        std::move(warnings)};
+  return LoadedScenario{std::move(sc), std::move(parts.robot), std::move(parts.environment),
+                        std::move(parts.q), std::move(parts.warnings)};
 }
 
 }  // namespace nspg

@@ -53,7 +53,8 @@ RunResult resultHeader(const LoadedScenario& ls, const RunOptions& o) {
 
 ConstrainedIKOptions constrainedIKOptions(const RunOptions& options) {
   ConstrainedIKOptions o = options.constrained_ik;
-  if (options.ik_backend) o.backend = *options.ik_backend;
+  if (const auto* b = options.parameters.find("ik_backend"))
+    o.backend = qpBackendFromString(std::get<std::string>(*b));
   return o;
 }
 
@@ -96,13 +97,8 @@ LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& 
 
 NSPGParameters runParameters(const Scenario& sc, const RunOptions& o) {
   NSPGParameters p = sc.parameters;
-  if (o.timeout) p.timeout = limits::checkTimeout(*o.timeout, "run option timeout");
-  if (o.max_iterations)
-    p.max_iterations = limits::checkIterationBudget(*o.max_iterations, "run option max_iterations");
+  o.parameters.apply(p);
   p.seed = o.seed ? *o.seed : sc.seed;
-  if (o.strategy) p.strategy = *o.strategy;
-  if (o.chains) p.chains = *o.chains;
-  if (o.ik_backend) p.ik.backend = *o.ik_backend;
   return p;
 }
 

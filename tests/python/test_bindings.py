@@ -274,3 +274,34 @@ def test_plan_repeats_for_a_seed():
     assert np.array_equal(a.q, b.q)
     with pytest.raises(nspg.Error, match="max_calls|calls"):
         nspg.plan(sc, max_calls=-3)
+
+
+def test_parameters_are_the_files_record(cli, problem, tmp_path):
+    """nspg.Parameters has every key of a file's `parameters` (nspg schema parameters), each
+    checked by the file's rule; every call takes any of them as a keyword, as the CLI does."""
+    keys = set(cli_json(cli, "schema", "parameters")["properties"])
+    p = nspg.Parameters(timeout=0, strategy="directed", torque_limits=True)
+    assert set(p.to_dict()) == keys
+    assert p.timeout == 0.0 and isinstance(p.timeout, float)
+    assert p.strategy == "directed" and p.torque_limits is True
+    p.base_velocity_bound = [1, 2, 3]
+    assert np.array_equal(p.base_velocity_bound, [1.0, 2.0, 3.0])
+    with pytest.raises(nspg.Error, match=r"Parameters.dt: must be > 0"):
+        p.dt = -1.0
+    with pytest.raises(nspg.Error, match="unknown search strategy 'smart'"):
+        p.strategy = "smart"
+    with pytest.raises(nspg.Error, match="expected an integer"):
+        p.reset_every = 2.5
+    with pytest.raises(nspg.Error, match=r"stratgey.*known:.*strategy"):
+        nspg.generate(problem, stratgey="directed", **BUDGET)
+    # The keywords the CLI takes: a generate with a strategy is `nspg generate --strategy`.
+    r = nspg.generate(problem, seed=2, strategy="directed", chains="srdf", **BUDGET)
+    j = cli_json(cli, "generate", CORRIDOR_PROBLEM, "--json", "--seed", "2", "--strategy", "directed",
+                 "--chains", "srdf", "--max-iterations", "400", "--timeout", "0")
+    assert np.array_equal(r.q, np.array(j["q"]))
+    sc = nspg.load_scenario(WALK_SCENARIO, limit=1)
+    run = nspg.run_scenario(sc, seed=1, chains="srdf", torque_limits=True, **BUDGET)
+    assert run.parameters.chains == "srdf" and run.parameters.torque_limits is True
+    back = nspg.result_from_json(run.to_json())
+    a, b = back.parameters.to_dict(), run.parameters.to_dict()
+    assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)

@@ -7,8 +7,8 @@
 /// `nspg plan`, the Python module and the benches are this object and their printing.
 ///
 ///   nspg::Pipeline p = nspg::Pipeline::fromScenario("scenarios/centauro_corridor.yaml");
-///   p.options().run.max_iterations = 2000;   // the one way to override the file
-///   p.options().run.timeout = 0.0;
+///   p.options().run.parameters.set("max_iterations", 2000);  // the one way to override the file
+///   p.options().run.parameters.set("timeout", 0.0);
 ///   p.solve();                               // generate (or plan), then the transitions
 ///   p.write("out");                          // every output
 

@@ -27,7 +27,8 @@ struct LoadedProblem {
   Eigen::VectorXd q;  ///< q_{i−1}: the seed posture
   /// The file's `parameters`; what a call uses (change them to override the file's).
   NSPGParameters parameters;
-  /// The file's and its stance's warnings ("FILE: ..."), for the caller to show.
+  /// The stance's warnings ("FILE: ...", stanceWarnings), for the caller to show; the file's
+  /// own (a search without timeout or budget) are in `file.warnings`.
   std::vector<std::string> warnings;
 };
 

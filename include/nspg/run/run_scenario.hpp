@@ -17,6 +17,7 @@
 #include "nspg/generator/make_generator.hpp"
 #include "nspg/io/run_result.hpp"
 #include "nspg/io/scenario.hpp"
+#include "nspg/io/schema.hpp"
 
 namespace nspg {
 
@@ -41,13 +42,10 @@ struct RunOptions {
   Method method = Method::NSPG;
   std::optional<int> repetitions;
   std::optional<std::uint64_t> seed;
-  std::optional<double> timeout;       ///< T, s (0: none)
-  std::optional<long> max_iterations;  ///< per call (-1: none)
-  std::optional<SearchStrategy> strategy;
-  std::optional<ChainReading> chains;  ///< the chains' reading (tip_to_base or srdf)
-  /// The IK's QP backend for either method: the NSPG's `parameters.ik.backend`, the
-  /// baseline's `constrained_ik.backend` (unset: each its own default).
-  std::optional<QpBackend> ik_backend;
+  /// The file's parameters overridden, each checked when set (any key of schema::parameters()
+  /// but `seed`: `parameters.set("timeout", 0.0)`). `ik_backend` is the IK's QP backend for
+  /// either method: the NSPG's `parameters.ik.backend`, the baseline's `constrained_ik.backend`.
+  schema::ParameterOverrides parameters;
   /// The constrained-IK baseline's options (Method::ConstrainedIK only).
   ConstrainedIKOptions constrained_ik;
   /// Repetitions run at once, each on a thread of its own (0: one per core); a repetition's
@@ -67,11 +65,10 @@ struct RunProgress {
 /// thread other than the caller's: the callback needs no locking of its own.
 using ProgressCallback = std::function<void(const RunProgress&)>;
 
-/// The parameters a run uses: the scenario's, with `options`' overrides (checked with the
-/// file's rules, core/input_limits.hpp; throws nspg::Error naming the option).
+/// The parameters a run uses: the scenario's, with `options`' overrides and seed.
 NSPGParameters runParameters(const Scenario& scenario, const RunOptions& options);
 /// The constrained-IK baseline's options a run uses: `options.constrained_ik` with
-/// `options.ik_backend` in force.
+/// the override of `ik_backend` in force.
 ConstrainedIKOptions constrainedIKOptions(const RunOptions& options);
 
 /// Generates the scenario's postures. `cancel` is polled by the search (before every
