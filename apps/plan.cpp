@@ -26,8 +26,9 @@ namespace nspg::cli {
 namespace {
 
 struct PlanCommandOptions {
-  std::string scenario, out, method = "nspg", planner, repetitions, time_limit, max_calls;
+  std::string scenario, out, method = "nspg", repetitions;
   SearchOptions search;
+  OverrideOptions<PlannerSpec> planner;
   TransitionsOption transitions;
   bool quiet = false, verbose = false;
 };
@@ -99,10 +100,7 @@ int plan(const PlanCommandOptions& o) {
   options.run.repetitions = positiveInt(o.repetitions, "--repetitions");
   options.run.seed = o.search.seedValue();
   options.run.parameters = o.search.overrides();
-  if (!o.time_limit.empty()) options.time_limit = limits::parseNumber(o.time_limit, "--time-limit");
-  if (!o.max_calls.empty())
-    options.max_calls = limits::parseInteger(o.max_calls, 1, 10000000, "--max-calls");
-  if (!o.planner.empty()) options.planner = o.planner;
+  options.planner = o.planner.overrides();
   options.transition_repetitions = o.transitions.repetitions();
   checkWritableFolder(o.out);
 
@@ -144,13 +142,10 @@ void addPlanCommand(CLI::App& app) {
   cmd->add_option("--out", o->out, "output folder (result.json, viewer)")->required();
   cmd->add_option("--method", o->method, "posture generator validating the stances")
       ->check(CLI::IsMember({"nspg", "constrained-ik"}));
-  cmd->add_option("--planner", o->planner, "planner (overrides the file)")
-      ->check(CLI::IsMember(contactPlannerNames()));
   cmd->add_option("--repetitions", o->repetitions, "plans, seeds S, S+1, ... (overrides the file)");
   o->transitions.add(cmd);
   o->search.add(cmd, "seed of the first plan (overrides the file)");
-  cmd->add_option("--time-limit", o->time_limit, "seconds of planning per plan (0: none)");
-  cmd->add_option("--max-calls", o->max_calls, "NSPG calls per plan (overrides the file)");
+  o->planner.add(cmd, schema::planner(), "planner");
   cmd->add_flag("--quiet", o->quiet, "no progress and no summary");
   cmd->add_flag("--verbose", o->verbose, "a line per NSPG call, with why a call failed");
   cmd->callback([o]() {

@@ -69,7 +69,7 @@ int main(int argc, char** argv) {
         o.run.seed = 1;
         o.run.parameters.setText("timeout", T, "--timeouts");
         o.run.parameters.set("strategy", strategy, "--strategies");
-        if (time_limit >= 0) o.time_limit = time_limit;
+        if (time_limit >= 0) o.planner.set("time_limit", time_limit, "--time-limit");
         if (!chains.empty()) o.run.parameters.set("chains", chains, "--chains");
         const nspg::RunResult r = nspg::planScenario(sc, o);
         std::vector<double> t_plan, nearest;

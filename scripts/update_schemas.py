@@ -6,7 +6,9 @@ of each record, nspg/io/schema.hpp) into docs/scenario.schema.json and docs/resu
   python3 scripts/update_schemas.py build/nspg --check  # exit 1 if they are not current
 
 A record's keys, types, limits, documentation and required keys are generated; what a file adds
-around them (the rules between keys, such as a surface contact's half_size) is kept.
+around them (the rules between keys, such as a surface contact's half_size) is kept. A record
+the library describes in part (the planner: its keys of one value each) has those keys'
+properties generated and the rest of the object kept.
 """
 import argparse
 import json
@@ -27,6 +29,7 @@ TARGETS = [
     ("docs/result.schema.json", ("$defs", "clearance"), "clearance"),
     ("docs/result.schema.json", ("properties", "planner", "properties", "runs", "items"), "planner-run"),
 ]
+PARTIAL = [("docs/scenario.schema.json", ("$defs", "planner"), "planner")]
 
 
 def main():
@@ -35,7 +38,7 @@ def main():
     ap.add_argument("--check", action="store_true", help="only check that the files are current")
     a = ap.parse_args()
     files, stale = {}, []
-    for name, where, record in TARGETS:
+    for name, where, record in TARGETS + PARTIAL:
         doc = files.setdefault(name, json.loads((ROOT / name).read_text(encoding="utf-8")))
         node = doc
         for k in where:
@@ -44,8 +47,12 @@ def main():
         if out.returncode != 0:
             sys.exit(f"{a.nspg} schema {record}: exit {out.returncode}\n{out.stderr}")
         generated = json.loads(out.stdout)
-        new = {k: generated[k] for k in GENERATED if k in generated}
-        new.update({k: v for k, v in node.items() if k not in GENERATED})
+        if (name, where, record) in PARTIAL:
+            new = json.loads(json.dumps(node))
+            new.setdefault("properties", {}).update(generated["properties"])
+        else:
+            new = {k: generated[k] for k in GENERATED if k in generated}
+            new.update({k: v for k, v in node.items() if k not in GENERATED})
         if new != node:
             stale.append(f"{name}: {'.'.join(where)} is not `nspg schema {record}`")
         node.clear()

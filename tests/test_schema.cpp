@@ -4,6 +4,7 @@
 
 #include <gtest/gtest.h>
 
+#include <map>
 #include <nlohmann/json.hpp>
 #include <set>
 
@@ -219,14 +220,42 @@ TEST(Schema, TheJsonSchemaOfARecordHasItsKeys) {
     const nlohmann::json j = nlohmann::json::parse(schema::jsonSchema(name));
     std::set<std::string> keys;
     for (const auto& kv : j.at("properties").items()) keys.insert(kv.key());
-    const std::vector<std::string> want = name.rfind("parameters", 0) == 0
-                                              ? schema::parameters().keys()
-                                          : name.rfind("contact", 0) == 0 ? schema::contact().keys()
-                                          : name == "stats"               ? schema::stats().keys()
-                                          : name == "clearance" ? schema::clearance().keys()
-                                                                : schema::plannerRun().keys();
+    const std::map<std::string, std::vector<std::string>> keys_of = {
+        {"parameters", schema::parameters().keys()},
+        {"parameters-result", schema::parameters().keys()},
+        {"contact", schema::contact().keys()},
+        {"contact-result", schema::contact().keys()},
+        {"stats", schema::stats().keys()},
+        {"clearance", schema::clearance().keys()},
+        {"planner-run", schema::plannerRun().keys()},
+        {"planner", schema::planner().keys()}};
+    const std::vector<std::string>& want = keys_of.at(name);
     EXPECT_EQ(keys, std::set<std::string>(want.begin(), want.end())) << name;
     EXPECT_EQ(j.at("additionalProperties"), false) << name;
   }
   test::expectError([] { schema::jsonSchema("nope"); }, {"no record 'nope'", "parameters"});
+}
+
+TEST(Schema, ThePlannersKeysAreOverriddenByTheirRules) {
+  schema::PlannerOverrides o;
+  test::expectError([&] { o.set("planner", "prm"); }, {"planner option 'planner'", "rrt"});
+  test::expectError([&] { o.set("time_limit", -1.0, "--time-limit"); },
+                    {"--time-limit", "[0, 1e7]"});
+  test::expectError([&] { o.set("max_calls", 0); }, {"out of range [1, 10000000]"});
+  test::expectError([&] { o.set("goal_bias", 1.5); }, {"in [0, 1]"});
+  test::expectError([&] { o.set("name", "est"); }, {"no such planner option", "planner"});
+  o.set("planner", "est");
+  o.setText("time_limit", "0");
+  o.set("motion", "step");
+  PlannerSpec spec;
+  o.apply(spec);
+  EXPECT_EQ(spec.planner, "est");
+  EXPECT_EQ(spec.time_limit, 0.0);
+  EXPECT_EQ(spec.motion, ContactMotion::Step);
+  const test::CliRun help = test::runCli("plan --help");
+  for (const auto& f : schema::planner().fields) {
+    std::string option = "--" + schema::overrideName(f);
+    std::replace(option.begin(), option.end(), '_', '-');
+    EXPECT_NE(help.out.find(option), std::string::npos) << option;
+  }
 }

@@ -45,12 +45,12 @@ ScenarioReadOptions readOptions(std::optional<std::size_t> limit,
 // `nspg run`'s options; the keywords: the parameters they override (`fn` names the call).
 RunOptions runOptions(const std::string& method, std::optional<int> repetitions,
                       std::optional<std::uint64_t> seed, int jobs, const nb::kwargs& parameters,
-                      const std::string& fn) {
+                      const std::string& fn, schema::PlannerOverrides* planner = nullptr) {
   RunOptions o;
   o.method = methodFromString(method);
   o.repetitions = repetitions;
   o.seed = seed;
-  o.parameters = overridesFrom(parameters, fn);
+  o.parameters = overridesFrom(parameters, fn, planner);
   o.jobs = jobs;
   return o;
 }
@@ -165,22 +165,17 @@ void bindRun(nb::module_& m) {
   m.def(
       "plan",
       [](const LoadedScenario& scenario, const std::string& method, std::optional<int> repetitions,
-         std::optional<std::uint64_t> seed, std::optional<double> time_limit,
-         std::optional<long> max_calls, std::optional<std::string> planner,
-         const nb::kwargs& parameters) {
+         std::optional<std::uint64_t> seed, const nb::kwargs& parameters) {
         PlanOptions o;
-        o.run = runOptions(method, repetitions, seed, 1, parameters, "plan");
-        o.time_limit = time_limit;
-        o.max_calls = max_calls;
-        o.planner = planner;
+        o.run = runOptions(method, repetitions, seed, 1, parameters, "plan", &o.planner);
         return cancellable(
             [&](const CancellationToken* cancel) { return planScenario(scenario, o, {}, cancel); });
       },
       "scenario"_a, nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(),
-      "seed"_a = nb::none(), "time_limit"_a = nb::none(), "max_calls"_a = nb::none(),
-      "planner"_a = nb::none(), "parameters"_a,
+      "seed"_a = nb::none(), "parameters"_a,
       "`nspg plan`: stances planned with OMPL, every motion a generator call (`method`: nspg "
-      "or constrained-ik); the other keywords override parameters.");
+      "or constrained-ik); the other keywords override the planner's keys (planner='est', "
+      "time_limit=60, max_calls=500, ...: `nspg schema planner`) and the parameters.");
 
   nb::class_<Pipeline>(
       m, "Pipeline",
@@ -208,14 +203,12 @@ void bindRun(nb::module_& m) {
           "solve",
           [](Pipeline& p, const std::string& method, std::optional<int> repetitions,
              std::optional<std::uint64_t> seed, int jobs, int transitions,
-             std::optional<double> time_limit, std::optional<long> max_calls,
-             std::optional<std::string> planner, const nb::kwargs& parameters) {
+             const nb::kwargs& parameters) {
             PipelineOptions& o = p.options();
-            o.run = runOptions(method, repetitions, seed, jobs, parameters, "Pipeline.solve");
+            o.planner = {};
+            o.run = runOptions(method, repetitions, seed, jobs, parameters, "Pipeline.solve",
+                               &o.planner);
             o.transition_repetitions = transitions;
-            o.time_limit = time_limit;
-            o.max_calls = max_calls;
-            o.planner = planner;
             p.validate();
             RunResult r = cancellable([&](const CancellationToken* cancel) {
               p.setCancel(cancel);
@@ -231,11 +224,11 @@ void bindRun(nb::module_& m) {
             return r;
           },
           nb::kw_only(), "method"_a = "nspg", "repetitions"_a = nb::none(), "seed"_a = nb::none(),
-          "jobs"_a = 1, "transitions"_a = 1, "time_limit"_a = nb::none(),
-          "max_calls"_a = nb::none(), "planner"_a = nb::none(), "parameters"_a,
+          "jobs"_a = 1, "transitions"_a = 1, "parameters"_a,
           "Generates (or plans, for a planning scenario), then checks and repairs the first "
           "`transitions` repetitions' transitions; the result. The other keywords override "
-          "parameters (any key of nspg.Parameters). Ctrl-C stops it.")
+          "the planner's keys (as for plan) and the parameters (any key of nspg.Parameters). "
+          "Ctrl-C stops it.")
       .def(
           "write",
           [](const Pipeline& p, const std::string& dir) {

@@ -73,15 +73,20 @@ void defSchemaProperties(nb::class_<Record, Extra...>& cls, const schema::Record
   }
 }
 
-/// A call's keywords as the parameters they override (`fn`: the call, for messages); None
-/// overrides nothing.
-inline schema::ParameterOverrides overridesFrom(const nb::kwargs& kwargs, const std::string& fn) {
+/// A call's keywords as what they override: the planner's (when `planner` is given and the
+/// keyword is one of its overrides: `planner`, `time_limit`, `max_calls`, ...), else the NSPG
+/// parameters (`fn`: the call, for messages); None overrides nothing.
+inline schema::ParameterOverrides overridesFrom(const nb::kwargs& kwargs, const std::string& fn,
+                                                schema::PlannerOverrides* planner = nullptr) {
   schema::ParameterOverrides o;
   for (auto [k, v] : kwargs) {
     if (v.is_none()) continue;
     const std::string key = nb::cast<std::string>(k);
     const std::string where = fn + "(" + key + "=...)";
-    o.set(key, fromPython(v, where), where);
+    if (planner && schema::planner().findOverride(key))
+      planner->set(key, fromPython(v, where), where);
+    else
+      o.set(key, fromPython(v, where), where);
   }
   return o;
 }

@@ -3,6 +3,9 @@
 #include <algorithm>
 #include <climits>
 
+#include "io/record_io.hpp"
+#include "nspg/io/schema.hpp"
+
 namespace nspg::yaml {
 namespace {
 
@@ -74,27 +77,11 @@ SupportSurface readSupport(const Field& f, const std::vector<Obstacle>& obstacle
 }  // namespace
 
 PlannerSpec readPlanner(const Field& f, const Field& goal, const std::vector<Obstacle>& obstacles) {
-  f.requireMap({"name", "motion", "contacts", "reach", "supports", "bounds", "heading", "range",
-                "heading_weight", "goal_bias", "min_contact_distance", "max_calls", "time_limit"});
+  // The keys of one value each by the record's schema; the structured ones here.
+  f.requireMap(schema::allowedKeys(schema::planner(), {},
+                                   {"contacts", "reach", "supports", "bounds", "heading"}));
   PlannerSpec s;
-  if (f.has("name")) {
-    const Field n = f.child("name");
-    s.planner = n.string();
-    const auto names = contactPlannerNames();
-    if (std::find(names.begin(), names.end(), s.planner) == names.end()) {
-      std::string list;
-      for (const auto& name : names) list += (list.empty() ? "" : ", ") + name;
-      n.fail("'" + s.planner + "' is not a contact planner (" + list + ")");
-    }
-  }
-  if (f.has("motion")) {
-    const Field m = f.child("motion");
-    try {
-      s.motion = contactMotionFromString(m.string());
-    } catch (const Error& e) {
-      m.fail(e.what());
-    }
-  }
+  schema::readYaml(f, schema::planner(), s);
   Eigen::Vector2d reach_min = Eigen::Vector2d::Zero(), reach_max = Eigen::Vector2d::Zero();
   if (f.has("reach")) readReach(f.child("reach"), reach_min, reach_max);
   const Field contacts = f.child("contacts");
@@ -128,22 +115,6 @@ PlannerSpec readPlanner(const Field& f, const Field& goal, const std::vector<Obs
     const Eigen::Vector2d h = readInterval(f.child("heading"));
     s.heading_min = h[0];
     s.heading_max = h[1];
-  }
-  if (f.has("range")) s.range = f.child("range").positiveLength();
-  if (f.has("heading_weight")) s.heading_weight = f.child("heading_weight").positiveNumber();
-  if (f.has("goal_bias")) {
-    const Field g = f.child("goal_bias");
-    s.goal_bias = g.number();
-    if (s.goal_bias < 0 || s.goal_bias > 1) g.fail("must be in [0, 1]");
-  }
-  if (f.has("min_contact_distance"))
-    s.min_contact_distance = f.child("min_contact_distance").nonNegativeLength();
-  if (f.has("max_calls"))
-    s.max_calls = static_cast<long>(f.child("max_calls").integer(1, 10000000));
-  if (f.has("time_limit")) {
-    const Field t = f.child("time_limit");
-    s.time_limit = t.number();
-    if (s.time_limit < 0) t.fail("must be >= 0 (0: none)");
   }
 
   if (!goal.node.IsDefined()) goal.fail("missing (the planner's goal region: {of, min, max})");

@@ -1,5 +1,6 @@
 #include "nspg/io/schema.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <sstream>
@@ -84,6 +85,8 @@ template <>
 struct Convert<ChainReading> : ConvertEnum<ChainReading, chainReadingFromString> {};
 template <>
 struct Convert<QpBackend> : ConvertEnum<QpBackend, qpBackendFromString> {};
+template <>
+struct Convert<ContactMotion> : ConvertEnum<ContactMotion, contactMotionFromString> {};
 
 ContactType contactTypeFromString(const std::string& name) {
   if (name == "point") return ContactType::Point;
@@ -145,6 +148,10 @@ struct Info : FieldInfo {
     min = 0;
     return *this;
   }
+  Info& as(const char* name) {
+    option = name;
+    return *this;
+  }
 };
 
 /// A field reading and writing `access(record)` (a generic lambda returning a reference).
@@ -178,6 +185,7 @@ RecordSchema<NSPGParameters> makeParameters() {
   using P = NSPGParameters;
   RecordSchema<P> s;
   s.name = "parameters";
+  s.noun = "parameter";
   s.doc = "The NSPG's parameters (Algorithm 1, Section 6.1); keys absent keep their defaults.";
   s.fields = {
       field<P>(Info("dt", Type::Number, "s, integration step of the null-space velocity (line 25)")
@@ -397,6 +405,58 @@ RecordSchema<PlannerRun> makePlannerRun() {
   return s;
 }
 
+RecordSchema<PlannerSpec> makePlanner() {
+  using P = PlannerSpec;
+  RecordSchema<P> s;
+  s.name = "planner";
+  s.noun = "planner option";
+  s.doc = "The contact planner (docs/planning.md).";
+  s.fields = {
+      // The planner's name: one of contactPlannerNames(), checked when set.
+      [] {
+        Field<P> f = field<P>(Info("name", Type::Choice, "the OMPL planner").as("planner"),
+                              NSPG_ACCESS(planner));
+        f.choices = contactPlannerNames();
+        f.set = [](P& p, const Value& v) {
+          const std::string& name = std::get<std::string>(v);
+          const auto names = contactPlannerNames();
+          if (std::find(names.begin(), names.end(), name) == names.end()) {
+            std::string list;
+            for (const auto& n : names) list += (list.empty() ? "" : ", ") + n;
+            throw Error("'" + name + "' is not a contact planner (" + list + ")");
+          }
+          p.planner = name;
+        };
+        return f;
+      }(),
+      field<P>(Info("motion", Type::Choice,
+                    "roll (the contacts roll along the ground: one call per motion) or step "
+                    "(each moved contact lifted and placed: two calls)")
+                   .among({"roll", "step"}),
+               NSPG_ACCESS(motion)),
+      field<P>(Info("range", Type::Number, "m, the longest motion in the planner's metric")
+                   .by(Rule::PositiveLength),
+               NSPG_ACCESS(range)),
+      field<P>(Info("heading_weight", Type::Number, "w, m per rad of heading in the metric")
+                   .by(Rule::Positive),
+               NSPG_ACCESS(heading_weight)),
+      field<P>(Info("goal_bias", Type::Number, "the share of samples drawn in the goal region")
+                   .by(Rule::Fraction),
+               NSPG_ACCESS(goal_bias)),
+      field<P>(Info("min_contact_distance", Type::Number,
+                    "m, the least distance between two contacts of a stance")
+                   .by(Rule::NonNegativeLength),
+               NSPG_ACCESS(min_contact_distance)),
+      field<P>(Info("max_calls", Type::Integer, "the plan's budget in generator calls")
+                   .range(1, 10000000),
+               NSPG_ACCESS(max_calls)),
+      field<P>(
+          Info("time_limit", Type::Number, "s of planning per plan (0: none)").by(Rule::Duration),
+          NSPG_ACCESS(time_limit)),
+  };
+  return s;
+}
+
 #undef NSPG_ACCESS
 
 }  // namespace
@@ -427,6 +487,14 @@ double checkRule(Rule r, double x, const std::string& where) {
       limits::checkFinite(x, where);
       if (!(x >= 0 && x <= 100)) fail(where, "must be a percentage in [0, 100], got " + toText(x));
       return x;
+    case Rule::Fraction:
+      limits::checkFinite(x, where);
+      if (!(x >= 0 && x <= 1)) fail(where, "must be in [0, 1], got " + toText(x));
+      return x;
+    case Rule::Duration:
+      limits::checkFinite(x, where);
+      if (!(x >= 0 && x <= 1e7)) fail(where, "must be in [0, 1e7] s (0: none), got " + toText(x));
+      return x;
   }
   return x;
 }
@@ -435,9 +503,12 @@ namespace {
 
 using json::Json;
 
-/// The JSON Schema of a number checked by `r`.
+/// The JSON Schema of a number checked by `r` (bounds that are integers written as such).
 void numberSchema(Json& j, Rule r) {
-  const double L = limits::kMaxLength;
+  const auto bound = [](double x) {
+    return std::floor(x) == x ? Json(static_cast<long long>(x)) : Json(x);
+  };
+  const Json L = bound(limits::kMaxLength);
   switch (r) {
     case Rule::Finite:
       break;
@@ -449,7 +520,7 @@ void numberSchema(Json& j, Rule r) {
       j["minimum"] = 0;
       break;
     case Rule::Length:
-      j["minimum"] = -L;
+      j["minimum"] = bound(-limits::kMaxLength);
       j["maximum"] = L;
       break;
     case Rule::PositiveLength:
@@ -462,7 +533,7 @@ void numberSchema(Json& j, Rule r) {
       break;
     case Rule::Friction:
       j["exclusiveMinimum"] = 0;
-      j["maximum"] = limits::kMaxFriction;
+      j["maximum"] = bound(limits::kMaxFriction);
       break;
     case Rule::IterationBudget:
       j["minimum"] = -1;
@@ -470,6 +541,14 @@ void numberSchema(Json& j, Rule r) {
     case Rule::Percent:
       j["minimum"] = 0;
       j["maximum"] = 100;
+      break;
+    case Rule::Fraction:
+      j["minimum"] = 0;
+      j["maximum"] = 1;
+      break;
+    case Rule::Duration:
+      j["minimum"] = 0;
+      j["maximum"] = 10000000;
       break;
   }
 }
@@ -562,6 +641,11 @@ const RecordSchema<Clearance>& clearance() {
 
 const RecordSchema<PlannerRun>& plannerRun() {
   static const RecordSchema<PlannerRun> s = makePlannerRun();
+  return s;
+}
+
+const RecordSchema<PlannerSpec>& planner() {
+  static const RecordSchema<PlannerSpec> s = makePlanner();
   return s;
 }
 
@@ -720,8 +804,8 @@ Value parse(const FieldInfo& f, const std::string& text, const std::string& wher
 }
 
 std::vector<std::string> records() {
-  return {"parameters", "parameters-result", "contact",    "contact-result",
-          "stats",      "clearance",         "planner-run"};
+  return {"parameters", "parameters-result", "contact",     "contact-result",
+          "stats",      "clearance",         "planner-run", "planner"};
 }
 
 std::string jsonSchema(const std::string& record) {
@@ -742,6 +826,8 @@ std::string jsonSchema(const std::string& record) {
     j = recordSchema(clearance(), true);
   else if (record == "planner-run")
     j = recordSchema(plannerRun(), true);
+  else if (record == "planner")
+    j = recordSchema(planner(), false);
   else {
     std::string known;
     for (const auto& r : records()) known += " " + r;
@@ -750,45 +836,66 @@ std::string jsonSchema(const std::string& record) {
   return j.dump(2);
 }
 
-void ParameterOverrides::set(const std::string& key, const Value& value, const std::string& where) {
-  const auto* f = parameters().find(key);
-  const std::string w = where.empty() ? "parameter '" + key + "'" : where;
-  if (!f || !f->overridable) {
+namespace {
+
+const RecordSchema<NSPGParameters>& schemaOf(const NSPGParameters*) { return parameters(); }
+const RecordSchema<PlannerSpec>& schemaOf(const PlannerSpec*) { return planner(); }
+
+template <class Record>
+const RecordSchema<Record>& schemaOf() {
+  return schemaOf(static_cast<const Record*>(nullptr));
+}
+
+}  // namespace
+
+template <class Record>
+void Overrides<Record>::set(const std::string& name, const Value& value, const std::string& where) {
+  const RecordSchema<Record>& s = schemaOf<Record>();
+  const auto* f = s.findOverride(name);
+  const std::string w = where.empty() ? s.noun + " '" + name + "'" : where;
+  if (!f) {
     std::string known;
-    for (const auto& g : parameters().fields)
-      if (g.overridable) known += " " + g.key;
-    fail(w, "no such parameter to override (known:" + known + ")");
+    for (const auto& g : s.fields)
+      if (g.overridable) known += " " + overrideName(g);
+    fail(w, "no such " + s.noun + " to override (known:" + known + ")");
   }
   Value v = checked(*f, value, w);
-  NSPGParameters scratch;
+  Record scratch;
   try {
     f->set(scratch, v);  // a choice's spelling
   } catch (const Error& e) {
     fail(w, e.what());
   }
   for (auto& kv : values_)
-    if (kv.first == key) {
+    if (kv.first == name) {
       kv.second = std::move(v);
       return;
     }
-  values_.emplace_back(key, std::move(v));
+  values_.emplace_back(name, std::move(v));
 }
 
-void ParameterOverrides::setText(const std::string& key, const std::string& text,
-                                 const std::string& where) {
-  const auto* f = parameters().find(key);
-  if (!f) return set(key, text, where);  // the error of an unknown key
-  set(key, parse(*f, text, where.empty() ? "parameter '" + key + "'" : where), where);
+template <class Record>
+void Overrides<Record>::setText(const std::string& name, const std::string& text,
+                                const std::string& where) {
+  const RecordSchema<Record>& s = schemaOf<Record>();
+  const auto* f = s.findOverride(name);
+  if (!f) return set(name, text, where);  // the error of an unknown name
+  set(name, parse(*f, text, where.empty() ? s.noun + " '" + name + "'" : where), where);
 }
 
-const Value* ParameterOverrides::find(const std::string& key) const {
+template <class Record>
+const Value* Overrides<Record>::find(const std::string& name) const {
   for (const auto& kv : values_)
-    if (kv.first == key) return &kv.second;
+    if (kv.first == name) return &kv.second;
   return nullptr;
 }
 
-void ParameterOverrides::apply(NSPGParameters& p) const {
-  for (const auto& [key, value] : values_) parameters().find(key)->set(p, value);
+template <class Record>
+void Overrides<Record>::apply(Record& r) const {
+  for (const auto& [name, value] : values_) schemaOf<Record>().findOverride(name)->set(r, value);
 }
+
+template class Overrides<NSPGParameters>;
+template class Overrides<PlannerSpec>;
 
 }  // namespace nspg::schema

@@ -12,17 +12,7 @@ PlannerSpec planSpec(const Scenario& sc, const PlanOptions& o) {
   if (!sc.planner)
     throw Error(sc.path + ": no 'planner' and 'goal' to plan with (docs/planning.md)");
   PlannerSpec spec = *sc.planner;
-  if (o.time_limit) {
-    if (!(*o.time_limit >= 0) || *o.time_limit > 1e7)
-      throw Error("plan option time_limit: must be in [0, 1e7] s (0: none)");
-    spec.time_limit = *o.time_limit;
-  }
-  if (o.max_calls) {
-    if (*o.max_calls < 1 || *o.max_calls > 10000000)
-      throw Error("plan option max_calls: must be in [1, 10000000]");
-    spec.max_calls = *o.max_calls;
-  }
-  if (o.planner) spec.planner = *o.planner;
+  o.planner.apply(spec);
   return spec;
 }
 

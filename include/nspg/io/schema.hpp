@@ -20,6 +20,7 @@
 #include "nspg/generator/generator.hpp"
 #include "nspg/generator/sequence.hpp"
 #include "nspg/io/run_result.hpp"
+#include "nspg/planning/planner_spec.hpp"
 #include "nspg/stance/contact.hpp"
 
 namespace nspg::schema {
@@ -42,6 +43,8 @@ enum class Rule {
   Timeout,            ///< s, ≥ 0 (0: none)
   IterationBudget,    ///< ≥ −1 (−1: none)
   Percent,            ///< in [0, 100]
+  Fraction,           ///< in [0, 1]
+  Duration,           ///< s, in [0, 1e7] (0: none)
 };
 
 /// One key of a record, as every format and binding sees it.
@@ -62,8 +65,10 @@ struct FieldInfo {
   bool in_old_results = true;
   /// Written into result.json only when true (a flag most records leave false).
   bool written_when_true_only = false;
-  /// On the command line and in Python's keywords (ParameterOverrides).
+  /// On the command line and in Python's keywords (Overrides).
   bool overridable = true;
+  /// The override's name (a CLI option `--NAME`, a Python keyword), when not the key.
+  std::string option;
   /// Computed from the record's other fields: written, checked when read, never set.
   bool derived = false;
 };
@@ -80,12 +85,19 @@ template <class Record>
 struct RecordSchema {
   std::string name;  ///< as `nspg schema NAME` and docs/*.schema.json's $defs call it
   std::string doc;
+  std::string noun;  ///< what an override of it is called in messages ("parameter")
   std::vector<Field<Record>> fields;
 
   /// The field of `key`, or null.
   const Field<Record>* find(const std::string& key) const {
     for (const auto& f : fields)
       if (f.key == key) return &f;
+    return nullptr;
+  }
+  /// The overridable field whose override is called `name`, or null.
+  const Field<Record>* findOverride(const std::string& name) const {
+    for (const auto& f : fields)
+      if (f.overridable && (f.option.empty() ? f.key : f.option) == name) return &f;
     return nullptr;
   }
   std::vector<std::string> keys() const {
@@ -104,6 +116,14 @@ const RecordSchema<Contact>& contact();
 const RecordSchema<SequenceStats>& stats();
 const RecordSchema<Clearance>& clearance();
 const RecordSchema<PlannerRun>& plannerRun();
+/// A scenario's `planner:` section, its keys of one value each (`contacts`, `reach`,
+/// `supports`, `bounds` and `heading` are read by hand: planner_reader.cpp).
+const RecordSchema<PlannerSpec>& planner();
+
+/// The name a field is overridden by: its `option`, else its key.
+inline const std::string& overrideName(const FieldInfo& f) {
+  return f.option.empty() ? f.key : f.option;
+}
 
 /// `value` as `field` holds it (an integer taken for a number, a list for a vector), checked by
 /// the field's rule; throws nspg::Error "WHERE: ..." otherwise.
@@ -123,22 +143,30 @@ std::string jsonSchema(const std::string& record);
 /// The records `nspg schema` knows.
 std::vector<std::string> records();
 
-/// The one way a run, a plan, a generate call or a pipeline overrides its file's parameters:
-/// each value checked by its field's rule when it is set (the error names `where`, or
-/// "parameter 'KEY'"), applied in the order set.
-class ParameterOverrides {
+/// The one way a run, a plan, a generate call or a pipeline overrides what its file gives a
+/// record (the NSPG parameters, the planner): each value checked by its field's rule when it is
+/// set (the error names `where`, or "parameter 'KEY'"), applied in the order set. Keys are the
+/// overrides' names (overrideName: `planner` for the planner's `name`).
+template <class Record>
+class Overrides {
  public:
-  void set(const std::string& key, const Value& value, const std::string& where = "");
+  void set(const std::string& name, const Value& value, const std::string& where = "");
   /// `text` parsed as the field's type (a command-line option's value).
-  void setText(const std::string& key, const std::string& text, const std::string& where = "");
-  /// The value overriding `key`, or null.
-  const Value* find(const std::string& key) const;
+  void setText(const std::string& name, const std::string& text, const std::string& where = "");
+  /// The value overriding `name`, or null.
+  const Value* find(const std::string& name) const;
   bool empty() const { return values_.empty(); }
   const std::vector<std::pair<std::string, Value>>& values() const { return values_; }
-  void apply(NSPGParameters& p) const;
+  void apply(Record& r) const;
 
  private:
   std::vector<std::pair<std::string, Value>> values_;
 };
+
+using ParameterOverrides = Overrides<NSPGParameters>;
+using PlannerOverrides = Overrides<PlannerSpec>;
+
+extern template class Overrides<NSPGParameters>;
+extern template class Overrides<PlannerSpec>;
 
 }  // namespace nspg::schema

@@ -18,10 +18,10 @@ namespace nspg {
 
 /// What a plan may override of its scenario file.
 struct PlanOptions {
-  RunOptions run;  ///< the method, repetitions, seed, T, iteration budget, strategy
-  std::optional<double> time_limit;  ///< s of planning per plan (0: none)
-  std::optional<long> max_calls;     ///< NSPG calls per plan
-  std::optional<std::string> planner;
+  RunOptions run;  ///< the method, repetitions, seed, the generator's parameters
+  /// The file's `planner:` overridden (any overridable key of schema::planner(), by its
+  /// override name: `planner.set("time_limit", 0.0)`, `planner.set("planner", "est")`).
+  schema::PlannerOverrides planner;
 };
 
 /// After every NSPG call of a plan.
