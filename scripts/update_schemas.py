@@ -7,8 +7,9 @@ of each record, nspg/io/schema.hpp) into docs/scenario.schema.json and docs/resu
 
 A record's keys, types, limits, documentation and required keys are generated; what a file adds
 around them (the rules between keys, such as a surface contact's half_size) is kept. A record
-the library describes in part (the planner: its keys of one value each) has those keys'
-properties generated and the rest of the object kept.
+the library describes in part (the planner: its keys of one value each; a posture and a
+transition: all but their nested lists) has those keys' properties generated and the rest of the
+object kept.
 """
 import argparse
 import json
@@ -29,7 +30,11 @@ TARGETS = [
     ("docs/result.schema.json", ("$defs", "clearance"), "clearance"),
     ("docs/result.schema.json", ("properties", "planner", "properties", "runs", "items"), "planner-run"),
 ]
-PARTIAL = [("docs/scenario.schema.json", ("$defs", "planner"), "planner")]
+PARTIAL = [
+    ("docs/scenario.schema.json", ("$defs", "planner"), "planner"),
+    ("docs/result.schema.json", ("$defs", "posture"), "posture"),
+    ("docs/result.schema.json", ("properties", "transitions", "properties", "segments", "items"), "transition"),
+]
 
 
 def main():

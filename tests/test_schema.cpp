@@ -150,7 +150,11 @@ TEST(Schema, TheResultsOwnRecordsSurviveIt) {
   RunResult r = smallestResult();
   for (const auto& f : schema::stats().fields) f.set(r.stats, otherValue(f, f.get(r.stats)));
   PostureRecord rec;
-  rec.result.q = Eigen::VectorXd::Zero(7);
+  for (const auto& f : schema::posture().fields) f.set(rec, otherValue(f, f.get(rec)));
+  rec.result.success = false;  // its message is written
+  rec.result.message = "no posture";
+  rec.result.q = Eigen::VectorXd::Constant(7, 0.5);
+  rec.result.check.com = Eigen::Vector3d(0.1, 0.2, 0.3);
   Clearance cl;
   for (const auto& f : schema::clearance().fields) f.set(cl, otherValue(f, f.get(cl)));
   rec.clearance = cl;
@@ -164,7 +168,18 @@ TEST(Schema, TheResultsOwnRecordsSurviveIt) {
   run.stats.nspg_successes = run.stats.nspg_calls - 1;
   plan.runs = {run};
   r.planner = plan;
+  TransitionRecord t;
+  for (const auto& f : schema::transition().fields) f.set(t, otherValue(f, f.get(t)));
+  t.from = -1;  // from q_start to the one posture
+  t.to = 0;
+  r.transition_repetitions = 1;
+  r.transitions = {t};
   const RunResult back = resultFromJson(resultToJson(r), "result.json");
+  for (const auto& f : schema::posture().fields)
+    EXPECT_TRUE(same(f.get(back.postures.at(0)), f.get(rec))) << f.key;
+  ASSERT_EQ(back.transitions.size(), 1u);
+  for (const auto& f : schema::transition().fields)
+    EXPECT_TRUE(same(f.get(back.transitions[0]), f.get(t))) << f.key;
   for (const auto& f : schema::stats().fields)
     EXPECT_TRUE(same(f.get(back.stats), f.get(r.stats))) << f.key;
   ASSERT_TRUE(back.postures.at(0).clearance.has_value());
@@ -219,7 +234,11 @@ TEST(Schema, TheJsonSchemaOfARecordHasItsKeys) {
   for (const std::string& name : schema::records()) {
     const nlohmann::json j = nlohmann::json::parse(schema::jsonSchema(name));
     std::set<std::string> keys;
-    for (const auto& kv : j.at("properties").items()) keys.insert(kv.key());
+    for (const auto& kv : j.at("properties").items())  // a group's keys in its object
+      if (kv.value().contains("properties") && !kv.value().contains("description"))
+        for (const auto& g : kv.value().at("properties").items()) keys.insert(g.key());
+      else
+        keys.insert(kv.key());
     const std::map<std::string, std::vector<std::string>> keys_of = {
         {"parameters", schema::parameters().keys()},
         {"parameters-result", schema::parameters().keys()},
@@ -228,7 +247,9 @@ TEST(Schema, TheJsonSchemaOfARecordHasItsKeys) {
         {"stats", schema::stats().keys()},
         {"clearance", schema::clearance().keys()},
         {"planner-run", schema::plannerRun().keys()},
-        {"planner", schema::planner().keys()}};
+        {"planner", schema::planner().keys()},
+        {"posture", schema::posture().keys()},
+        {"transition", schema::transition().keys()}};
     const std::vector<std::string>& want = keys_of.at(name);
     EXPECT_EQ(keys, std::set<std::string>(want.begin(), want.end())) << name;
     EXPECT_EQ(j.at("additionalProperties"), false) << name;

@@ -106,7 +106,7 @@ json::Json writeJson(const RecordSchema<Record>& s, const Record& r) {
   for (const auto& field : s.fields) {
     const Value v = field.get(r);
     if (field.written_when_true_only && !std::get<bool>(v)) continue;
-    j[field.key] = jsonOf(v);
+    (field.group.empty() ? j : j[field.group])[field.key] = jsonOf(v);
   }
   return j;
 }
@@ -118,31 +118,35 @@ void readJson(const io::JsonReader& in, const json::Json& j, const std::string& 
               const RecordSchema<Record>& s, Record& r) {
   constexpr double inf = std::numeric_limits<double>::infinity();
   for (const auto& field : s.fields) {
+    // A key of a group reads from the group's object.
+    const std::string group_path =
+        field.group.empty() ? path : io::JsonReader::join(path, field.group);
+    const json::Json& o = field.group.empty() ? j : in.at(j, field.group, path);
     const bool optional = !field.in_old_results || field.written_when_true_only;
-    if (optional && (!j.is_object() || !j.contains(field.key))) continue;
-    const std::string k = io::JsonReader::join(path, field.key);
+    if (optional && (!o.is_object() || !o.contains(field.key))) continue;
+    const std::string k = io::JsonReader::join(group_path, field.key);
     Value v;
     switch (field.type) {
       case Type::Boolean:
-        v = in.boolean(j, field.key, path);
+        v = in.boolean(o, field.key, group_path);
         break;
       case Type::Integer:
-        v = in.integer<long long>(j, field.key, path);
+        v = in.integer<long long>(o, field.key, group_path);
         break;
       case Type::Unsigned:
-        v = in.integer<std::uint64_t>(j, field.key, path);
+        v = in.integer<std::uint64_t>(o, field.key, group_path);
         break;
       case Type::Number:
-        v = in.num(j, field.key, path,
+        v = in.num(o, field.key, group_path,
                    field.nullable ? inf : std::numeric_limits<double>::quiet_NaN());
         break;
       case Type::Vector:
       case Type::Quaternion:
-        v = in.vec(j, field.key, path, field.type == Type::Quaternion ? 4 : field.size);
+        v = in.vec(o, field.key, group_path, field.type == Type::Quaternion ? 4 : field.size);
         break;
       case Type::String:
       case Type::Choice:
-        v = in.str(j, field.key, path);
+        v = in.str(o, field.key, group_path);
         break;
     }
     try {

@@ -37,16 +37,13 @@ class Reader : public io::JsonReader {
 
   PostureRecord posture(const Json& p, const std::string& k, int nq) const {
     PostureRecord rec;
-    rec.index = integer<std::size_t>(p, "index", k);
-    rec.repetition = integer<int>(p, "repetition", k);
-    rec.seed = integer<std::uint64_t>(p, "seed", k);
+    schema::readJson(*this, p, k, schema::posture(), rec);
+    if (rec.result.q.size() != nq)
+      fail(join(k, "q"), "expected " + std::to_string(nq) + " numbers, got " +
+                             std::to_string(rec.result.q.size()));
     rec.stance = stance(p, "stance", k);
     rec.stability_stance = stance(p, "stability_stance", k);
-    PostureResult& r = rec.result;
-    r.success = boolean(p, "success", k);
-    r.message = str(p, "message", k);
-    r.q = vec(p, "q", k, nq);
-    PostureCheck& c = r.check;
+    PostureCheck& c = rec.result.check;
     const Json& wrenches = array(p, "wrenches", k);
     for (std::size_t i = 0; i < wrenches.size(); ++i) {
       const std::string wk = index(join(k, "wrenches"), i);
@@ -57,16 +54,6 @@ class Reader : public io::JsonReader {
       c.statics.wrenches.push_back(std::move(w));
     }
     c.statics.solved = !c.statics.wrenches.empty();
-    c.com = vec(p, "com", k, 3);
-    r.time_s = num(p, "time_s", k);
-    r.iterations = integer<long>(p, "iterations", k);
-    const Json& ik = at(p, "ik_residual", k);
-    c.worst_position = num(ik, "position", join(k, "ik_residual"), kInf);
-    c.worst_orientation = num(ik, "orientation", join(k, "ik_residual"), kInf);
-    const Json& cs = at(p, "statics_residual", k);
-    c.statics.force_residual = num(cs, "force", join(k, "statics_residual"), kInf);
-    c.statics.moment_residual = num(cs, "moment", join(k, "statics_residual"), kInf);
-    rec.displacement = num(p, "displacement", k, kInf);
     if (p.contains("clearance") && !p["clearance"].is_null()) {
       Clearance cl;
       schema::readJson(*this, p["clearance"], join(k, "clearance"), schema::clearance(), cl);
@@ -81,21 +68,7 @@ class Reader : public io::JsonReader {
     }
     c.collisions.free = c.collisions.pairs.empty();
     c.collision_free = c.collisions.free;
-    const Json& f = at(p, "failures", k);
-    const std::string fk = join(k, "failures");
-    r.failures.collision = integer<long>(f, "collision", fk);
-    r.failures.stability = integer<long>(f, "stability", fk);
-    r.failures.ik = integer<long>(f, "ik", fk);
-    r.failures.failed_candidates = integer<long>(f, "failed_candidates", fk);
-    const Json& t = at(p, "timing", k);
-    const std::string tk = join(k, "timing");
-    r.ik_calls = integer<long>(t, "ik_calls", tk);
-    r.cs_calls = integer<long>(t, "cs_calls", tk);
-    r.cc_calls = integer<long>(t, "cc_calls", tk);
-    r.ik_time_s = num(t, "ik_time_s", tk);
-    r.cs_time_s = num(t, "cs_time_s", tk);
-    r.cc_time_s = num(t, "cc_time_s", tk);
-    c.feasible = r.success;
+    c.feasible = rec.result.success;
     return rec;
   }
 };
@@ -117,18 +90,9 @@ void readTransitions(const Reader& in, const Json& t, RunResult& r) {
     const std::string sk = Reader::index(Reader::join(k, "segments"), i);
     const Json& s = segments[i];
     TransitionRecord rec;
-    rec.repetition = in.integer<int>(s, "repetition", sk);
-    rec.from = in.integer<long>(s, "from", sk);
-    rec.to = in.integer<long>(s, "to", sk);
+    schema::readJson(in, s, sk, schema::transition(), rec);
     if (rec.from < -1 || rec.from >= n || rec.to < 0 || rec.to >= n)
       in.fail(sk, "'from' or 'to' is not a posture of the result");
-    rec.interpolated = in.boolean(s, "interpolated", sk);
-    rec.feasible = in.boolean(s, "feasible", sk);
-    rec.duration = in.num(s, "duration", sk);
-    rec.samples = in.integer<int>(s, "samples", sk);
-    rec.worst_drift = in.num(s, "worst_drift", sk);
-    rec.min_clearance = in.num(s, "min_clearance", sk, kInf);
-    rec.reason = in.str(s, "reason", sk);
     const Json& w = in.array(s, "waypoints", sk);
     for (std::size_t a = 0; a < w.size(); ++a) {
       const std::string wk = Reader::index(Reader::join(sk, "waypoints"), a);

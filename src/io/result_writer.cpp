@@ -65,21 +65,12 @@ Json parameters(const NSPGParameters& p) { return schema::writeJson(schema::para
 Json clearance(const Clearance& c) { return schema::writeJson(schema::clearance(), c); }
 
 Json transition(const TransitionRecord& t) {
+  Json j = schema::writeJson(schema::transition(), t);
   auto waypoints = Json::array();
   for (const auto& w : t.waypoints)
     waypoints.push_back({{"kind", w.kind}, {"q", vector(w.q)}, {"stance", stance(w.stance)}});
-  return {{"repetition", t.repetition},
-          {"from", t.from},
-          {"to", t.to},
-          {"interpolated", t.interpolated},
-          {"feasible", t.feasible},
-          {"duration", t.duration},
-          {"samples", t.samples},
-          {"worst_drift", t.worst_drift},
-          {"min_clearance", number(t.min_clearance)},
-          {"repairs", t.waypoints.size()},
-          {"reason", t.reason},
-          {"waypoints", std::move(waypoints)}};
+  j["waypoints"] = std::move(waypoints);
+  return j;
 }
 
 Json transitions(const RunResult& r) {
@@ -92,46 +83,20 @@ Json transitions(const RunResult& r) {
 }
 
 Json posture(const PostureRecord& rec) {
-  const PostureResult& r = rec.result;
-  const PostureCheck& c = r.check;
+  const PostureCheck& c = rec.result.check;
+  Json j = schema::writeJson(schema::posture(), rec);
+  j["stance"] = stance(rec.stance);
+  j["stability_stance"] = stance(rec.stability_stance);
   auto wrenches = Json::array();
   if (c.statics.solved)
     for (const auto& w : c.statics.wrenches) wrenches.push_back(vector(w));
+  j["wrenches"] = std::move(wrenches);
+  j["clearance"] = rec.clearance ? clearance(*rec.clearance) : Json(nullptr);
   auto collisions = Json::array();
   for (const auto& p : c.collisions.pairs)
     collisions.push_back({{"first", p.first}, {"second", p.second}, {"self", p.self}});
-  return {{"index", rec.index},
-          {"repetition", rec.repetition},
-          {"seed", rec.seed},
-          {"stance", stance(rec.stance)},
-          {"stability_stance", stance(rec.stability_stance)},
-          {"success", r.success},
-          {"message", r.success ? std::string() : r.message},
-          {"q", vector(r.q)},
-          {"wrenches", wrenches},
-          {"com", vector(c.com)},
-          {"time_s", r.time_s},
-          {"iterations", r.iterations},
-          {"ik_residual",
-           {{"position", number(c.worst_position)}, {"orientation", number(c.worst_orientation)}}},
-          {"statics_residual",
-           {{"force", number(c.statics.force_residual)},
-            {"moment", number(c.statics.moment_residual)}}},
-          {"displacement", number(rec.displacement)},
-          {"clearance", rec.clearance ? clearance(*rec.clearance) : Json(nullptr)},
-          {"collisions", collisions},
-          {"failures",
-           {{"collision", r.failures.collision},
-            {"stability", r.failures.stability},
-            {"ik", r.failures.ik},
-            {"failed_candidates", r.failures.failed_candidates}}},
-          {"timing",
-           {{"ik_calls", r.ik_calls},
-            {"cs_calls", r.cs_calls},
-            {"cc_calls", r.cc_calls},
-            {"ik_time_s", r.ik_time_s},
-            {"cs_time_s", r.cs_time_s},
-            {"cc_time_s", r.cc_time_s}}}};
+  j["collisions"] = std::move(collisions);
+  return j;
 }
 
 Json stats(const SequenceStats& s) { return schema::writeJson(schema::stats(), s); }

@@ -152,6 +152,10 @@ struct Info : FieldInfo {
     option = name;
     return *this;
   }
+  Info& in(const char* object) {
+    group = object;
+    return *this;
+  }
 };
 
 /// A field reading and writing `access(record)` (a generic lambda returning a reference).
@@ -176,8 +180,19 @@ Field<Record> derived(const Info& info, Compute compute) {
   return f;
 }
 
-#define NSPG_ACCESS(path) \
-  [](auto& r) -> auto& { return r.path; }
+/// A field read by `get` and written by `set` (a value kept in another form).
+template <class Record, class Get, class Set>
+Field<Record> property(const Info& info, Get get, Set set) {
+  Field<Record> f;
+  static_cast<FieldInfo&>(f) = info;
+  f.get = [get](const Record& r) { return Value(get(r)); };
+  f.set = set;
+  return f;
+}
+
+// clang-format off
+#define NSPG_ACCESS(path) [](auto& r) -> auto& { return r.path; }
+// clang-format on
 
 const std::vector<std::string> kBackends = {"qpoases", "proxqp", "eiquadprog"};
 
@@ -457,6 +472,107 @@ RecordSchema<PlannerSpec> makePlanner() {
   return s;
 }
 
+RecordSchema<PostureRecord> makePosture() {
+  using R = PostureRecord;
+  RecordSchema<R> s;
+  s.name = "posture";
+  s.doc = "One generator call: its stance, the posture and every check of it.";
+  const auto count = [](const char* key, const char* doc) {
+    return Info(key, Type::Integer, doc).count();
+  };
+  const auto measure = [](const char* key, const char* doc) {
+    return Info(key, Type::Number, doc).by(Rule::NonNegative);
+  };
+  s.fields = {
+      field<R>(Info("index", Type::Unsigned, "the stance's index in the sequence"),
+               NSPG_ACCESS(index)),
+      field<R>(count("repetition", "r").range(0, INT_MAX), NSPG_ACCESS(repetition)),
+      field<R>(Info("seed", Type::Unsigned, "the call's seed"), NSPG_ACCESS(seed)),
+      field<R>(Info("success", Type::Boolean, "a posture was found (and re-checked)"),
+               NSPG_ACCESS(result.success)),
+      property<R>(
+          Info("message", Type::String, "why the call failed (empty on success)"),
+          [](const R& r) { return r.result.success ? std::string() : r.result.message; },
+          [](R& r, const Value& v) { r.result.message = std::get<std::string>(v); }),
+      field<R>(Info("q", Type::Vector, "the posture (the last candidate on failure), nq values"),
+               NSPG_ACCESS(result.q)),
+      field<R>(Info("com", Type::Vector, "m, the centre of mass").items(3),
+               NSPG_ACCESS(result.check.com)),
+      field<R>(measure("time_s", "s, the call's time"), NSPG_ACCESS(result.time_s)),
+      field<R>(count("iterations", "NSPG iterations (the nominal projection is iteration 0)"),
+               NSPG_ACCESS(result.iterations)),
+      field<R>(
+          measure("position", "m, the worst contact's position error").orNull().in("ik_residual"),
+          NSPG_ACCESS(result.check.worst_position)),
+      field<R>(measure("orientation", "rad, the worst contact's orientation error")
+                   .orNull()
+                   .in("ik_residual"),
+               NSPG_ACCESS(result.check.worst_orientation)),
+      field<R>(measure("force", "the statics' force residual").orNull().in("statics_residual"),
+               NSPG_ACCESS(result.check.statics.force_residual)),
+      field<R>(measure("moment", "the statics' moment residual").orNull().in("statics_residual"),
+               NSPG_ACCESS(result.check.statics.moment_residual)),
+      field<R>(measure("displacement", "the posture's distance to the previous one (null: none)")
+                   .orNull(),
+               NSPG_ACCESS(displacement)),
+      field<R>(count("collision", "candidates in collision").in("failures"),
+               NSPG_ACCESS(result.failures.collision)),
+      field<R>(count("stability", "candidates not statically stable").in("failures"),
+               NSPG_ACCESS(result.failures.stability)),
+      field<R>(count("ik", "IK solves that did not meet the contacts").in("failures"),
+               NSPG_ACCESS(result.failures.ik)),
+      field<R>(count("failed_candidates",
+                     "candidates that failed any check (the %CC/%CS "
+                     "denominator)")
+                   .in("failures"),
+               NSPG_ACCESS(result.failures.failed_candidates)),
+      field<R>(count("ik_calls", "IK solves").in("timing"), NSPG_ACCESS(result.ik_calls)),
+      field<R>(count("cs_calls", "statics checks").in("timing"), NSPG_ACCESS(result.cs_calls)),
+      field<R>(count("cc_calls", "collision checks").in("timing"), NSPG_ACCESS(result.cc_calls)),
+      field<R>(measure("ik_time_s", "s in IK solves").in("timing"), NSPG_ACCESS(result.ik_time_s)),
+      field<R>(measure("cs_time_s", "s in statics checks").in("timing"),
+               NSPG_ACCESS(result.cs_time_s)),
+      field<R>(measure("cc_time_s", "s in collision checks").in("timing"),
+               NSPG_ACCESS(result.cc_time_s)),
+  };
+  return s;
+}
+
+RecordSchema<TransitionRecord> makeTransition() {
+  using T = TransitionRecord;
+  RecordSchema<T> s;
+  s.name = "transition";
+  s.doc = "One segment between two consecutive postures (Eq. 17), checked and repaired.";
+  s.fields = {
+      field<T>(Info("repetition", Type::Integer, "r").count().range(0, INT_MAX),
+               NSPG_ACCESS(repetition)),
+      field<T>(Info("from", Type::Integer, "the posture it starts from (-1: q_start)")
+                   .range(-1, LLONG_MAX),
+               NSPG_ACCESS(from)),
+      field<T>(Info("to", Type::Integer, "the posture it reaches").count(), NSPG_ACCESS(to)),
+      field<T>(Info("interpolated", Type::Boolean, "checked on the interpolated stance (a roll)"),
+               NSPG_ACCESS(interpolated)),
+      field<T>(Info("feasible", Type::Boolean, "every sample passed the checks"),
+               NSPG_ACCESS(feasible)),
+      field<T>(Info("duration", Type::Number, "s").by(Rule::NonNegative), NSPG_ACCESS(duration)),
+      field<T>(Info("samples", Type::Integer, "samples checked").count().range(0, INT_MAX),
+               NSPG_ACCESS(samples)),
+      field<T>(Info("worst_drift", Type::Number, "m, the worst held contact's drift")
+                   .by(Rule::NonNegative),
+               NSPG_ACCESS(worst_drift)),
+      field<T>(Info("min_clearance", Type::Number,
+                    "m, the segment's least clearance (null: none "
+                    "within the range)")
+                   .orNull(),
+               NSPG_ACCESS(min_clearance)),
+      derived<T>(Info("repairs", Type::Unsigned, "postures inserted (the waypoints)"),
+                 [](const T& t) { return static_cast<std::uint64_t>(t.waypoints.size()); }),
+      field<T>(Info("reason", Type::String, "why it failed (empty when feasible)"),
+               NSPG_ACCESS(reason)),
+  };
+  return s;
+}
+
 #undef NSPG_ACCESS
 
 }  // namespace
@@ -607,9 +723,22 @@ Json recordSchema(const RecordSchema<Record>& s, bool result) {
   Json properties = Json::object();
   auto required = Json::array();
   for (const auto& f : s.fields) {
+    const bool needed = result ? f.in_old_results && !f.written_when_true_only : f.required;
+    if (!f.group.empty()) {  // a nested object of its own
+      Json& g = properties[f.group];
+      if (g.is_null())
+        g = {{"type", "object"},
+             {"additionalProperties", false},
+             {"required", Json::array()},
+             {"properties", Json::object()}};
+      g["properties"][f.key] = fieldSchema(f);
+      if (needed) g["required"].push_back(f.key);
+      if (needed && std::find(required.begin(), required.end(), f.group) == required.end())
+        required.push_back(f.group);
+      continue;
+    }
     properties[f.key] = fieldSchema(f);
-    if (result ? f.in_old_results && !f.written_when_true_only : f.required)
-      required.push_back(f.key);
+    if (needed) required.push_back(f.key);
   }
   Json j = {{"description", s.doc}, {"type", "object"}, {"additionalProperties", false}};
   if (!required.empty()) j["required"] = required;
@@ -641,6 +770,16 @@ const RecordSchema<Clearance>& clearance() {
 
 const RecordSchema<PlannerRun>& plannerRun() {
   static const RecordSchema<PlannerRun> s = makePlannerRun();
+  return s;
+}
+
+const RecordSchema<PostureRecord>& posture() {
+  static const RecordSchema<PostureRecord> s = makePosture();
+  return s;
+}
+
+const RecordSchema<TransitionRecord>& transition() {
+  static const RecordSchema<TransitionRecord> s = makeTransition();
   return s;
 }
 
@@ -804,8 +943,8 @@ Value parse(const FieldInfo& f, const std::string& text, const std::string& wher
 }
 
 std::vector<std::string> records() {
-  return {"parameters", "parameters-result", "contact",     "contact-result",
-          "stats",      "clearance",         "planner-run", "planner"};
+  return {"parameters", "parameters-result", "contact", "contact-result", "stats",
+          "clearance",  "planner-run",       "planner", "posture",        "transition"};
 }
 
 std::string jsonSchema(const std::string& record) {
@@ -828,6 +967,10 @@ std::string jsonSchema(const std::string& record) {
     j = recordSchema(plannerRun(), true);
   else if (record == "planner")
     j = recordSchema(planner(), false);
+  else if (record == "posture")
+    j = recordSchema(posture(), true);
+  else if (record == "transition")
+    j = recordSchema(transition(), true);
   else {
     std::string known;
     for (const auto& r : records()) known += " " + r;

@@ -69,6 +69,8 @@ struct FieldInfo {
   bool overridable = true;
   /// The override's name (a CLI option `--NAME`, a Python keyword), when not the key.
   std::string option;
+  /// result.json: the object of the record the key sits in (`timing`), when not the record.
+  std::string group;
   /// Computed from the record's other fields: written, checked when read, never set.
   bool derived = false;
 };
@@ -116,6 +118,11 @@ const RecordSchema<Contact>& contact();
 const RecordSchema<SequenceStats>& stats();
 const RecordSchema<Clearance>& clearance();
 const RecordSchema<PlannerRun>& plannerRun();
+/// One generator call of result.json's `postures` (`stance`, `stability_stance`, `wrenches`,
+/// `clearance` and `collisions` are written by hand: result_writer.cpp) and one transition of
+/// `transitions.segments` (`waypoints` by hand).
+const RecordSchema<PostureRecord>& posture();
+const RecordSchema<TransitionRecord>& transition();
 /// A scenario's `planner:` section, its keys of one value each (`contacts`, `reach`,
 /// `supports`, `bounds` and `heading` are read by hand: planner_reader.cpp).
 const RecordSchema<PlannerSpec>& planner();
