@@ -285,7 +285,9 @@ TEST(RobotAndCollisionModel, SrdfPairsAndCollisionElementsAsTheCollisionModelUse
         disabled =
             disabled || ((d.links.first == p.links.first && d.links.second == p.links.second) ||
                          (d.links.first == p.links.second && d.links.second == p.links.first));
-      if (has_geometry && p.links.first != p.links.second) EXPECT_TRUE(disabled) << p.links.first;
+      if (has_geometry && p.links.first != p.links.second) {
+        EXPECT_TRUE(disabled) << p.links.first;
+      }
     }
   }
 }
