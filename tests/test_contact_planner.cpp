@@ -15,6 +15,7 @@
 #include "nspg/planning/contact_planner.hpp"
 #include "nspg/planning/support_surface.hpp"
 #include "nspg/run/plan_scenario.hpp"
+#include "test_scenes.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
@@ -22,38 +23,7 @@ namespace {
 
 using test::TempDir;
 
-/// CENTAURO from homing_balanced on an open floor, rolling to a goal `goal_x` ahead.
-std::string centauroScene(double goal_x, const std::string& extra_environment = "",
-                          const std::string& supports = "") {
-  return R"(name: planner_test
-description: CENTAURO rolls on an open floor (a test scene).
-robot: centauro
-start: {posture: homing_balanced, base_position: [0, 0, 0.810849885]}
-environment:
-  - {name: floor, type: halfspace}
-)" + extra_environment +
-         R"(planner:
-  name: rrt
-  motion: roll
-  reach: [0.05, 0.05]
-  contacts:
-    - {frame: contact_1, type: point, friction: 0.7, upright: true}
-    - {frame: contact_2, type: point, friction: 0.7, upright: true}
-    - {frame: contact_3, type: point, friction: 0.7, upright: true}
-    - {frame: contact_4, type: point, friction: 0.7, upright: true}
-)" + supports +
-         R"(  bounds: {min: [-0.2, -0.05], max: [)" + std::to_string(goal_x + 0.3) + R"(, 0.05]}
-  range: 0.15
-  goal_bias: 0.2
-  max_calls: 40
-  time_limit: 0
-goal: {of: contacts, min: [)" +
-         std::to_string(goal_x) + R"(, -0.1], max: [)" + std::to_string(goal_x + 0.3) +
-         R"(, 0.1]}
-parameters: {timeout: 0, max_iterations: 200}
-seed: 3
-)";
-}
+using test::centauroScene;
 
 RunResult plan(const std::string& file, const PlanOptions& o = {}) {
   return planScenario(loadScenario(file), o);

@@ -458,6 +458,12 @@ RecordSchema<PlannerSpec> makePlanner() {
       field<P>(Info("goal_bias", Type::Number, "the share of samples drawn in the goal region")
                    .by(Rule::Fraction),
                NSPG_ACCESS(goal_bias)),
+      field<P>(Info("substep", Type::Number,
+                    "m, the longest sub-step of a motion in the planner's metric: each validated "
+                    "from the previous one's posture, a motion keeping the sub-steps it reached "
+                    "(0: the whole motion, all or nothing)")
+                   .by(Rule::NonNegativeLength),
+               NSPG_ACCESS(substep)),
       field<P>(Info("min_contact_distance", Type::Number,
                     "m, the least distance between two contacts of a stance")
                    .by(Rule::NonNegativeLength),

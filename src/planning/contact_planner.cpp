@@ -130,15 +130,40 @@ class Search final : public planning::StanceSearchProblem {
     return true;
   }
 
-  bool extend(const double* from, const double* to) override {
+  double extend(const double* from, const double* to, double* reached) override {
+    const int n = dimension();
+    if (reached) std::copy(from, from + n, reached);
+    const Eigen::Map<const Eigen::VectorXd> a(from, n), b(to, n);
+    // Sub-steps of at most `substep` in the planner's metric (one when it is 0).
+    const int steps = spec_.substep > 0
+                          ? std::max(1, static_cast<int>(std::ceil((b - a).norm() / spec_.substep)))
+                          : 1;
+    if (steps == 1 && !isValid(to)) return 0;  // one call per motion: as before sub-steps
     ++out_.stats.motions_checked;
     const auto parent = index_.find(key(from));
-    if (parent == index_.end() || index_.count(key(to)) || exhausted()) return false;
-    Node node;
-    node.v = Eigen::Map<const Eigen::VectorXd>(to, dimension());
-    node.parent = parent->second;
-    if (!stanceAt(to, node.stance)) return false;
-    const Node& p = nodes_[static_cast<std::size_t>(node.parent)];
+    if (parent == index_.end() || index_.count(key(to)) || exhausted()) return 0;
+    int parent_index = parent->second;
+    for (int i = 1; i <= steps; ++i) {
+      const Eigen::VectorXd v =
+          i == steps ? Eigen::VectorXd(b) : Eigen::VectorXd(a + (b - a) * (double(i) / steps));
+      if ((steps > 1 && !isValid(v.data())) || index_.count(key(v.data())))
+        return double(i - 1) / steps;
+      Node node;
+      if (!subStep(nodes_[static_cast<std::size_t>(parent_index)], v, node))
+        return double(i - 1) / steps;
+      node.parent = parent_index;
+      add(std::move(node));
+      parent_index = static_cast<int>(nodes_.size()) - 1;
+      if (reached) std::copy(v.data(), v.data() + n, reached);
+    }
+    return 1;
+  }
+
+  /// The generator calls from `p`'s posture to the stance at `v`: one call on the new stance
+  /// (roll), or a swing and a placement per moved contact (step); false at the first failure.
+  bool subStep(const Node& p, const Eigen::VectorXd& v, Node& node) {
+    node.v = v;
+    if (!stanceAt(v.data(), node.stance)) return false;
     Eigen::VectorXd q = p.q;
     if (spec_.motion == ContactMotion::Roll) {
       if (!call(node.stance, q, node.stance, node.steps)) return false;
@@ -159,7 +184,6 @@ class Search final : public planning::StanceSearchProblem {
       if (node.steps.empty()) return false;  // no contact moved: the same stance
     }
     node.q = node.steps.back().result.q;
-    add(std::move(node));
     return true;
   }
 

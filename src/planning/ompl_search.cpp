@@ -61,30 +61,29 @@ class Validity : public ob::StateValidityChecker {
   StanceSearchProblem& p_;
 };
 
-/// A motion is valid when the NSPG finds the postures of its transition.
+/// A motion is valid when the generator finds the postures of its transition. A planner that
+/// asks for the last valid state (KPIECE1) gets the sub-step the motion reached and keeps it.
 class Motion : public ob::MotionValidator {
  public:
   Motion(const ob::SpaceInformationPtr& si, StanceSearchProblem& p)
       : ob::MotionValidator(si), p_(&p) {}
   bool checkMotion(const ob::State* a, const ob::State* b) const override {
-    if (!p_->isValid(values(b)) || !p_->extend(values(a), values(b))) {
-      ++invalid_;
-      return false;
-    }
-    ++valid_;
-    return true;
+    return counted(p_->extend(values(a), values(b), nullptr));
   }
   bool checkMotion(const ob::State* a, const ob::State* b,
                    std::pair<ob::State*, double>& last_valid) const override {
-    const bool ok = checkMotion(a, b);
-    if (!ok) {
-      if (last_valid.first) si_->copyState(last_valid.first, a);
-      last_valid.second = 0;
-    }
-    return ok;
+    const double reached =
+        p_->extend(values(a), values(b), last_valid.first ? values(last_valid.first) : nullptr);
+    if (reached < 1) last_valid.second = reached;
+    return counted(reached);
   }
 
  private:
+  bool counted(double reached) const {
+    (reached >= 1 ? valid_ : invalid_)++;
+    return reached >= 1;
+  }
+
   StanceSearchProblem* p_;
 };
 

@@ -26,8 +26,11 @@ class StanceSearchProblem {
   virtual void sampleGoal(double* state) = 0;
   /// Cheap checks only: every contact on a support, contacts apart.
   virtual bool isValid(const double* state) const = 0;
-  /// The NSPG calls of the motion from a tree state to `to`; true: `to` is now a tree state.
-  virtual bool extend(const double* from, const double* to) = 0;
+  /// The motion from a tree state toward `to`, in sub-steps each validated by generator calls
+  /// from the previous sub-step's posture, until one fails; the states reached join the tree.
+  /// Returns the fraction of the motion reached (1: `to` is now a tree state, 0: nothing);
+  /// `reached` (dimension() values, or null) gets the last state reached (`from` when none).
+  virtual double extend(const double* from, const double* to, double* reached) = 0;
   /// The distance to the goal region (0: in it).
   virtual double goalDistance(const double* state) const = 0;
   /// The budget spent, the time limit passed or the run cancelled.

@@ -50,9 +50,13 @@ struct PlannerSpec {
   Eigen::Vector2d bounds_min = Eigen::Vector2d::Zero(), bounds_max = Eigen::Vector2d::Zero();
   double heading_min = std::numeric_limits<double>::quiet_NaN();
   double heading_max = std::numeric_limits<double>::quiet_NaN();
-  double range = 0.2;               ///< the longest motion, in the planner's metric (m)
-  double heading_weight = 0.5;      ///< w, m per rad of heading in the metric
-  double goal_bias = 0.05;          ///< the share of samples drawn in the goal region
+  double range = 0.2;           ///< the longest motion, in the planner's metric (m)
+  double heading_weight = 0.5;  ///< w, m per rad of heading in the metric
+  double goal_bias = 0.05;      ///< the share of samples drawn in the goal region
+  /// The longest sub-step of a motion, in the planner's metric (m): each sub-step is validated
+  /// by generator calls from the previous one's posture, and a motion keeps the sub-steps it
+  /// reached (0: one sub-step, the whole motion, all or nothing).
+  double substep = 0;
   double min_contact_distance = 0;  ///< m between any two contacts (x, y)
   long max_calls = 2000;            ///< the planner's budget in NSPG calls
   double time_limit = 60;           ///< s of planning (≤ 0: none)
