@@ -21,20 +21,6 @@ using test::budget;
 using test::expectFeasibleOnItsOwn;
 using test::floorPlane;
 
-Stance wheelStance(const Robot& m, const Eigen::VectorXd& q) {
-  RobotData d(m);
-  forwardKinematics(m, d, q);
-  Stance s;
-  for (int i = 1; i <= 4; ++i) {
-    Contact c;
-    c.frame = "contact_" + std::to_string(i);
-    c.position = framePlacement(m, d, m.frameId(c.frame)).translation();
-    c.friction = 0.7;
-    s.contacts.push_back(c);
-  }
-  return s;
-}
-
 int vIndex(const Robot& m, const std::string& joint) {
   return m.jointIdxV()[static_cast<std::size_t>(m.jointIndex(joint))];
 }
@@ -76,7 +62,7 @@ class IKInequalities : public ::testing::TestWithParam<QpBackend> {};
 TEST_P(IKInequalities, EveryStepHoldsTheRowsAndTheContacts) {
   const auto& m = test::centauro();
   const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
-  const Stance s = wheelStance(m, q0);
+  const Stance s = test::wheelContacts(m, q0);
   Eigen::VectorXd ref = q0;
   ref[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex("j_arm1_1"))]] += 0.5;  // pulls up
   IKOptions o;
@@ -142,7 +128,7 @@ TEST(IKInequalities, NoRowsIsTheUnconstrainedIKBitForBit) {
 TEST(IKInequalities, InfeasibleRowsAreRelaxedToNoApproach) {
   const auto& m = test::centauro();
   const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
-  const Stance s = wheelStance(m, q0);
+  const Stance s = test::wheelContacts(m, q0);
   IKOptions o;
   o.max_iterations = 1;
   HierarchicalIK ik(m, o);
@@ -163,7 +149,7 @@ TEST(IKInequalities, StepsWithRowsDoNotAllocate) {
   NSPG_REQUIRE_ALLOCATION_COUNTING();
   const auto& m = test::centauro();
   const Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
-  const Stance s = wheelStance(m, q0);
+  const Stance s = test::wheelContacts(m, q0);
   Eigen::VectorXd ref = q0;
   ref[m.jointIdxQ()[static_cast<std::size_t>(m.jointIndex("j_arm1_1"))]] += 0.5;
   IKOptions o;

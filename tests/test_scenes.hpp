@@ -86,8 +86,8 @@ inline Eigen::VectorXd centauroOnFloor(const Robot& centauro) {
   return q;
 }
 
-/// Point contacts at CENTAURO's wheel frames at q, projected onto z = 0.
-inline Stance wheelStance(const Robot& centauro, const Eigen::VectorXd& q) {
+/// Point contacts (μ = 0.7) at CENTAURO's wheel frames contact_1..4 where they are at q.
+inline Stance wheelContacts(const Robot& centauro, const Eigen::VectorXd& q) {
   RobotData d(centauro);
   forwardKinematics(centauro, d, q);
   Stance s;
@@ -95,10 +95,16 @@ inline Stance wheelStance(const Robot& centauro, const Eigen::VectorXd& q) {
     Contact c;
     c.frame = "contact_" + std::to_string(i);
     c.position = framePlacement(centauro, d, centauro.frameId(c.frame)).translation();
-    c.position.z() = 0.0;
     c.friction = 0.7;
     s.contacts.push_back(c);
   }
+  return s;
+}
+
+/// wheelContacts projected onto z = 0.
+inline Stance wheelStance(const Robot& centauro, const Eigen::VectorXd& q) {
+  Stance s = wheelContacts(centauro, q);
+  for (auto& c : s.contacts) c.position.z() = 0.0;
   return s;
 }
 

@@ -36,17 +36,10 @@ Stance floorStance(double depth, bool upright) {
   const auto& m = centauro();
   Eigen::VectorXd q0 = m.referencePosture("homing_balanced");
   q0[2] = 0.780628;
-  RobotData d(m);
-  forwardKinematics(m, d, q0);
-  Stance s;
-  for (int i = 1; i <= 4; ++i) {
-    Contact c;
-    c.frame = "contact_" + std::to_string(i);
-    c.position = framePlacement(m, d, m.frameId(c.frame)).translation();
+  Stance s = test::wheelContacts(m, q0);
+  for (auto& c : s.contacts) {
     c.position.z() = -depth;
-    c.friction = 0.7;
     c.upright = upright;
-    s.contacts.push_back(c);
   }
   return s;
 }

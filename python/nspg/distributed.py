@@ -94,7 +94,8 @@ def add_parameter_options(parser):
 
 
 def parameter_overrides(args):
-    return {k: v for k, v in vars(args).items() if k in nspg.Parameters().to_dict() and v is not None}
+    keys = nspg.Parameters().to_dict()
+    return {k: v for k, v in vars(args).items() if k in keys and v is not None}
 
 
 def main(argv=None):

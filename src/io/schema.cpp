@@ -948,41 +948,40 @@ Value parse(const FieldInfo& f, const std::string& text, const std::string& wher
   return text;
 }
 
+namespace {
+
+/// `nspg schema`'s records and their JSON Schemas. `-result`: as result.json writes the record
+/// (every key it has always had required); result.json's own records have that form only.
+const std::vector<std::pair<std::string, std::function<Json()>>>& schemaTable() {
+  static const std::vector<std::pair<std::string, std::function<Json()>>> table = {
+      {"parameters", [] { return recordSchema(parameters(), false); }},
+      {"parameters-result", [] { return recordSchema(parameters(), true); }},
+      {"contact", [] { return recordSchema(contact(), false); }},
+      {"contact-result", [] { return recordSchema(contact(), true); }},
+      {"stats", [] { return recordSchema(stats(), true); }},
+      {"clearance", [] { return recordSchema(clearance(), true); }},
+      {"planner-run", [] { return recordSchema(plannerRun(), true); }},
+      {"planner", [] { return recordSchema(planner(), false); }},
+      {"posture", [] { return recordSchema(posture(), true); }},
+      {"transition", [] { return recordSchema(transition(), true); }},
+  };
+  return table;
+}
+
+}  // namespace
+
 std::vector<std::string> records() {
-  return {"parameters", "parameters-result", "contact", "contact-result", "stats",
-          "clearance",  "planner-run",       "planner", "posture",        "transition"};
+  std::vector<std::string> names;
+  for (const auto& entry : schemaTable()) names.push_back(entry.first);
+  return names;
 }
 
 std::string jsonSchema(const std::string& record) {
-  // `-result`: as result.json writes the record (every key it has always had required);
-  // result.json's own records have that form only.
-  Json j;
-  if (record == "parameters")
-    j = recordSchema(parameters(), false);
-  else if (record == "parameters-result")
-    j = recordSchema(parameters(), true);
-  else if (record == "contact")
-    j = recordSchema(contact(), false);
-  else if (record == "contact-result")
-    j = recordSchema(contact(), true);
-  else if (record == "stats")
-    j = recordSchema(stats(), true);
-  else if (record == "clearance")
-    j = recordSchema(clearance(), true);
-  else if (record == "planner-run")
-    j = recordSchema(plannerRun(), true);
-  else if (record == "planner")
-    j = recordSchema(planner(), false);
-  else if (record == "posture")
-    j = recordSchema(posture(), true);
-  else if (record == "transition")
-    j = recordSchema(transition(), true);
-  else {
-    std::string known;
-    for (const auto& r : records()) known += " " + r;
-    throw Error("no record '" + record + "' (known:" + known + ")");
-  }
-  return j.dump(2);
+  for (const auto& [name, schema] : schemaTable())
+    if (name == record) return schema().dump(2);
+  std::string known;
+  for (const auto& r : records()) known += " " + r;
+  throw Error("no record '" + record + "' (known:" + known + ")");
 }
 
 namespace {
