@@ -120,6 +120,24 @@ TEST_F(VelocityRules, AChainWithAContactMovesOnlyThroughTheBase) {
   EXPECT_GT(nu.head<3>().norm(), 0);
 }
 
+TEST_F(VelocityRules, ReshapingAConstrainedChainGivesItJointVelocitiesAndTheBaseToo) {
+  const auto none = state(centauro(), true), leg = state(centauro(), true, {chains.leg});
+  search::initialVelocity(centauro(), ChainReading::Srdf, constrained(), leg, base_bound, rng, nu,
+                          /*reshape_constrained=*/true);
+  EXPECT_GT(chainNorm(centauro(), chains.leg, nu), 0);
+  EXPECT_TRUE(withinVelocityLimits(centauro(), chains.leg, nu));
+  EXPECT_GT(nu.head<3>().norm(), 0);
+  EXPECT_EQ(chainNorm(centauro(), chains.arm, nu), 0);
+  // C_more and C_less apply to it as to a free chain.
+  nu.setZero();
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), none, leg, base_bound, rng,
+                         nu, true);
+  EXPECT_GT(chainNorm(centauro(), chains.leg, nu), 0);
+  search::updateVelocity(centauro(), ChainReading::Srdf, constrained(), leg, none, base_bound, rng,
+                         nu, true);
+  EXPECT_EQ(chainNorm(centauro(), chains.leg, nu), 0);
+}
+
 TEST_F(VelocityRules, CMoreGetsRandomComponentsAndCLessLosesThem) {
   const auto none = state(centauro(), true), arm = state(centauro(), true, {chains.arm});
   nu.setZero();

@@ -45,12 +45,13 @@ class WalledStrip final : public planning::StanceSearchProblem {
   }
   void sampleGoal(double* v) override { v[0] = 1.5, v[1] = v[2] = 0; }
   bool isValid(const double*) const override { return true; }
-  double extend(const double* from, const double* to, double* reached) override {
+  double extend(const double* from, const double* to,
+                std::vector<Eigen::VectorXd>* reached) override {
     ++calls;
     const State a(from, from + 3), b(to, to + 3);
     EXPECT_TRUE(tree.count(a)) << "a motion from a state not in the tree: " << a[0];
     if (partial.count(a)) ++from_partial;
-    if (reached) std::copy(from, from + 3, reached);
+    if (reached) reached->clear();
     const double length = std::sqrt((b[0] - a[0]) * (b[0] - a[0]) + (b[1] - a[1]) * (b[1] - a[1]) +
                                     (b[2] - a[2]) * (b[2] - a[2]));
     const int steps = std::max(1, static_cast<int>(std::ceil(length / 0.1)));
@@ -65,7 +66,7 @@ class WalledStrip final : public planning::StanceSearchProblem {
       }
       tree.insert(x);
       last = x;
-      if (reached) std::copy(x.begin(), x.end(), reached);
+      if (reached) reached->push_back(Eigen::Map<const Eigen::Vector3d>(x.data()));
     }
     return 1;
   }
@@ -86,11 +87,15 @@ class WalledStrip final : public planning::StanceSearchProblem {
   std::mt19937_64 rng_{7};
 };
 
-TEST(SubSteps, KpieceGrowsFromTheLastStateAMotionReached) {
+/// The planners that keep a motion's valid prefix, on the walled strip.
+class PrefixPlanners : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(PrefixPlanners, GrowFromTheLastStateAMotionReached) {
   WalledStrip strip;
   planning::SearchSettings settings;
-  settings.planner = "kpiece1";
+  settings.planner = GetParam();
   settings.range = 0.4;
+  settings.goal_bias = 0.2;
   settings.seed = 11;
   EXPECT_FALSE(planning::omplSearch(strip, settings));  // the wall stops every path
   ASSERT_FALSE(strip.partial.empty()) << "no motion stopped part-way";
@@ -102,19 +107,27 @@ TEST(SubSteps, KpieceGrowsFromTheLastStateAMotionReached) {
   EXPECT_GT(furthest, WalledStrip::kWall - 0.1);  // up to the wall, sub-step by sub-step
 }
 
+// KPIECE1 through OMPL's last-valid motion check, rrt_prefix through the states extend reports.
+INSTANTIATE_TEST_SUITE_P(Planners, PrefixPlanners, ::testing::Values("kpiece1", "rrt_prefix"));
+
 Eigen::Vector2d centroid(const Stance& s) {
   Eigen::Vector2d c = Eigen::Vector2d::Zero();
   for (const auto& contact : s.contacts) c += contact.position.head<2>();
   return c / static_cast<double>(s.size());
 }
 
-TEST(SubSteps, APlanIsMadeOfShortSubStepsEachReChecked) {
+/// Each planner on CENTAURO's open floor with sub-steps of 0.03.
+class SubStepPlanners : public ::testing::TestWithParam<std::string> {};
+
+TEST_P(SubStepPlanners, APlanIsMadeOfShortSubStepsEachReChecked) {
   test::TempDir tmp;
   const LoadedScenario sc =
       loadScenario(tmp.write("scene.yaml", test::centauroScene(0.4, "", "", "  substep: 0.03\n")));
   ASSERT_TRUE(sc.scenario.planner.has_value());
   EXPECT_EQ(sc.scenario.planner->substep, 0.03);
-  const RunResult r = planScenario(sc);
+  PlanOptions o;
+  o.planner.set("planner", GetParam());
+  const RunResult r = planScenario(sc, o);
   ASSERT_TRUE(r.planner.has_value());
   EXPECT_TRUE(r.planner->runs.at(0).stats.goal_reached) << r.planner->runs[0].stats.message;
   ASSERT_GE(r.postures.size(), 2u);
@@ -129,11 +142,16 @@ TEST(SubSteps, APlanIsMadeOfShortSubStepsEachReChecked) {
         << "posture " << i;
   }
   // The same seed, the same plan (budgets, no clock).
-  const RunResult again = planScenario(sc);
+  const RunResult again = planScenario(sc, o);
   ASSERT_EQ(again.postures.size(), r.postures.size());
   for (std::size_t i = 0; i < r.postures.size(); ++i)
     EXPECT_EQ(again.postures[i].result.q, r.postures[i].result.q);
 }
+
+// KPIECE1 once made no motion at all here (its sample is also its last-valid buffer, which the
+// motion overwrote with its start before reading it).
+INSTANTIATE_TEST_SUITE_P(Planners, SubStepPlanners,
+                         ::testing::Values("rrt", "rrt_prefix", "kpiece1"));
 
 TEST(SubSteps, ASubStepIsALengthOfTheFile) {
   test::TempDir tmp;

@@ -78,8 +78,8 @@ SupportSurface readSupport(const Field& f, const std::vector<Obstacle>& obstacle
 
 PlannerSpec readPlanner(const Field& f, const Field& goal, const std::vector<Obstacle>& obstacles) {
   // The keys of one value each by the record's schema; the structured ones here.
-  f.requireMap(schema::allowedKeys(schema::planner(), {},
-                                   {"contacts", "reach", "supports", "bounds", "heading"}));
+  f.requireMap(schema::allowedKeys(
+      schema::planner(), {}, {"contacts", "reach", "supports", "bounds", "heading", "mirror"}));
   PlannerSpec s;
   schema::readYaml(f, schema::planner(), s);
   Eigen::Vector2d reach_min = Eigen::Vector2d::Zero(), reach_max = Eigen::Vector2d::Zero();
@@ -109,6 +109,21 @@ PlannerSpec readPlanner(const Field& f, const Field& goal, const std::vector<Obs
     for (const auto& o : obstacles)
       if (o.type == ObstacleType::HalfSpace) s.supports.push_back(supportFromObstacle(o));
     if (s.supports.empty()) f.fail("no 'supports' and no half-space in 'environment' to stand on");
+  }
+  if (f.has("mirror")) {
+    const Field m = f.child("mirror");
+    m.requireSequence();
+    for (std::size_t i = 0; i < m.size(); ++i) {
+      const Field pair = m.at(i);
+      pair.requireSequence();
+      if (pair.size() != 2) pair.fail("a pair of the planner's contact frames, [a, b]");
+      s.mirror.emplace_back(pair.at(0).string(), pair.at(1).string());
+      try {
+        mirrorPartners(s);
+      } catch (const Error& e) {
+        pair.fail(std::string(e.what()).substr(std::string("planner: ").size()));
+      }
+    }
   }
   readBox(f.child("bounds"), s.bounds_min, s.bounds_max);
   if (f.has("heading")) {

@@ -121,6 +121,9 @@ PlannerSummary readPlanner(const Reader& in, const Json& p) {
   out.goal.max = in.vec(g, "max", k + ".goal", 2);
   out.max_calls = in.integer<long>(p, "max_calls", k);
   out.time_limit = in.num(p, "time_limit", k);
+  // Absent from results written before it existed: those had no budget of their own.
+  if (p.contains("call_iterations"))
+    out.call_iterations = in.integer<long>(p, "call_iterations", k);
   const Json& runs = in.array(p, "runs", k);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     PlannerRun r;

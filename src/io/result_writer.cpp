@@ -112,6 +112,7 @@ Json planner(const PlannerSummary& p) {
            {{"of", toString(p.goal.of)}, {"min", vector(p.goal.min)}, {"max", vector(p.goal.max)}}},
           {"max_calls", p.max_calls},
           {"time_limit", p.time_limit},
+          {"call_iterations", p.call_iterations},
           {"goal_reached", p.goalReached()},
           {"runs", std::move(runs)},
           {"calls", stats(p.calls)}};

@@ -87,6 +87,9 @@ template <>
 struct Convert<QpBackend> : ConvertEnum<QpBackend, qpBackendFromString> {};
 template <>
 struct Convert<ContactMotion> : ConvertEnum<ContactMotion, contactMotionFromString> {};
+template <>
+struct Convert<PlannerSpec::GoalOffsets>
+    : ConvertEnum<PlannerSpec::GoalOffsets, goalOffsetsFromString> {};
 
 ContactType contactTypeFromString(const std::string& name) {
   if (name == "point") return ContactType::Point;
@@ -271,6 +274,12 @@ RecordSchema<NSPGParameters> makeParameters() {
                    .among({"tip_to_base", "srdf"})
                    .added(),
                NSPG_ACCESS(chains)),
+      field<P>(Info("reshape_constrained", Type::Boolean,
+                    "a colliding chain in contact also gets random joint velocities, the IK "
+                    "keeping them in the contacts' null space (the authors' code); false: only "
+                    "the base moves (Section 5.2.1 as written); docs/design.md")
+                   .added(),
+               NSPG_ACCESS(reshape_constrained)),
   };
   return s;
 }
@@ -468,6 +477,17 @@ RecordSchema<PlannerSpec> makePlanner() {
                     "m, the least distance between two contacts of a stance")
                    .by(Rule::NonNegativeLength),
                NSPG_ACCESS(min_contact_distance)),
+      field<P>(Info("goal_offsets", Type::Choice,
+                    "the contacts' offsets of a goal sample: start (their start placements) or "
+                    "nearest (those of the tree state nearest to the goal)")
+                   .among({"start", "nearest"}),
+               NSPG_ACCESS(goal_offsets)),
+      field<P>(Info("call_iterations", Type::Integer,
+                    "the iteration budget of each planner call, beside T (-1: the parameters' "
+                    "max_iterations alone)")
+                   .by(Rule::IterationBudget)
+                   .range(-1, std::numeric_limits<long>::max()),
+               NSPG_ACCESS(call_iterations)),
       field<P>(Info("max_calls", Type::Integer, "the plan's budget in generator calls")
                    .range(1, 10000000),
                NSPG_ACCESS(max_calls)),

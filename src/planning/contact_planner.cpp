@@ -60,7 +60,8 @@ class Search final : public planning::StanceSearchProblem {
         cancel_(cancel),
         progress_(progress),
         out_(out),
-        started_(Clock::now()) {
+        started_(Clock::now()),
+        partner_(mirrorPartners(spec)) {
     const int K = static_cast<int>(spec.contacts.size());
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const auto& contact : start_stance.contacts) c += contact.position.head<2>();
@@ -100,23 +101,28 @@ class Search final : public planning::StanceSearchProblem {
   void sampleUniform(double* v) override {
     ++out_.stats.states_sampled;
     for (int i = 0; i < dimension(); ++i) v[i] = uniform(lo_[i], hi_[i]);
+    mirror(v);
   }
   void sampleNear(double* v, const double* near, double d) override {
     ++out_.stats.states_sampled;
     for (int i = 0; i < dimension(); ++i)
       v[i] = uniform(std::max(lo_[i], near[i] - d), std::min(hi_[i], near[i] + d));
+    mirror(v);
   }
   void sampleGaussian(double* v, const double* mean, double sd) override {
     ++out_.stats.states_sampled;
     for (int i = 0; i < dimension(); ++i)
       v[i] = std::clamp(std::normal_distribution<double>(mean[i], sd)(rng_), lo_[i], hi_[i]);
+    mirror(v);
   }
   void sampleGoal(double* v) override {
     ++out_.stats.states_sampled;
     for (int i = 0; i < 2; ++i)
       v[i] = uniform(std::max(lo_[i], spec_.goal.min[i]), std::min(hi_[i], spec_.goal.max[i]));
     v[2] = start_[2];
-    for (int i = 3; i < dimension(); ++i) v[i] = 0;
+    const bool nearest = spec_.goal_offsets == PlannerSpec::GoalOffsets::Nearest && best_ >= 0;
+    for (int i = 3; i < dimension(); ++i)
+      v[i] = nearest ? nodes_[static_cast<std::size_t>(best_)].v[i] : 0;
   }
 
   bool isValid(const double* v) const override {
@@ -130,18 +136,19 @@ class Search final : public planning::StanceSearchProblem {
     return true;
   }
 
-  double extend(const double* from, const double* to, double* reached) override {
+  double extend(const double* from, const double* to,
+                std::vector<Eigen::VectorXd>* reached) override {
     const int n = dimension();
-    if (reached) std::copy(from, from + n, reached);
     const Eigen::Map<const Eigen::VectorXd> a(from, n), b(to, n);
+    if (reached) reached->clear();
     // Sub-steps of at most `substep` in the planner's metric (one when it is 0).
     const int steps = spec_.substep > 0
                           ? std::max(1, static_cast<int>(std::ceil((b - a).norm() / spec_.substep)))
                           : 1;
-    if (steps == 1 && !isValid(to)) return 0;  // one call per motion: as before sub-steps
+    if (steps == 1 && !isValid(b.data())) return 0;  // one call per motion: as before sub-steps
     ++out_.stats.motions_checked;
-    const auto parent = index_.find(key(from));
-    if (parent == index_.end() || index_.count(key(to)) || exhausted()) return 0;
+    const auto parent = index_.find(key(a.data()));
+    if (parent == index_.end() || index_.count(key(b.data())) || exhausted()) return 0;
     int parent_index = parent->second;
     for (int i = 1; i <= steps; ++i) {
       const Eigen::VectorXd v =
@@ -154,7 +161,7 @@ class Search final : public planning::StanceSearchProblem {
       node.parent = parent_index;
       add(std::move(node));
       parent_index = static_cast<int>(nodes_.size()) - 1;
-      if (reached) std::copy(v.data(), v.data() + n, reached);
+      if (reached) reached->push_back(v);
     }
     return 1;
   }
@@ -220,6 +227,15 @@ class Search final : public planning::StanceSearchProblem {
 
  private:
   static std::vector<double> key(const double* v, int n) { return {v, v + n}; }
+  /// d_b = (d_a.x, −d_a.y) for each mirror pair (a the first of the two).
+  void mirror(double* v) const {
+    for (std::size_t b = 0; b < partner_.size(); ++b) {
+      const int a = partner_[b];
+      if (a < 0 || static_cast<std::size_t>(a) > b) continue;
+      v[3 + 2 * b] = v[3 + 2 * a];
+      v[4 + 2 * b] = -v[4 + 2 * a];
+    }
+  }
   std::vector<double> key(const double* v) const { return key(v, dimension()); }
   double uniform(double a, double b) {
     return a >= b ? a : std::uniform_real_distribution<double>(a, b)(rng_);
@@ -302,6 +318,7 @@ class Search final : public planning::StanceSearchProblem {
   std::vector<Node> nodes_;
   std::map<std::vector<double>, int> index_;  ///< a state's values → its node
   int best_ = -1;                             ///< the node nearest to the goal
+  std::vector<int> partner_;                  ///< each contact's mirror partner (−1: none)
 };
 
 }  // namespace
@@ -349,6 +366,9 @@ PlanResult ContactPlanner::plan(const Eigen::VectorXd& q_start, std::uint64_t se
     heading = yawOf(Eigen::Quaterniond(q_start.segment<4>(3)).normalized().toRotationMatrix());
   NSPGParameters p = m.parameters;
   p.seed = seed;
+  if (m.spec.call_iterations >= 0)
+    p.max_iterations = p.max_iterations < 0 ? m.spec.call_iterations
+                                            : std::min(p.max_iterations, m.spec.call_iterations);
   const auto generator = makeGenerator(m.method, m.robot, m.environment, p, m.constrained_ik);
   Search search(m.robot, m.spec, *generator, start, heading, seed, cancel, progress, out);
 

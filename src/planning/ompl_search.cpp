@@ -3,6 +3,7 @@
 // of OMPL or Boost crosses stance_search.hpp.
 
 #include <ompl/base/MotionValidator.h>
+#include <ompl/base/Planner.h>
 #include <ompl/base/ProblemDefinition.h>
 #include <ompl/base/ProjectionEvaluator.h>
 #include <ompl/base/SpaceInformation.h>
@@ -15,9 +16,12 @@
 #include <ompl/geometric/planners/kpiece/KPIECE1.h>
 #include <ompl/geometric/planners/rrt/RRT.h>
 #include <ompl/util/Console.h>
+#include <ompl/util/RandomNumbers.h>
+#include <algorithm>
 #include <boost/version.hpp>
 #include <limits>
 #include <memory>
+#include <vector>
 
 #include "nspg/core/error.hpp"
 #include "planning/stance_search.hpp"
@@ -72,8 +76,13 @@ class Motion : public ob::MotionValidator {
   }
   bool checkMotion(const ob::State* a, const ob::State* b,
                    std::pair<ob::State*, double>& last_valid) const override {
-    const double reached =
-        p_->extend(values(a), values(b), last_valid.first ? values(last_valid.first) : nullptr);
+    // last_valid.first may be b itself (KPIECE1's sample): written after the motion.
+    const double reached = p_->extend(values(a), values(b), &reached_);
+    if (last_valid.first && reached_.empty())
+      si_->copyState(last_valid.first, a);
+    else if (last_valid.first)
+      std::copy(reached_.back().data(), reached_.back().data() + reached_.back().size(),
+                values(last_valid.first));
     if (reached < 1) last_valid.second = reached;
     return counted(reached);
   }
@@ -85,6 +94,67 @@ class Motion : public ob::MotionValidator {
   }
 
   StanceSearchProblem* p_;
+  mutable std::vector<Eigen::VectorXd> reached_;
+};
+
+/// RRT whose motions keep their valid prefix: a motion toward a sample, at most `range` long,
+/// adds to the tree every sub-step state it reached, not only a whole motion (OMPL 1.5's RRT and
+/// EST ask a motion for yes or no; docs/design.md, "Contact planner").
+class PrefixRRT : public ob::Planner {
+ public:
+  PrefixRRT(const ob::SpaceInformationPtr& si, StanceSearchProblem& p, double range,
+            double goal_bias, std::uint32_t seed)
+      : ob::Planner(si, "rrt_prefix"), p_(p), range_(range), goal_bias_(goal_bias) {
+    rng_.setLocalSeed(seed);
+    nn_.setDistanceFunction(
+        [this](const ob::State* a, const ob::State* b) { return si_->distance(a, b); });
+  }
+  ~PrefixRRT() override { clear(); }
+
+  void clear() override {
+    ob::Planner::clear();
+    std::vector<ob::State*> states;
+    nn_.list(states);
+    for (ob::State* s : states) si_->freeState(s);
+    nn_.clear();
+  }
+
+  ob::PlannerStatus solve(const ob::PlannerTerminationCondition& ptc) override {
+    checkValidity();
+    auto* goal = dynamic_cast<ob::GoalSampleableRegion*>(pdef_->getGoal().get());
+    while (const ob::State* st = pis_.nextStart()) nn_.add(si_->cloneState(st));
+    if (nn_.size() == 0) return ob::PlannerStatus::INVALID_START;
+    if (!sampler_) sampler_ = si_->allocStateSampler();
+    const unsigned n = si_->getStateDimension();
+    ob::State* x = si_->allocState();
+    std::vector<Eigen::VectorXd> reached;
+    ob::PlannerStatus status = ob::PlannerStatus::TIMEOUT;
+    while (!ptc && status == ob::PlannerStatus::TIMEOUT) {
+      if (goal && goal->canSample() && rng_.uniform01() < goal_bias_)
+        goal->sampleGoal(x);
+      else
+        sampler_->sampleUniform(x);
+      const ob::State* near = nn_.nearest(x);
+      const double d = si_->distance(near, x);
+      if (d > range_) si_->getStateSpace()->interpolate(near, x, range_ / d, x);
+      p_.extend(values(near), values(x), &reached);
+      for (const Eigen::VectorXd& v : reached) {
+        ob::State* s = si_->allocState();
+        std::copy(v.data(), v.data() + n, values(s));
+        nn_.add(s);
+        if (goal && goal->isSatisfied(s)) status = ob::PlannerStatus::EXACT_SOLUTION;
+      }
+    }
+    si_->freeState(x);
+    return status;
+  }
+
+ private:
+  StanceSearchProblem& p_;
+  double range_, goal_bias_;
+  ompl::RNG rng_;
+  ob::StateSamplerPtr sampler_;
+  ompl::NearestNeighborsLinear<ob::State*> nn_;
 };
 
 class Goal : public ob::GoalSampleableRegion {
@@ -133,7 +203,7 @@ class Seeded : public P {
 
 }  // namespace
 
-std::vector<std::string> omplPlannerNames() { return {"rrt", "est", "kpiece1"}; }
+std::vector<std::string> omplPlannerNames() { return {"rrt", "rrt_prefix", "est", "kpiece1"}; }
 
 bool omplSearch(StanceSearchProblem& p, const SearchSettings& settings) {
   ompl::msg::setLogLevel(ompl::msg::LOG_NONE);
@@ -170,6 +240,8 @@ bool omplSearch(StanceSearchProblem& p, const SearchSettings& settings) {
     rrt->setGoalBias(settings.goal_bias);
     rrt->setNearestNeighbors<ompl::NearestNeighborsLinear>();
     planner = rrt;
+  } else if (settings.planner == "rrt_prefix") {
+    planner = std::make_shared<PrefixRRT>(si, p, settings.range, settings.goal_bias, settings.seed);
   } else if (settings.planner == "est") {
     auto est = std::make_shared<Seeded<og::EST>>(si, settings.seed);
     est->setRange(settings.range);
@@ -181,7 +253,8 @@ bool omplSearch(StanceSearchProblem& p, const SearchSettings& settings) {
     kpiece->setGoalBias(settings.goal_bias);
     planner = kpiece;
   } else {
-    throw Error("'" + settings.planner + "' is not a contact planner (rrt, est, kpiece1)");
+    throw Error("'" + settings.planner +
+                "' is not a contact planner (rrt, rrt_prefix, est, kpiece1)");
   }
   planner->setProblemDefinition(pdef);
   planner->setup();

@@ -35,6 +35,47 @@ double PlanGoal::distance(const Eigen::Vector2d& xy) const {
 
 std::vector<std::string> contactPlannerNames() { return planning::omplPlannerNames(); }
 
+const char* toString(PlannerSpec::GoalOffsets offsets) {
+  return offsets == PlannerSpec::GoalOffsets::Start ? "start" : "nearest";
+}
+
+PlannerSpec::GoalOffsets goalOffsetsFromString(const std::string& name) {
+  if (name == "start") return PlannerSpec::GoalOffsets::Start;
+  if (name == "nearest") return PlannerSpec::GoalOffsets::Nearest;
+  throw Error("'" + name + "' is not a goal sample's offsets (start, nearest)");
+}
+
+std::vector<int> mirrorPartners(const PlannerSpec& s) {
+  std::vector<int> partner(s.contacts.size(), -1);
+  const auto index = [&](const std::string& frame, std::size_t pair) {
+    for (std::size_t k = 0; k < s.contacts.size(); ++k)
+      if (s.contacts[k].contact.frame == frame) return static_cast<int>(k);
+    throw Error("planner: mirror[" + std::to_string(pair) + "]: '" + frame +
+                "' is not one of the planner's contacts");
+  };
+  for (std::size_t i = 0; i < s.mirror.size(); ++i) {
+    const int a = index(s.mirror[i].first, i), b = index(s.mirror[i].second, i);
+    const std::string where = "planner: mirror[" + std::to_string(i) + "]: ";
+    if (a == b) throw Error(where + "a contact can't mirror itself");
+    for (int k : {a, b})
+      if (partner[static_cast<std::size_t>(k)] >= 0)
+        throw Error(where + "'" + s.contacts[static_cast<std::size_t>(k)].contact.frame +
+                    "' is in two pairs");
+    const PlannerContact &ca = s.contacts[static_cast<std::size_t>(a)],
+                         &cb = s.contacts[static_cast<std::size_t>(b)];
+    // The mirror image of a's box [x0, x1] × [y0, y1] is [x0, x1] × [−y1, −y0].
+    if (std::abs(ca.reach_min.x() - cb.reach_min.x()) > 1e-9 ||
+        std::abs(ca.reach_max.x() - cb.reach_max.x()) > 1e-9 ||
+        std::abs(ca.reach_min.y() + cb.reach_max.y()) > 1e-9 ||
+        std::abs(ca.reach_max.y() + cb.reach_min.y()) > 1e-9)
+      throw Error(where + "the reach boxes of '" + ca.contact.frame + "' and '" + cb.contact.frame +
+                  "' are not mirror images about the stance frame's x axis");
+    partner[static_cast<std::size_t>(a)] = b;
+    partner[static_cast<std::size_t>(b)] = a;
+  }
+  return partner;
+}
+
 void validatePlannerSpec(const PlannerSpec& s, const RobotModel& robot) {
   const auto names = contactPlannerNames();
   if (std::find(names.begin(), names.end(), s.planner) == names.end()) {
@@ -79,6 +120,7 @@ void validatePlannerSpec(const PlannerSpec& s, const RobotModel& robot) {
   if (!(s.goal_bias >= 0 && s.goal_bias <= 1)) throw Error("planner: goal_bias must be in [0, 1]");
   if (!(s.min_contact_distance >= 0) || !std::isfinite(s.min_contact_distance))
     throw Error("planner: min_contact_distance must be >= 0");
+  mirrorPartners(s);
   if (s.max_calls < 1) throw Error("planner: max_calls must be >= 1");
   if (std::isnan(s.time_limit)) throw Error("planner: time_limit must be a number");
 }

@@ -29,8 +29,9 @@ class StanceSearchProblem {
   /// The motion from a tree state toward `to`, in sub-steps each validated by generator calls
   /// from the previous sub-step's posture, until one fails; the states reached join the tree.
   /// Returns the fraction of the motion reached (1: `to` is now a tree state, 0: nothing);
-  /// `reached` (dimension() values, or null) gets the last state reached (`from` when none).
-  virtual double extend(const double* from, const double* to, double* reached) = 0;
+  /// `reached` (or null) gets the states that joined the tree, in order (none: empty).
+  virtual double extend(const double* from, const double* to,
+                        std::vector<Eigen::VectorXd>* reached) = 0;
   /// The distance to the goal region (0: in it).
   virtual double goalDistance(const double* state) const = 0;
   /// The budget spent, the time limit passed or the run cancelled.
@@ -38,7 +39,7 @@ class StanceSearchProblem {
 };
 
 struct SearchSettings {
-  std::string planner;  ///< rrt, est, kpiece1
+  std::string planner;  ///< omplPlannerNames()
   double range = 0.2;
   double goal_bias = 0.05;
   std::uint32_t seed = 0;  ///< the planner's local seed (OMPL's global seed is left alone)

@@ -26,6 +26,7 @@ RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
   summary.goal = spec.goal;
   summary.max_calls = spec.max_calls;
   summary.time_limit = spec.time_limit;
+  summary.call_iterations = spec.call_iterations;
   ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters, o.run.method,
                          constrainedIKOptions(o.run));
   std::vector<PostureResult> calls;

@@ -40,6 +40,9 @@ struct NSPGParameters {
   /// the paper's tip-to-base chains or the SRDF's (docs/design.md, "Chains: the two readings").
   /// A chain collides when one of its own links does, under either reading.
   ChainReading chains = ChainReading::TipToBase;
+  /// A colliding chain in contact also gets random joint velocities, kept by the IK in the
+  /// contacts' null space (the authors' code); false: only the base moves (§5.2.1 as written).
+  bool reshape_constrained = false;
   /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
   /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
   IKOptions ik = [] {

@@ -88,11 +88,12 @@ struct PlannerRun {
 /// `nspg plan`'s section of a result: the planner, its goal and budgets, one record per plan,
 /// and the paper's statistics over every NSPG call the planner made (Table 3 as §6.2 counts).
 struct PlannerSummary {
-  std::string planner;  ///< rrt, est, kpiece1
+  std::string planner;  ///< contactPlannerNames()
   std::string motion;   ///< roll, step
   PlanGoal goal;
   long max_calls = 0;
   double time_limit = 0;
+  long call_iterations = -1;  ///< each call's iteration budget (< 0: the parameters' alone)
   std::vector<PlannerRun> runs;
   SequenceStats calls;
   /// Every plan reached the goal.

@@ -7,6 +7,7 @@
 #include <Eigen/Core>
 #include <limits>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "nspg/planning/support_surface.hpp"
@@ -58,8 +59,18 @@ struct PlannerSpec {
   /// reached (0: one sub-step, the whole motion, all or nothing).
   double substep = 0;
   double min_contact_distance = 0;  ///< m between any two contacts (x, y)
-  long max_calls = 2000;            ///< the planner's budget in NSPG calls
-  double time_limit = 60;           ///< s of planning (≤ 0: none)
+  /// Pairs of contacts (frames) whose offsets are mirror images about the stance frame's x
+  /// axis, d_b = (d_a.x, −d_a.y): an axle's wheels or a pair of feet narrow and widen their
+  /// track together. Their reach boxes must mirror each other.
+  std::vector<std::pair<std::string, std::string>> mirror;
+  /// The offsets of a goal sample: those of the start placements, or those of the tree
+  /// state nearest to the goal (the track that got furthest).
+  enum class GoalOffsets { Start, Nearest };
+  GoalOffsets goal_offsets = GoalOffsets::Start;
+  /// The iteration budget of each planner call (< 0: the parameters' own alone).
+  long call_iterations = -1;
+  long max_calls = 2000;   ///< the planner's budget in NSPG calls
+  double time_limit = 60;  ///< s of planning (≤ 0: none)
   PlanGoal goal;
 };
 
@@ -68,8 +79,16 @@ struct PlannerSpec {
 /// RRT*, the bidirectional planners and those that split motions are left out.
 std::vector<std::string> contactPlannerNames();
 
-/// Checks the spec (planner name, contacts, bounds, supports, budgets); throws nspg::Error
-/// naming the field.
+const char* toString(PlannerSpec::GoalOffsets offsets);  ///< `start`, `nearest`
+/// Throws nspg::Error naming both spellings.
+PlannerSpec::GoalOffsets goalOffsetsFromString(const std::string& name);
+
+/// For each contact the index of its mirror partner (−1: none); throws nspg::Error naming
+/// the pair when a frame is not a planner contact, is in two pairs, or the boxes don't mirror.
+std::vector<int> mirrorPartners(const PlannerSpec& spec);
+
+/// Checks the spec (planner name, contacts, bounds, supports, mirror pairs, budgets); throws
+/// nspg::Error naming the field.
 void validatePlannerSpec(const PlannerSpec& spec, const RobotModel& robot);
 
 }  // namespace nspg
