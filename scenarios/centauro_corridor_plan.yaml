@@ -1,14 +1,16 @@
 # §6.2 of Rossini et al. 2021, through the planner: CENTAURO from its SRDF posture
 # 'homing_balanced' (wheels 0.72 m apart, wider than the corridor) in front of the 0.7 m x
-# 1.8 m corridor (walls from x = -1 to 4) to its far end. An RRT grows stances (the wheels
-# roll; each may move in its box of the stance frame, so the support polygon can narrow and
-# widen); every stance is an NSPG call from its parent state's posture.
+# 1.8 m corridor (walls from x = -1 to 4) to its far end. The default planner grows stances
+# (the wheels roll; each may move in its box of the stance frame, an axle's two mirrored, so
+# the support polygon can narrow and widen); every sub-step is an NSPG call from the previous
+# one's posture.
 name: centauro_corridor_plan
 description: >-
   CENTAURO plans its way through the paper's corridor (section 6.2): from homing_balanced with
   its base at x = -2 (the front wheels 0.5 m before the entrance) until the wheels' centroid
-  is past x = 4, rolling its four wheels (RRT, each motion one NSPG call from the parent
-  state's posture). The floor's support regions leave a 5 cm margin to the walls.
+  is past x = 4, rolling its four wheels (the default planner: each motion in sub-steps,
+  each an NSPG call from the previous sub-step's posture; each axle's wheels narrow and widen
+  as mirror images). The floor's support regions leave a 5 cm margin to the walls.
 robot: centauro
 start: {posture: homing_balanced, base_position: [-2.0, 0.0, 0.810849885]}
 environment:
@@ -16,7 +18,6 @@ environment:
   - {name: wall_left, type: box, position: [1.5, 0.45, 0.9], size: [5.0, 0.2, 1.8]}
   - {name: wall_right, type: box, position: [1.5, -0.45, 0.9], size: [5.0, 0.2, 1.8]}
 planner:
-  name: rrt
   motion: roll
   contacts:
     - {frame: contact_1, type: point, friction: 0.7, upright: true, reach: {min: [-0.15, -0.25], max: [0.15, 0.02]}}
@@ -27,6 +28,7 @@ planner:
     - {obstacle: floor, name: floor_before, region: {min: [-10, -10], max: [-1.05, 10]}}
     - {obstacle: floor, name: floor_corridor, region: {min: [-1.05, -0.3], max: [4.05, 0.3]}}
     - {obstacle: floor, name: floor_after, region: {min: [4.05, -10], max: [10, 10]}}
+  mirror: [[contact_1, contact_2], [contact_3, contact_4]]   # the axles
   bounds: {min: [-2.5, -0.1], max: [4.6, 0.1]}
   heading: [-0.1, 0.1]
   range: 0.2

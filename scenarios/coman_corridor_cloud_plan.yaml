@@ -6,8 +6,8 @@ name: coman_corridor_cloud_plan
 description: >-
   Lidar scan of the corridor instead of boxes.
   COMAN+ plans its steps through the paper's corridor (section 6.2) from its SRDF home posture
-  with its base at x = -2, facing forward, until its feet's centroid is past x = 4 (RRT; one
-  foot per transition, each stance an NSPG call from the previous posture). The floor's
+  with its base at x = -2, facing forward, until its feet's centroid is past x = 4 (the default
+  planner; one foot per transition, each stance an NSPG call from the previous posture). The floor's
   support regions keep the soles 5 cm from the walls.
 robot: cogimon
 start: {posture: home, base_position: [-2.0, 0.0, 0.958562088]}
@@ -15,7 +15,6 @@ environment:
   - {name: floor, type: halfspace}
   - {name: scan, type: point_cloud, file: data/corridor_lidar.ply, resolution: 0.02}
 planner:
-  name: rrt
   motion: step
   reach: [0.12, 0.04]
   contacts:

@@ -1,13 +1,13 @@
 # §6.2 of Rossini et al. 2021, through the planner: COMAN+ from its SRDF 'home' posture, facing
-# forward, in front of the 0.7 m x 1.8 m corridor (walls from x = -1 to 4) to its far end. An
-# RRT grows stances; each transition moves one foot: the single stance on the other foot,
+# forward, in front of the 0.7 m x 1.8 m corridor (walls from x = -1 to 4) to its far end. The
+# default planner grows stances; each transition moves one foot: the single stance on the other foot,
 # then the double stance with the moved foot placed (stable on the single stance), each an
 # NSPG call from the previous posture. Nothing is folded offline.
 name: coman_corridor_plan
 description: >-
   COMAN+ plans its steps through the paper's corridor (section 6.2) from its SRDF home posture
-  with its base at x = -2, facing forward, until its feet's centroid is past x = 4 (RRT; one
-  foot per transition, each stance an NSPG call from the previous posture). The floor's
+  with its base at x = -2, facing forward, until its feet's centroid is past x = 4 (the default
+  planner; one foot per transition, each stance an NSPG call from the previous posture). The floor's
   support regions keep the soles 5 cm from the walls.
 robot: cogimon
 start: {posture: home, base_position: [-2.0, 0.0, 0.958562088]}
@@ -16,7 +16,6 @@ environment:
   - {name: wall_left, type: box, position: [1.5, 0.45, 0.9], size: [5.0, 0.2, 1.8]}
   - {name: wall_right, type: box, position: [1.5, -0.45, 0.9], size: [5.0, 0.2, 1.8]}
 planner:
-  name: rrt
   motion: step
   reach: [0.12, 0.04]
   contacts:

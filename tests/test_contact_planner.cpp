@@ -185,6 +185,7 @@ planner:
   bounds: {min: [-0.1, -0.03], max: [0.4, 0.03]}
   range: 0.1
   goal_bias: 0.3
+  substep: 0
   max_calls: 60
   time_limit: 0
 goal: {of: contacts, min: [0.15, -0.1], max: [0.4, 0.1]}

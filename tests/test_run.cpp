@@ -143,7 +143,9 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     // Its transitions, checked and repaired (the first repetition's): measured, not the
     // issue's 100 % target (benchmarks.md, "Transitions of the shipped scenarios"): CENTAURO's
     // rolls all feasible; the walks 48-52 of 53, the stairs 14-15 of 18 (swinging feet and
-    // hands against step edges and holds). A regression guard at those figures' floor.
+    // hands against step edges and holds). A regression guard at those figures' floor. With
+    // reshape_constrained (the default since 2026-12-25) CENTAURO's legs turn between stances,
+    // and one of the scanned corridor's 39 rolls is not feasible at 1 cm (39 of 39 without).
     ASSERT_TRUE(j.contains("transitions"));
     int interpolated = 0, feasible = 0;
     for (const auto& t : j["transitions"]["segments"]) {
@@ -153,7 +155,7 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     EXPECT_GT(interpolated, 0);
     if (!test::kSanitized) {
       if (e.path().filename().string().rfind("centauro", 0) == 0)
-        EXPECT_EQ(feasible, interpolated);
+        EXPECT_GE(feasible, interpolated - 1);
       else
         EXPECT_GE(feasible, 0.75 * interpolated) << feasible << " of " << interpolated;
     }

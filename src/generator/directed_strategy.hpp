@@ -17,7 +17,12 @@ class DirectedStrategy : public PaperVelocity {
   DirectedStrategy(SearchCore& core, CollisionReport& report)
       : PaperVelocity(core, report),
         directed_(core.robot, core.params.dt),
-        nu_random_(core.robot.nv()) {}
+        nu_random_(core.robot.nv()) {
+    // A constrained chain moves through the base here (its push), whatever reshape_constrained
+    // says: with random joint velocities on it the directed search no longer crouched Solo12
+    // under examples/hard's ceiling within 5000 iterations (82 without; design.md).
+    reshape_allowed_ = false;
+  }
 
   /// generate()'s prologue: the step and the periods of a new call.
   void begin() {

@@ -30,18 +30,20 @@ class PaperVelocity {
   /// ν drawn for a candidate (§5.2) into `nu`.
   void draw(const CandidateState& st, Eigen::VectorXd& nu) {
     search::initialVelocity(s_.robot, s_.params.chains, constrained(), st,
-                            s_.params.base_velocity_bound, s_.rng, nu,
-                            s_.params.reshape_constrained);
+                            s_.params.base_velocity_bound, s_.rng, nu, reshape());
   }
   /// `nu` adapted from one candidate to the next (§5.4).
   void adapt(const CandidateState& was, const CandidateState& now, Eigen::VectorXd& nu) {
     search::updateVelocity(s_.robot, s_.params.chains, constrained(), was, now,
-                           s_.params.base_velocity_bound, s_.rng, nu,
-                           s_.params.reshape_constrained);
+                           s_.params.base_velocity_bound, s_.rng, nu, reshape());
   }
+
+  /// parameters.reshape_constrained, unless the strategy moves constrained chains its own way.
+  bool reshape() const { return reshape_allowed_ && s_.params.reshape_constrained; }
 
   SearchCore& s_;
   CollisionReport& report_;
+  bool reshape_allowed_ = true;
 };
 
 }  // namespace nspg::search

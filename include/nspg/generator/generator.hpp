@@ -41,8 +41,9 @@ struct NSPGParameters {
   /// A chain collides when one of its own links does, under either reading.
   ChainReading chains = ChainReading::TipToBase;
   /// A colliding chain in contact also gets random joint velocities, kept by the IK in the
-  /// contacts' null space (the authors' code); false: only the base moves (§5.2.1 as written).
-  bool reshape_constrained = false;
+  /// contacts' null space (the authors' code); false: only the base moves (§5.2.1 as written,
+  /// nspg's behaviour before 2026-12-25). docs/design.md, "NSPG".
+  bool reshape_constrained = true;
   /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
   /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
   IKOptions ik = [] {

@@ -42,7 +42,7 @@ struct PlanGoal {
 const char* toString(PlanGoal::Of of);  ///< `contacts`, `base`
 
 struct PlannerSpec {
-  std::string planner = "rrt";  ///< contactPlannerNames()
+  std::string planner = "rrt_prefix";  ///< contactPlannerNames()
   ContactMotion motion = ContactMotion::Roll;
   std::vector<PlannerContact> contacts;  ///< every contact of every stance
   std::vector<SupportSurface> supports;
@@ -57,7 +57,7 @@ struct PlannerSpec {
   /// The longest sub-step of a motion, in the planner's metric (m): each sub-step is validated
   /// by generator calls from the previous one's posture, and a motion keeps the sub-steps it
   /// reached (0: one sub-step, the whole motion, all or nothing).
-  double substep = 0;
+  double substep = 0.03;
   double min_contact_distance = 0;  ///< m between any two contacts (x, y)
   /// Pairs of contacts (frames) whose offsets are mirror images about the stance frame's x
   /// axis, d_b = (d_a.x, −d_a.y): an axle's wheels or a pair of feet narrow and widen their
@@ -66,9 +66,10 @@ struct PlannerSpec {
   /// The offsets of a goal sample: those of the start placements, or those of the tree
   /// state nearest to the goal (the track that got furthest).
   enum class GoalOffsets { Start, Nearest };
-  GoalOffsets goal_offsets = GoalOffsets::Start;
-  /// The iteration budget of each planner call (< 0: the parameters' own alone).
-  long call_iterations = -1;
+  GoalOffsets goal_offsets = GoalOffsets::Nearest;
+  /// The iteration budget of each planner call (< 0: the parameters' own alone). 200 covers
+  /// 95 % of the successful calls measured on the corridors (docs/planning.md).
+  long call_iterations = 200;
   long max_calls = 2000;   ///< the planner's budget in NSPG calls
   double time_limit = 60;  ///< s of planning (≤ 0: none)
   PlanGoal goal;
