@@ -28,9 +28,12 @@ TARGETS = [
     ("docs/result.schema.json", ("properties", "stats"), "stats"),
     ("docs/result.schema.json", ("properties", "planner", "properties", "calls"), "stats"),
     ("docs/result.schema.json", ("$defs", "clearance"), "clearance"),
-    ("docs/result.schema.json", ("properties", "planner", "properties", "runs", "items"), "planner-run"),
+    ("docs/result.schema.json",
+     ("properties", "planner", "properties", "runs", "items", "properties", "tree", "items"),
+     "plan-tree-state"),
 ]
 PARTIAL = [
+    ("docs/result.schema.json", ("properties", "planner", "properties", "runs", "items"), "planner-run"),
     ("docs/scenario.schema.json", ("$defs", "planner"), "planner"),
     ("docs/result.schema.json", ("$defs", "posture"), "posture"),
     ("docs/result.schema.json", ("properties", "transitions", "properties", "segments", "items"), "transition"),

@@ -164,6 +164,37 @@ TEST(ContactPlanner, ResultFileKeepsThePlannerSection) {
   EXPECT_TRUE(r.planner->goalReached());
   EXPECT_EQ(r.planner->runs[0].path_postures, r.postures.size());
   EXPECT_GT(r.planner->calls.calls, 0);
+  // The tree: the start first, parents before children, every call of the plan accounted for
+  // (roll: one call per sub-step, so each success made a state and each failure is its
+  // parent's), the path's last state in the goal region and on the start's branch.
+  const PlannerRun& run = r.planner->runs[0];
+  ASSERT_EQ(static_cast<long>(run.tree.size()), run.stats.tree_size);
+  ASSERT_GE(run.tree.size(), 2u);
+  EXPECT_EQ(run.tree[0].parent, -1);
+  long calls = 0, failed = 0;
+  int at_goal = -1;
+  for (std::size_t i = 0; i < run.tree.size(); ++i) {
+    const PlanTreeState& t = run.tree[i];
+    if (i > 0) {
+      EXPECT_GE(t.parent, 0) << i;
+      EXPECT_LT(t.parent, static_cast<int>(i)) << i;
+    }
+    EXPECT_EQ(t.calls, 1) << i;
+    calls += t.calls;
+    failed += t.failed_calls;
+    if (t.goal_distance == 0) at_goal = static_cast<int>(i);
+  }
+  EXPECT_EQ(calls, run.stats.nspg_successes);
+  EXPECT_EQ(failed, run.stats.nspg_calls - run.stats.nspg_successes);
+  ASSERT_GE(at_goal, 0);
+  std::size_t depth = 0;
+  for (int i = at_goal; i >= 0; i = run.tree[static_cast<std::size_t>(i)].parent) ++depth;
+  EXPECT_EQ(depth, r.postures.size());  // one posture per state of the path, the start's first
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
+  for (const auto& contact : r.postures.back().stance.contacts)
+    centroid += contact.position.head<2>();
+  centroid /= static_cast<double>(r.postures.back().stance.size());
+  EXPECT_LT((run.tree[static_cast<std::size_t>(at_goal)].centroid - centroid).norm(), 1e-9);
   const RunResult again = resultFromJson(resultToJson(r), "again");
   EXPECT_EQ(resultToJson(again), resultToJson(r));
 }

@@ -247,6 +247,7 @@ TEST(Schema, TheJsonSchemaOfARecordHasItsKeys) {
         {"stats", schema::stats().keys()},
         {"clearance", schema::clearance().keys()},
         {"planner-run", schema::plannerRun().keys()},
+        {"plan-tree-state", schema::planTreeState().keys()},
         {"planner", schema::planner().keys()},
         {"posture", schema::posture().keys()},
         {"transition", schema::transition().keys()}};

@@ -127,7 +127,18 @@ PlannerSummary readPlanner(const Reader& in, const Json& p) {
   const Json& runs = in.array(p, "runs", k);
   for (std::size_t i = 0; i < runs.size(); ++i) {
     PlannerRun r;
-    schema::readJson(in, runs[i], Reader::index(k + ".runs", i), schema::plannerRun(), r);
+    const std::string where = Reader::index(k + ".runs", i);
+    schema::readJson(in, runs[i], where, schema::plannerRun(), r);
+    // Absent from results written before 2026-12-25.
+    if (runs[i].contains("tree")) {
+      const Json& tree = in.array(runs[i], "tree", where);
+      for (std::size_t t = 0; t < tree.size(); ++t) {
+        PlanTreeState state;
+        schema::readJson(in, tree[t], Reader::index(where + ".tree", t), schema::planTreeState(),
+                         state);
+        r.tree.push_back(state);
+      }
+    }
     out.runs.push_back(std::move(r));
   }
   out.calls = readStats(in, in.at(p, "calls", k), k + ".calls");

@@ -105,7 +105,13 @@ Json stats(const SequenceStats& s) { return schema::writeJson(schema::stats(), s
 /// statistics over every NSPG call.
 Json planner(const PlannerSummary& p) {
   auto runs = Json::array();
-  for (const auto& r : p.runs) runs.push_back(schema::writeJson(schema::plannerRun(), r));
+  for (const auto& r : p.runs) {
+    Json run = schema::writeJson(schema::plannerRun(), r);
+    auto tree = Json::array();
+    for (const auto& t : r.tree) tree.push_back(schema::writeJson(schema::planTreeState(), t));
+    run["tree"] = std::move(tree);
+    runs.push_back(std::move(run));
+  }
   return {{"name", p.planner},
           {"motion", p.motion},
           {"goal",

@@ -384,6 +384,39 @@ RecordSchema<Clearance> makeClearance() {
   return s;
 }
 
+RecordSchema<PlanTreeState> makePlanTreeState() {
+  using T = PlanTreeState;
+  RecordSchema<T> s;
+  s.name = "plan-tree-state";
+  s.doc =
+      "One state of the planner's tree: its stance's centroid and heading, its parent, its "
+      "calls.";
+  s.fields = {
+      field<T>(Info("parent", Type::Integer, "its parent's index in the tree (-1: the start)")
+                   .range(-1, INT_MAX),
+               NSPG_ACCESS(parent)),
+      field<T>(Info("centroid", Type::Vector, "m, its contacts' centroid, world (x, y)")
+                   .by(Rule::Length)
+                   .items(2),
+               NSPG_ACCESS(centroid)),
+      field<T>(
+          Info("heading", Type::Number, "rad, the heading of its stance frame").by(Rule::Finite),
+          NSPG_ACCESS(heading)),
+      field<T>(Info("calls", Type::Integer,
+                    "the generator calls of the transition that made it (each found a posture)")
+                   .count(),
+               NSPG_ACCESS(calls)),
+      field<T>(Info("failed_calls", Type::Integer,
+                    "the generator calls of motions from it that found no posture")
+                   .count(),
+               NSPG_ACCESS(failed_calls)),
+      field<T>(Info("goal_distance", Type::Number, "m to the goal region (0: in it)")
+                   .by(Rule::NonNegative),
+               NSPG_ACCESS(goal_distance)),
+  };
+  return s;
+}
+
 RecordSchema<PlannerRun> makePlannerRun() {
   using R = PlannerRun;
   RecordSchema<R> s;
@@ -799,6 +832,11 @@ const RecordSchema<PlannerRun>& plannerRun() {
   return s;
 }
 
+const RecordSchema<PlanTreeState>& planTreeState() {
+  static const RecordSchema<PlanTreeState> s = makePlanTreeState();
+  return s;
+}
+
 const RecordSchema<PostureRecord>& posture() {
   static const RecordSchema<PostureRecord> s = makePosture();
   return s;
@@ -981,6 +1019,7 @@ const std::vector<std::pair<std::string, std::function<Json()>>>& schemaTable() 
       {"stats", [] { return recordSchema(stats(), true); }},
       {"clearance", [] { return recordSchema(clearance(), true); }},
       {"planner-run", [] { return recordSchema(plannerRun(), true); }},
+      {"plan-tree-state", [] { return recordSchema(planTreeState(), true); }},
       {"planner", [] { return recordSchema(planner(), false); }},
       {"posture", [] { return recordSchema(posture(), true); }},
       {"transition", [] { return recordSchema(transition(), true); }},

@@ -45,6 +45,7 @@ struct Node {
   Eigen::VectorXd q;
   std::vector<PlanStep> steps;
   double goal_distance = 0;
+  long failed_calls = 0;  ///< calls of motions from it that found no posture
 };
 
 /// The stance space (contact_planner.hpp) and the tree the planner grows in it.
@@ -156,8 +157,12 @@ class Search final : public planning::StanceSearchProblem {
       if ((steps > 1 && !isValid(v.data())) || index_.count(key(v.data())))
         return double(i - 1) / steps;
       Node node;
-      if (!subStep(nodes_[static_cast<std::size_t>(parent_index)], v, node))
+      const long failed = out_.stats.nspg_calls - out_.stats.nspg_successes;
+      if (!subStep(nodes_[static_cast<std::size_t>(parent_index)], v, node)) {
+        nodes_[static_cast<std::size_t>(parent_index)].failed_calls +=
+            out_.stats.nspg_calls - out_.stats.nspg_successes - failed;
         return double(i - 1) / steps;
+      }
       node.parent = parent_index;
       add(std::move(node));
       parent_index = static_cast<int>(nodes_.size()) - 1;
@@ -391,6 +396,17 @@ PlanResult ContactPlanner::plan(const Eigen::VectorXd& q_start, std::uint64_t se
     for (auto it = chain.rbegin(); it != chain.rend(); ++it)
       for (const auto& step : search.nodes()[static_cast<std::size_t>(*it)].steps)
         out.path.push_back(step);
+    for (const Node& n : search.nodes()) {
+      PlanTreeState t;
+      t.parent = n.parent;
+      for (const auto& c : n.stance.contacts) t.centroid += c.position.head<2>();
+      t.centroid /= static_cast<double>(std::max(1, n.stance.size()));
+      t.heading = n.v[2] / m.spec.heading_weight;
+      t.calls = static_cast<long>(n.steps.size());
+      t.failed_calls = n.failed_calls;
+      t.goal_distance = n.goal_distance;
+      out.tree.push_back(t);
+    }
     const double d = search.nodes()[static_cast<std::size_t>(search.best())].goal_distance;
     out.stats.goal_distance = d;
     out.stats.goal_reached = d <= 0;

@@ -51,6 +51,7 @@ RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
     run.seed = seed;
     run.stats = plan.stats;
     run.path_postures = plan.path.size();
+    run.tree = std::move(plan.tree);
     summary.runs.push_back(run);
     Eigen::VectorXd q_prev = ls.q_start, dq;
     for (std::size_t i = 0; i < plan.path.size(); ++i) {

@@ -82,7 +82,8 @@ struct PlannerRun {
   int repetition = 0;
   std::uint64_t seed = 0;
   PlannerStats stats;
-  std::size_t path_postures = 0;  ///< the path's NSPG calls (postures) in `postures`
+  std::size_t path_postures = 0;    ///< the path's NSPG calls (postures) in `postures`
+  std::vector<PlanTreeState> tree;  ///< the planner's tree (PlanResult::tree)
 };
 
 /// `nspg plan`'s section of a result: the planner, its goal and budgets, one record per plan,

@@ -118,6 +118,8 @@ const RecordSchema<Contact>& contact();
 const RecordSchema<SequenceStats>& stats();
 const RecordSchema<Clearance>& clearance();
 const RecordSchema<PlannerRun>& plannerRun();
+/// One state of a plan's tree (`planner.runs[i].tree`).
+const RecordSchema<PlanTreeState>& planTreeState();
 /// One generator call of result.json's `postures` (`stance`, `stability_stance`, `wrenches`,
 /// `clearance` and `collisions` are written by hand: result_writer.cpp) and one transition of
 /// `transitions.segments` (`waypoints` by hand).

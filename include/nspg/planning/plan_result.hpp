@@ -2,6 +2,7 @@
 /// \file planning/plan_result.hpp
 /// What a plan gives: the path of NSPG calls, the planner's statistics, every call.
 
+#include <Eigen/Core>
 #include <functional>
 #include <limits>
 #include <string>
@@ -31,6 +32,16 @@ struct PlannerStats {
   double goal_distance = std::numeric_limits<double>::infinity();  ///< of the path's last state
 };
 
+/// One state of the planner's tree, for the viewer and for asking where a plan stopped.
+struct PlanTreeState {
+  int parent = -1;                                     ///< its parent's index (−1: the start)
+  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();  ///< its contacts' centroid, world (x, y)
+  double heading = 0;                                  ///< ψ of its stance frame, rad
+  long calls = 0;            ///< the NSPG calls of the transition that made it (each succeeded)
+  long failed_calls = 0;     ///< the calls of motions from it that found no posture
+  double goal_distance = 0;  ///< m to the goal region (0: in it)
+};
+
 struct PlanResult {
   /// The path from the start, one step per NSPG call: the start stance's posture first, then
   /// each transition's calls in order (a step transition: the stance without the contact, then
@@ -38,6 +49,7 @@ struct PlanResult {
   std::vector<PlanStep> path;
   PlannerStats stats;
   std::vector<PostureResult> calls;  ///< every NSPG call of the plan, in order (Table 3)
+  std::vector<PlanTreeState> tree;   ///< every state of the tree, the start first
   bool cancelled = false;
 };
 
