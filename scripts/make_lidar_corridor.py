@@ -14,7 +14,14 @@ only on surfaces a sensor sees (the walls' inner faces and the floor). Gaussian 
 sigma NOISE moves each point along its ray; a voxel grid then keeps one point (the centroid) per
 VOXEL cube. Output: binary little-endian PLY, vertex properties float x, y, z.
 
+`--scene short` is the authors' setting instead (their scan, issue 25): the same 0.7 m wide,
+1.8 m high corridor only 1.05 m long (x from 0 to 1.05) behind a front panel, a wall 0.1 m thick
+across x = -0.1..0 with the corridor as its opening (the boxes of
+scenarios/*_corridor_short_plan.yaml).
+
   .venv/bin/python scripts/make_lidar_corridor.py --out scenarios/data/corridor_lidar.ply
+  .venv/bin/python scripts/make_lidar_corridor.py --scene short --sensor-x -1.0 0.0 1.0 2.0 \
+      --out scenarios/data/corridor_short_lidar.ply
 """
 import argparse
 import os
@@ -22,10 +29,18 @@ import sys
 
 import numpy as np
 
-WALLS = [  # (centre, size), m
-    (np.array([1.5, 0.45, 0.9]), np.array([5.0, 0.2, 1.8])),
-    (np.array([1.5, -0.45, 0.9]), np.array([5.0, 0.2, 1.8])),
-]
+SCENES = {  # (centre, size) of each box, m
+    "long": [
+        (np.array([1.5, 0.45, 0.9]), np.array([5.0, 0.2, 1.8])),
+        (np.array([1.5, -0.45, 0.9]), np.array([5.0, 0.2, 1.8])),
+    ],
+    "short": [
+        (np.array([0.525, 0.45, 0.9]), np.array([1.05, 0.2, 1.8])),
+        (np.array([0.525, -0.45, 0.9]), np.array([1.05, 0.2, 1.8])),
+        (np.array([-0.05, 1.175, 0.9]), np.array([0.1, 1.65, 1.8])),
+        (np.array([-0.05, -1.175, 0.9]), np.array([0.1, 1.65, 1.8])),
+    ],
+}
 FLOOR_X = (-3.0, 6.0)  # the floor's extent, m
 FLOOR_Y = (-3.0, 3.0)
 
@@ -60,9 +75,9 @@ def hit_floor(origin, d):
     return np.where(ok, t, np.inf)
 
 
-def scan(origin, d, max_range, noise, rng):
+def scan(origin, d, max_range, noise, rng, walls):
     t = hit_floor(origin, d)
-    for centre, size in WALLS:
+    for centre, size in walls:
         t = np.minimum(t, hit_box(origin, d, centre, size))
     keep = t <= max_range
     r = t[keep] + rng.normal(0.0, noise, keep.sum()) if noise > 0 else t[keep]
@@ -91,6 +106,8 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     ap.add_argument("--out", required=True, help="output PLY file")
     ap.add_argument("--seed", type=int, default=0, help="seed of the range noise")
+    ap.add_argument("--scene", choices=sorted(SCENES), default="long",
+                    help="long: the 5 m corridor; short: 1.05 m behind a front panel")
     ap.add_argument("--sensor-x", type=float, nargs="+", default=[-0.5, 0.5, 1.5, 2.5, 3.5],
                     help="sensor positions along the centre line, m")
     ap.add_argument("--height", type=float, default=1.0, help="sensor height, m")
@@ -104,7 +121,8 @@ def main():
 
     rng = np.random.default_rng(a.seed)
     d = ray_directions(a.rings, a.elevation, a.azimuth_step)
-    clouds = [scan(np.array([x, 0.0, a.height]), d, a.max_range, a.noise, rng) for x in a.sensor_x]
+    clouds = [scan(np.array([x, 0.0, a.height]), d, a.max_range, a.noise, rng, SCENES[a.scene])
+              for x in a.sensor_x]
     points = np.concatenate(clouds)
     raw = len(points)
     if a.voxel > 0:
