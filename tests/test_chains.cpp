@@ -211,6 +211,28 @@ TEST(ChainVelocity, AnArmInCollisionMovesTheTorsoOnlyTipToBase) {
   EXPECT_EQ(norm(nu, chain(m, "r_arm").v_indices), 0);
 }
 
+TEST(ChainVelocity, TheTorsoGainScalesOnlyTheTorsoJointsOfAnArm) {
+  const auto& m = talos();
+  const std::vector<char> constrained(m.chains().size(), 0);
+  const int arm = chainIndex(m, "l_arm");
+  const auto& own = chain(m, "l_arm").v_indices;
+  const auto& torso = chain(m, "torso").v_indices;
+  const Eigen::Vector3d bound(50, 50, 50);
+  Eigen::VectorXd nu(m.nv());
+  std::mt19937_64 rng(5);
+  bool beyond = false;  // some torso draw beyond 1x its limit, none beyond 3x; the arm within 1x
+  for (int draw = 0; draw < 50; ++draw) {
+    search::initialVelocity(m, ChainReading::TipToBase, constrained, colliding(m, {arm}), bound,
+                            rng, nu, false, 3.0);
+    for (int k : torso) {
+      EXPECT_LE(std::abs(nu[k]), 3.0 * m.velocityLimits()[k]);
+      beyond = beyond || std::abs(nu[k]) > m.velocityLimits()[k];
+    }
+    for (int k : own) EXPECT_LE(std::abs(nu[k]), m.velocityLimits()[k]);
+  }
+  EXPECT_TRUE(beyond);
+}
+
 TEST(ChainVelocity, CLessKeepsTheTorsoWhileTheOtherArmStillCollides) {
   const auto& m = talos();
   const std::vector<char> constrained(m.chains().size(), 0);

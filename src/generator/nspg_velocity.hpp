@@ -20,12 +20,18 @@ inline bool baseNeeded(const CandidateState& s, const std::vector<char>& constra
 }
 
 /// ν_c uniform in ±the chain's velocity limits (line 16, Eq. 19a), on the chain's joints under
-/// `reading` (tip-to-base: the torso joints between the base and an arm included).
+/// `reading` (tip-to-base: the torso joints between the base and an arm included, in ±`torso_gain`
+/// times their limits: the authors' code moved the waist faster than an arm's own joints).
 inline void randomChainVelocity(const RobotModel& robot, ChainReading reading, std::size_t chain,
-                                std::mt19937_64& rng, Eigen::VectorXd& nu) {
+                                std::mt19937_64& rng, Eigen::VectorXd& nu,
+                                double torso_gain = 1.0) {
   const auto& vmax = robot.velocityLimits();
-  for (int k : robot.chains()[chain].velocityIndices(reading))
-    nu[k] = uniform(rng, -vmax[k], vmax[k]);
+  const Chain& c = robot.chains()[chain];
+  for (int k : c.velocityIndices(reading)) {
+    const bool own = std::find(c.v_indices.begin(), c.v_indices.end(), k) != c.v_indices.end();
+    const double bound = own ? vmax[k] : torso_gain * vmax[k];
+    nu[k] = uniform(rng, -bound, bound);
+  }
 }
 
 /// Eq. 19b: the chain's components removed, except on joints it shares with a free chain that
@@ -55,11 +61,11 @@ inline void zeroChainVelocity(const RobotModel& robot, ChainReading reading,
 inline void initialVelocity(const RobotModel& robot, ChainReading reading,
                             const std::vector<char>& constrained, const CandidateState& s,
                             const Eigen::Vector3d& bound, std::mt19937_64& rng, Eigen::VectorXd& nu,
-                            bool reshape_constrained = false) {
+                            bool reshape_constrained = false, double torso_gain = 1.0) {
   nu.setZero();
   for (std::size_t c = 0; c < constrained.size(); ++c)
     if (s.chain_colliding[c] && (!constrained[c] || reshape_constrained))
-      randomChainVelocity(robot, reading, c, rng, nu);
+      randomChainVelocity(robot, reading, c, rng, nu, torso_gain);
   if (baseNeeded(s, constrained)) randomBaseVelocity(bound, rng, nu);
 }
 
@@ -70,11 +76,11 @@ inline void updateVelocity(const RobotModel& robot, ChainReading reading,
                            const std::vector<char>& constrained, const CandidateState& was,
                            const CandidateState& now, const Eigen::Vector3d& bound,
                            std::mt19937_64& rng, Eigen::VectorXd& nu,
-                           bool reshape_constrained = false) {
+                           bool reshape_constrained = false, double torso_gain = 1.0) {
   for (std::size_t c = 0; c < constrained.size(); ++c) {
     if (constrained[c] && !reshape_constrained) continue;
     if (now.chain_colliding[c] && !was.chain_colliding[c])
-      randomChainVelocity(robot, reading, c, rng, nu);
+      randomChainVelocity(robot, reading, c, rng, nu, torso_gain);
     if (!now.chain_colliding[c] && was.chain_colliding[c])
       zeroChainVelocity(robot, reading, constrained, now, c, nu, reshape_constrained);
   }

@@ -30,12 +30,14 @@ class PaperVelocity {
   /// ν drawn for a candidate (§5.2) into `nu`.
   void draw(const CandidateState& st, Eigen::VectorXd& nu) {
     search::initialVelocity(s_.robot, s_.params.chains, constrained(), st,
-                            s_.params.base_velocity_bound, s_.rng, nu, reshape());
+                            s_.params.base_velocity_bound, s_.rng, nu, reshape(),
+                            s_.params.torso_gain);
   }
   /// `nu` adapted from one candidate to the next (§5.4).
   void adapt(const CandidateState& was, const CandidateState& now, Eigen::VectorXd& nu) {
     search::updateVelocity(s_.robot, s_.params.chains, constrained(), was, now,
-                           s_.params.base_velocity_bound, s_.rng, nu, reshape());
+                           s_.params.base_velocity_bound, s_.rng, nu, reshape(),
+                           s_.params.torso_gain);
   }
 
   /// parameters.reshape_constrained, unless the strategy moves constrained chains its own way.

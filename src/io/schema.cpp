@@ -280,6 +280,12 @@ RecordSchema<NSPGParameters> makeParameters() {
                     "the base moves (Section 5.2.1 as written); docs/design.md")
                    .added(),
                NSPG_ACCESS(reshape_constrained)),
+      field<P>(Info("torso_gain", Type::Number,
+                    "under tip_to_base chains, a colliding arm's torso joints move in +-this "
+                    "multiple of their velocity limits (1: as every other joint)")
+                   .by(Rule::Positive)
+                   .added(),
+               NSPG_ACCESS(torso_gain)),
   };
   return s;
 }

@@ -44,6 +44,9 @@ struct NSPGParameters {
   /// contacts' null space (the authors' code); false: only the base moves (§5.2.1 as written,
   /// nspg's behaviour before 2026-12-25). docs/design.md, "NSPG".
   bool reshape_constrained = true;
+  /// Under tip-to-base chains, a colliding arm's torso joints move in ±this multiple of their
+  /// velocity limits (1: the paper's, as every other joint).
+  double torso_gain = 1.0;
   /// IK of the candidates; `settle_postural` false by default: a candidate only needs the
   /// contacts met (res_IK ≤ ε_IK, line 27), and the next iteration continues from it.
   IKOptions ik = [] {
