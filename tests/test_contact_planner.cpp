@@ -58,10 +58,7 @@ TEST(ContactPlanner, RollsToTheGoalWithEveryPostureFeasible) {
   EXPECT_EQ(r.planner->calls.calls, s.nspg_calls);
   expectFeasiblePath(sc, r);
   // the last stance's centroid is in the goal region
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& k : r.postures.back().stance.contacts) c += k.position.head<2>();
-  c /= 4;
-  EXPECT_GE(c.x(), 0.4 - 1e-9);
+  EXPECT_GE(test::centroid(r.postures.back().stance).x(), 0.4 - 1e-9);
   // every contact on the floor, wheels upright
   for (const auto& p : r.postures)
     for (const auto& k : p.stance.contacts) {
@@ -190,11 +187,10 @@ TEST(ContactPlanner, ResultFileKeepsThePlannerSection) {
   std::size_t depth = 0;
   for (int i = at_goal; i >= 0; i = run.tree[static_cast<std::size_t>(i)].parent) ++depth;
   EXPECT_EQ(depth, r.postures.size());  // one posture per state of the path, the start's first
-  Eigen::Vector2d centroid = Eigen::Vector2d::Zero();
-  for (const auto& contact : r.postures.back().stance.contacts)
-    centroid += contact.position.head<2>();
-  centroid /= static_cast<double>(r.postures.back().stance.size());
-  EXPECT_LT((run.tree[static_cast<std::size_t>(at_goal)].centroid - centroid).norm(), 1e-9);
+  EXPECT_LT((run.tree[static_cast<std::size_t>(at_goal)].centroid -
+             test::centroid(r.postures.back().stance))
+                .norm(),
+            1e-9);
   const RunResult again = resultFromJson(resultToJson(r), "again");
   EXPECT_EQ(resultToJson(again), resultToJson(r));
 }

@@ -52,6 +52,13 @@ seed: 3
 )";
 }
 
+/// The contacts' centroid, world (x, y).
+inline Eigen::Vector2d centroid(const Stance& s) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& contact : s.contacts) c += contact.position.head<2>();
+  return c / static_cast<double>(s.size());
+}
+
 inline Obstacle box(const std::string& name, const Eigen::Vector3d& centre,
                     const Eigen::Vector3d& size) {
   Obstacle o;

@@ -110,12 +110,6 @@ TEST_P(PrefixPlanners, GrowFromTheLastStateAMotionReached) {
 // KPIECE1 through OMPL's last-valid motion check, rrt_prefix through the states extend reports.
 INSTANTIATE_TEST_SUITE_P(Planners, PrefixPlanners, ::testing::Values("kpiece1", "rrt_prefix"));
 
-Eigen::Vector2d centroid(const Stance& s) {
-  Eigen::Vector2d c = Eigen::Vector2d::Zero();
-  for (const auto& contact : s.contacts) c += contact.position.head<2>();
-  return c / static_cast<double>(s.size());
-}
-
 /// Each planner on CENTAURO's open floor with sub-steps of 0.03.
 class SubStepPlanners : public ::testing::TestWithParam<std::string> {};
 
@@ -138,7 +132,8 @@ TEST_P(SubStepPlanners, APlanIsMadeOfShortSubStepsEachReChecked) {
     EXPECT_TRUE(c.feasible) << "posture " << i << ": " << c.reasons;
     if (i == 0) continue;  // the start
     // The stance frame's origin moves at most one sub-step (the metric bounds it).
-    EXPECT_LE((centroid(p.stance) - centroid(r.postures[i - 1].stance)).norm(), 0.03 + 1e-9)
+    EXPECT_LE((test::centroid(p.stance) - test::centroid(r.postures[i - 1].stance)).norm(),
+              0.03 + 1e-9)
         << "posture " << i;
   }
   // The same seed, the same plan (budgets, no clock).

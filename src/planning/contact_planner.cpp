@@ -37,6 +37,13 @@ struct ContactPlanner::Impl {
 
 namespace {
 
+/// The contacts' centroid, world (x, y) (0 for no contact).
+Eigen::Vector2d centroid(const Stance& s) {
+  Eigen::Vector2d c = Eigen::Vector2d::Zero();
+  for (const auto& contact : s.contacts) c += contact.position.head<2>();
+  return s.contacts.empty() ? c : Eigen::Vector2d(c / s.size());
+}
+
 /// A tree state: its stance, the posture found for it, and the calls of its transition.
 struct Node {
   Eigen::VectorXd v;
@@ -246,12 +253,6 @@ class Search final : public planning::StanceSearchProblem {
     return a >= b ? a : std::uniform_real_distribution<double>(a, b)(rng_);
   }
 
-  static Eigen::Vector2d centroid(const Stance& s) {
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (const auto& contact : s.contacts) c += contact.position.head<2>();
-    return s.contacts.empty() ? c : Eigen::Vector2d(c / s.size());
-  }
-
   /// p_k = (x, y) + R(ψ)(o_k + d_k) on the support below; false when one is over none.
   bool stanceAt(const double* v, Stance& out, bool require_support = true) const {
     const double psi = v[2] / spec_.heading_weight;
@@ -399,8 +400,7 @@ PlanResult ContactPlanner::plan(const Eigen::VectorXd& q_start, std::uint64_t se
     for (const Node& n : search.nodes()) {
       PlanTreeState t;
       t.parent = n.parent;
-      for (const auto& c : n.stance.contacts) t.centroid += c.position.head<2>();
-      t.centroid /= static_cast<double>(std::max(1, n.stance.size()));
+      t.centroid = centroid(n.stance);
       t.heading = n.v[2] / m.spec.heading_weight;
       t.calls = static_cast<long>(n.steps.size());
       t.failed_calls = n.failed_calls;

@@ -253,8 +253,9 @@ bool omplSearch(StanceSearchProblem& p, const SearchSettings& settings) {
     kpiece->setGoalBias(settings.goal_bias);
     planner = kpiece;
   } else {
-    throw Error("'" + settings.planner +
-                "' is not a contact planner (rrt, rrt_prefix, est, kpiece1)");
+    std::string names;
+    for (const auto& name : omplPlannerNames()) names += (names.empty() ? "" : ", ") + name;
+    throw Error("'" + settings.planner + "' is not a contact planner (" + names + ")");
   }
   planner->setProblemDefinition(pdef);
   planner->setup();
