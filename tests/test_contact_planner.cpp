@@ -205,14 +205,13 @@ environment:
   - {name: floor, type: halfspace}
 planner:
   motion: step
-  reach: [0.03, 0.02]
+  reach: [0.12, 0.04]
   contacts:
     - {frame: left_sole_link, type: surface, friction: 0.8, half_size: [0.1, 0.05]}
     - {frame: right_sole_link, type: surface, friction: 0.8, half_size: [0.1, 0.05]}
   bounds: {min: [-0.1, -0.03], max: [0.4, 0.03]}
   range: 0.1
   goal_bias: 0.3
-  substep: 0
   max_calls: 60
   time_limit: 0
 goal: {of: contacts, min: [0.15, -0.1], max: [0.4, 0.1]}
@@ -224,6 +223,9 @@ seed: 1
   const PlannerStats& s = r.planner->runs[0].stats;
   EXPECT_TRUE(s.goal_reached) << s.message;
   expectFeasiblePath(sc, r);
+  const Stance& start = r.postures[0].stance;
+  const Eigen::Vector2d start_lr =
+      start.contacts[0].position.head<2>() - start.contacts[1].position.head<2>();
   // after the start: single stance (one foot), double stance (stable on the single), ...
   for (std::size_t i = 1; i < r.postures.size(); ++i) {
     const PostureRecord& p = r.postures[i];
@@ -240,6 +242,19 @@ seed: 1
         kept = kept || (c.frame == swing.contacts[0].frame &&
                         (c.position - swing.contacts[0].position).norm() < 1e-12);
       EXPECT_TRUE(kept) << i;
+      // each sole its own yaw, within yaw_reach (0.2) of the frame's heading, their mean; the
+      // two offsets within their reach boxes: d_l − d_r within ±2·[0.12, 0.04] of the start's
+      const auto yaw = [](const Contact& c) {
+        return std::atan2(c.rotation()(1, 0), c.rotation()(0, 0));
+      };
+      const Contact &l = p.stance.contacts[0], &rgt = p.stance.contacts[1];
+      const double psi = 0.5 * (yaw(l) + yaw(rgt));
+      EXPECT_LE(std::abs(yaw(l) - yaw(rgt)), 0.4 + 1e-9) << i;
+      const Eigen::Vector2d lr = l.position.head<2>() - rgt.position.head<2>();
+      const Eigen::Vector2d d(std::cos(psi) * lr.x() + std::sin(psi) * lr.y(),
+                              -std::sin(psi) * lr.x() + std::cos(psi) * lr.y());
+      EXPECT_LE(std::abs(d.x() - start_lr.x()), 0.24 + 1e-9) << i;
+      EXPECT_LE(std::abs(d.y() - start_lr.y()), 0.08 + 1e-9) << i;
     }
   }
 }

@@ -70,6 +70,7 @@ class WalledStrip final : public planning::StanceSearchProblem {
     }
     return 1;
   }
+  Eigen::Vector2d origin(const double* v) const override { return {v[0], v[1]}; }
   double goalDistance(const double* v) const override { return std::max(0.0, 1.0 - v[0]); }
   bool exhausted() const override { return calls >= 300; }
 

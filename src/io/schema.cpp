@@ -493,8 +493,8 @@ RecordSchema<PlannerSpec> makePlanner() {
         return f;
       }(),
       field<P>(Info("motion", Type::Choice,
-                    "roll (the contacts roll along the ground: one call per motion) or step "
-                    "(each moved contact lifted and placed: two calls)")
+                    "roll (the contacts roll along the ground: one call per sub-step) or step "
+                    "(one contact per sub-step, lifted and placed: two calls)")
                    .among({"roll", "step"}),
                NSPG_ACCESS(motion)),
       field<P>(Info("range", Type::Number, "m, the longest motion in the planner's metric")
@@ -516,6 +516,11 @@ RecordSchema<PlannerSpec> makePlanner() {
                     "m, the least distance between two contacts of a stance")
                    .by(Rule::NonNegativeLength),
                NSPG_ACCESS(min_contact_distance)),
+      field<P>(Info("yaw_reach", Type::Number,
+                    "rad, how far a stepping contact's yaw may turn from the stance heading "
+                    "(motion step: each contact's placement its own (x, y, yaw))")
+                   .by(Rule::NonNegative),
+               NSPG_ACCESS(yaw_reach)),
       field<P>(Info("goal_offsets", Type::Choice,
                     "the contacts' offsets of a goal sample: start (their start placements) or "
                     "nearest (those of the tree state nearest to the goal)")

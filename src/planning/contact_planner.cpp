@@ -55,7 +55,9 @@ struct Node {
   long failed_calls = 0;  ///< calls of motions from it that found no posture
 };
 
-/// The stance space (contact_planner.hpp) and the tree the planner grows in it.
+/// The stance space (docs/planning.md) and the tree the planner grows in it. Rolling contacts
+/// search the frame space s = (x, y, w·ψ, d_1, …, d_K); stepping contacts the foot space
+/// f = (x_1, y_1, w·ψ_1, …, x_K, y_K, w·ψ_K), one contact's SE(2) placement moving per sub-step.
 class Search final : public planning::StanceSearchProblem {
  public:
   Search(const Robot& robot, const PlannerSpec& spec, Generator& generator,
@@ -69,7 +71,8 @@ class Search final : public planning::StanceSearchProblem {
         progress_(progress),
         out_(out),
         started_(Clock::now()),
-        partner_(mirrorPartners(spec)) {
+        partner_(mirrorPartners(spec)),
+        feet_(spec.motion == ContactMotion::Step) {
     const int K = static_cast<int>(spec.contacts.size());
     Eigen::Vector2d c = Eigen::Vector2d::Zero();
     for (const auto& contact : start_stance.contacts) c += contact.position.head<2>();
@@ -98,39 +101,56 @@ class Search final : public planning::StanceSearchProblem {
                          ") is outside 'bounds'"
                    : "heading " + std::to_string(start_heading) + " rad is outside 'heading'"));
     start_ = start_.cwiseMax(lo_).cwiseMin(hi_);
+    u_.resize(start_.size());
+    frame_buffer_.resize(start_.size());
+    if (feet_) footSpace(start_stance);
   }
 
   // --- the search's calls ---
-  int dimension() const override { return static_cast<int>(start_.size()); }
-  Eigen::VectorXd lowerBounds() const override { return lo_; }
-  Eigen::VectorXd upperBounds() const override { return hi_; }
-  const Eigen::VectorXd& start() const override { return start_; }
+  int dimension() const override {
+    return static_cast<int>(feet_ ? foot_start_.size() : start_.size());
+  }
+  Eigen::VectorXd lowerBounds() const override { return feet_ ? foot_lo_ : lo_; }
+  Eigen::VectorXd upperBounds() const override { return feet_ ? foot_hi_ : hi_; }
+  const Eigen::VectorXd& start() const override { return feet_ ? foot_start_ : start_; }
 
+  // A foot-space sample is a frame-space one placed (frameToFeet), each sole turned by up to
+  // yaw_reach; near a state, the foot space's own box about it.
   void sampleUniform(double* v) override {
     ++out_.stats.states_sampled;
-    for (int i = 0; i < dimension(); ++i) v[i] = uniform(lo_[i], hi_[i]);
-    mirror(v);
+    double* u = feet_ ? u_.data() : v;
+    for (int i = 0; i < frameDimension(); ++i) u[i] = uniform(lo_[i], hi_[i]);
+    mirror(u);
+    if (feet_) frameToFeet(u, v, /*turn=*/true);
   }
   void sampleNear(double* v, const double* near, double d) override {
     ++out_.stats.states_sampled;
+    const Eigen::VectorXd &lo = lowerBounds(), &hi = upperBounds();
     for (int i = 0; i < dimension(); ++i)
-      v[i] = uniform(std::max(lo_[i], near[i] - d), std::min(hi_[i], near[i] + d));
-    mirror(v);
+      v[i] = uniform(std::max(lo[i], near[i] - d), std::min(hi[i], near[i] + d));
+    if (!feet_) mirror(v);
   }
   void sampleGaussian(double* v, const double* mean, double sd) override {
     ++out_.stats.states_sampled;
+    const Eigen::VectorXd &lo = feet_ ? foot_lo_ : lo_, &hi = feet_ ? foot_hi_ : hi_;
     for (int i = 0; i < dimension(); ++i)
-      v[i] = std::clamp(std::normal_distribution<double>(mean[i], sd)(rng_), lo_[i], hi_[i]);
-    mirror(v);
+      v[i] = std::clamp(std::normal_distribution<double>(mean[i], sd)(rng_), lo[i], hi[i]);
+    if (!feet_) mirror(v);
   }
   void sampleGoal(double* v) override {
     ++out_.stats.states_sampled;
+    double* u = feet_ ? u_.data() : v;
     for (int i = 0; i < 2; ++i)
-      v[i] = uniform(std::max(lo_[i], spec_.goal.min[i]), std::min(hi_[i], spec_.goal.max[i]));
-    v[2] = start_[2];
+      u[i] = uniform(std::max(lo_[i], spec_.goal.min[i]), std::min(hi_[i], spec_.goal.max[i]));
+    u[2] = start_[2];
     const bool nearest = spec_.goal_offsets == PlannerSpec::GoalOffsets::Nearest && best_ >= 0;
-    for (int i = 3; i < dimension(); ++i)
-      v[i] = nearest ? nodes_[static_cast<std::size_t>(best_)].v[i] : 0;
+    Eigen::VectorXd best = Eigen::VectorXd::Zero(frameDimension());
+    if (nearest && feet_)
+      feetToFrame(nodes_[static_cast<std::size_t>(best_)].v.data(), best.data());
+    else if (nearest)
+      best = nodes_[static_cast<std::size_t>(best_)].v;
+    for (int i = 3; i < frameDimension(); ++i) u[i] = best[i];
+    if (feet_) frameToFeet(u, v, /*turn=*/false);
   }
 
   bool isValid(const double* v) const override {
@@ -141,7 +161,14 @@ class Search final : public planning::StanceSearchProblem {
       for (int b = a + 1; b < s.size(); ++b)
         if ((s.contacts[a].position - s.contacts[b].position).head<2>().squaredNorm() < d2)
           return false;
-    return true;
+    return !feet_ || withinReach(v);
+  }
+
+  Eigen::Vector2d origin(const double* v) const override {
+    if (!feet_) return {v[0], v[1]};
+    Eigen::Vector2d c = Eigen::Vector2d::Zero();
+    for (std::size_t k = 0; k < offsets_.size(); ++k) c += Eigen::Vector2d(v[3 * k], v[3 * k + 1]);
+    return c / static_cast<double>(offsets_.size());
   }
 
   double extend(const double* from, const double* to,
@@ -149,18 +176,16 @@ class Search final : public planning::StanceSearchProblem {
     const int n = dimension();
     const Eigen::Map<const Eigen::VectorXd> a(from, n), b(to, n);
     if (reached) reached->clear();
-    // Sub-steps of at most `substep` in the planner's metric (one when it is 0).
-    const int steps = spec_.substep > 0
-                          ? std::max(1, static_cast<int>(std::ceil((b - a).norm() / spec_.substep)))
-                          : 1;
+    subStates(a, b, sub_);
+    const int steps = static_cast<int>(sub_.size());
+    if (steps == 0) return 0;
     if (steps == 1 && !isValid(b.data())) return 0;  // one call per motion: as before sub-steps
     ++out_.stats.motions_checked;
     const auto parent = index_.find(key(a.data()));
     if (parent == index_.end() || index_.count(key(b.data())) || exhausted()) return 0;
     int parent_index = parent->second;
     for (int i = 1; i <= steps; ++i) {
-      const Eigen::VectorXd v =
-          i == steps ? Eigen::VectorXd(b) : Eigen::VectorXd(a + (b - a) * (double(i) / steps));
+      const Eigen::VectorXd& v = sub_[static_cast<std::size_t>(i - 1)];
       if ((steps > 1 && !isValid(v.data())) || index_.count(key(v.data())))
         return double(i - 1) / steps;
       Node node;
@@ -176,6 +201,36 @@ class Search final : public planning::StanceSearchProblem {
       if (reached) reached->push_back(v);
     }
     return 1;
+  }
+
+  /// The sub-step states of the motion a → b, b last. Frame space: sub-steps of at most
+  /// `substep` in the metric along the segment (one when it is 0). Foot space: one contact's
+  /// placement at a time, the one with the furthest to go first (none moved: no sub-step).
+  void subStates(const Eigen::VectorXd& a, const Eigen::VectorXd& b,
+                 std::vector<Eigen::VectorXd>& out) const {
+    out.clear();
+    if (!feet_) {
+      const int steps =
+          spec_.substep > 0
+              ? std::max(1, static_cast<int>(std::ceil((b - a).norm() / spec_.substep)))
+              : 1;
+      for (int i = 1; i <= steps; ++i)
+        out.push_back(i == steps ? Eigen::VectorXd(b)
+                                 : Eigen::VectorXd(a + (b - a) * (double(i) / steps)));
+      return;
+    }
+    std::vector<std::pair<double, int>> order;
+    for (int k = 0; k < static_cast<int>(offsets_.size()); ++k) {
+      const double d = (b.segment<3>(3 * k) - a.segment<3>(3 * k)).norm();
+      if (d > 1e-9) order.emplace_back(-d, k);
+    }
+    std::sort(order.begin(), order.end());
+    Eigen::VectorXd v = a;
+    for (const auto& [d, k] : order) {
+      v.segment<3>(3 * k) = b.segment<3>(3 * k);
+      out.push_back(v);
+    }
+    if (!out.empty()) out.back() = b;
   }
 
   /// The generator calls from `p`'s posture to the stance at `v`: one call on the new stance
@@ -224,7 +279,7 @@ class Search final : public planning::StanceSearchProblem {
   /// The start stance's posture (the first call); false when the NSPG found none.
   bool addStart(const Stance& stance, const Eigen::VectorXd& q_start) {
     Node node;
-    node.v = start_;
+    node.v = start();
     node.stance = stance;
     Eigen::VectorXd q = q_start;
     const bool ok = call(stance, q, stance, node.steps);
@@ -232,6 +287,12 @@ class Search final : public planning::StanceSearchProblem {
     node.q = node.steps.back().result.q;
     add(std::move(node));
     return true;
+  }
+  /// The stance frame's heading ψ of a state, rad.
+  double heading(const double* v) const {
+    if (!feet_) return v[2] / spec_.heading_weight;
+    feetToFrame(v, frame_buffer_.data());
+    return frame_buffer_[2] / spec_.heading_weight;
   }
   double elapsed() const { return std::chrono::duration<double>(Clock::now() - started_).count(); }
   int best() const { return best_; }
@@ -249,26 +310,110 @@ class Search final : public planning::StanceSearchProblem {
     }
   }
   std::vector<double> key(const double* v) const { return key(v, dimension()); }
+  int frameDimension() const { return static_cast<int>(start_.size()); }
+
+  /// The foot space's start and box: each contact's (x, y) within the frame's bounds grown by
+  /// its furthest reach, its yaw ψ_k within the heading's bounds ± yaw_reach about h_k.
+  void footSpace(const Stance& start_stance) {
+    const int K = static_cast<int>(offsets_.size());
+    const double w = spec_.heading_weight;
+    foot_start_.resize(3 * K);
+    foot_lo_.resize(3 * K);
+    foot_hi_.resize(3 * K);
+    for (int k = 0; k < K; ++k) {
+      const Contact& c = start_stance.contacts[static_cast<std::size_t>(k)];
+      const PlannerContact& pc = spec_.contacts[static_cast<std::size_t>(k)];
+      const double grow = offsets_[static_cast<std::size_t>(k)].norm() +
+                          pc.reach_min.cwiseAbs().cwiseMax(pc.reach_max.cwiseAbs()).norm();
+      foot_start_.segment<3>(3 * k) << c.position.head<2>(), w * yawOf(c.rotation());
+      foot_lo_.segment<2>(3 * k) = spec_.bounds_min.array() - grow;
+      foot_hi_.segment<2>(3 * k) = spec_.bounds_max.array() + grow;
+      const double h = headings_[static_cast<std::size_t>(k)];
+      foot_lo_[3 * k + 2] = lo_[2] + w * (h - spec_.yaw_reach);
+      foot_hi_[3 * k + 2] = hi_[2] + w * (h + spec_.yaw_reach);
+    }
+    foot_start_ = foot_start_.cwiseMax(foot_lo_).cwiseMin(foot_hi_);
+  }
+
+  /// Frame space → foot space: p_k = (x, y) + R(ψ)(o_k + d_k), ψ_k = ψ + h_k (+ a turn drawn
+  /// in ±yaw_reach).
+  void frameToFeet(const double* u, double* v, bool turn) {
+    const double w = spec_.heading_weight, psi = u[2] / w;
+    for (std::size_t k = 0; k < offsets_.size(); ++k) {
+      const Eigen::Vector2d xy =
+          Eigen::Vector2d(u[0], u[1]) +
+          rotate(psi, offsets_[k] + Eigen::Vector2d(u[3 + 2 * k], u[4 + 2 * k]));
+      const double yaw =
+          psi + headings_[k] + (turn ? uniform(-spec_.yaw_reach, spec_.yaw_reach) : 0.0);
+      v[3 * k] = xy.x();
+      v[3 * k + 1] = xy.y();
+      v[3 * k + 2] = std::clamp(w * yaw, foot_lo_[3 * k + 2], foot_hi_[3 * k + 2]);
+    }
+  }
+
+  /// Foot space → frame space: (x, y) the contacts' centroid, ψ the mean of ψ_k − h_k,
+  /// d_k = R(−ψ)(p_k − (x, y)) − o_k.
+  void feetToFrame(const double* v, double* u) const {
+    const double w = spec_.heading_weight;
+    const Eigen::Vector2d c = origin(v);
+    double psi = 0;
+    for (std::size_t k = 0; k < offsets_.size(); ++k) psi += v[3 * k + 2] / w - headings_[k];
+    psi /= static_cast<double>(offsets_.size());
+    u[0] = c.x();
+    u[1] = c.y();
+    u[2] = w * psi;
+    for (std::size_t k = 0; k < offsets_.size(); ++k) {
+      const Eigen::Vector2d d =
+          rotate(-psi, Eigen::Vector2d(v[3 * k], v[3 * k + 1]) - c) - offsets_[k];
+      u[3 + 2 * k] = d.x();
+      u[4 + 2 * k] = d.y();
+    }
+  }
+
+  /// A foot-space state's frame within the bounds, each offset within its reach box and each
+  /// contact's yaw within yaw_reach of the frame's heading.
+  bool withinReach(const double* v) const {
+    Eigen::VectorXd& u = frame_buffer_;
+    feetToFrame(v, u.data());
+    const double tol = 1e-9;
+    for (int i = 0; i < 2; ++i)
+      if (u[i] < lo_[i] - tol || u[i] > hi_[i] + tol) return false;
+    for (std::size_t k = 0; k < offsets_.size(); ++k) {
+      const PlannerContact& pc = spec_.contacts[k];
+      const Eigen::Vector2d d(u[3 + 2 * k], u[4 + 2 * k]);
+      if ((d.array() < pc.reach_min.array() - tol).any() ||
+          (d.array() > pc.reach_max.array() + tol).any())
+        return false;
+      const double turn =
+          v[3 * k + 2] / spec_.heading_weight - headings_[k] - u[2] / spec_.heading_weight;
+      if (std::abs(turn) > spec_.yaw_reach + tol) return false;
+    }
+    return true;
+  }
   double uniform(double a, double b) {
     return a >= b ? a : std::uniform_real_distribution<double>(a, b)(rng_);
   }
 
-  /// p_k = (x, y) + R(ψ)(o_k + d_k) on the support below; false when one is over none.
+  /// p_k = (x, y) + R(ψ)(o_k + d_k), yawed ψ + h_k (frame space), or (x_k, y_k), yawed ψ_k
+  /// (foot space), on the support below; false when one is over none.
   bool stanceAt(const double* v, Stance& out, bool require_support = true) const {
     const double psi = v[2] / spec_.heading_weight;
     out.contacts.clear();
     for (std::size_t k = 0; k < spec_.contacts.size(); ++k) {
       Contact c = spec_.contacts[k].contact;
-      const Eigen::Vector2d d(v[3 + 2 * k], v[4 + 2 * k]);
-      const Eigen::Vector2d xy = Eigen::Vector2d(v[0], v[1]) + rotate(psi, offsets_[k] + d);
+      const Eigen::Vector2d xy =
+          feet_ ? Eigen::Vector2d(v[3 * k], v[3 * k + 1])
+                : Eigen::Vector2d(
+                      Eigen::Vector2d(v[0], v[1]) +
+                      rotate(psi, offsets_[k] + Eigen::Vector2d(v[3 + 2 * k], v[4 + 2 * k])));
+      const double yaw = feet_ ? v[3 * k + 2] / spec_.heading_weight : psi + headings_[k];
       Eigen::Vector3d p;
       const int s = supportAt(spec_.supports, xy.x(), xy.y(), &p);
       if (s < 0) {
         if (require_support) return false;
         p << xy, 0;
       } else {
-        c.orientation =
-            supportOrientation(spec_.supports[static_cast<std::size_t>(s)], psi + headings_[k]);
+        c.orientation = supportOrientation(spec_.supports[static_cast<std::size_t>(s)], yaw);
       }
       c.position = p;
       out.contacts.push_back(std::move(c));
@@ -325,6 +470,11 @@ class Search final : public planning::StanceSearchProblem {
   std::map<std::vector<double>, int> index_;  ///< a state's values → its node
   int best_ = -1;                             ///< the node nearest to the goal
   std::vector<int> partner_;                  ///< each contact's mirror partner (−1: none)
+  bool feet_;                                 ///< the foot space (step), else the frame space
+  Eigen::VectorXd u_;                         ///< a frame-space state, for the foot space's samples
+  mutable Eigen::VectorXd frame_buffer_;      ///< the same, for the const checks
+  Eigen::VectorXd foot_start_, foot_lo_, foot_hi_;
+  std::vector<Eigen::VectorXd> sub_;  ///< the sub-step states of the motion being extended
 };
 
 }  // namespace
@@ -401,7 +551,7 @@ PlanResult ContactPlanner::plan(const Eigen::VectorXd& q_start, std::uint64_t se
       PlanTreeState t;
       t.parent = n.parent;
       t.centroid = centroid(n.stance);
-      t.heading = n.v[2] / m.spec.heading_weight;
+      t.heading = search.heading(n.v.data());
       t.calls = static_cast<long>(n.steps.size());
       t.failed_calls = n.failed_calls;
       t.goal_distance = n.goal_distance;

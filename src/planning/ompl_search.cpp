@@ -177,18 +177,21 @@ class Goal : public ob::GoalSampleableRegion {
   StanceSearchProblem* p_;
 };
 
-/// KPIECE1's grid: the stance frame's origin (x, y), cells of half the range.
+/// KPIECE1's grid: the state's origin (x, y), cells of half the range.
 class OriginProjection : public ob::ProjectionEvaluator {
  public:
-  OriginProjection(const ob::StateSpace* space, double cell) : ob::ProjectionEvaluator(space) {
+  OriginProjection(const ob::StateSpace* space, const StanceSearchProblem& p, double cell)
+      : ob::ProjectionEvaluator(space), p_(p) {
     cellSizes_ = {cell, cell};
   }
   unsigned int getDimension() const override { return 2; }
   void project(const ob::State* s, Eigen::Ref<Eigen::VectorXd> projection) const override {
-    projection(0) = values(s)[0];
-    projection(1) = values(s)[1];
+    projection = p_.origin(values(s));
   }
   void defaultCellSizes() override {}
+
+ private:
+  const StanceSearchProblem& p_;
 };
 
 /// A planner whose random generator has a local seed (OMPL's global seed can be set only once
@@ -219,7 +222,7 @@ bool omplSearch(StanceSearchProblem& p, const SearchSettings& settings) {
   space->setStateSamplerAllocator(
       [&p](const ob::StateSpace* s) { return std::make_shared<Sampler>(s, p); });
   space->registerDefaultProjection(
-      std::make_shared<OriginProjection>(space.get(), settings.range / 2));
+      std::make_shared<OriginProjection>(space.get(), p, settings.range / 2));
 
   auto si = std::make_shared<ob::SpaceInformation>(space);
   si->setStateValidityChecker(std::make_shared<Validity>(si, p));

@@ -120,6 +120,8 @@ void validatePlannerSpec(const PlannerSpec& s, const RobotModel& robot) {
   if (!(s.goal_bias >= 0 && s.goal_bias <= 1)) throw Error("planner: goal_bias must be in [0, 1]");
   if (!(s.min_contact_distance >= 0) || !std::isfinite(s.min_contact_distance))
     throw Error("planner: min_contact_distance must be >= 0");
+  if (!(s.yaw_reach >= 0 && s.yaw_reach < M_PI / 2))
+    throw Error("planner: yaw_reach must be in [0, pi/2) rad");
   mirrorPartners(s);
   if (s.max_calls < 1) throw Error("planner: max_calls must be >= 1");
   if (std::isnan(s.time_limit)) throw Error("planner: time_limit must be a number");

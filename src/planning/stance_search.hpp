@@ -32,6 +32,9 @@ class StanceSearchProblem {
   /// `reached` (or null) gets the states that joined the tree, in order (none: empty).
   virtual double extend(const double* from, const double* to,
                         std::vector<Eigen::VectorXd>* reached) = 0;
+  /// The world (x, y) that stands for a state on a grid (KPIECE1's projection): the stance
+  /// frame's origin or the contacts' centroid.
+  virtual Eigen::Vector2d origin(const double* state) const = 0;
   /// The distance to the goal region (0: in it).
   virtual double goalDistance(const double* state) const = 0;
   /// The budget spent, the time limit passed or the run cancelled.

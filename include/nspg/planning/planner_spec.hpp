@@ -59,6 +59,9 @@ struct PlannerSpec {
   /// reached (0: one sub-step, the whole motion, all or nothing).
   double substep = 0.03;
   double min_contact_distance = 0;  ///< m between any two contacts (x, y)
+  /// `step`: how far a contact's yaw may turn from the stance frame's heading, rad (each
+  /// contact's placement is its own SE(2) pose; the frame's heading is their mean).
+  double yaw_reach = 0.2;
   /// Pairs of contacts (frames) whose offsets are mirror images about the stance frame's x
   /// axis, d_b = (d_a.x, −d_a.y): an axle's wheels or a pair of feet narrow and widen their
   /// track together. Their reach boxes must mirror each other.
