@@ -57,8 +57,8 @@ inline void printWritten(const RunResult& result, const PipelineFiles& files, bo
                 << " postures inserted, " << s.splits << " split(s) at missing postures)"
                 << "\n";
     std::cout << "wrote " << files.trajectory_json << " and trajectory.csv (" << std::defaultfloat
-              << std::setprecision(4) << files.trajectory_duration << " s at "
-              << files.trajectory_rate << " Hz)\n";
+              << std::setprecision(4) << files.trajectory_duration << " s, "
+              << files.trajectory_samples << " checked samples)\n";
   }
   for (const auto& w : files.warnings) std::cerr << "nspg: warning: " << w << "\n";
   if (!files.viewer.empty())

@@ -5,7 +5,10 @@
 // postures inserted by kind, what stays infeasible and why, the worst contact drift, the time
 // of checkTransitions, and the check's cost: the feasible transitions' segments checked again,
 // their time per sample against one NSPG iteration of the run (t̄_HIK + t̄_CS + t̄_CC; the target
-// is at most two). Usage: bench_transitions [SCENARIO...]
+// is at most two). Then the trajectory a robot would play: trajectory.json written, read back and
+// audited by forward kinematics (auditTrajectory, apart from the check's code): held contacts'
+// drift, joint limits, finite-difference velocities, frame steps. Usage:
+// bench_transitions [SCENARIO...]
 
 #include <algorithm>
 #include <chrono>
@@ -15,9 +18,15 @@
 #include <string>
 #include <vector>
 
+#include <filesystem>
+#include <sstream>
+
 #include "bench_stats.hpp"
+#include "nspg/io/trajectory_file.hpp"
 #include "nspg/run/run_scenario.hpp"
+#include "nspg/run/run_trajectory.hpp"
 #include "nspg/run/run_transitions.hpp"
+#include "nspg/run/trajectory_audit.hpp"
 
 using nspg::bench_stats::median;
 
@@ -49,6 +58,7 @@ int main(int argc, char** argv) {
                "not repaired | worst drift [mm] | checkTransitions [s] | samples | "
                "median check per sample [ms] | NSPG iteration [ms] | ratio |\n"
                "|---|---|---|---|---|---|---|---|---|---|---|---|\n";
+  std::vector<std::string> audits;
   for (const auto& file : scenarios) {
     const nspg::LoadedScenario sc = nspg::loadScenario(file);
     nspg::RunOptions o;
@@ -70,7 +80,7 @@ int main(int argc, char** argv) {
     long samples = 0;
     for (const auto& t : r.transitions) {
       if (!t.feasible) continue;
-      std::vector<Eigen::VectorXd> q{t.from < 0 ? r.start : r.postures[t.from].result.q};
+      std::vector<Eigen::VectorXd> q{t.from < 0 ? r.startPosture() : r.postures[t.from].result.q};
       std::vector<const nspg::Stance*> on{t.from < 0 ? &r.postures[t.to].stance
                                                      : &r.postures[t.from].stance};
       for (const auto& w : t.waypoints) {
@@ -81,7 +91,7 @@ int main(int argc, char** argv) {
       on.push_back(&r.postures[t.to].stance);
       for (std::size_t k = 1; k < q.size(); ++k) {
         const nspg::CubicSegment seg(sc.robot, q[k - 1], q[k],
-                                     nspg::minimumCubicDuration(sc.robot, q[k - 1], q[k]));
+                                     nspg::segmentDuration(sc.robot, q[k - 1], q[k]));
         const auto c0 = std::chrono::steady_clock::now();
         const nspg::TransitionCheck c = checker.check(seg, *on[k - 1], *on[k]);
         per_sample_ms.push_back(1e3 * seconds(c0) / c.samples);
@@ -101,5 +111,27 @@ int main(int argc, char** argv) {
               << std::setprecision(1) << total << " | " << samples << " | " << std::setprecision(3)
               << check << " | " << iteration_ms << " | " << std::setprecision(1)
               << check / iteration_ms << " |" << std::endl;
+
+    // The file a robot plays, read back.
+    const auto t1 = std::chrono::steady_clock::now();
+    const nspg::RunTrajectory written = nspg::runTrajectory(sc.robot, r);
+    const double trajectory_s = seconds(t1);
+    const std::filesystem::path dir =
+        std::filesystem::temp_directory_path() / ("bench_transitions_" + sc.scenario.name);
+    std::filesystem::create_directories(dir);
+    nspg::writeTrajectoryFiles(sc.robot, written, dir.string());
+    const nspg::RunTrajectory back = nspg::readTrajectoryFile((dir / "trajectory.json").string());
+    std::filesystem::remove_all(dir);
+    const nspg::TrajectoryAudit a = nspg::auditTrajectory(sc.robot, r, back);
+    std::ostringstream row;
+    row << std::fixed << "| " << sc.scenario.name << " | " << a.samples << " | "
+        << std::setprecision(1) << back.duration() << " | " << trajectory_s << " | "
+        << std::setprecision(3) << 1e3 * a.worst_drift << " | " << a.drift_over << " | "
+        << a.worst_limit << " | " << a.worst_velocity_ratio << " | " << 1e3 * a.worst_step << " |";
+    audits.push_back(row.str());
   }
+  std::cout << "\n| scenario | trajectory samples | duration [s] | runTrajectory [s] | worst held "
+               "drift [mm] | samples > 1 mm | worst beyond a limit | worst speed / limit | "
+               "worst frame step [mm] |\n|---|---|---|---|---|---|---|---|---|\n";
+  for (const auto& row : audits) std::cout << row << "\n";
 }

@@ -18,6 +18,7 @@
 #include "nspg/run/run_scenario.hpp"
 #include "nspg/run/run_trajectory.hpp"
 #include "nspg/run/run_transitions.hpp"
+#include "nspg/run/trajectory_audit.hpp"
 #include "nspg/trajectory/transition_check.hpp"
 #include "test_support.hpp"
 
@@ -97,7 +98,7 @@ TEST(RunTransitions, EveryStanceGetsARecordAndTheTrajectoryPassesEveryPosture) {
     const auto at = std::find(tr.times.begin(), tr.times.end(), k.time);
     ASSERT_NE(at, tr.times.end()) << "keyframe at " << k.time << " s is not a sample";
     const Eigen::VectorXd& q = tr.q[static_cast<std::size_t>(at - tr.times.begin())];
-    const Eigen::VectorXd& want = k.posture < 0 ? r.start
+    const Eigen::VectorXd& want = k.posture < 0 ? r.startPosture()
                                   : k.waypoint < 0
                                       ? r.postures[static_cast<std::size_t>(k.posture)].result.q
                                       : r.transitions[static_cast<std::size_t>(k.posture)]
@@ -105,10 +106,12 @@ TEST(RunTransitions, EveryStanceGetsARecordAndTheTrajectoryPassesEveryPosture) {
                                             .q;
     EXPECT_LT(configurationDistance(w.sc.robot, q, want), 1e-9) << "keyframe at " << k.time;
   }
-  // the transitions' durations are the trajectory's
+  // the transitions' durations are the trajectory's cubics'; a projected sample that would
+  // exceed a velocity limit stretches its interval
   double total = 0;
   for (const auto& t : r.transitions) total += t.duration;
-  EXPECT_NEAR(traj.duration(), total, 1e-9);
+  EXPECT_GE(traj.duration(), total - 1e-9);
+  EXPECT_LE(traj.duration(), 1.02 * total);
 
   // result.json keeps the records
   const RunResult back = resultFromJson(resultToJson(r), "result.json");
@@ -131,7 +134,8 @@ TEST(RunTransitions, EveryStanceGetsARecordAndTheTrajectoryPassesEveryPosture) {
   writeTrajectoryFiles(w.sc.robot, traj, tmp.path());
   std::ifstream json_file(tmp.path() + "/trajectory.json");
   const nlohmann::json j = nlohmann::json::parse(json_file);
-  EXPECT_EQ(j["format_version"], 1);
+  EXPECT_EQ(j["format_version"], 2);
+  EXPECT_EQ(j["resolution"], r.transition_resolution);
   EXPECT_EQ(j["names"].size(), static_cast<std::size_t>(w.sc.robot.nq()));
   EXPECT_EQ(j["pieces"][0]["times"].size(), tr.times.size());
   EXPECT_EQ(j["pieces"][0]["q"][0].size(), static_cast<std::size_t>(w.sc.robot.nq()));
@@ -143,6 +147,56 @@ TEST(RunTransitions, EveryStanceGetsARecordAndTheTrajectoryPassesEveryPosture) {
   std::size_t rows = 0;
   for (std::string line; std::getline(csv, line);) ++rows;
   EXPECT_EQ(rows, tr.times.size());
+}
+
+/// The trajectory file read back and played by forward kinematics alone (auditTrajectory, none
+/// of the transition check's code): the held contacts within 1 mm of where they are held, no
+/// joint beyond a limit, every finite-difference speed within its limit, no frame moving more
+/// than the check's resolution between two samples, and every sample a checked one: the samples
+/// between two keyframes are those TransitionChecker::check took, projected.
+void expectPlayable(const LoadedScenario& sc, const RunResult& r) {
+  const RunTrajectory traj = runTrajectory(sc.robot, r);
+  TempDir tmp;
+  writeTrajectoryFiles(sc.robot, traj, tmp.path());
+  const RunTrajectory back = readTrajectoryFile(tmp.path() + "/trajectory.json");
+  ASSERT_EQ(back.pieces.size(), traj.pieces.size());
+  const TrajectoryAudit a = auditTrajectory(sc.robot, r, back);
+  EXPECT_GT(a.samples, 0);
+  EXPECT_LE(a.worst_drift, 1e-3) << a.worst_drift_at;
+  EXPECT_EQ(a.drift_over, 0);
+  EXPECT_LE(a.worst_limit, 0.0) << a.worst_limit_at;
+  EXPECT_LE(a.worst_velocity_ratio, 1 + 1e-9) << a.worst_velocity_at;
+  EXPECT_LE(a.worst_step, r.transition_resolution + 1e-12);
+  // the file's samples of each feasible transition's last segment are its check's samples
+  TransitionChecker checker(sc.robot, &sc.environment);
+  const Trajectory& tr = back.pieces.back().trajectory;
+  const TransitionRecord& t = r.transitions.back();
+  ASSERT_TRUE(t.feasible) << t.reason;
+  const Eigen::VectorXd& q_to = r.postures[static_cast<std::size_t>(t.to)].result.q;
+  const Eigen::VectorXd& q_a =
+      t.waypoints.empty()
+          ? (t.from < 0 ? r.startPosture() : r.postures[static_cast<std::size_t>(t.from)].result.q)
+          : t.waypoints.back().q;
+  const Stance& s_a = t.waypoints.empty()
+                          ? (t.from < 0 ? r.postures[static_cast<std::size_t>(t.to)].stance
+                                        : r.postures[static_cast<std::size_t>(t.from)].stance)
+                          : t.waypoints.back().stance;
+  const CubicSegment seg(sc.robot, q_a, q_to, segmentDuration(sc.robot, q_a, q_to));
+  const TransitionCheck c =
+      checker.check(seg, s_a, r.postures[static_cast<std::size_t>(t.to)].stance);
+  ASSERT_TRUE(c.feasible) << c.reason;
+  ASSERT_LE(c.q.size(), tr.q.size());
+  const std::size_t at = tr.q.size() - c.q.size();
+  for (std::size_t i = 0; i < c.q.size(); ++i)
+    if (traj.rolling_joints.empty())
+      EXPECT_LT((tr.q[at + i] - c.q[i]).lpNorm<Eigen::Infinity>(), 1e-12) << "sample " << i;
+}
+
+TEST(RunTransitions, TheWrittenTrajectoryIsTheCheckedOneAndARobotCanPlayIt) {
+  TalosWalk w;
+  ASSERT_TRUE(w.result.success);
+  checkTransitions(w.sc, w.result);
+  expectPlayable(w.sc, w.result);
 }
 
 // A regression test on the shipped default scenario (not evidence of generality): CENTAURO's
@@ -168,6 +222,7 @@ TEST(RunTransitions, CentaurosCorridorRollsAreSteeredRolledAndSteeredBack) {
     EXPECT_EQ(t.waypoints[1].kind, "roll");
     EXPECT_LE(t.worst_drift, r.transition_max_drift);
   }
+  expectPlayable(sc, r);
   const RunTrajectory traj = runTrajectory(sc.robot, r);
   ASSERT_EQ(traj.pieces.size(), 1u);
   EXPECT_EQ(traj.rolling_joints.size(), 4u);

@@ -42,6 +42,11 @@ TEST(StanceMoves, MirroredAxlesNarrowTheirTrackTogether) {
   ASSERT_TRUE(run.stats.goal_reached) << run.stats.message;
   ASSERT_GE(r.postures.size(), 2u);
   const Stance& start = r.postures.front().stance;
+  // The stance frame's heading: the placed start's base yaw (its placement may turn it a little).
+  ASSERT_TRUE(r.start_placed.has_value());
+  const Eigen::Matrix3d R0 =
+      Eigen::Quaterniond(r.start_placed->q.segment<4>(3)).normalized().toRotationMatrix();
+  const Eigen::Rotation2Dd to_frame(-std::atan2(R0(1, 0), R0(0, 0)));
   PostureChecker checker(sc.robot, &sc.environment, r.parameters.check);
   for (const auto& p : r.postures) {
     const PostureCheck c = checker.check(p.stance, p.stability_stance, p.result.q);
@@ -50,7 +55,8 @@ TEST(StanceMoves, MirroredAxlesNarrowTheirTrackTogether) {
     // The heading is the start's (no `heading` key): with d_b = (d_a.x, -d_a.y) each pair
     // moves alike along x, and y_a + y_b moves by twice the frame's shift, the same for both.
     Eigen::Vector2d d[4];
-    for (int k = 0; k < 4; ++k) d[k] = xy(p.stance.contacts[k]) - xy(start.contacts[k]);
+    for (int k = 0; k < 4; ++k)
+      d[k] = to_frame * (xy(p.stance.contacts[k]) - xy(start.contacts[k]));
     EXPECT_NEAR(d[0].x(), d[1].x(), 1e-6) << "posture " << p.index;
     EXPECT_NEAR(d[2].x(), d[3].x(), 1e-6) << "posture " << p.index;
     EXPECT_NEAR(d[0].y() + d[1].y(), d[2].y() + d[3].y(), 1e-6) << "posture " << p.index;

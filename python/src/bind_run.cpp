@@ -128,7 +128,14 @@ void bindRun(nb::module_& m) {
       .def_ro("scenario_file", &RunResult::scenario_file)
       .def_ro("method", &RunResult::method)
       .def_ro("robot", &RunResult::robot)
-      .def_ro("start", &RunResult::start)
+      .def_ro("start", &RunResult::start, "q_start as given")
+      .def_prop_ro(
+          "start_placed",
+          [](const RunResult& r) -> std::optional<Eigen::VectorXd> {
+            if (!r.start_placed) return std::nullopt;
+            return r.start_placed->q;
+          },
+          "q_start placed on the first stance, the run's actual start (None in older results)")
       .def_ro("parameters", &RunResult::parameters)
       .def_ro("seed", &RunResult::seed)
       .def_ro("repetitions", &RunResult::repetitions)

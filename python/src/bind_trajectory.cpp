@@ -75,19 +75,18 @@ void bindTransitions(nb::module_& m) {
 void bindTrajectory(nb::module_& m) {
   m.def(
       "trajectory",
-      [](const Robot& robot, const RunResult& result, int repetition, double rate) {
+      [](const Robot& robot, const RunResult& result, int repetition) {
         nb::gil_scoped_release release;
-        TrajectoryOptions o;
-        o.rate = rate;
-        const RunTrajectory t = runTrajectory(robot, result, repetition, o);
+        const RunTrajectory t = runTrajectory(robot, result, repetition);
         std::vector<std::pair<Eigen::VectorXd, Eigen::MatrixXd>> pieces;
         for (const auto& p : t.pieces)
           pieces.emplace_back(column(p.trajectory.times), rows(p.trajectory.q));
         return pieces;
       },
-      "robot"_a, "result"_a, "repetition"_a = 0, "rate"_a = 100.0,
+      "robot"_a, "result"_a, "repetition"_a = 0,
       "A repetition's trajectory: one (times, q) per piece (split where a stance has no "
-      "posture), q one row per sample in Pinocchio's order.");
+      "posture), q one row per sample in Pinocchio's order, the samples those the transition "
+      "check took (no robot point moving more than its resolution between two).");
   m.def(
       "write_trajectory",
       [](const Robot& robot, const RunResult& result, const std::string& dir, int repetition) {

@@ -228,6 +228,16 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
     r.obstacles.push_back(std::move(o));
   }
   r.start = in.vec(j, "start", "", r.robot.nq);
+  if (j.contains("start_placed")) {  // absent before 2026-12-25: those began from `start`
+    const Json& s = in.at(j, "start_placed", "");
+    StartPlacement placed;
+    placed.q = in.vec(s, "q", "start_placed", r.robot.nq);
+    placed.feasible = in.boolean(s, "feasible", "start_placed");
+    placed.reasons = in.str(s, "reasons", "start_placed");
+    placed.worst_position = in.num(s, "worst_position", "start_placed");
+    placed.moved = in.num(s, "moved", "start_placed");
+    r.start_placed = std::move(placed);
+  }
 
   const Json& p = in.at(j, "parameters", "");
   NSPGParameters& np = r.parameters;

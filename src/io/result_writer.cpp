@@ -135,6 +135,12 @@ Json result(const RunResult& r) {
   j["robot"] = robot(r.robot);
   j["environment"] = environment(r.obstacles);
   j["start"] = vector(r.start);
+  if (r.start_placed)
+    j["start_placed"] = {{"q", vector(r.start_placed->q)},
+                         {"feasible", r.start_placed->feasible},
+                         {"reasons", r.start_placed->reasons},
+                         {"worst_position", r.start_placed->worst_position},
+                         {"moved", r.start_placed->moved}};
   j["parameters"] = parameters(r.parameters);
   j["seed"] = r.seed;
   j["repetitions"] = r.repetitions;

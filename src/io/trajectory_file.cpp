@@ -2,8 +2,11 @@
 
 #include <charconv>
 #include <filesystem>
+#include <fstream>
+#include <sstream>
 
 #include "io/result_json.hpp"
+#include "nspg/core/error.hpp"
 #include "nspg/io/atomic_file.hpp"
 
 namespace nspg {
@@ -51,11 +54,13 @@ std::string trajectoryJson(const RobotModel& robot, const RunTrajectory& t) {
                       {"keyframes", std::move(keys)},
                       {"infeasible", std::move(bad)}});
   }
-  Json j = {{"format_version", 1},
+  Json j = {{"format_version", 2},
             {"robot", robot.name()},
             {"repetition", t.repetition},
-            {"rate", t.options.rate},
+            {"resolution", t.resolution},
             {"duration_factor", t.options.duration_factor},
+            {"base_linear_velocity", t.options.base_linear_velocity},
+            {"base_angular_velocity", t.options.base_angular_velocity},
             {"duration", t.duration()},
             {"names", configurationNames(robot)},
             {"rolling_joints", t.rolling_joints},
@@ -70,6 +75,66 @@ std::string trajectoryCsvText(const RobotModel& robot, const RunTrajectory& t) {
   for (std::size_t p = 0; p < t.pieces.size(); ++p)
     appendTrajectoryCsvRows(out, t.pieces[p].trajectory, std::to_string(p));
   return out;
+}
+
+RunTrajectory readTrajectoryFile(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw Error(path + ": cannot read the trajectory file");
+  std::ostringstream text;
+  text << in.rdbuf();
+  using result_json::Json;
+  Json j;
+  try {
+    j = Json::parse(text.str());
+  } catch (const std::exception& e) {
+    throw Error(path + ": not JSON: " + e.what());
+  }
+  std::string key;
+  try {
+    auto at = [&](const Json& o, const std::string& k, const std::string& where) -> const Json& {
+      key = where + k;
+      if (!o.is_object() || !o.contains(k)) throw Error("missing");
+      return o.at(k);
+    };
+    if (at(j, "format_version", "").get<int>() != 2)
+      throw Error("format_version " + j.at("format_version").dump() + " is not 2");
+    RunTrajectory t;
+    t.repetition = at(j, "repetition", "").get<int>();
+    t.resolution = at(j, "resolution", "").get<double>();
+    t.options.duration_factor = at(j, "duration_factor", "").get<double>();
+    t.options.base_linear_velocity = at(j, "base_linear_velocity", "").get<double>();
+    t.options.base_angular_velocity = at(j, "base_angular_velocity", "").get<double>();
+    t.rolling_joints = at(j, "rolling_joints", "").get<std::vector<std::string>>();
+    const Json& pieces = at(j, "pieces", "");
+    for (std::size_t p = 0; p < pieces.size(); ++p) {
+      const std::string where = "pieces[" + std::to_string(p) + "].";
+      TrajectoryPiece piece;
+      piece.trajectory.times = at(pieces[p], "times", where).get<std::vector<double>>();
+      for (const auto& q : at(pieces[p], "q", where)) {
+        const auto v = q.get<std::vector<double>>();
+        piece.trajectory.q.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()));
+      }
+      if (piece.trajectory.q.size() != piece.trajectory.times.size())
+        throw Error("as many q as times, got " + std::to_string(piece.trajectory.q.size()) +
+                    " and " + std::to_string(piece.trajectory.times.size()));
+      for (const auto& k : at(pieces[p], "keyframes", where)) {
+        TrajectoryKeyframe f;
+        f.time = at(k, "t", where + "keyframes[].").get<double>();
+        f.posture = at(k, "posture", where + "keyframes[].").get<long>();
+        f.waypoint = k.contains("waypoint") ? k.at("waypoint").get<int>() : -1;
+        piece.keyframes.push_back(f);
+        piece.trajectory.posture_times.push_back(f.time);
+      }
+      for (const auto& b : at(pieces[p], "infeasible", where))
+        piece.infeasible.emplace_back(b.at(0).get<double>(), b.at(1).get<double>());
+      t.pieces.push_back(std::move(piece));
+    }
+    return t;
+  } catch (const Error& e) {
+    throw Error(path + ": key '" + key + "': " + e.what());
+  } catch (const std::exception& e) {
+    throw Error(path + ": key '" + key + "': " + e.what());
+  }
 }
 
 void writeTrajectoryFiles(const RobotModel& robot, const RunTrajectory& t, const std::string& dir) {

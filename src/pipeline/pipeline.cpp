@@ -123,7 +123,7 @@ PipelineFiles Pipeline::write(const std::string& dir) const {
     files.trajectory_json = absolute(out / "trajectory.json");
     files.trajectory_csv = absolute(out / "trajectory.csv");
     files.trajectory_duration = t.duration();
-    files.trajectory_rate = t.options.rate;
+    for (const auto& piece : t.pieces) files.trajectory_samples += piece.trajectory.times.size();
   }
   if (m.options.write_viewer) {
     try {

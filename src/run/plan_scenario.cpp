@@ -4,6 +4,7 @@
 #include "nspg/core/input_limits.hpp"
 #include "nspg/planning/contact_planner.hpp"
 #include "nspg/robot/kinematics.hpp"
+#include "nspg/run/start_placement.hpp"
 #include "run/result_header.hpp"
 
 namespace nspg {
@@ -29,12 +30,20 @@ RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
   summary.call_iterations = spec.call_iterations;
   ContactPlanner planner(ls.robot, &ls.environment, spec, out.parameters, o.run.method,
                          constrainedIKOptions(o.run));
+  try {
+    out.start_placed = placeStart(ls.robot, &ls.environment, planner.startStance(ls.q_start),
+                                  ls.q_start, out.parameters.check);
+  } catch (const Error& e) {  // a start the planner can't begin from: name the file
+    throw Error(ls.scenario.path + ":" + std::to_string(ls.scenario.planner_line) +
+                ": key 'planner': " + e.what());
+  }
+  const Eigen::VectorXd& q_start = out.start_placed->q;
   std::vector<PostureResult> calls;
   for (int rep = 0; rep < out.repetitions; ++rep) {
     const std::uint64_t seed = out.seed + static_cast<std::uint64_t>(rep);
     PlanResult plan;
     try {
-      plan = planner.plan(ls.q_start, seed, cancel,
+      plan = planner.plan(q_start, seed, cancel,
                           [&](const PlannerStats& stats, const PostureResult& r) {
                             if (progress) progress({rep, out.repetitions, &stats, &r});
                           });
@@ -53,7 +62,7 @@ RunResult planScenario(const LoadedScenario& ls, const PlanOptions& o,
     run.path_postures = plan.path.size();
     run.tree = std::move(plan.tree);
     summary.runs.push_back(run);
-    Eigen::VectorXd q_prev = ls.q_start, dq;
+    Eigen::VectorXd q_prev = q_start, dq;
     for (std::size_t i = 0; i < plan.path.size(); ++i) {
       PlanStep& step = plan.path[i];
       PostureRecord rec;

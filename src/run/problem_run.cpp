@@ -68,8 +68,8 @@ LoadedScenario loadProblemScenario(const std::string& path) {
   sc.parameters = file.parameters;
   sc.seed = file.parameters.seed;
   sc.warnings = file.warnings;
-  return LoadedScenario{std::move(sc), std::move(parts.robot), std::move(parts.environment),
-                        std::move(parts.q), std::move(parts.warnings)};
+  return LoadedScenario{std::move(sc),      std::move(parts.robot),    std::move(parts.environment),
+                        std::move(parts.q), std::move(parts.warnings), /*place_start=*/false};
 }
 
 }  // namespace nspg

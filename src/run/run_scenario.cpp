@@ -10,6 +10,7 @@
 #include "nspg/core/input_limits.hpp"
 #include "nspg/generator/constrained_ik_generator.hpp"
 #include "nspg/generator/sequence.hpp"
+#include "nspg/run/start_placement.hpp"
 #include "run/result_header.hpp"
 #include "util/parallel_for.hpp"
 
@@ -115,6 +116,9 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
     throw Error("run option jobs: must be at least 0 (0: one per core), got " +
                 std::to_string(o.jobs));
 
+  if (ls.place_start)
+    out.start_placed =
+        placeStart(robot, &ls.environment, sc.stances[0], ls.q_start, out.parameters.check);
   const std::size_t n = sc.stances.size();
   std::mutex progress_lock;
   std::size_t done = 0;
@@ -127,7 +131,7 @@ RunResult runScenario(const LoadedScenario& ls, const RunOptions& o,
     p.seed = out.seed + static_cast<std::uint64_t>(rep);
     const auto generator = makeGenerator(o.method, robot, &ls.environment, p, constrained_ik);
     SequenceResult seq = generateSequence(
-        *generator, sc.stances, ls.q_start,
+        *generator, sc.stances, out.startPosture(),
         [&](std::size_t i, const PostureResult& r) {
           if (r.cancelled || (cancel && cancel->cancelled()))
             throw Cancelled(cancel ? cancel->signal() : 0);

@@ -1,19 +1,28 @@
 #include "nspg/run/run_trajectory.hpp"
 
-#include <filesystem>
+#include <algorithm>
 #include <set>
 
 #include "nspg/core/error.hpp"
 #include "nspg/robot/kinematics.hpp"
+#include "nspg/trajectory/cubic_segment.hpp"
+#include "nspg/trajectory/transition_check.hpp"
 #include "nspg/trajectory/wheel.hpp"
 
 namespace nspg {
 namespace {
 
+/// A posture the trajectory passes through: as stored in the result (`raw`, what the check
+/// sampled), as the trajectory holds it (`q`: the rolling joints integrated), and its stance.
+struct Key {
+  Eigen::VectorXd raw, q;
+  const Stance* stance = nullptr;
+  TrajectoryKeyframe frame;
+};
+
 struct PieceInput {
-  std::vector<Eigen::VectorXd> q;
-  std::vector<TrajectoryKeyframe> keyframes;  // times filled in after interpolation
-  std::vector<std::pair<std::size_t, std::size_t>> infeasible;  // keyframe ranges
+  std::vector<Key> keys;
+  std::vector<std::pair<std::size_t, std::size_t>> infeasible;  // key ranges
 };
 
 std::vector<int> rollingCoordinates(const RobotModel& robot, const RunResult& r,
@@ -34,8 +43,8 @@ std::vector<int> rollingCoordinates(const RobotModel& robot, const RunResult& r,
 
 }  // namespace
 
-RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int repetition,
-                            const TrajectoryOptions& options) {
+RunTrajectory runTrajectory(const Robot& robot, const RunResult& r, int repetition,
+                            const TrajectoryOptions& options, const CancellationToken* cancel) {
   if (repetition < 0 || repetition >= r.repetitions)
     throw Error("trajectory: repetition " + std::to_string(repetition) + " is not in the run (" +
                 std::to_string(r.repetitions) + " repetition(s))");
@@ -46,23 +55,28 @@ RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int rep
   RunTrajectory out;
   out.repetition = repetition;
   out.options = options;
+  TransitionCheckOptions check;
+  if (r.transition_resolution > 0) check.resolution = r.transition_resolution;
+  if (r.transition_max_drift > 0) check.max_contact_drift = r.transition_max_drift;
+  check.clearance_range = 0;
+  out.resolution = check.resolution;
   const std::vector<int> rolling = rollingCoordinates(robot, r, out.rolling_joints);
 
   // The rolling joints turn only along the rolls: a waypoint turns them by its change from the
   // posture before it (as the repair made it), a posture not at all (unbounded joints the NSPG
   // leaves anywhere).
   std::vector<PieceInput> inputs;
-  Eigen::VectorXd raw;  // the previous keyframe's q as stored in the result
-  auto push = [&](PieceInput& piece, const Eigen::VectorXd& q, long posture, int waypoint) {
+  auto push = [&](PieceInput& piece, const Eigen::VectorXd& q, const Stance& stance, long posture,
+                  int waypoint) {
     validateConfiguration(robot, q,
                           "trajectory: posture " + std::to_string(posture) +
                               (waypoint >= 0 ? ", waypoint " + std::to_string(waypoint) : ""));
-    Eigen::VectorXd x = q;
-    if (!piece.q.empty())
-      for (int k : rolling) x[k] = piece.q.back()[k] + (waypoint >= 0 ? q[k] - raw[k] : 0.0);
-    raw = q;
-    piece.q.push_back(std::move(x));
-    piece.keyframes.push_back({0.0, posture, waypoint});
+    Key key{q, q, &stance, {0.0, posture, waypoint}};
+    if (!piece.keys.empty()) {
+      const Key& before = piece.keys.back();
+      for (int k : rolling) key.q[k] = before.q[k] + (waypoint >= 0 ? q[k] - before.raw[k] : 0.0);
+    }
+    piece.keys.push_back(std::move(key));
   };
   bool open = false;
   for (const auto& t : r.transitions) {
@@ -71,33 +85,61 @@ RunTrajectory runTrajectory(const RobotModel& robot, const RunResult& r, int rep
       open = false;
       continue;
     }
-    const Eigen::VectorXd& q_from = t.from < 0 ? r.start : r.postures.at(t.from).result.q;
+    const PostureRecord& to = r.postures.at(static_cast<std::size_t>(t.to));
     if (!open) {
+      // q_start is taken on the first stance (run_transitions.hpp)
+      const bool start = t.from < 0;
+      const PostureRecord* from =
+          start ? nullptr : &r.postures.at(static_cast<std::size_t>(t.from));
       inputs.emplace_back();
-      push(inputs.back(), q_from, t.from, -1);
+      push(inputs.back(), start ? r.startPosture() : from->result.q,
+           start ? to.stance : from->stance, t.from, -1);
       open = true;
     }
     PieceInput& piece = inputs.back();
-    const std::size_t k0 = piece.keyframes.size() - 1;
+    const std::size_t k0 = piece.keys.size() - 1;
     for (std::size_t w = 0; w < t.waypoints.size(); ++w)
-      push(piece, t.waypoints[w].q, t.to, static_cast<int>(w));
-    push(piece, r.postures.at(t.to).result.q, t.to, -1);
-    if (!t.feasible) piece.infeasible.emplace_back(k0, piece.keyframes.size() - 1);
+      push(piece, t.waypoints[w].q, t.waypoints[w].stance, t.to, static_cast<int>(w));
+    push(piece, to.result.q, to.stance, t.to, -1);
+    if (!t.feasible) piece.infeasible.emplace_back(k0, piece.keys.size() - 1);
   }
 
+  // Each segment written at the samples its check took (TransitionChecker::samples: the held
+  // contacts projected), timed by its cubic and stretched where a projected sample would
+  // exceed a velocity limit.
+  TransitionChecker checker(robot, nullptr, check);
   double clock = 0;
   for (auto& in : inputs) {
     TrajectoryPiece piece;
-    piece.trajectory = interpolatePostures(robot, in.q, options);
-    for (auto& t : piece.trajectory.times) t += clock;
-    for (auto& t : piece.trajectory.posture_times) t += clock;
-    for (std::size_t k = 0; k < in.keyframes.size(); ++k) {
-      in.keyframes[k].time = piece.trajectory.posture_times[k];
-      piece.keyframes.push_back(in.keyframes[k]);
+    Trajectory& tr = piece.trajectory;
+    tr.times.push_back(clock);
+    tr.q.push_back(in.keys[0].q);
+    tr.posture_times.push_back(clock);
+    Eigen::VectorXd x;
+    for (std::size_t k = 1; k < in.keys.size(); ++k) {
+      if (cancel && cancel->cancelled()) throw Cancelled(cancel->signal());
+      const Key &a = in.keys[k - 1], &b = in.keys[k];
+      const CubicSegment raw(robot, a.raw, b.raw, segmentDuration(robot, a.raw, b.raw, options));
+      const TransitionSamples s = checker.samples(raw, *a.stance, *b.stance);
+      const double T = segmentDuration(robot, a.q, b.q, options);
+      for (std::size_t i = 1; i < s.times.size(); ++i) {
+        const double sigma = raw.progress(s.times[i]);
+        x = i + 1 == s.times.size() ? b.q : s.q[i];
+        for (int c : rolling) x[c] = a.q[c] + sigma * (b.q[c] - a.q[c]);
+        const double dtau = raw.duration() > 0 ? (s.times[i] - s.times[i - 1]) / raw.duration() : 0;
+        tr.times.push_back(tr.times.back() +
+                           std::max(T * dtau, sampleInterval(robot, tr.q.back(), x, options)));
+        tr.q.push_back(x);
+      }
+      tr.posture_times.push_back(tr.times.back());
+    }
+    for (std::size_t k = 0; k < in.keys.size(); ++k) {
+      in.keys[k].frame.time = tr.posture_times[k];
+      piece.keyframes.push_back(in.keys[k].frame);
     }
     for (const auto& [a, b] : in.infeasible)
       piece.infeasible.emplace_back(piece.keyframes[a].time, piece.keyframes[b].time);
-    clock = piece.trajectory.times.back();
+    clock = tr.times.back();
     out.pieces.push_back(std::move(piece));
   }
   return out;

@@ -90,7 +90,9 @@ void checkTransitions(const LoadedScenario& ls, RunResult& result,
     NSPGParameters p = result.parameters;
     p.seed = result.seed + static_cast<std::uint64_t>(rep);
     PostureGenerator generator(robot, &ls.environment, p);
-    TransitionRepair repair(checker, generator, options.repair);
+    TransitionRepairOptions repair_options = options.repair;
+    repair_options.timing = options.trajectory;  // the segments the trajectory writes
+    TransitionRepair repair(checker, generator, repair_options);
     std::vector<TransitionRecord>& out = per[r];
     long previous = -1;  // q_start, on the first stance
     bool previous_found = true;
@@ -108,7 +110,7 @@ void checkTransitions(const LoadedScenario& ls, RunResult& result,
                   "stance " + std::to_string(result.postures[missing].index) + " has no posture"));
       } else {
         const Eigen::VectorXd& q_from =
-            previous < 0 ? result.start : result.postures[previous].result.q;
+            previous < 0 ? result.startPosture() : result.postures[previous].result.q;
         const Stance& from = previous < 0 ? to.stance : result.postures[previous].stance;
         const RepairedTransition repaired =
             repair.repair(q_from, from, to.result.q, to.stance, cancel);

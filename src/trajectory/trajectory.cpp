@@ -25,6 +25,20 @@ double segmentDuration(const RobotModel& robot, const Eigen::VectorXd& q0,
   return T;
 }
 
+double sampleInterval(const RobotModel& robot, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                      const TrajectoryOptions& options) {
+  Eigen::VectorXd delta;
+  difference(robot, q0, q1, delta);
+  const Eigen::VectorXd& vmax = robot.velocityLimits();
+  double dt = 0;
+  for (int k = 0; k < robot.nv(); ++k)  // the root joint's limits are +∞
+    if (std::isfinite(vmax[k]) && vmax[k] > 0) dt = std::max(dt, std::abs(delta[k]) / vmax[k]);
+  if (robot.rootJoint() == RootJoint::FreeFlyer)
+    dt = std::max(dt, std::max(delta.head<3>().norm() / options.base_linear_velocity,
+                               delta.segment<3>(3).norm() / options.base_angular_velocity));
+  return options.duration_factor * dt;
+}
+
 Trajectory interpolatePostures(const RobotModel& robot,
                                const std::vector<Eigen::VectorXd>& postures,
                                const TrajectoryOptions& options) {

@@ -143,69 +143,108 @@ std::vector<RollingContact> rollingContacts(const RobotModel& robot, const Stanc
   return out;
 }
 
+/// The samples of one segment as the check takes them: the held stance (the contacts kept,
+/// the rolling ones where they are along their straight lines) and the exemptions (a lifting
+/// foot touches the floor at its contact until it is off, a placed one from when it is down:
+/// their exemptions hold for the whole segment; a rolling wheel's where it is).
+struct TransitionChecker::Walk {
+  Walk(Impl& s, const CubicSegment& segment, const Stance& from, const Stance& to)
+      : s(s),
+        segment(segment),
+        from(from),
+        to(to),
+        stability(stabilityStance(from, to)),
+        common(commonStance(from, to)) {
+    segment.configuration(0, q);
+    rolling = rollingContacts(s.robot, from, to, q);
+    held = common;
+    for (const auto& r : rolling) held.contacts.push_back(r.from);
+    exempt = from;
+    for (const auto& b : to.contacts) {
+      bool kept = false;
+      for (const auto& a : common.contacts) kept = kept || a.frame == b.frame;
+      if (!kept) exempt.contacts.push_back(b);
+    }
+    exempt_rolling = exempt.contacts.size();
+    for (const auto& r : rolling) exempt.contacts.push_back(r.from);
+  }
+
+  /// Sample i of n + 1 at time t: `checked` the q the check takes (the ends as they are, the
+  /// samples between projected onto the held contacts).
+  void at(std::size_t i, std::size_t count, double t) {
+    segment.configuration(t, q);
+    checked = q;
+    if (i == 0 || i + 1 == count) return;
+    // The rolling contacts as far along their lines as the segment is along Δ.
+    const double sigma = segment.progress(t);
+    for (std::size_t k = 0; k < rolling.size(); ++k) {
+      Contact& c_k = held.contacts[common.size() + k];
+      c_k.position = (1 - sigma) * rolling[k].from.position + sigma * rolling[k].to.position;
+      c_k.orientation = rolling[k].from.orientation.slerp(sigma, rolling[k].to.orientation);
+      exempt.contacts[exempt_rolling + k] = c_k;
+    }
+    if (!held.contacts.empty()) {
+      worst_drift_before = std::max(worst_drift_before, s.projection.drift(held, q));
+      checked = s.projection.project(held, q).q;
+    }
+  }
+
+  Impl& s;
+  const CubicSegment& segment;
+  const Stance &from, &to;
+  const Stance stability, common;
+  std::vector<RollingContact> rolling;
+  Stance held, exempt;
+  std::size_t exempt_rolling = 0;
+  Eigen::VectorXd q, checked;
+  double worst_drift_before = 0;
+};
+
+TransitionSamples TransitionChecker::samples(const CubicSegment& segment, const Stance& from,
+                                             const Stance& to) {
+  Walk w(*impl_, segment, from, to);
+  TransitionSamples out;
+  out.times = sampleTimes(segment);
+  for (std::size_t i = 0; i < out.times.size(); ++i) {
+    w.at(i, out.times.size(), out.times[i]);
+    out.q.push_back(w.checked);
+  }
+  return out;
+}
+
 TransitionCheck TransitionChecker::check(const CubicSegment& segment, const Stance& from,
                                          const Stance& to, const CancellationToken* cancel) {
   Impl& s = *impl_;
   TransitionCheck out;
-  const Stance stability = stabilityStance(from, to);
-  const Stance common = commonStance(from, to);
-  Eigen::VectorXd q;
-  segment.configuration(0, q);
-  const std::vector<RollingContact> rolling = rollingContacts(s.robot, from, to, q);
-  // The samples' stance: the contacts kept, and the rolling ones where they are along their
-  // straight lines (filled in at each sample).
-  Stance held = common;
-  for (const auto& r : rolling) held.contacts.push_back(r.from);
-  // A lifting foot touches the floor at its contact until it is off, a placed one from when it
-  // is down: their contacts' exemptions hold for the whole segment; a rolling wheel's where it is.
-  Stance exempt = from;
-  for (const auto& b : to.contacts) {
-    bool kept = false;
-    for (const auto& a : common.contacts) kept = kept || a.frame == b.frame;
-    if (!kept) exempt.contacts.push_back(b);
-  }
-  const std::size_t exempt_rolling = exempt.contacts.size();
-  for (const auto& r : rolling) exempt.contacts.push_back(r.from);
+  Walk w(s, segment, from, to);
   const std::vector<double> times = sampleTimes(segment);
   for (std::size_t i = 0; i < times.size(); ++i) {
     if (cancel && cancel->cancelled()) throw Cancelled(cancel->signal());
     const double t = times[i];
-    segment.configuration(t, q);
-    Eigen::VectorXd checked = q;
+    w.at(i, times.size(), t);
     PostureCheck c;
     const Stance* on = &from;
     if (i == 0) {
-      c = s.checker.check(from, from, q);  // q_from
+      c = s.checker.check(from, from, w.checked);  // q_from
     } else if (i + 1 == times.size()) {
-      c = s.checker.check(to, stability, q);  // q_to, as the NSPG made it
+      c = s.checker.check(to, w.stability, w.checked);  // q_to, as the NSPG made it
       on = &to;
     } else {
-      // The rolling contacts as far along their lines as the segment is along Δ.
-      const double sigma = segment.progress(t);
-      for (std::size_t k = 0; k < rolling.size(); ++k) {
-        Contact& c_k = held.contacts[common.size() + k];
-        c_k.position = (1 - sigma) * rolling[k].from.position + sigma * rolling[k].to.position;
-        c_k.orientation = rolling[k].from.orientation.slerp(sigma, rolling[k].to.orientation);
-        exempt.contacts[exempt_rolling + k] = c_k;
-      }
-      if (!held.contacts.empty()) {
-        out.worst_drift_before = std::max(out.worst_drift_before, s.projection.drift(held, q));
-        checked = s.projection.project(held, q).q;
-      }
-      c = s.checker.check(held, held, checked, &exempt);
+      c = s.checker.check(w.held, w.held, w.checked, &w.exempt);
       out.worst_drift = std::max(out.worst_drift, c.worst_position);
-      on = &exempt;
+      on = &w.exempt;
     }
+    out.worst_drift_before = w.worst_drift_before;
     const bool measured =
         i % static_cast<std::size_t>(s.options.clearance_stride) == 0 || i + 1 == times.size();
     if (s.clearance && c.feasible && measured) {
-      forwardKinematics(s.robot, s.data, checked);
+      forwardKinematics(s.robot, s.data, w.checked);
       out.min_clearance =
           std::min(out.min_clearance,
                    environmentClearance(*s.clearance, s.data, *on, s.options.clearance_range));
     }
     out.times.push_back(t);
-    out.q.push_back(checked);
+    out.q.push_back(w.checked);
     ++out.samples;
     if (!c.feasible) {
       out.first_failure = out.samples - 1;

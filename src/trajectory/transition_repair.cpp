@@ -101,7 +101,7 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
                                const Stance& sb, const char* kind_b, int depth,
                                RepairedTransition& out) {
   const RobotModel& robot = generator_.robot();
-  const CubicSegment seg(robot, a, b, minimumCubicDuration(robot, a, b, options_.duration_factor));
+  const CubicSegment seg(robot, a, b, segmentDuration(robot, a, b, options_.timing));
   TransitionCheck c = checker_.check(seg, sa, sb, cancel_);
   if (c.feasible) {
     out.checks.push_back(std::move(c));

@@ -104,7 +104,7 @@ TrajectorySceneJson trajectorySceneJson(const RunResult& r, const RunTrajectory&
       {"repetition", trajectory.repetition},
       {"repetitions", r.repetitions},
       {"duration", trajectory.duration()},
-      {"rate", trajectory.options.rate},
+      {"resolution", trajectory.resolution},
       {"mean_step_rate", scene.steps.size() > 1 && trajectory.duration() > 0
                              ? static_cast<double>(scene.steps.size() - 1) / trajectory.duration()
                              : 0.0},

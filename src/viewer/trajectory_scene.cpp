@@ -9,12 +9,15 @@
 namespace nspg::viewer {
 namespace {
 
-/// The index of the sample of `times` at time t (within 1e-9 s).
+/// The index of the sample of `times` nearest to time t, within 1e-9 s (a segment that barely
+/// moves has its samples closer than that).
 std::size_t sampleAt(const std::vector<double>& times, double t, int piece) {
-  const auto it = std::lower_bound(times.begin(), times.end(), t - 1e-9);
+  auto it = std::lower_bound(times.begin(), times.end(), t - 1e-9);
   if (it == times.end() || *it > t + 1e-9)
     throw Error("viewer: the keyframe at t = " + std::to_string(t) + " s of piece " +
                 std::to_string(piece) + " is not one of its samples");
+  for (auto next = it + 1; next != times.end() && std::abs(*next - t) < std::abs(*it - t); ++next)
+    it = next;
   return static_cast<std::size_t>(it - times.begin());
 }
 

@@ -74,7 +74,7 @@ Json environmentSceneJson(const Environment& env) {
 
 /// The keyframes: the start, then each posture; a repetition after the first starts anew.
 std::vector<SceneKeyframe> keyframesOf(const RunResult& result, Json& labels) {
-  std::vector<SceneKeyframe> keys{{result.start, false}};
+  std::vector<SceneKeyframe> keys{{result.startPosture(), false}};
   labels.push_back({{"label", "start"}, {"posture", -1}});
   long k = 0;
   for (const auto& p : result.postures) {

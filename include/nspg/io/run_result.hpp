@@ -60,6 +60,16 @@ struct Waypoint {
   Stance stance;     ///< the contacts it stands on
 };
 
+/// The start posture placed on the first stance (run/start_placement.hpp): q_start projected
+/// onto its contacts and checked like any posture.
+struct StartPlacement {
+  Eigen::VectorXd q;
+  bool feasible = false;      ///< its check on the first stance
+  std::string reasons;        ///< the check's reasons ("" when feasible)
+  double worst_position = 0;  ///< m, its contacts' worst residual
+  double moved = 0;           ///< max |q ⊖ q_start| over the coordinates (rad or m)
+};
+
 /// The transition (Eq. 17) of one repetition from a posture (or q_start) to the next stance's:
 /// its cubic segments checked at the stated resolution and, where they fail, repaired.
 struct TransitionRecord {
@@ -107,7 +117,12 @@ struct RunResult {
   std::string method;  ///< toString(Method): `nspg` or `constrained-ik`
   RobotDescription robot;
   std::vector<Obstacle> obstacles;
-  Eigen::VectorXd start;  ///< q_start
+  Eigen::VectorXd start;  ///< q_start, as given
+  /// q_start placed on the first stance, the run's or plan's actual start (absent from results
+  /// written before 2026-12-25: they began from `start`).
+  std::optional<StartPlacement> start_placed;
+  /// The posture the run began from: the placed start, or `start` for an older result.
+  const Eigen::VectorXd& startPosture() const { return start_placed ? start_placed->q : start; }
   NSPGParameters parameters;
   std::uint64_t seed = 0;  ///< the first repetition's; repetition r uses seed + r
   int repetitions = 1;

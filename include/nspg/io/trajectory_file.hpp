@@ -19,11 +19,15 @@ std::string trajectoryCsv(const RobotModel& robot, const Trajectory& trajectory)
 void appendTrajectoryCsvRows(std::string& out, const Trajectory& trajectory,
                              const std::string& column = "");
 
-/// trajectory.json's text: format_version, the robot, the rate, one name per q coordinate, and
-/// per piece its times, q (Pinocchio's order), keyframes and infeasible intervals.
+/// trajectory.json's text: format_version, the robot, the resolution and timing, one name per q
+/// coordinate, and per piece its times, q (Pinocchio's order), keyframes and infeasible
+/// intervals.
 std::string trajectoryJson(const RobotModel& robot, const RunTrajectory& trajectory);
 /// trajectory.csv's text: `t,piece,` then configurationNames(), one row per sample.
 std::string trajectoryCsvText(const RobotModel& robot, const RunTrajectory& trajectory);
+
+/// trajectory.json read back (format_version 2); throws nspg::Error naming the file and key.
+RunTrajectory readTrajectoryFile(const std::string& path);
 
 /// Writes DIR/trajectory.json and DIR/trajectory.csv, each whole or not at all.
 void writeTrajectoryFiles(const RobotModel& robot, const RunTrajectory& trajectory,

@@ -38,8 +38,8 @@ struct PipelineOptions : PlanOptions {
 struct PipelineFiles {
   std::string result;
   std::string trajectory_json, trajectory_csv;
-  double trajectory_duration = 0;  ///< s
-  double trajectory_rate = 0;      ///< Hz
+  double trajectory_duration = 0;      ///< s
+  std::size_t trajectory_samples = 0;  ///< over its pieces
   std::string viewer;
   std::size_t viewer_bytes = 0;
   /// The viewer page's missing meshes and warnings, or why it was not written (the result

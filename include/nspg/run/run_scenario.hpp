@@ -30,6 +30,9 @@ struct LoadedScenario {
   Eigen::VectorXd q_start;
   /// Contacts that can't work as meant (stanceWarnings), once per frame, naming the file.
   std::vector<std::string> warnings;
+  /// q_start stands on the first stance and is placed on it (run/start_placement.hpp); false
+  /// for a problem file's q, the posture of the stance before (NSPG(q_{i-1}, σ_i) as given).
+  bool place_start = true;
 };
 
 /// Reads and loads a scenario file (`options.stance_limit` K > 0: only its first K stances are

@@ -33,6 +33,12 @@ struct Trajectory {
 double segmentDuration(const RobotModel& robot, const Eigen::VectorXd& q0,
                        const Eigen::VectorXd& q1, const TrajectoryOptions& options = {});
 
+/// The least time between two consecutive samples q0, q1 that keeps each joint's finite
+/// difference |Δq_k| / Δt within its velocity limit v̄_k and the base's twist within the
+/// options' limits, times the factor (0 when q1 = q0).
+double sampleInterval(const RobotModel& robot, const Eigen::VectorXd& q0, const Eigen::VectorXd& q1,
+                      const TrajectoryOptions& options = {});
+
 /// postures[0] at t = 0, then each next one after its segment; samples every 1/rate s within a
 /// segment and at every segment's end. Throws nspg::Error for a rate or factor out of range or
 /// a posture of the wrong size.

@@ -29,6 +29,9 @@ struct TrajectoryPiece {
 struct RunTrajectory {
   int repetition = 0;
   TrajectoryOptions options;
+  /// m: the most any robot point moves between two samples (the transition check's
+  /// resolution; 0: sampled at options.rate instead).
+  double resolution = 0;
   std::vector<TrajectoryPiece> pieces;
   /// The robot's wheels' rolling joints (wheel.hpp): their angles in the trajectory are
   /// integrated along the rolls and differ from the postures' (unbounded joints).

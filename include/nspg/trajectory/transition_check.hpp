@@ -47,9 +47,11 @@ std::vector<RollingContact> rollingContacts(const RobotModel& robot, const Stanc
                                             const Stance& to, const Eigen::VectorXd& q);
 
 struct TransitionCheckOptions {
-  double resolution = 0.01;          ///< m: the most any robot point moves between samples
-  double max_contact_drift = 0.005;  ///< m: a held contact's worst residual after projection
-  int max_samples = 4096;            ///< per segment; a finer one throws nspg::Error
+  double resolution = 0.01;  ///< m: the most any robot point moves between samples
+  /// m: a held contact's worst residual after projection: what a trajectory written at the
+  /// checked samples may drift (docs/result-format.md)
+  double max_contact_drift = 0.001;
+  int max_samples = 4096;  ///< per segment; a finer one throws nspg::Error
   /// m: the samples' distance to the nearest obstacle is measured up to this (0: not measured),
   /// at every `clearance_stride`-th sample and the last: the near misses. A distance query
   /// costs several checks, the more the farther it looks (on a scanned floor, 0.1 m costs 10×
@@ -78,6 +80,12 @@ struct TransitionCheck {
   std::vector<Eigen::VectorXd> q;
 };
 
+/// The samples of a segment as TransitionChecker::check takes them, unchecked.
+struct TransitionSamples {
+  std::vector<double> times;       ///< s, on the segment's clock
+  std::vector<Eigen::VectorXd> q;  ///< the ends as they are, the samples between projected
+};
+
 class TransitionChecker {
  public:
   /// `environment` null: self-collisions only. Both must outlive the checker.
@@ -96,8 +104,14 @@ class TransitionChecker {
   TransitionCheck check(const CubicSegment& segment, const Stance& from, const Stance& to,
                         const CancellationToken* cancel = nullptr);
 
+  /// The samples check() takes of `segment` (the same times, the same projections), without
+  /// checking them: what a trajectory writes, so that the file is the curve that was checked.
+  /// The samples depend on the segment's path only (their times scale with its duration).
+  TransitionSamples samples(const CubicSegment& segment, const Stance& from, const Stance& to);
+
  private:
   struct Impl;
+  struct Walk;
   std::unique_ptr<Impl> impl_;
 };
 

@@ -24,13 +24,16 @@
 
 #include "nspg/core/cancellation.hpp"
 #include "nspg/generator/posture_generator.hpp"
+#include "nspg/trajectory/trajectory.hpp"
 #include "nspg/trajectory/transition_check.hpp"
 
 namespace nspg {
 
 struct TransitionRepairOptions {
   int max_depth = 3;  ///< midpoint insertions nested at most this deep
-  double duration_factor = 1.0;
+  /// The segments' timing, the trajectory's (segmentDuration): a segment's samples follow its
+  /// path, and one that moves only the base still has a duration, so it is sampled.
+  TrajectoryOptions timing;
   double swing_height = 0.05;  ///< m, see above
 };
 
