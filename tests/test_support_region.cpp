@@ -238,6 +238,43 @@ TEST(SupportRegion, ABipedOnANoisyScannedFloorIsFreeAtDefaultParameters) {
   }
 }
 
+// A swing foot beside the stance foot is checked like any link: the stance foot's support
+// region is its footprint grown by the band, not a disc about its contact that reaches under the
+// other foot. Talos's right foot brought in beside the left (soles 16 cm apart, 6 cm between
+// their edges), then held 3 mm above a scanned floor (inside the cells) and 5 cm above it.
+TEST(SupportRegion, ASwingFootBesideTheStanceFootIsNotExempt) {
+  const auto& talos = test::talos();
+  const Eigen::VectorXd q0 = talos.referencePosture("half_sitting");
+  const Stance feet = talosFeet(q0);
+  const Contact& left = feet.contacts[0];
+  const double z = left.position.z();
+  HierarchicalIK ik(talos);
+  for (const double lift : {0.003, 0.05}) {
+    Stance moved = feet;
+    moved.contacts[1].position = left.position + Vec3(0, -0.16, lift);
+    moved.contacts[1].orientation = left.orientation;
+    const IKResult& r = ik.solve(moved, q0, q0);
+    ASSERT_TRUE(r.contacts_met) << r.message;
+    const Eigen::VectorXd q = r.q;
+    const Vec3 mid = 0.5 * (left.position + moved.contacts[1].position);
+    test::TempDir dir;
+    Environment env;
+    env.add(cloud(dir, "scan",
+                  scannedFloor(z, mid.x() - 0.5, mid.x() + 0.5, mid.y() - 0.4, mid.y() + 0.4)));
+    CollisionChecker checker(talos, env);
+    CollisionReport report;
+    const Stance stance{{left}};  // the single stance: the right foot swings
+    const bool free = checker.isFree(q, stance, &report);
+    if (lift < 0.01) {
+      EXPECT_FALSE(free);
+      EXPECT_EQ(linksHitting(report, "scan").count("leg_right_6_link"), 1u) << describe(report);
+      EXPECT_EQ(linksHitting(report, "scan").count("leg_left_6_link"), 0u) << describe(report);
+    } else {
+      EXPECT_TRUE(free) << describe(report);
+    }
+  }
+}
+
 TEST(SupportRegion, CentauroOnANoisyScannedFloorIsFreeAtDefaultParameters) {
   const Eigen::VectorXd q = balanced();
   for (unsigned seed = 1; seed <= 3; ++seed) {

@@ -74,6 +74,7 @@ void ContactExemption::beginCheck(const Stance& stance) {
             obstacleTouches(o, contacts_[static_cast<std::size_t>(c)]);
     link_touches_.resize(robot_.robot().collision_links.size() * static_cast<std::size_t>(n));
     radius_.resize(static_cast<std::size_t>(n));
+    footprint_.resize(static_cast<std::size_t>(n));
     cloud_supports_.resize(static_cast<std::size_t>(nobst * n));
     stance_known_ = true;
   }
@@ -205,16 +206,101 @@ void ContactExemption::prepareRegions() {
       }
     }
     radius_[static_cast<std::size_t>(c)] = std::sqrt(extent2) + band_;
+    prepareFootprint(c, landing);
   }
 }
 
+namespace {
+
+double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  return (a.x() - o.x()) * (b.y() - o.y()) - (a.y() - o.y()) * (b.x() - o.x());
+}
+
+/// The convex hull of `points` (sorted in place), counter-clockwise, into `hull` (Andrew's
+/// monotone chain; no allocation once the buffers have grown).
+void convexHull(std::vector<Eigen::Vector2d>& points, std::vector<Eigen::Vector2d>& hull) {
+  std::sort(points.begin(), points.end(), [](const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+    return a.x() < b.x() || (a.x() == b.x() && a.y() < b.y());
+  });
+  hull.clear();
+  if (points.size() < 3) {
+    hull = points;
+    return;
+  }
+  for (int pass = 0; pass < 2; ++pass) {
+    const std::size_t floor = hull.size();
+    for (std::size_t k = 0; k < points.size(); ++k) {
+      const Eigen::Vector2d& p = points[pass == 0 ? k : points.size() - 1 - k];
+      while (hull.size() >= floor + 2 && cross(hull[hull.size() - 2], hull.back(), p) <= 0)
+        hull.pop_back();
+      hull.push_back(p);
+    }
+    hull.pop_back();  // the last point starts the other chain
+  }
+}
+
+/// Is x within `grow` of the convex polygon `hull` (counter-clockwise)? Each edge's outward
+/// distance at most `grow` (the polygon offset with mitred corners); a point or a segment by
+/// its distance.
+bool withinFootprint(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vector2d& x,
+                     double grow) {
+  if (hull.empty()) return false;
+  if (hull.size() == 1) return (x - hull[0]).norm() <= grow;
+  if (hull.size() == 2) {
+    const Eigen::Vector2d ab = hull[1] - hull[0];
+    const double s = std::clamp((x - hull[0]).dot(ab) / ab.squaredNorm(), 0.0, 1.0);
+    return (x - hull[0] - s * ab).norm() <= grow;
+  }
+  for (std::size_t k = 0; k < hull.size(); ++k) {
+    const Eigen::Vector2d& a = hull[k];
+    const Eigen::Vector2d e = hull[(k + 1) % hull.size()] - a;
+    const Eigen::Vector2d out(e.y(), -e.x());  // outward for a counter-clockwise polygon
+    if (out.dot(x - a) > grow * out.norm()) return false;
+  }
+  return true;
+}
+
+}  // namespace
+
+void ContactExemption::prepareFootprint(int c, double landing) {
+  // The footprint: the contact's own rectangle and the geometry boxes of the links touching the
+  // contact or landing on it, projected onto its plane (contact-frame x, y).
+  const Vec3& p = contacts_[static_cast<std::size_t>(c)];
+  const Eigen::Matrix3d& R = rotations_[static_cast<std::size_t>(c)];
+  const Eigen::Vector2d& h = halves_[static_cast<std::size_t>(c)];
+  points_.clear();
+  for (int k = 0; k < 4; ++k)
+    points_.emplace_back((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y());
+  const int nlinks = static_cast<int>(robot_.robot().collision_links.size());
+  for (int link = 0; link < nlinks; ++link) {
+    bool near = false;
+    const double reach = landing + h.norm();
+    for (int g : robot_.linkGeometries(link))
+      near =
+          near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + reach;
+    if (!near || !(linkTouches(link, c) || linkWithin(link, c, landing))) continue;
+    for (int g : robot_.linkGeometries(link)) {
+      const Obb& b = robot_.world(g).obb;
+      for (int k = 0; k < 8; ++k) {
+        const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+        points_.push_back((R.transpose() * (b.c + b.R * s.cwiseProduct(b.h) - p)).head<2>());
+      }
+    }
+  }
+  convexHull(points_, footprint_[static_cast<std::size_t>(c)]);
+}
+
 /// A cell (centre, side) is in contact c's support region when its centre lies within the
-/// band plus half a cell of the contact's plane and within R of its point along the surface.
+/// band plus half a cell of the contact's plane and, along the surface, within the band of the
+/// contact's footprint (the links on it, projected).
 bool ContactExemption::cellInRegion(const Vec3& centre, double cell, int c) const {
   const Vec3 d = centre - contacts_[static_cast<std::size_t>(c)];
   const double dn = normals_[static_cast<std::size_t>(c)].dot(d);
   const double r = radius_[static_cast<std::size_t>(c)];
-  return std::abs(dn) <= band_ + 0.5 * cell && d.squaredNorm() - dn * dn <= r * r;
+  if (std::abs(dn) > band_ + 0.5 * cell || d.squaredNorm() - dn * dn > r * r) return false;
+  return withinFootprint(footprint_[static_cast<std::size_t>(c)],
+                         (rotations_[static_cast<std::size_t>(c)].transpose() * d).head<2>(),
+                         band_);
 }
 
 bool ContactExemption::cellExempt(const Vec3& lo, const Vec3& hi) const {
@@ -233,13 +319,13 @@ bool ContactExemption::nodeExempt(const Vec3& lo, const Vec3& hi, double cell) c
     const Vec3& n = normals_[static_cast<std::size_t>(c)];
     const Vec3 d = m - contacts_[static_cast<std::size_t>(c)];
     if (std::abs(n.dot(d)) + n.cwiseAbs().dot(e) > band_ + 0.5 * cell) continue;
-    const double r2 = radius_[static_cast<std::size_t>(c)] * radius_[static_cast<std::size_t>(c)];
-    bool inside = true;
+    const Eigen::Matrix3d& R = rotations_[static_cast<std::size_t>(c)];
+    bool inside = true;  // the region is convex: its corners in it, the box is
     for (int k = 0; inside && k < 8; ++k) {
       const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
       const Vec3 x = d + s.cwiseProduct(e);
-      const double xn = n.dot(x);
-      inside = x.squaredNorm() - xn * xn <= r2;
+      inside = withinFootprint(footprint_[static_cast<std::size_t>(c)],
+                               (R.transpose() * x).head<2>(), band_);
     }
     if (inside) return true;
   }

@@ -2,8 +2,9 @@
 // Private: the contact exemption (docs/collision.md). Boxes, half-spaces and meshes: a link
 // and an obstacle that both touch an active contact point do not collide, unless (half-spaces)
 // the link sinks below the contact's plane by more than the sink tolerance. Point clouds: the
-// support region of each contact (the cells near its plane and near its point) is exempt for every
-// link, and the region's underside (below the plane lowered by the sink tolerance) is solid.
+// support region of each contact (the cells near its plane and under its footprint: the links on
+// it projected onto the plane, grown by the band) is exempt for every link, and the region's
+// underside (below the plane lowered by the sink tolerance) is solid.
 
 #include <coal/shape/geometric_shapes.h>
 
@@ -57,6 +58,7 @@ class ContactExemption {
   /// Lowest point of the link's geometry along contact c's normal, above the contact's plane.
   double linkHeight(int link, int c);
   bool cellInRegion(const Eigen::Vector3d& centre, double cell, int c) const;
+  void prepareFootprint(int c, double landing);
   bool cloudSupports(int o, int c);
 
   const Environment::Impl& env_;
@@ -80,7 +82,11 @@ class ContactExemption {
   std::vector<char> obstacle_touches_;      ///< [obstacle * nc + contact]
   std::vector<signed char> link_touches_;   ///< [link * nc + contact]: -1 not yet computed
   bool regions_ready_ = false;
-  std::vector<double> radius_;               ///< per contact: R of its support region
+  std::vector<double> radius_;  ///< per contact: R, the region's reach along its surface
+  /// Per contact: its footprint on its plane (contact-frame x, y), a convex polygon: the
+  /// region is the footprint grown by the band.
+  std::vector<std::vector<Eigen::Vector2d>> footprint_;
+  std::vector<Eigen::Vector2d> points_;      ///< the footprint's points, before the hull
   std::vector<signed char> cloud_supports_;  ///< [obstacle * nc + contact]: -1 not yet known
 };
 
