@@ -173,43 +173,6 @@ bool ContactExemption::pairExempt(int link, int o) {
   return false;
 }
 
-void ContactExemption::prepareRegions() {
-  if (regions_ready_) return;
-  regions_ready_ = true;
-  const int nlinks = static_cast<int>(robot_.robot().collision_links.size());
-  // A link landing on a contact counts from as high as the region's cells reach: the band, a
-  // cell's centre half a cell above it and the cell's own half (the largest cloud cell).
-  double cell = 0;
-  for (const auto& og : env_.geometry) cell = std::max(cell, og.resolution);
-  const double landing = band_ + cell;
-  for (int c = 0; c < nc(); ++c) {
-    // R: the extent along the surface of the links touching the contact or landing on it (a
-    // foot a centimetre above a scanned floor's cells), the corners of their geometries'
-    // boxes, plus the band.
-    const Vec3& p = contacts_[static_cast<std::size_t>(c)];
-    const Vec3& n = normals_[static_cast<std::size_t>(c)];
-    double extent2 = 0;
-    for (int link = 0; link < nlinks; ++link) {
-      bool near = false;
-      const double reach = landing + halves_[static_cast<std::size_t>(c)].norm();
-      for (int g : robot_.linkGeometries(link))
-        near =
-            near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + reach;
-      if (!near || !(linkTouches(link, c) || linkWithin(link, c, landing))) continue;
-      for (int g : robot_.linkGeometries(link)) {
-        const Obb& b = robot_.world(g).obb;
-        for (int k = 0; k < 8; ++k) {
-          const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-          const Vec3 d = b.c + b.R * s.cwiseProduct(b.h) - p;
-          extent2 = std::max(extent2, d.squaredNorm() - n.dot(d) * n.dot(d));
-        }
-      }
-    }
-    radius_[static_cast<std::size_t>(c)] = std::sqrt(extent2) + band_;
-    prepareFootprint(c, landing);
-  }
-}
-
 namespace {
 
 double cross(const Eigen::Vector2d& o, const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
@@ -262,32 +225,48 @@ bool withinFootprint(const std::vector<Eigen::Vector2d>& hull, const Eigen::Vect
 
 }  // namespace
 
-void ContactExemption::prepareFootprint(int c, double landing) {
-  // The footprint: the contact's own rectangle and the geometry boxes of the links touching the
-  // contact or landing on it, projected onto its plane (contact-frame x, y).
-  const Vec3& p = contacts_[static_cast<std::size_t>(c)];
-  const Eigen::Matrix3d& R = rotations_[static_cast<std::size_t>(c)];
-  const Eigen::Vector2d& h = halves_[static_cast<std::size_t>(c)];
-  points_.clear();
-  for (int k = 0; k < 4; ++k)
-    points_.emplace_back((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y());
+void ContactExemption::prepareRegions() {
+  if (regions_ready_) return;
+  regions_ready_ = true;
   const int nlinks = static_cast<int>(robot_.robot().collision_links.size());
-  for (int link = 0; link < nlinks; ++link) {
-    bool near = false;
-    const double reach = landing + h.norm();
-    for (int g : robot_.linkGeometries(link))
-      near =
-          near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + reach;
-    if (!near || !(linkTouches(link, c) || linkWithin(link, c, landing))) continue;
-    for (int g : robot_.linkGeometries(link)) {
-      const Obb& b = robot_.world(g).obb;
-      for (int k = 0; k < 8; ++k) {
-        const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
-        points_.push_back((R.transpose() * (b.c + b.R * s.cwiseProduct(b.h) - p)).head<2>());
+  // A link landing on a contact counts from as high as the region's cells reach: the band, a
+  // cell's centre half a cell above it and the cell's own half (the largest cloud cell).
+  double cell = 0;
+  for (const auto& og : env_.geometry) cell = std::max(cell, og.resolution);
+  const double landing = band_ + cell;
+  for (int c = 0; c < nc(); ++c) {
+    // The links touching the contact or landing on it (a foot a centimetre above a scanned
+    // floor's cells): the footprint is the hull of their geometries' boxes and the contact's
+    // rectangle projected onto the plane (contact-frame x, y); R their farthest corner along
+    // the surface, plus the band.
+    const Vec3& p = contacts_[static_cast<std::size_t>(c)];
+    const Vec3& n = normals_[static_cast<std::size_t>(c)];
+    const Eigen::Matrix3d& R = rotations_[static_cast<std::size_t>(c)];
+    const Eigen::Vector2d& h = halves_[static_cast<std::size_t>(c)];
+    points_.clear();
+    for (int k = 0; k < 4; ++k)
+      points_.emplace_back((k & 1) ? h.x() : -h.x(), (k & 2) ? h.y() : -h.y());
+    double extent2 = h.squaredNorm();
+    for (int link = 0; link < nlinks; ++link) {
+      bool near = false;
+      const double reach = landing + h.norm();
+      for (int g : robot_.linkGeometries(link))
+        near =
+            near || (p - robot_.world(g).sphere).norm() <= robot_.prepared(g).sphere_radius + reach;
+      if (!near || !(linkTouches(link, c) || linkWithin(link, c, landing))) continue;
+      for (int g : robot_.linkGeometries(link)) {
+        const Obb& b = robot_.world(g).obb;
+        for (int k = 0; k < 8; ++k) {
+          const Vec3 s((k & 1) ? 1.0 : -1.0, (k & 2) ? 1.0 : -1.0, (k & 4) ? 1.0 : -1.0);
+          const Vec3 d = b.c + b.R * s.cwiseProduct(b.h) - p;
+          extent2 = std::max(extent2, d.squaredNorm() - n.dot(d) * n.dot(d));
+          points_.push_back((R.transpose() * d).head<2>());
+        }
       }
     }
+    radius_[static_cast<std::size_t>(c)] = std::sqrt(extent2) + band_;
+    convexHull(points_, footprint_[static_cast<std::size_t>(c)]);
   }
-  convexHull(points_, footprint_[static_cast<std::size_t>(c)]);
 }
 
 /// A cell (centre, side) is in contact c's support region when its centre lies within the

@@ -58,7 +58,6 @@ class ContactExemption {
   /// Lowest point of the link's geometry along contact c's normal, above the contact's plane.
   double linkHeight(int link, int c);
   bool cellInRegion(const Eigen::Vector3d& centre, double cell, int c) const;
-  void prepareFootprint(int c, double landing);
   bool cloudSupports(int o, int c);
 
   const Environment::Impl& env_;
