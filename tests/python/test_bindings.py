@@ -174,6 +174,10 @@ def test_transitions_and_trajectory_equal_the_clis(cli, tmp_path):
     r = nspg.run_scenario(sc, seed=5, **BUDGET)
     assert r.transitions == [] and r.transition_repetitions == 0
     assert all(p.clearance is None for p in r.postures)
+    # the run began from its start placed on the first stance, a small change of the given one
+    assert r.start_placed is not None and r.start_placed.shape == (sc.robot.nq,)
+    assert np.array_equal(r.start, sc.q_start)
+    assert 0 < np.abs(r.start_placed - r.start).max() < 0.1
     checked = nspg.check_transitions(sc, r)
     assert checked.transition_repetitions == 1
     assert len(checked.transitions) == len(r.postures)
