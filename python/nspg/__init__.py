@@ -26,6 +26,8 @@ from ._nspg import (  # noqa: F401
     ObstacleType,
     Parameters,
     Pipeline,
+    PlannerRun,
+    PlanTreeState,
     PostureCheck,
     PostureRecord,
     PostureResult,

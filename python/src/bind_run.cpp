@@ -113,6 +113,14 @@ void bindRun(nb::module_& m) {
       .def_ro("displacement", &PostureRecord::displacement)
       .def_ro("clearance", &PostureRecord::clearance, "None unless transitions were checked");
 
+  nb::class_<PlanTreeState> tree_state(
+      m, "PlanTreeState", "One state of a planner's tree: where a plan went and where it stopped.");
+  defSchemaProperties(tree_state, schema::planTreeState(), "PlanTreeState", false);
+  nb::class_<PlannerRun> planner_run(
+      m, "PlannerRun", "One plan of `nspg plan` (a repetition): what the planner did.");
+  defSchemaProperties(planner_run, schema::plannerRun(), "PlannerRun", false);
+  planner_run.def_ro("tree", &PlannerRun::tree, "every state of its tree, the start first");
+
   nb::class_<RobotDescription>(m, "RobotDescription")
       .def_ro("name", &RobotDescription::name)
       .def_ro("urdf", &RobotDescription::urdf)
@@ -146,6 +154,12 @@ void bindRun(nb::module_& m) {
       .def_ro("success", &RunResult::success)
       .def_ro("created", &RunResult::created)
       .def_prop_ro("is_plan", [](const RunResult& r) { return r.planner.has_value(); })
+      .def_prop_ro(
+          "planner_runs",
+          [](const RunResult& r) {
+            return r.planner ? r.planner->runs : std::vector<PlannerRun>{};
+          },
+          "a plan's PlannerRun per repetition, its tree included ([] for a run of stances)")
       .def_prop_ro("failed", &RunResult::failed)
       .def_prop_ro("q", &postureRows, "every posture's q, one row each: (postures, nq)")
       .def("to_json", &resultToJson, "result.json's text")

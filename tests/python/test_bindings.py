@@ -276,6 +276,17 @@ def test_plan_repeats_for_a_seed():
     a, b = nspg.plan(sc, **budget), nspg.plan(sc, **budget)
     assert a.is_plan and a.q.shape == (len(a.postures), sc.robot.nq) and len(a.postures) > 0
     assert np.array_equal(a.q, b.q)
+    # the planner's record and its tree: every call counted in the tree, each state's parent
+    # before it, the start first
+    (run,) = a.planner_runs
+    assert run.nspg_calls <= 20 and run.tree_size == len(run.tree) > 0
+    assert run.tree[0].parent == -1
+    assert all(0 <= s.parent < i for i, s in enumerate(run.tree) if i > 0)
+    assert sum(s.calls for s in run.tree) == run.nspg_successes
+    assert sum(s.failed_calls for s in run.tree) == run.nspg_calls - run.nspg_successes
+    assert len(run.tree[0].centroid) == 2
+    assert nspg.run_scenario(sc_walk := nspg.load_scenario(WALK_SCENARIO, limit=1),
+                             **BUDGET).planner_runs == []
     with pytest.raises(nspg.Error, match="max_calls|calls"):
         nspg.plan(sc, max_calls=-3)
 
