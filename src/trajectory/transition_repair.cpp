@@ -123,9 +123,11 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
     out.inserted = inserted;
   };
   if (depth == 0 && lift) {
-    // the lift-off posture: on σ_from, stable on σ_to; then, if the foot's way on to q_to
-    // still fails, its swing
-    const PostureResult off = generate(sa, a, sb);
+    // the lift-off posture: on σ_from, stable on σ_to, from q_from or else from q_to (whose CoM
+    // is already over the contacts that stay: the lifted frame put back down); then, if the
+    // foot's way on to q_to still fails, its swing
+    PostureResult off = generate(sa, a, sb);
+    if (!off.success) off = generate(sa, b, sb);
     if (off.success) {
       if (chain(a, sa, {off.q, b}, {sa, sb}, {"lift-off", kind_b}, depth + 1, out)) return true;
       undo();

@@ -3,8 +3,9 @@
 /// A transition that fails its check (TransitionChecker) is repaired by inserting postures the
 /// NSPG finds (§4's postures between two stances):
 /// - a lift (σ_to ⊂ σ_from): first a lift-off posture, on σ_from and stable on σ_to (the CoM
-///   over the contacts that stay, the lifting one still down), from q_from; if the way on to
-///   q_to still fails, the swing below after it;
+///   over the contacts that stay, the lifting one still down), from q_from or, when the NSPG
+///   finds none from it, from q_to (its CoM already there, the lifted frame put down); if the way
+///   on to q_to still fails, the swing below after it;
 /// - a placement (σ_from ⊂ σ_to), or a lift's way on: the swing, two postures on the contacts
 ///   both stances keep with the moving frame (placed or lifted) raised `swing_height` above the
 ///   higher of where it is and where it goes (along the vertical for a support facing up,
