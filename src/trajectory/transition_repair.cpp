@@ -142,6 +142,32 @@ bool TransitionRepair::segment(const Eigen::VectorXd& a, const Stance& sa, const
     if (swing(a, sa, b, sb, kind_b, depth, out)) return true;
     undo();
   }
+  const std::vector<RollingContact> rolling = rollingContacts(robot, sa, sb, a);
+  const bool rolls = !rolling.empty() && sa.size() == sb.size() &&
+                     common.size() + static_cast<int>(rolling.size()) == sa.size();
+  if (depth < options_.max_depth && rolls) {
+    // A roll's midpoint: a posture on the stance halfway along the wheels' lines, from the
+    // segment's midpoint, its wheels steered and turned as the roll has them there (the NSPG
+    // may move them; a roll keeps its steering), each half then checked and repaired.
+    Eigen::VectorXd mid;
+    seg.configuration(0.5 * seg.duration(), mid);
+    Stance halfway = common;
+    for (const auto& r : rolling) {
+      Contact c = r.from;
+      c.position = 0.5 * (r.from.position + r.to.position);
+      c.orientation = r.from.orientation.slerp(0.5, r.to.orientation);
+      halfway.contacts.push_back(c);
+    }
+    PostureResult m = generate(halfway, mid, halfway);
+    if (m.success) {
+      for (const auto& r : rolling) {
+        m.q[r.wheel.steering_q] = mid[r.wheel.steering_q];
+        m.q[r.wheel.rolling_q] = mid[r.wheel.rolling_q];
+      }
+      if (chain(a, sa, {m.q, b}, {halfway, sb}, {"midpoint", kind_b}, depth + 1, out)) return true;
+      undo();
+    }
+  }
   if (depth < options_.max_depth && !common.contacts.empty()) {
     Eigen::VectorXd mid;
     seg.configuration(0.5 * seg.duration(), mid);

@@ -14,6 +14,9 @@
 ///   steer posture (q_from with each moving wheel steered along its displacement), the roll's
 ///   end (q_to with those steering angles and the wheels turned by α = d / r), then q_to with
 ///   the wheels where the roll left them (its rolling joints differ from the NSPG's q_to);
+/// - a roll's segment that fails: a posture on the stance halfway along the wheels' lines, from
+///   the segment's midpoint, its wheels steered and turned as the roll has them there, each
+///   half then checked and repaired in turn, up to `max_depth` levels;
 /// - otherwise (and for a lift whose halves still fail): a posture on the contacts both
 ///   stances keep, from the failing segment's midpoint (projected), each half then checked
 ///   and repaired in turn, up to `max_depth` levels.
