@@ -428,6 +428,61 @@ TEST(TransitionRepair, ACentauroRollIsSteeredRolledThenSteeredBack) {
   }
 }
 
+// A roll whose straight way sweeps a hand through a block (placed where the hand is halfway):
+// the repair inserts a posture on the stance halfway along the wheels' lines, its wheels
+// steered and turned as the roll has them there, and both halves check.
+TEST(TransitionRepair, ARollThatSweepsAHandThroughABlockGetsAMidpoint) {
+  Wheels s;
+  const double lift = -s.stance.contacts[0].position.z();
+  s.q[2] += lift;
+  for (auto& c : s.stance.contacts) c.position.z() += lift;
+  const Eigen::Vector3d delta(0.3, 0, 0);
+  Stance moved = s.stance;
+  for (auto& c : moved.contacts) c.position += delta;
+  RobotData d(s.m);
+  forwardKinematics(s.m, d, s.q);
+  Environment env;
+  env.add(floorPlane());
+  env.add(box("block", framePlacement(s.m, d, s.m.frameId("arm1_8")).translation() + 0.5 * delta,
+              Eigen::Vector3d::Constant(0.04)));
+  NSPGParameters p = budget(5000, 1);
+  PostureGenerator generator(s.m, &env, p);
+  const PostureResult to = generator.generate(moved, s.q);
+  ASSERT_TRUE(to.success) << to.message;
+  ASSERT_TRUE(checkPosture(s.m, &env, s.stance, s.stance, s.q).feasible);
+  TransitionChecker checker(s.m, &env);
+  TransitionRepair repair(checker, generator);
+  const RepairedTransition r = repair.repair(s.q, s.stance, to.q, moved);
+  ASSERT_TRUE(r.feasible) << r.reason;
+  ASSERT_GE(r.kinds.size(), 4u);
+  EXPECT_EQ(r.kinds.front(), "steer");
+  const auto mid = std::find(r.kinds.begin(), r.kinds.end(), "midpoint");
+  ASSERT_NE(mid, r.kinds.end()) << "no midpoint: the straight roll did not hit the block";
+  const std::size_t k = static_cast<std::size_t>(mid - r.kinds.begin());
+  for (const auto& c : r.checks) EXPECT_TRUE(c.feasible) << c.reason;
+  // the midpoint keeps the roll's steering, its wheels turned part of the way, and its contacts
+  // on the wheels' lines
+  const auto wheels = findWheels(s.m, s.stance, s.q);
+  const std::size_t roll =
+      static_cast<std::size_t>(std::find(r.kinds.begin(), r.kinds.end(), "roll") - r.kinds.begin());
+  ASSERT_LT(k, roll);
+  forwardKinematics(s.m, d, r.q[k]);
+  for (const auto& w : wheels) {
+    EXPECT_EQ(r.q[k][w.steering_q], r.q[0][w.steering_q]) << w.steering_joint;
+    const double turned = r.q[k][w.rolling_q] - s.q[w.rolling_q];
+    const double total = r.q[roll][w.rolling_q] - s.q[w.rolling_q];
+    EXPECT_GT(turned / total, 0.0) << w.rolling_joint;
+    EXPECT_LT(turned / total, 1.0) << w.rolling_joint;
+    const Eigen::Vector3d x = framePlacement(s.m, d, s.m.frameId(w.contact_frame)).translation();
+    for (const auto& c : s.stance.contacts)
+      if (c.frame == w.contact_frame) {
+        const Eigen::Vector3d along = x - c.position;
+        EXPECT_LT((along - along.dot(delta.normalized()) * delta.normalized()).norm(), 1e-3)
+            << w.contact_frame;  // on its line
+      }
+  }
+}
+
 // A placement over a 4 cm bar on the floor between Talos's feet: the straight segment from
 // single support sweeps the left foot through the bar; the repair raises it above the bar
 // (two swing postures), and every segment then checks.
