@@ -78,18 +78,21 @@ class JsonReader {
       fail(k, "out of range");
     return static_cast<Int>(s);
   }
+  /// An array of finite numbers (`size` of them when it is >= 0), `key` naming it.
+  Eigen::VectorXd numbers(const Json& v, const std::string& key, long size = -1,
+                          double null_value = std::numeric_limits<double>::quiet_NaN()) const {
+    if (!v.is_array()) fail(key, "expected an array of numbers");
+    if (size >= 0 && static_cast<long>(v.size()) != size)
+      fail(key, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
+    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
+    for (std::size_t i = 0; i < v.size(); ++i)
+      out[static_cast<Eigen::Index>(i)] = num(v[i], index(key, i), null_value);
+    return out;
+  }
   Eigen::VectorXd vec(const Json& j, const std::string& key, const std::string& path,
                       long size = -1,
                       double null_value = std::numeric_limits<double>::quiet_NaN()) const {
-    const Json& v = at(j, key, path);
-    const std::string k = join(path, key);
-    if (!v.is_array()) fail(k, "expected an array of numbers");
-    if (size >= 0 && static_cast<long>(v.size()) != size)
-      fail(k, "expected " + std::to_string(size) + " numbers, got " + std::to_string(v.size()));
-    Eigen::VectorXd out(static_cast<Eigen::Index>(v.size()));
-    for (std::size_t i = 0; i < v.size(); ++i)
-      out[static_cast<Eigen::Index>(i)] = num(v[i], index(k, i), null_value);
-    return out;
+    return numbers(at(j, key, path), join(path, key), size, null_value);
   }
   const Json& array(const Json& j, const std::string& key, const std::string& path) const {
     const Json& v = at(j, key, path);

@@ -46,12 +46,7 @@ class Reader : public io::JsonReader {
     PostureCheck& c = rec.result.check;
     const Json& wrenches = array(p, "wrenches", k);
     for (std::size_t i = 0; i < wrenches.size(); ++i) {
-      const std::string wk = index(join(k, "wrenches"), i);
-      if (!wrenches[i].is_array()) fail(wk, "expected an array of numbers");
-      Eigen::VectorXd w(static_cast<Eigen::Index>(wrenches[i].size()));
-      for (std::size_t a = 0; a < wrenches[i].size(); ++a)
-        w[static_cast<Eigen::Index>(a)] = num(wrenches[i][a], index(wk, a));
-      c.statics.wrenches.push_back(std::move(w));
+      c.statics.wrenches.push_back(numbers(wrenches[i], index(join(k, "wrenches"), i)));
     }
     c.statics.solved = !c.statics.wrenches.empty();
     if (p.contains("clearance") && !p["clearance"].is_null()) {

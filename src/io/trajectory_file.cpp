@@ -5,6 +5,7 @@
 #include <fstream>
 #include <sstream>
 
+#include "io/json_reader.hpp"
 #include "io/result_json.hpp"
 #include "nspg/core/error.hpp"
 #include "nspg/io/atomic_file.hpp"
@@ -82,59 +83,57 @@ RunTrajectory readTrajectoryFile(const std::string& path) {
   if (!in) throw Error(path + ": cannot read the trajectory file");
   std::ostringstream text;
   text << in.rdbuf();
-  using result_json::Json;
-  Json j;
+  io::Json j;
   try {
-    j = Json::parse(text.str());
+    j = io::Json::parse(text.str());
   } catch (const std::exception& e) {
     throw Error(path + ": not JSON: " + e.what());
   }
-  std::string key;
-  try {
-    auto at = [&](const Json& o, const std::string& k, const std::string& where) -> const Json& {
-      key = where + k;
-      if (!o.is_object() || !o.contains(k)) throw Error("missing");
-      return o.at(k);
-    };
-    if (at(j, "format_version", "").get<int>() != 2)
-      throw Error("format_version " + j.at("format_version").dump() + " is not 2");
-    RunTrajectory t;
-    t.repetition = at(j, "repetition", "").get<int>();
-    t.resolution = at(j, "resolution", "").get<double>();
-    t.options.duration_factor = at(j, "duration_factor", "").get<double>();
-    t.options.base_linear_velocity = at(j, "base_linear_velocity", "").get<double>();
-    t.options.base_angular_velocity = at(j, "base_angular_velocity", "").get<double>();
-    t.rolling_joints = at(j, "rolling_joints", "").get<std::vector<std::string>>();
-    const Json& pieces = at(j, "pieces", "");
-    for (std::size_t p = 0; p < pieces.size(); ++p) {
-      const std::string where = "pieces[" + std::to_string(p) + "].";
-      TrajectoryPiece piece;
-      piece.trajectory.times = at(pieces[p], "times", where).get<std::vector<double>>();
-      for (const auto& q : at(pieces[p], "q", where)) {
-        const auto v = q.get<std::vector<double>>();
-        piece.trajectory.q.push_back(Eigen::Map<const Eigen::VectorXd>(v.data(), v.size()));
-      }
-      if (piece.trajectory.q.size() != piece.trajectory.times.size())
-        throw Error("as many q as times, got " + std::to_string(piece.trajectory.q.size()) +
-                    " and " + std::to_string(piece.trajectory.times.size()));
-      for (const auto& k : at(pieces[p], "keyframes", where)) {
-        TrajectoryKeyframe f;
-        f.time = at(k, "t", where + "keyframes[].").get<double>();
-        f.posture = at(k, "posture", where + "keyframes[].").get<long>();
-        f.waypoint = k.contains("waypoint") ? k.at("waypoint").get<int>() : -1;
-        piece.keyframes.push_back(f);
-        piece.trajectory.posture_times.push_back(f.time);
-      }
-      for (const auto& b : at(pieces[p], "infeasible", where))
-        piece.infeasible.emplace_back(b.at(0).get<double>(), b.at(1).get<double>());
-      t.pieces.push_back(std::move(piece));
-    }
-    return t;
-  } catch (const Error& e) {
-    throw Error(path + ": key '" + key + "': " + e.what());
-  } catch (const std::exception& e) {
-    throw Error(path + ": key '" + key + "': " + e.what());
+  const io::JsonReader r(path);
+  if (r.integer<int>(j, "format_version", "") != 2)
+    r.fail("format_version", j.at("format_version").dump() + " is not 2");
+  RunTrajectory t;
+  t.repetition = r.integer<int>(j, "repetition", "");
+  t.resolution = r.num(j, "resolution", "");
+  t.options.duration_factor = r.num(j, "duration_factor", "");
+  t.options.base_linear_velocity = r.num(j, "base_linear_velocity", "");
+  t.options.base_angular_velocity = r.num(j, "base_angular_velocity", "");
+  const io::Json& rolling = r.array(j, "rolling_joints", "");
+  for (std::size_t i = 0; i < rolling.size(); ++i) {
+    if (!rolling[i].is_string()) r.fail(r.index("rolling_joints", i), "expected a string");
+    t.rolling_joints.push_back(rolling[i].get<std::string>());
   }
+  const io::Json& pieces = r.array(j, "pieces", "");
+  for (std::size_t p = 0; p < pieces.size(); ++p) {
+    const std::string where = r.index("pieces", p);
+    TrajectoryPiece piece;
+    const Eigen::VectorXd times = r.vec(pieces[p], "times", where);
+    piece.trajectory.times.assign(times.data(), times.data() + times.size());
+    const io::Json& q = r.array(pieces[p], "q", where);
+    if (q.size() != piece.trajectory.times.size())
+      r.fail(r.join(where, "q"), "as many q as times, got " + std::to_string(q.size()) + " and " +
+                                     std::to_string(piece.trajectory.times.size()));
+    for (std::size_t i = 0; i < q.size(); ++i)
+      piece.trajectory.q.push_back(r.numbers(q[i], r.index(r.join(where, "q"), i)));
+    const io::Json& keys = r.array(pieces[p], "keyframes", where);
+    for (std::size_t i = 0; i < keys.size(); ++i) {
+      const std::string k = r.index(r.join(where, "keyframes"), i);
+      TrajectoryKeyframe f;
+      f.time = r.num(keys[i], "t", k);
+      f.posture = r.integer<long>(keys[i], "posture", k);
+      f.waypoint = keys[i].contains("waypoint") ? r.integer<int>(keys[i], "waypoint", k) : -1;
+      piece.keyframes.push_back(f);
+      piece.trajectory.posture_times.push_back(f.time);
+    }
+    const io::Json& bad = r.array(pieces[p], "infeasible", where);
+    for (std::size_t i = 0; i < bad.size(); ++i) {
+      const std::string k = r.index(r.join(where, "infeasible"), i);
+      const Eigen::VectorXd interval = r.numbers(bad[i], k, 2);
+      piece.infeasible.emplace_back(interval[0], interval[1]);
+    }
+    t.pieces.push_back(std::move(piece));
+  }
+  return t;
 }
 
 void writeTrajectoryFiles(const RobotModel& robot, const RunTrajectory& t, const std::string& dir) {

@@ -74,9 +74,7 @@ class Search final : public planning::StanceSearchProblem {
         partner_(mirrorPartners(spec)),
         feet_(spec.motion == ContactMotion::Step) {
     const int K = static_cast<int>(spec.contacts.size());
-    Eigen::Vector2d c = Eigen::Vector2d::Zero();
-    for (const auto& contact : start_stance.contacts) c += contact.position.head<2>();
-    c /= K;
+    const Eigen::Vector2d c = centroid(start_stance);
     start_.setZero(3 + 2 * K);
     start_ << c, spec.heading_weight * start_heading, Eigen::VectorXd::Zero(2 * K);
     lo_.resize(start_.size());
@@ -110,8 +108,8 @@ class Search final : public planning::StanceSearchProblem {
   int dimension() const override {
     return static_cast<int>(feet_ ? foot_start_.size() : start_.size());
   }
-  Eigen::VectorXd lowerBounds() const override { return feet_ ? foot_lo_ : lo_; }
-  Eigen::VectorXd upperBounds() const override { return feet_ ? foot_hi_ : hi_; }
+  Eigen::VectorXd lowerBounds() const override { return low(); }
+  Eigen::VectorXd upperBounds() const override { return high(); }
   const Eigen::VectorXd& start() const override { return feet_ ? foot_start_ : start_; }
 
   // A foot-space sample is a frame-space one placed (frameToFeet), each sole turned by up to
@@ -125,14 +123,14 @@ class Search final : public planning::StanceSearchProblem {
   }
   void sampleNear(double* v, const double* near, double d) override {
     ++out_.stats.states_sampled;
-    const Eigen::VectorXd &lo = lowerBounds(), &hi = upperBounds();
+    const Eigen::VectorXd &lo = low(), &hi = high();
     for (int i = 0; i < dimension(); ++i)
       v[i] = uniform(std::max(lo[i], near[i] - d), std::min(hi[i], near[i] + d));
     if (!feet_) mirror(v);
   }
   void sampleGaussian(double* v, const double* mean, double sd) override {
     ++out_.stats.states_sampled;
-    const Eigen::VectorXd &lo = feet_ ? foot_lo_ : lo_, &hi = feet_ ? foot_hi_ : hi_;
+    const Eigen::VectorXd &lo = low(), &hi = high();
     for (int i = 0; i < dimension(); ++i)
       v[i] = std::clamp(std::normal_distribution<double>(mean[i], sd)(rng_), lo[i], hi[i]);
     if (!feet_) mirror(v);
@@ -311,6 +309,9 @@ class Search final : public planning::StanceSearchProblem {
   }
   std::vector<double> key(const double* v) const { return key(v, dimension()); }
   int frameDimension() const { return static_cast<int>(start_.size()); }
+  /// The box of the space searched (the foot space's or the frame space's).
+  const Eigen::VectorXd& low() const { return feet_ ? foot_lo_ : lo_; }
+  const Eigen::VectorXd& high() const { return feet_ ? foot_hi_ : hi_; }
 
   /// The foot space's start and box: each contact's (x, y) within the frame's bounds grown by
   /// its furthest reach, its yaw ψ_k within the heading's bounds ± yaw_reach about h_k.

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
 #include "nspg/core/error.hpp"
 #include "nspg/robot/kinematics.hpp"
@@ -40,10 +41,10 @@ double toSegment(const Eigen::Vector3d& p, const Eigen::Vector3d& a, const Eigen
 TrajectoryAudit auditTrajectory(const RobotModel& robot, const RunResult& r, const RunTrajectory& t,
                                 double max_drift) {
   TrajectoryAudit out;
-  RobotData data(robot), previous(robot);
+  RobotData data(robot);
+  std::vector<Eigen::Vector3d> origins(static_cast<std::size_t>(robot.numFrames())), before;
   const Eigen::VectorXd &lo = robot.lowerPositionLimits(), &hi = robot.upperPositionLimits(),
                         &vmax = robot.velocityLimits();
-  const int frames = robot.numFrames();
   const Stance* first = nullptr;
   for (const auto& tr : r.transitions)
     if (tr.repetition == t.repetition && tr.interpolated) {
@@ -54,22 +55,25 @@ TrajectoryAudit auditTrajectory(const RobotModel& robot, const RunResult& r, con
   for (std::size_t p = 0; p < t.pieces.size(); ++p) {
     const TrajectoryPiece& piece = t.pieces[p];
     const Trajectory& tr = piece.trajectory;
+    std::vector<const Stance*> stances;  // each keyframe's
+    for (const auto& k : piece.keyframes)
+      stances.push_back(&keyframeStance(r, t.repetition, k, first));
     std::size_t key = 0;  // samples after keyframe `key`, up to key + 1
     for (std::size_t i = 0; i < tr.times.size(); ++i) {
       const Eigen::VectorXd& q = tr.q[i];
+      const auto at = [&] {
+        return "piece " + std::to_string(p) + ", t = " + std::to_string(tr.times[i]) + " s, ";
+      };
       ++out.samples;
       forwardKinematics(robot, data, q);
       for (int k = 0; k < q.size(); ++k)
         if (std::max(lo[k] - q[k], q[k] - hi[k]) > out.worst_limit) {
           out.worst_limit = std::max(lo[k] - q[k], q[k] - hi[k]);
-          out.worst_limit_at = "piece " + std::to_string(p) +
-                               ", t = " + std::to_string(tr.times[i]) + " s, q index " +
-                               std::to_string(k);
+          out.worst_limit_at = at() + "q index " + std::to_string(k);
         }
       while (key + 1 < piece.keyframes.size() && piece.keyframes[key + 1].time < tr.times[i]) ++key;
       if (i > 0 && key + 1 < piece.keyframes.size()) {
-        const Stance& a = keyframeStance(r, t.repetition, piece.keyframes[key], first);
-        const Stance& b = keyframeStance(r, t.repetition, piece.keyframes[key + 1], first);
+        const Stance &a = *stances[key], &b = *stances[key + 1];
         double worst = 0;
         std::string frame;
         for (const auto& ca : a.contacts)
@@ -83,8 +87,7 @@ TrajectoryAudit auditTrajectory(const RobotModel& robot, const RunResult& r, con
         if (worst > max_drift) ++out.drift_over;
         if (worst > out.worst_drift) {
           out.worst_drift = worst;
-          out.worst_drift_at = "piece " + std::to_string(p) +
-                               ", t = " + std::to_string(tr.times[i]) + " s, frame " + frame;
+          out.worst_drift_at = at() + "frame " + frame;
         }
       }
       if (i > 0) {
@@ -102,16 +105,15 @@ TrajectoryAudit auditTrajectory(const RobotModel& robot, const RunResult& r, con
         }
         if (ratio > out.worst_velocity_ratio) {
           out.worst_velocity_ratio = ratio;
-          out.worst_velocity_at = "piece " + std::to_string(p) +
-                                  ", t = " + std::to_string(tr.times[i]) + " s, " + joint;
+          out.worst_velocity_at = at() + joint;
         }
-        for (int f = 0; f < frames; ++f)
-          out.worst_step =
-              std::max(out.worst_step, (framePlacement(robot, data, f).translation() -
-                                        framePlacement(robot, previous, f).translation())
-                                           .norm());
       }
-      forwardKinematics(robot, previous, q);
+      std::swap(before, origins);
+      origins.resize(before.size());
+      for (std::size_t f = 0; f < origins.size(); ++f) {
+        origins[f] = framePlacement(robot, data, static_cast<int>(f)).translation();
+        if (i > 0) out.worst_step = std::max(out.worst_step, (origins[f] - before[f]).norm());
+      }
     }
   }
   return out;

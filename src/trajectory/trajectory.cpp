@@ -10,6 +10,16 @@
 
 namespace nspg {
 
+namespace {
+
+/// The free-flyer's twist Δ over its limits: max(‖Δp‖ / v̄, ‖Δθ‖ / ω̄), s.
+double baseTime(const Eigen::VectorXd& delta, const TrajectoryOptions& options) {
+  return std::max(delta.head<3>().norm() / options.base_linear_velocity,
+                  delta.segment<3>(3).norm() / options.base_angular_velocity);
+}
+
+}  // namespace
+
 double segmentDuration(const RobotModel& robot, const Eigen::VectorXd& q0,
                        const Eigen::VectorXd& q1, const TrajectoryOptions& options) {
   if (!(options.base_linear_velocity > 0 && options.base_angular_velocity > 0))
@@ -18,9 +28,7 @@ double segmentDuration(const RobotModel& robot, const Eigen::VectorXd& q0,
   if (robot.rootJoint() == RootJoint::FreeFlyer) {
     Eigen::VectorXd delta;
     difference(robot, q0, q1, delta);
-    T = std::max(T, options.duration_factor * 1.5 *
-                        std::max(delta.head<3>().norm() / options.base_linear_velocity,
-                                 delta.segment<3>(3).norm() / options.base_angular_velocity));
+    T = std::max(T, options.duration_factor * 1.5 * baseTime(delta, options));
   }
   return T;
 }
@@ -33,9 +41,7 @@ double sampleInterval(const RobotModel& robot, const Eigen::VectorXd& q0, const 
   double dt = 0;
   for (int k = 0; k < robot.nv(); ++k)  // the root joint's limits are +∞
     if (std::isfinite(vmax[k]) && vmax[k] > 0) dt = std::max(dt, std::abs(delta[k]) / vmax[k]);
-  if (robot.rootJoint() == RootJoint::FreeFlyer)
-    dt = std::max(dt, std::max(delta.head<3>().norm() / options.base_linear_velocity,
-                               delta.segment<3>(3).norm() / options.base_angular_velocity));
+  if (robot.rootJoint() == RootJoint::FreeFlyer) dt = std::max(dt, baseTime(delta, options));
   return options.duration_factor * dt;
 }
 

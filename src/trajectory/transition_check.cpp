@@ -151,8 +151,6 @@ struct TransitionChecker::Walk {
   Walk(Impl& s, const CubicSegment& segment, const Stance& from, const Stance& to)
       : s(s),
         segment(segment),
-        from(from),
-        to(to),
         stability(stabilityStance(from, to)),
         common(commonStance(from, to)) {
     segment.configuration(0, q);
@@ -191,7 +189,6 @@ struct TransitionChecker::Walk {
 
   Impl& s;
   const CubicSegment& segment;
-  const Stance &from, &to;
   const Stance stability, common;
   std::vector<RollingContact> rolling;
   Stance held, exempt;
