@@ -109,8 +109,16 @@ nlohmann::ordered_json infoJson(const Robot& m, const Candidates& cand) {
                           {"upright", c.upright},
                           {"half_size", vectorJson(c.half_size)},
                           {"position", vectorJson(c.position)},
-                          {"clearance", c.clearance}});
+                          {"clearance", c.clearance},
+                          {"ball_radius", c.ball_radius}});
   j["contact_candidates"] = {{"posture", cand.posture}, {"frames", candidates}};
+  auto balls = nlohmann::ordered_json::array();
+  for (const auto& b : m.ballFeet())
+    balls.push_back({{"frame", b.frame},
+                     {"radius", b.radius},
+                     {"centre", vectorJson(b.centre)},
+                     {"origin", b.origin}});
+  j["ball_feet"] = balls;
   auto warnings = nlohmann::ordered_json(m.warnings());
   for (const auto& w : cand.warnings) warnings.push_back(w);
   j["warnings"] = warnings;
@@ -189,9 +197,16 @@ void printText(const Robot& m, const Candidates& cand) {
     if (c.type == ContactType::Surface)
       std::cout << " " << std::setprecision(3) << 2 * c.half_size.x() << " x "
                 << 2 * c.half_size.y() << " m";
+    if (c.ball_radius > 0)
+      std::cout << " ball r " << std::setprecision(1) << 1000 * c.ball_radius << " mm";
     std::cout << ", link " << c.link << ", " << std::setprecision(1) << 1000 * c.clearance
               << " mm above its lowest point\n";
   }
+  std::cout << "ball feet    " << m.ballFeet().size() << "\n";
+  for (const auto& b : m.ballFeet())
+    std::cout << "  " << std::left << std::setw(18) << b.frame << " r " << std::setprecision(1)
+              << 1000 * b.radius << " mm, centre [" << std::setprecision(4) << b.centre.x() << ", "
+              << b.centre.y() << ", " << b.centre.z() << "] in the frame: " << b.origin << "\n";
   const std::size_t nw = m.warnings().size() + cand.warnings.size();
   std::cout << "warnings     " << nw << (nw == 0 ? "" : " (on stderr)") << "\n";
 }

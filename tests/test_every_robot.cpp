@@ -1,8 +1,9 @@
 // Every legged robot example-robot-data ships, and COMAN+: its own default posture on flat
 // ground, the contacts at its candidate contact frames (contact_candidates.hpp), gives a
 // posture at default parameters within an iteration budget, on a half-space floor and on a
-// scanned floor (a point cloud: random samples, 3 mm noise, 2 cm cells). A foot whose frame is
-// off the ground gets the frame `nspg robot info` tells the user to add.
+// scanned floor (a point cloud: random samples, 3 mm noise, 2 cm cells), with its own foot
+// frames (a ball foot's contact is where its ball touches); G1's ankles, off the ground and not
+// in a ball, get the frame `nspg robot info` tells the user to add.
 
 #include <gtest/gtest.h>
 
@@ -96,26 +97,39 @@ TEST(EveryRobotLimits, ARobotWithoutLegGeometryIsToldWhy) {
 }
 
 TEST(EveryRobotLimits, AFootFrameOffTheGroundIsToldTheFrameToAdd) {
-  // Go1's foot frames sit at the centres of its 2 cm foot spheres.
-  const Robot m(robotSource("go1"));
+  // G1's candidate frames are its ankles, 35 mm above its feet's lowest points (its feet are
+  // four spheres each, no ball about the frame): the one legged robot that needs a frame.
+  const Robot m(robotSource("g1_29dof_rev_1_0"));
   const auto candidates = contactCandidates(m, m.defaultPosture());
-  ASSERT_EQ(candidates.size(), 4u);
+  ASSERT_EQ(candidates.size(), 2u);
   for (const auto& c : candidates) {
     EXPECT_EQ(c.kind, ContactCandidateKind::Foot);
-    EXPECT_NEAR(c.clearance, 0.02, 1e-3) << c.frame;
-    EXPECT_NEAR(c.ground_point.norm(), 0.02, 1e-3) << c.frame;
+    EXPECT_EQ(c.ball_radius, 0.0);
+    EXPECT_NEAR(c.clearance, 0.035, 1e-3) << c.frame;
   }
-  const auto warnings = contactCandidateWarnings(m, candidates, "standing");
-  ASSERT_EQ(warnings.size(), 4u);
+  const auto warnings = contactCandidateWarnings(m, candidates, "neutral");
+  ASSERT_EQ(warnings.size(), 2u);
   EXPECT_NE(warnings[0].find("frames: {" + candidates[0].frame +
                              "_ground: {parent: " + candidates[0].frame + ", position: ["),
             std::string::npos)
       << warnings[0];
   // With the frame the warning gives, the candidate is on the ground.
-  const Robot fixed(standingSource(robotSource("go1")));
+  const Robot fixed(standingSource(robotSource("g1_29dof_rev_1_0")));
   for (const auto& c : contactCandidates(fixed, fixed.defaultPosture())) {
     EXPECT_EQ(c.frame.substr(c.frame.size() - 7), "_ground");
     EXPECT_LT(std::abs(c.clearance), 1e-3);
+  }
+}
+
+TEST(EveryRobotLimits, EveryOtherRobotStandsOnItsOwnFootFrames) {
+  // Ball feet (Go1's frames at the centres of 2 cm spheres, ANYmal's inside 31 mm ones) are
+  // contacts where the ball touches: no frame to add, no warning.
+  for (const char* name : kLeggedRobots) {
+    if (std::string(name) == "g1_29dof_rev_1_0") continue;
+    const Robot m(robotSource(name));
+    const auto candidates = contactCandidates(m, m.defaultPosture());
+    EXPECT_TRUE(groundFrames(candidates).empty()) << name;
+    EXPECT_TRUE(contactCandidateWarnings(m, candidates, "default").empty()) << name;
   }
 }
 

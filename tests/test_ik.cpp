@@ -8,6 +8,7 @@
 
 #include "nspg/ik/contact_task.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
+#include "task_derivative.hpp"
 #include "test_support.hpp"
 
 namespace nspg {
@@ -179,27 +180,13 @@ TEST(ContactTask, UprightRowsAreTheDerivativeOfTheirError) {
   ContactTask task(m, c);
   ASSERT_EQ(task.rows(), 5);
   EXPECT_EQ(ContactTask::rowsOf(c), 5);
-  Eigen::VectorXd e(5), ep(5), em(5);
-  Eigen::MatrixXd J(5, m.nv()), Jt(5, m.nv());
+  Eigen::VectorXd e(5);
+  Eigen::MatrixXd J(5, m.nv());
   computeFrameJacobians(m, d, q);
   task.compute(m, d, e, J);
   EXPECT_GT(task.tilt(), 0.1);
   EXPECT_GT(e.tail<2>().norm(), 0.1);
-  // e = target − value: de/dq = −J, by central differences on the manifold.
-  const double h = 1e-6;
-  Eigen::VectorXd qp, qm;
-  for (int k = 0; k < m.nv(); ++k) {
-    const Eigen::VectorXd v = Eigen::VectorXd::Unit(m.nv(), k);
-    integrate(m, q, v, h, qp);
-    integrate(m, q, v, -h, qm);
-    computeFrameJacobians(m, d, qp);
-    task.compute(m, d, ep, Jt);
-    computeFrameJacobians(m, d, qm);
-    task.compute(m, d, em, Jt);
-    const Eigen::VectorXd fd = -(ep - em) / (2 * h);
-    EXPECT_LT((fd - J.col(k)).norm(), 1e-6)
-        << "column " << k << ": " << fd.transpose() << " vs " << J.col(k).transpose();
-  }
+  test::expectRowsAreTheDerivative(m, d, task, q);
   // The residual is the angle between the frame's z axis and the normal.
   computeFrameJacobians(m, d, q);
   double pos = 0, rot = 0;

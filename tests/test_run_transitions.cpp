@@ -187,9 +187,11 @@ void expectPlayable(const LoadedScenario& sc, const RunResult& r) {
   ASSERT_TRUE(c.feasible) << c.reason;
   ASSERT_LE(c.q.size(), tr.q.size());
   const std::size_t at = tr.q.size() - c.q.size();
-  for (std::size_t i = 0; i < c.q.size(); ++i)
-    if (traj.rolling_joints.empty())
+  for (std::size_t i = 0; i < c.q.size(); ++i) {
+    if (traj.rolling_joints.empty()) {
       EXPECT_LT((tr.q[at + i] - c.q[i]).lpNorm<Eigen::Infinity>(), 1e-12) << "sample " << i;
+    }
+  }
 }
 
 TEST(RunTransitions, TheWrittenTrajectoryIsTheCheckedOneAndARobotCanPlayIt) {

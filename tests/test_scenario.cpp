@@ -3,6 +3,7 @@
 // the key.
 
 #include <cmath>
+#include <tuple>
 
 #include "nspg/io/scenario.hpp"
 #include "nspg/stance/stance_patterns.hpp"
@@ -143,6 +144,49 @@ TEST(RollStances, SameContactSetMovedAlongThePath) {
   EXPECT_TRUE(stances[4].contacts[1].position.isApprox(Eigen::Vector3d(0.8, 1.7, 0)));
   r.include_start = false;
   EXPECT_EQ(rollStances(r).size(), 4u);
+}
+
+TEST(CrawlStances, OneFootAtATimeLiftedThenPlacedOneStrideOn) {
+  CrawlPattern c;
+  for (const auto& [name, x, y] : {std::tuple<const char*, double, double>{"LH", -0.3, 0.2},
+                                   {"LF", 0.3, 0.2},
+                                   {"RH", -0.3, -0.2},
+                                   {"RF", 0.3, -0.2}}) {
+    Contact k;
+    k.frame = name;
+    k.position = {x, y, 0.0};
+    c.contacts.push_back(k);
+  }
+  c.path = {{0, 0, 0}, {0.25, 0, 0}};
+  c.step_length = 0.1;
+  const auto stances = crawlStances(c);
+  // every foot at 0, then strides to 0.1, 0.2 and 0.25: 8 stances each
+  ASSERT_EQ(stances.size(), 1u + 3 * 8);
+  EXPECT_EQ(crawlStanceCount(c), stances.size());
+  const double s_of_stride[] = {0.1, 0.2, 0.25};
+  for (std::size_t k = 0; k < 3; ++k)
+    for (std::size_t i = 0; i < 4; ++i) {
+      const Stance& lifted = stances[1 + 8 * k + 2 * i];
+      const Stance& placed = stances[2 + 8 * k + 2 * i];
+      ASSERT_EQ(lifted.size(), 3);
+      ASSERT_EQ(placed.size(), 4);
+      for (const auto& f : lifted.contacts) EXPECT_NE(f.frame, c.contacts[i].frame);
+      // the foot stepped to its stride's s, the others where they were
+      const Stance& before = stances[8 * k + 2 * i];
+      for (int j = 0; j < 4; ++j) {
+        const double dx = placed.contacts[static_cast<std::size_t>(j)].position.x() -
+                          c.contacts[static_cast<std::size_t>(j)].position.x();
+        if (j == static_cast<int>(i))
+          EXPECT_NEAR(dx, s_of_stride[k], 1e-12);
+        else
+          EXPECT_TRUE(placed.contacts[static_cast<std::size_t>(j)].position.isApprox(
+              before.contacts[static_cast<std::size_t>(j)].position));
+      }
+    }
+  c.include_start = false;
+  EXPECT_EQ(crawlStances(c).size(), 24u);
+  EXPECT_EQ(crawlStances(c, 1000, 5).size(), 5u);
+  expectError([&] { crawlStances(c, 10); }, {"the crawl", "step_length 0.1"});
 }
 
 TEST(ScenarioFile, ReadsEveryField) {

@@ -251,6 +251,12 @@ std::vector<ContactCandidate> contactCandidates(const Robot& model, const Eigen:
       if (isWheel(model, data, geometry, best)) {
         cc.kind = ContactCandidateKind::Wheel;
         cc.upright = true;
+      } else if (const BallFoot* ball = model.ballFoot(frame)) {
+        // the contact is where the ball touches: its lowest point
+        cc.ball_radius = ball->radius;
+        cc.position = oMf[static_cast<std::size_t>(frame)].act(ball->centre) -
+                      ball->radius * Eigen::Vector3d::UnitZ();
+        cc.clearance = cc.position.z() - z0;
       }
     }
     out.push_back(std::move(cc));

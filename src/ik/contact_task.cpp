@@ -17,7 +17,21 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
+/// The ball foot a contact on `frame` drives: a point contact's, not a wheel's.
+const BallFoot* ballOf(const RobotModel& model, int frame, const Contact& contact) {
+  if (contact.type != ContactType::Point || contact.upright) return nullptr;
+  return model.ballFoot(frame);
+}
+
 }  // namespace
+
+Eigen::Vector3d contactPoint(const RobotModel& model, const RobotData& data, int frame,
+                             const Contact& contact) {
+  const Eigen::Isometry3d T = framePlacement(model, data, frame);
+  const BallFoot* ball = ballOf(model, frame, contact);
+  if (ball == nullptr) return T.translation();
+  return T * ball->centre - ball->radius * contact.rotation().col(2);
+}
 
 int ContactTask::rowsOf(const Contact& contact) {
   if (contact.type == ContactType::Surface) return 6;
@@ -27,6 +41,7 @@ int ContactTask::rowsOf(const Contact& contact) {
 ContactTask::ContactTask(const RobotModel& model, const Contact& contact)
     : frame_(model.frameId(contact.frame)),
       rows_(rowsOf(contact)),
+      ball_(ballOf(model, frame_, contact)),
       p_d_(contact.position),
       R_d_(contact.rotation()),
       J6_(6, model.nv()) {}
@@ -40,6 +55,14 @@ void ContactTask::compute(const RobotModel& model, RobotData& data, Eigen::Ref<E
                           Eigen::Ref<Eigen::MatrixXd> J) {
   const Eigen::Isometry3d T = framePlacement(model, data, frame_);
   frameJacobian(model, data, frame_, J6_);
+  if (ball_ != nullptr) {
+    // v_x = v_o + ω × (R c) = v_o − [R c]× ω
+    const Eigen::Vector3d Rc = T.linear() * ball_->centre;
+    e = p_d_ + ball_->radius * R_d_.col(2) - (T.translation() + Rc);
+    for (Eigen::Index k = 0; k < J.cols(); ++k)
+      J.col(k) = J6_.block<3, 1>(0, k) + J6_.block<3, 1>(3, k).cross(Rc);
+    return;
+  }
   e.head<3>() = p_d_ - T.translation();
   if (rows_ == 6) {
     e.tail<3>() = log3(R_d_ * T.linear().transpose());  // ω with R_d = exp(ω) R
@@ -61,7 +84,8 @@ void ContactTask::compute(const RobotModel& model, RobotData& data, Eigen::Ref<E
 void ContactTask::residual(const RobotModel& model, const RobotData& data, double* position,
                            double* orientation) const {
   const Eigen::Isometry3d T = framePlacement(model, data, frame_);
-  *position = (p_d_ - T.translation()).norm();
+  *position = ball_ != nullptr ? (p_d_ + ball_->radius * R_d_.col(2) - T * ball_->centre).norm()
+                               : (p_d_ - T.translation()).norm();
   *orientation = rows_ == 6   ? Eigen::AngleAxisd(R_d_ * T.linear().transpose()).angle()
                  : rows_ == 5 ? angleBetween(T.linear().col(2), R_d_.col(2))
                               : 0.0;

@@ -73,22 +73,41 @@ Expanded readWalk(const yaml::Field& f, const yaml::Field& at, const ScenarioRea
   return out;
 }
 
-Expanded readRoll(const yaml::Field& f, const yaml::Field& at, const ScenarioReadOptions& o,
-                  std::size_t keep) {
+/// A roll's or a crawl's keys (the same: contacts in the path frame, a path, a step): at least
+/// `min_contacts` contacts, `why` the message when fewer.
+template <class Pattern>
+Pattern readAlongPath(const yaml::Field& f, Expanded& out, std::size_t min_contacts,
+                      const char* why) {
   f.requireMap({"contacts", "path", "step_length", "include_start"});
-  RollPattern r;
-  Expanded out;
+  Pattern p;
   const yaml::Field contacts = f.child("contacts");
   std::vector<int> lines;
-  r.contacts = yaml::readStance(contacts, &lines).contacts;
-  if (r.contacts.empty()) contacts.fail("at least one contact");
-  for (std::size_t i = 0; i < r.contacts.size(); ++i)
-    out.template_lines.emplace_back(r.contacts[i].frame, lines[i]);
-  r.path = readPath(f.child("path"));
-  r.step_length = f.child("step_length").positiveLength();
-  if (f.has("include_start")) r.include_start = f.child("include_start").boolean();
+  p.contacts = yaml::readStance(contacts, &lines).contacts;
+  if (p.contacts.size() < min_contacts) contacts.fail(why);
+  for (std::size_t i = 0; i < p.contacts.size(); ++i)
+    out.template_lines.emplace_back(p.contacts[i].frame, lines[i]);
+  p.path = readPath(f.child("path"));
+  p.step_length = f.child("step_length").positiveLength();
+  if (f.has("include_start")) p.include_start = f.child("include_start").boolean();
+  return p;
+}
+
+Expanded readRoll(const yaml::Field& f, const yaml::Field& at, const ScenarioReadOptions& o,
+                  std::size_t keep) {
+  Expanded out;
+  const auto r = readAlongPath<RollPattern>(f, out, 1, "at least one contact");
   out.count = expand(at, [&] { return rollStanceCount(r); });
   out.stances = expand(at, [&] { return rollStances(r, o.max_stances, keep); });
+  return out;
+}
+
+Expanded readCrawl(const yaml::Field& f, const yaml::Field& at, const ScenarioReadOptions& o,
+                   std::size_t keep) {
+  Expanded out;
+  const auto c =
+      readAlongPath<CrawlPattern>(f, out, 2, "at least two feet: one stands while another steps");
+  out.count = expand(at, [&] { return crawlStanceCount(c); });
+  out.stances = expand(at, [&] { return crawlStances(c, o.max_stances, keep); });
   return out;
 }
 
@@ -123,7 +142,9 @@ void readStances(const yaml::Field& f, Scenario& s, const ScenarioReadOptions& o
     }
     item.requireUniqueKeys();
     if (!item.node.IsMap() || item.size() != 1)
-      item.fail("expected a stance (a list of contacts) or a generator {walk: ...} / {roll: ...}");
+      item.fail(
+          "expected a stance (a list of contacts) or a generator {walk: ...} / {roll: ...} / "
+          "{crawl: ...}");
     const std::string kind = item.node.begin()->first.Scalar();
     const yaml::Field g = item.child(kind);
     // the generator's own errors (its path, its count) at the entry's line
@@ -133,8 +154,10 @@ void readStances(const yaml::Field& f, Scenario& s, const ScenarioReadOptions& o
       e = readWalk(g, at, o, keep - s.stances.size());
     else if (kind == "roll")
       e = readRoll(g, at, o, keep - s.stances.size());
+    else if (kind == "crawl")
+      e = readCrawl(g, at, o, keep - s.stances.size());
     else
-      item.requireMap({"walk", "roll"});
+      item.requireMap({"walk", "roll", "crawl"});
     total = e.count > std::numeric_limits<std::size_t>::max() - total
                 ? std::numeric_limits<std::size_t>::max()
                 : total + e.count;

@@ -213,7 +213,7 @@ RobotSource readRobot(const Field& f) {
       f.fail(e.what());
     }
   }
-  f.requireMap({"name", "urdf", "srdf", "package_dirs", "collision", "frames"});
+  f.requireMap({"name", "urdf", "srdf", "package_dirs", "collision", "frames", "ball_feet"});
   RobotSource s;
   if (!f.has("urdf") && f.has("name")) {  // {name: NAME, collision: ...}: a robot by name
     try {
@@ -254,6 +254,17 @@ RobotSource readRobot(const Field& f) {
       spec.parent = k.child("parent").string();
       spec.placement = readPose(k);
       s.frames.push_back(spec);
+    }
+  }
+  if (f.has("ball_feet")) {  // {FRAME: RADIUS}: a ball foot's radius, 0 for an ordinary point
+    const Field b = f.child("ball_feet");
+    if (!b.node.IsMap()) b.fail("expected a mapping {FRAME: RADIUS}, the radius in m (0: no ball)");
+    b.requireUniqueKeys();
+    for (const auto& kv : b.node) {
+      const Field k = b.child(kv.first.Scalar());
+      const double r = k.number();
+      if (!(r >= 0)) k.fail("a ball foot's radius must be >= 0 (0: an ordinary point)");
+      s.ball_feet[kv.first.Scalar()] = r;
     }
   }
   return s;

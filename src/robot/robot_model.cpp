@@ -341,6 +341,7 @@ RobotModel::RobotModel(const RobotSource& source) : impl_(std::make_unique<Impl>
   if (r.root == RootJoint::Urdf) r.root_link = urdf->getRoot()->child_links[0]->name;
 
   addFrames(r, source.frames);
+  setBallFeet({});
 
   r.mass = pinocchio::computeTotalMass(r.model);
   readJoints(r);
@@ -489,6 +490,38 @@ const std::vector<DisabledPair>& RobotModel::srdfDisabledCollisions() const {
   return impl_->srdf_disabled;
 }
 const std::vector<std::string>& RobotModel::warnings() const { return impl_->warnings; }
+
+const std::vector<BallFoot>& RobotModel::ballFeet() const { return impl_->ball_feet; }
+
+const BallFoot* RobotModel::ballFoot(int frame_id) const {
+  const auto& b = impl_->ball_of_frame;
+  if (frame_id < 0 || frame_id >= static_cast<int>(b.size()) ||
+      b[static_cast<std::size_t>(frame_id)] < 0)
+    return nullptr;
+  return &impl_->ball_feet[static_cast<std::size_t>(b[static_cast<std::size_t>(frame_id)])];
+}
+
+void RobotModel::setBallFeet(std::vector<BallFoot> detected) {
+  Impl& r = *impl_;
+  for (const auto& [frame, radius] : r.source.ball_feet) {
+    if (!r.model.existFrame(frame))
+      throw Error(r.urdf + ": ball_feet: '" + frame + "' is not a frame of the model");
+    if (!(radius >= 0) || !std::isfinite(radius))
+      throw Error(r.urdf + ": ball_feet: '" + frame + "': the radius must be a number >= 0, got " +
+                  std::to_string(radius));
+    detected.erase(std::remove_if(detected.begin(), detected.end(),
+                                  [&](const BallFoot& b) { return b.frame == frame; }),
+                   detected.end());
+    if (radius > 0) detected.push_back({frame, Eigen::Vector3d::Zero(), radius, "robot mapping"});
+  }
+  std::sort(detected.begin(), detected.end(), [&](const BallFoot& a, const BallFoot& b) {
+    return r.model.getFrameId(a.frame) < r.model.getFrameId(b.frame);
+  });
+  r.ball_feet = std::move(detected);
+  r.ball_of_frame.assign(static_cast<std::size_t>(r.model.nframes), -1);
+  for (std::size_t i = 0; i < r.ball_feet.size(); ++i)
+    r.ball_of_frame[r.model.getFrameId(r.ball_feet[i].frame)] = static_cast<int>(i);
+}
 
 const char* toString(CollisionGeometryKind kind) {
   switch (kind) {

@@ -35,6 +35,8 @@ struct RobotModel::Impl {
   std::vector<DisabledPair> srdf_disabled;
   bool lenient_srdf = false;
   std::vector<std::string> warnings;
+  std::vector<BallFoot> ball_feet;
+  std::vector<int> ball_of_frame;  ///< per frame: index in ball_feet, −1 for none
 };
 
 struct RobotData::Impl {

@@ -5,6 +5,7 @@
 #include <vector>
 
 #include "nspg/core/error.hpp"
+#include "nspg/ik/contact_task.hpp"
 #include "nspg/robot/kinematics.hpp"
 
 namespace nspg {
@@ -79,8 +80,7 @@ TrajectoryAudit auditTrajectory(const RobotModel& robot, const RunResult& r, con
         for (const auto& ca : a.contacts)
           for (const auto& cb : b.contacts) {
             if (ca.frame != cb.frame) continue;
-            const Eigen::Vector3d x =
-                framePlacement(robot, data, robot.frameId(ca.frame)).translation();
+            const Eigen::Vector3d x = contactPoint(robot, data, robot.frameId(ca.frame), ca);
             const double e = toSegment(x, ca.position, cb.position);
             if (e > worst) worst = e, frame = ca.frame;
           }

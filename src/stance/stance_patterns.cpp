@@ -165,4 +165,46 @@ std::vector<Stance> rollStances(const RollPattern& r, std::size_t max_stances,
   return out;
 }
 
+std::size_t crawlStanceCount(const CrawlPattern& c) {
+  checkStep(c.step_length);
+  const Path path(c.path);
+  const std::size_t strides = add(rollSteps(path.length(), c.step_length), 1);
+  const std::size_t per = 2 * c.contacts.size();
+  const std::size_t moves = per != 0 && strides > std::numeric_limits<std::size_t>::max() / per
+                                ? std::numeric_limits<std::size_t>::max()
+                                : strides * per;
+  return add(moves, c.include_start ? 1 : 0);
+}
+
+std::vector<Stance> crawlStances(const CrawlPattern& c, std::size_t max_stances,
+                                 std::size_t keep_first) {
+  checkStep(c.step_length);
+  const Path path(c.path);
+  const double L = path.length();
+  const std::size_t count = crawlStanceCount(c);
+  limits::checkStanceCount(count, max_stances, describe("the crawl", c.step_length, L));
+  const std::size_t n = std::min(count, keep_first);
+  std::vector<Contact> feet;  // where each foot stands now
+  for (const auto& f : c.contacts) feet.push_back(placed(f, path, 0.0, f.position));
+  std::vector<Stance> out;
+  out.reserve(n);
+  auto stance = [&](std::size_t without) {
+    Stance st;
+    for (std::size_t i = 0; i < feet.size(); ++i)
+      if (i != without) st.contacts.push_back(feet[i]);
+    out.push_back(std::move(st));
+  };
+  if (c.include_start && out.size() < n) stance(feet.size());
+  for (std::size_t k = 1; out.size() < n; ++k) {
+    const double sk = std::min(static_cast<double>(k) * c.step_length, L);
+    for (std::size_t i = 0; i < feet.size() && out.size() < n; ++i) {
+      stance(i);  // foot i lifted
+      feet[i] = placed(c.contacts[i], path, sk, c.contacts[i].position);
+      if (out.size() < n) stance(feet.size());  // and placed at s_k
+    }
+    if (sk >= L - kEps) break;
+  }
+  return out;
+}
+
 }  // namespace nspg

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "nspg/core/error.hpp"
+#include "nspg/ik/contact_task.hpp"
 #include "nspg/robot/kinematics.hpp"
 #include "nspg/trajectory/wheel.hpp"
 
@@ -71,8 +72,9 @@ bool TransitionRepair::swing(const Eigen::VectorXd& a, const Stance& sa, const E
       for (const auto& k : support.contacts) kept = kept || k.frame == c.frame;
       if (kept) continue;
       const int f = robot.frameId(c.frame);
-      const Eigen::Isometry3d T0 = framePlacement(robot, at_a, f),
-                              T1 = framePlacement(robot, at_b, f);
+      Eigen::Isometry3d T0 = framePlacement(robot, at_a, f), T1 = framePlacement(robot, at_b, f);
+      T0.translation() = contactPoint(robot, at_a, f, c);  // a ball's lowest point
+      T1.translation() = contactPoint(robot, at_b, f, c);
       const Eigen::Vector3d n = c.rotation().col(2);
       // Up along the world's vertical for a support facing up, along the normal otherwise.
       const Eigen::Vector3d up = n.z() > 0.7 ? Eigen::Vector3d::UnitZ() : n;

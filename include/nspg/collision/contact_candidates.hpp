@@ -29,11 +29,13 @@ struct ContactCandidate {
   ContactType type = ContactType::Point;
   bool upright = false;
   Eigen::Vector2d half_size = Eigen::Vector2d::Zero();
-  /// World position of the frame, and height of the frame above the lowest point of its
-  /// link's geometry (world z), in the posture analysed.
+  /// World position of the frame (of a ball foot: the ball's lowest point, where the contact
+  /// goes), and its height above the lowest point of its link's geometry (world z), in the
+  /// posture analysed.
   Eigen::Vector3d position = Eigen::Vector3d::Zero();
   double clearance = 0.0;
-  double yaw = 0.0;  ///< heading of the frame's x axis about world z, rad
+  double ball_radius = 0.0;  ///< m: a ball foot's (RobotModel::ballFoot), 0 for none
+  double yaw = 0.0;          ///< heading of the frame's x axis about world z, rad
   /// The centre of the footprint (on the ground, under the link) in the frame's coordinates.
   Eigen::Vector3d ground_point = Eigen::Vector3d::Zero();
 };

@@ -9,6 +9,11 @@
 /// z axis is along n), J = [(x × n)ᵀ ; (y × n)ᵀ] J_ω (J_ω: the angular rows of ^wJ_f), the
 /// exact derivative; the rotation about the normal stays free. The IK asks J Δq = λ_c e of one
 /// step Δq: position errors in metres, orientation errors in radians.
+///
+/// A point contact on a ball foot (RobotModel::ballFoot; not upright) drives the ball's centre
+/// x = T c instead of the frame's origin, to one radius above the contact point along its
+/// normal: e = p_d + r n − x, J = J_v − [R c]× J_ω. The ball turns about its fixed centre
+/// between postures (docs/robots.md, "Ball feet").
 
 #include <Eigen/Core>
 
@@ -29,6 +34,8 @@ class ContactTask {
 
   int rows() const { return rows_; }
   int frameId() const { return frame_; }
+  /// The ball foot this point contact drives, null for a frame's origin.
+  const BallFoot* ball() const { return ball_; }
 
   /// Error e and Jacobian J (rows() x nv) at the kinematics last computed in `data`
   /// (computeFrameJacobians or computeKinematics).
@@ -47,10 +54,17 @@ class ContactTask {
  private:
   int frame_;
   int rows_;
+  const BallFoot* ball_ = nullptr;
   Eigen::Vector3d p_d_;
   Eigen::Matrix3d R_d_;
   Matrix6Xd J6_;
   double tilt_ = 0;
 };
+
+/// Where a contact's frame touches at the kinematics in `data`: the frame's origin, or for a
+/// point contact on a ball foot the ball's lowest point along the contact's normal,
+/// x − r n. The point a held contact's drift is measured from.
+Eigen::Vector3d contactPoint(const RobotModel& model, const RobotData& data, int frame,
+                             const Contact& contact);
 
 }  // namespace nspg

@@ -36,6 +36,17 @@ struct FrameSpec {
   Eigen::Isometry3d placement = Eigen::Isometry3d::Identity();
 };
 
+/// A point contact's frame inside a ball foot: in a posture the ball's centre is one radius
+/// above the contact point along the contact's normal, wherever the shank points, and the
+/// contact point is where the ball touches (docs/robots.md, "Ball feet").
+struct BallFoot {
+  std::string frame;
+  Eigen::Vector3d centre = Eigen::Vector3d::Zero();  ///< in the frame's coordinates
+  double radius = 0;                                 ///< m
+  /// How it was found: "sphere of link L", "mesh of link L (fit to 0.12 mm)", "robot mapping".
+  std::string origin;
+};
+
 struct RobotSource {
   std::string name;  ///< shown in messages and outputs; defaults to the URDF's robot name
   std::string urdf;
@@ -51,6 +62,10 @@ struct RobotSource {
   /// Frames added to the model, in order (a later one may name an earlier one as parent). A
   /// name the model already has, or a parent it lacks, is an error naming the frame.
   std::vector<FrameSpec> frames;
+  /// Per frame, a ball foot's radius (m) overriding what the collision geometry shows
+  /// (docs/robots.md, "Ball feet"): > 0, the frame is the centre of a ball of that radius;
+  /// 0, the frame is an ordinary point. A frame unknown to the model is an error.
+  std::map<std::string, double> ball_feet;
 };
 
 enum class RootJoint { FreeFlyer, Urdf };
@@ -191,7 +206,18 @@ class RobotModel {
   /// (The collision model's findings: CollisionModel::warnings().)
   const std::vector<std::string>& warnings() const;
 
+  /// The ball feet (nspg::Robot finds them in its collision geometry; a RobotModel loaded
+  /// alone has only the source's `ball_feet`), in frame order.
+  const std::vector<BallFoot>& ballFeet() const;
+  /// The ball foot of a frame, null for an ordinary frame.
+  const BallFoot* ballFoot(int frame_id) const;
+
   struct Impl;
+
+ protected:
+  /// Replaces the ball feet (Robot's constructor, with what its geometry shows), the
+  /// source's `ball_feet` applied on top.
+  void setBallFeet(std::vector<BallFoot> detected);
 
  private:
   friend struct RobotModelAccess;

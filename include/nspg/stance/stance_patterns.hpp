@@ -2,7 +2,8 @@
 /// \file stance_patterns.hpp
 /// Stance sequences for the common patterns of a contact planner's output: a biped walking
 /// with single and double stances along a path, and a wheeled robot rolling its wheels along
-/// a path with the same contact set (paper §6.2). docs/scenarios.md gives the rules.
+/// a path with the same contact set (paper §6.2), and a legged robot crawling one foot at a
+/// time. docs/scenarios.md gives the rules.
 
 #include <Eigen/Core>
 #include <Eigen/Geometry>
@@ -72,5 +73,21 @@ std::vector<Stance> rollStances(const RollPattern& pattern,
 
 /// The number of stances of rollStances(pattern), computed in O(1); saturates at SIZE_MAX.
 std::size_t rollStanceCount(const RollPattern& pattern);
+
+struct CrawlPattern {
+  std::vector<Contact> contacts;  ///< the feet, poses in the path frame, in the order they step
+  std::vector<Eigen::Vector3d> path;
+  double step_length = 0.1;   ///< m each foot moves along the path per stride
+  bool include_start = true;  ///< begin with every foot at s = 0
+};
+/// A crawl, one foot at a time: every foot at s = 0, then per stride k (s_k = k · step_length,
+/// and s = L), for each foot in the listed order the stance without it, then the stance with it
+/// placed at s_k, the others where they stand; 2 × feet stances per stride. Throws as
+/// rollStances does.
+std::vector<Stance> crawlStances(const CrawlPattern& pattern,
+                                 std::size_t max_stances = limits::kDefaultMaxStances,
+                                 std::size_t keep_first = std::numeric_limits<std::size_t>::max());
+/// The number of stances of crawlStances(pattern), computed in O(1); saturates at SIZE_MAX.
+std::size_t crawlStanceCount(const CrawlPattern& pattern);
 
 }  // namespace nspg
