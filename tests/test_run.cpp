@@ -124,7 +124,14 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     // the arms folded offline into the scan, and 5 of its 53 postures are not found within
     // this budget (90.6 %; 100 % with --chains srdf; design.md, "Chains: the two readings"). A
     // regression guard, not evidence: the others are files the runs were made on.
-    const bool known_failures = e.path().filename() == "talos_corridor_cloud.yaml";
+    // ANYmal's crouch under the ceiling that steps down: the paper's strategy finds 119 of its
+    // 145 postures (82.1 %: every right hind foot's lift from x = 0.17 m on fails, unstable),
+    // the directed one 143 (benchmarks.md, "Ball feet"): a measurement, kept failing.
+    const std::string name = e.path().filename().string();
+    const double floor = name == "talos_corridor_cloud.yaml" ? 90.0
+                         : name == "anymal_crouch.yaml"      ? 80.0
+                                                             : 100.0;
+    const bool known_failures = floor < 100.0;
     const test::CliRun r = runCli("run " + file + " --out " + out.path() + budget +
                                   (known_failures ? "" : " --strict"));
     EXPECT_EQ(r.status, 0) << r.out;
@@ -134,7 +141,7 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     EXPECT_EQ(v.status, 0) << v.out;
     const Json j = Json::parse(test::readFile(result));
     if (known_failures && !test::kSanitized) {
-      EXPECT_GE(j["stats"]["success_rate"].get<double>(), 90.0);
+      EXPECT_GE(j["stats"]["success_rate"].get<double>(), floor);
     } else {
       EXPECT_TRUE(j["success"].get<bool>());
       EXPECT_EQ(j["stats"]["success_rate"].get<double>(), 100.0);
