@@ -1,6 +1,7 @@
 // Every legged robot of example-robot-data (and COMAN+, `cogimon`): its default posture on
-// flat ground, contacts at its candidate contact frames (ground frames added where the tool
-// asks for them), one `generate` call per seed at default parameters, on a half-space floor
+// flat ground, contacts at its candidate contact frames (its own foot frames; a ball foot's
+// contact where its ball touches; ground frames added where the tool asks for them, G1's
+// ankles), one `generate` call per seed at default parameters, on a half-space floor
 // and on a scanned floor (random samples, 3 mm noise, 2 cm cells). Caches warm: each robot is
 // loaded once before timing. Medians over the seeds.
 // Usage: bench_robots [--seeds N] [ROBOT...]
@@ -86,7 +87,8 @@ int main(int argc, char** argv) {
     const nspg::FlatGroundStance s = nspg::flatGroundStance(candidates);
     std::string kinds;
     for (const auto& c : candidates)
-      kinds += std::string(kinds.empty() ? "" : "+") + toString(c.kind);
+      kinds += std::string(kinds.empty() ? "" : "+") + toString(c.kind) +
+               (c.ball_radius > 0 ? " (ball)" : "");
 
     nspg::Environment plane;
     nspg::Obstacle floor;

@@ -12,6 +12,7 @@
 #include "legged_robots.hpp"
 #include "nspg/collision/contact_candidates.hpp"
 #include "nspg/core/error.hpp"
+#include "nspg/generator/posture_generator.hpp"
 #include "nspg/ik/contact_task.hpp"
 #include "nspg/ik/hierarchical_ik.hpp"
 #include "task_derivative.hpp"
@@ -155,6 +156,74 @@ TEST(BallFeet, ABallStaysOnItsPlaneAtEveryShankTiltTheKneeAllows) {
   EXPECT_GT(highest_tilt - lowest_tilt, 0.8);
   // The frame's height over the floor changed with the tilt: a fixed point could not hold it.
   EXPECT_GT(frame_high - frame_low, 5e-3);
+}
+
+TEST(BallFeet, AContactThatForcesItsLinkIntoTheFloorFailsAtOnceNamingTheFrame) {
+  // Go1 on a level floor, its contacts at its own foot frames on the floor's plane. As balls
+  // (detected) the postures exist; with the balls turned off each frame is a point 20 mm deep
+  // inside its foot sphere, so the sphere reaches 20 mm below the floor in every posture, where
+  // the floor lets it sink 10 mm: the call fails at once, before any iteration, and says why.
+  RobotSource src = robotSource("go1");
+  const Robot balls(src);
+  const FlatGroundStance flat = flatGroundStance(contactCandidates(balls, balls.defaultPosture()));
+  Environment env;
+  Obstacle floor;
+  floor.name = "floor";
+  floor.type = ObstacleType::HalfSpace;
+  floor.pose.translation().z() = flat.floor_height;
+  env.add(floor);
+  NSPGParameters p;
+  p.timeout = 0;
+  p.max_iterations = 3000;
+  {
+    PostureGenerator gen(balls, &env, p);
+    const PostureResult r = gen.generate(flat.stance, balls.defaultPosture());
+    EXPECT_TRUE(r.success) << r.message;
+  }
+  for (const auto& c : flat.stance.contacts) src.ball_feet[c.frame] = 0.0;
+  const Robot points(src);
+  Stance on_floor = flat.stance;  // the frames' points on the floor's plane
+  for (auto& c : on_floor.contacts) c.position.z() = flat.floor_height;
+  EXPECT_NEAR(points.frameDepth(points.frameId(on_floor.contacts[0].frame)), 0.02, 1e-6);
+  PostureGenerator gen(points, &env, p);
+  const PostureResult r = gen.generate(on_floor, points.defaultPosture());
+  EXPECT_FALSE(r.success);
+  EXPECT_EQ(r.iterations, 0);
+  for (const std::string part :
+       {"contact 0 (frame '" + on_floor.contacts[0].frame + "') can't be realized",
+        std::string("20.0 mm inside link"), std::string("half-space 'floor'"),
+        std::string("10.0 mm"), std::string("ball_feet")})
+    EXPECT_NE(r.message.find(part), std::string::npos) << r.message;
+  // A frame on its link's surface (ANYmal's ground frames in examples/hard/) is not refused.
+  EXPECT_LT(anymal().frameDepth(anymal().frameId("LF_FOOT")), 0.01);
+}
+
+TEST(BallFeet, TheCommandLineWarnsOfAFootFrameOffTheGroundAndRefusesASinkingOne) {
+  // Go1's own frames on the floor's plane: as balls a posture at once; as points (ball_feet 0)
+  // `nspg generate` prints what `nspg robot info` knows of each frame, then fails at once.
+  test::TempDir dir;
+  const std::string stance = R"(q: standing
+stance:
+  - {frame: FL_foot, type: point, position: [0.1881, 0.1300, -0.3], friction: 0.5}
+  - {frame: FR_foot, type: point, position: [0.1881, -0.1300, -0.3], friction: 0.5}
+  - {frame: RL_foot, type: point, position: [-0.1881, 0.1300, -0.3], friction: 0.5}
+  - {frame: RR_foot, type: point, position: [-0.1881, -0.1300, -0.3], friction: 0.5}
+environment:
+  - {name: floor, type: halfspace, position: [0, 0, -0.3]}
+)";
+  const std::string balls = dir.write("balls.yaml", "robot: go1\n" + stance);
+  const std::string points = dir.write(
+      "points.yaml",
+      "robot: {name: go1, ball_feet: {FL_foot: 0, FR_foot: 0, RL_foot: 0, RR_foot: 0}}\n" + stance);
+  const test::CliRun ok = test::runCli("generate " + balls);
+  EXPECT_EQ(ok.status, 0) << ok.out;
+  EXPECT_EQ(ok.out.find("above the lowest point"), std::string::npos) << ok.out;
+  const test::CliRun bad = test::runCli("generate " + points);
+  EXPECT_NE(bad.status, 0) << bad.out;
+  for (const char* part : {"points.yaml: contact 0 (frame 'FL_foot'): contact frame 'FL_foot'",
+                           "20.0 mm above the lowest point of link 'FL_foot' at posture 'standing'",
+                           "0 iterations", "contact 0 (frame 'FL_foot') can't be realized"})
+    EXPECT_NE(bad.out.find(part), std::string::npos) << part << "\n" << bad.out;
 }
 
 }  // namespace

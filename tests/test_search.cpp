@@ -217,6 +217,7 @@ struct ScriptedSearch {
   ScriptedIK ik;
   ScriptedCheck final_check;
   const CancellationToken* cancel = nullptr;
+  std::string impossible;  // never: the loop runs
   Eigen::VectorXd q_old, q_pose, seed, q_new;
   CandidateState current, next;
   std::vector<Eigen::VectorXd> integrated_from;

@@ -104,4 +104,34 @@ std::vector<BallFoot> findBallFeet(const Robot& model) {
   return out;
 }
 
+std::vector<double> frameDepths(const Robot& model) {
+  const CollisionModel::Impl& rm = CollisionModelAccess::impl(model.collision());
+  RobotData data(model);
+  CollisionData cdata(model.collision());
+  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
+  forwardKinematics(model, data, model.neutralConfiguration());
+  pinocchio::updateFramePlacements(rm.model(), pinocchioData(data));
+  pinocchio::updateGeometryPlacements(rm.model(), pinocchioData(data), rm.geom, gd);
+  RobotGeometry geometry(rm);
+  geometry.place(gd);
+  NarrowPhase narrow;
+  coal::Sphere point(1e-9);
+  point.computeLocalAABB();
+  std::vector<double> out(static_cast<std::size_t>(model.numFrames()), 0.0);
+  for (int f = 0; f < model.numFrames(); ++f) {
+    const auto it =
+        std::find(rm.collision_links.begin(), rm.collision_links.end(), model.frameLink(f));
+    if (it == rm.collision_links.end()) continue;
+    const coal::Transform3s at(Eigen::Matrix3d::Identity(),
+                               pinocchioData(data).oMf[static_cast<std::size_t>(f)].translation());
+    Eigen::Vector3d pa, pb;
+    for (int g : geometry.linkGeometries(static_cast<int>(it - rm.collision_links.begin()))) {
+      const double d =
+          narrow.distance(&point, at, geometry.prepared(g).geometry, geometry.world(g).tf, pa, pb);
+      out[static_cast<std::size_t>(f)] = std::max(out[static_cast<std::size_t>(f)], -d);
+    }
+  }
+  return out;
+}
+
 }  // namespace nspg

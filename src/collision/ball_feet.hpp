@@ -17,4 +17,9 @@ namespace nspg {
 /// default posture; `model`'s own ball feet (its source's) are not used.
 std::vector<BallFoot> findBallFeet(const Robot& model);
 
+/// Per frame of `model`: how deep its origin lies inside its link's geometry (the largest
+/// penetration of a point at the origin into one of the link's shapes, Coal's signed
+/// distance), 0 outside it or on a link without geometry.
+std::vector<double> frameDepths(const Robot& model);
+
 }  // namespace nspg

@@ -32,6 +32,7 @@ void SearchCore::begin(const Stance& st, const Stance* stability_stance,
   else
     stab.emplace(*stance);
   validateConfiguration(robot, q_prev, seed_name);
+  impossible = env ? sinkingContact(robot, *env, params.check.collision, st) : std::string();
   rng.seed(params.seed);
   ik.options() = ik_options;
   ik.options().eps_position = params.check.eps_position;

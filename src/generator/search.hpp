@@ -113,6 +113,8 @@ struct SearchCore {
   Eigen::VectorXd nu, v, q_old, q_pose, seed, q_new;
   CandidateState current, next;
   std::optional<BoundStance> stance, stab;  ///< of the current generate()
+  /// Why no posture can realize the stance (sinkingContact), found by begin(); empty: search.
+  std::string impossible;
   const CancellationToken* cancel = nullptr;
 };
 
@@ -159,6 +161,11 @@ PostureResult run(Core& s, Policy& policy, const Eigen::VectorXd& q_prev) {
     return out.check.feasible;
   };
 
+  if (!s.impossible.empty()) {  // fails at once: no posture exists to search for
+    s.q_pose = q_prev;
+    out.check = s.final_check.check(stance.stance(), s.stab->stance(), s.q_pose);
+    return finish(false, s.impossible);
+  }
   const bool met = solve(q_prev, q_prev);
   policy.evaluate(met, s.current, out);
   if (s.current.feasible() && accept()) return finish(true, "");

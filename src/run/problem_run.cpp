@@ -26,7 +26,13 @@ ProblemParts loadParts(const std::string& path) {
   validateProblemStance(file, robot);
   Environment environment = problemEnvironment(file);
   std::vector<std::string> warnings;
-  for (const auto& w : stanceWarnings(file.stance, robot)) warnings.push_back(file.path + ": " + w);
+  for (std::size_t k = 0; k < file.stance.contacts.size(); ++k) {
+    const std::string& frame = file.stance.contacts[k].frame;
+    const std::string w = robot.contactWarning(file.stance.contacts[k]);
+    if (!w.empty())
+      warnings.push_back(file.path + ": contact " + std::to_string(k) + " (frame '" + frame +
+                         "'): " + w);
+  }
   return {std::move(file), std::move(robot), std::move(q), std::move(environment),
           std::move(warnings)};
 }

@@ -71,7 +71,7 @@ LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& 
     for (std::size_t k = 0; k < sc.stances[i].contacts.size(); ++k) {
       const std::string& frame = sc.stances[i].contacts[k].frame;
       if (!frames.insert(frame).second) continue;
-      const std::string w = contactFrameWarning(robot, frame);
+      const std::string w = robot.contactWarning(sc.stances[i].contacts[k]);
       if (!w.empty())
         warnings.push_back(sc.path + ": stance " + std::to_string(i) + ", contact " +
                            std::to_string(k) + " (frame '" + frame + "'): " + w);
@@ -86,7 +86,7 @@ LoadedScenario loadScenario(const std::string& path, const ScenarioReadOptions& 
     for (std::size_t k = 0; k < sc.planner->contacts.size(); ++k) {
       const std::string& frame = sc.planner->contacts[k].contact.frame;
       if (!frames.insert(frame).second) continue;
-      const std::string w = contactFrameWarning(robot, frame);
+      const std::string w = robot.contactWarning(sc.planner->contacts[k].contact);
       if (!w.empty())
         warnings.push_back(at + "contacts[" + std::to_string(k) + "] (frame '" + frame +
                            "'): " + w);

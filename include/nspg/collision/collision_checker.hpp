@@ -156,4 +156,13 @@ class CollisionChecker {
   std::unique_ptr<Impl> impl_;
 };
 
+/// Why no posture can realize `stance` on `environment`, or empty: a contact (not a ball
+/// foot's) whose frame lies deeper inside its link's geometry (Robot::frameDepth) than
+/// `options.sink_tolerance`, on a half-space whose plane passes within ε_touch of its point:
+/// in every posture its link reaches that deep below the plane, and the half-space lets a link
+/// sink only the tolerance. Names the contact, the frame, the link, the depth and the obstacle.
+/// (A box floor does not test sinking; a scanned floor is not looked at here.)
+std::string sinkingContact(const Robot& robot, const Environment& environment,
+                           const CollisionOptions& options, const Stance& stance);
+
 }  // namespace nspg
