@@ -189,7 +189,7 @@ TEST(BallFeet, AContactThatForcesItsLinkIntoTheFloorFailsAtOnceNamingTheFrame) {
   const PostureResult r = gen.generate(on_floor, points.defaultPosture());
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.iterations, 0);
-  for (const std::string part :
+  for (const std::string& part :
        {"contact 0 (frame '" + on_floor.contacts[0].frame + "') can't be realized",
         std::string("20.0 mm inside link"), std::string("half-space 'floor'"),
         std::string("10.0 mm"), std::string("ball_feet")})

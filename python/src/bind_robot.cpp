@@ -56,22 +56,28 @@ void bindRobot(nb::module_& m) {
                     "qz qw).")
       .def(
           "__init__",
-          [](Robot* self, const std::string& name) {
-            const RobotSource src = robotSource(name);
+          [](Robot* self, const std::string& name, const std::map<std::string, double>& balls) {
+            RobotSource src = robotSource(name);
+            src.ball_feet = balls;
             nb::gil_scoped_release release;
             new (self) Robot(src);
           },
-          "name"_a, "A robot of the catalog by name (robot_names()).")
+          "name"_a, nb::kw_only(), "ball_feet"_a = std::map<std::string, double>{},
+          "A robot of the catalog by name (robot_names()); ball_feet {FRAME: RADIUS} overrides "
+          "the ball feet its geometry shows (0: an ordinary point).")
       .def(
           "__init__",
           [](Robot* self, const std::string& urdf, const std::string& srdf,
-             const std::vector<std::string>& package_dirs, const std::string& name) {
-            const RobotSource src = sourceFromPaths(urdf, srdf, package_dirs, name);
+             const std::vector<std::string>& package_dirs, const std::string& name,
+             const std::map<std::string, double>& balls) {
+            RobotSource src = sourceFromPaths(urdf, srdf, package_dirs, name);
+            src.ball_feet = balls;
             nb::gil_scoped_release release;
             new (self) Robot(src);
           },
           nb::kw_only(), "urdf"_a, "srdf"_a = "", "package_dirs"_a = std::vector<std::string>{},
-          "name"_a = "", "A robot from its files (package://NAME/ resolved in package_dirs).")
+          "name"_a = "", "ball_feet"_a = std::map<std::string, double>{},
+          "A robot from its files (package://NAME/ resolved in package_dirs).")
       .def_prop_ro("name", [](const Robot& r) { return r.name(); })
       .def_prop_ro("urdf", [](const Robot& r) { return r.urdfPath(); })
       .def_prop_ro("srdf", [](const Robot& r) { return r.srdfPath(); })
@@ -94,6 +100,15 @@ void bindRobot(nb::module_& m) {
           [](const Robot& r, const std::string& name) { return r.referencePosture(name); },
           "name"_a)
       .def("has_frame", [](const Robot& r, const std::string& f) { return r.hasFrame(f); })
+      .def_prop_ro(
+          "ball_feet",
+          [](const Robot& r) {
+            std::map<std::string, double> out;
+            for (const auto& b : r.ballFeet()) out[b.frame] = b.radius;
+            return out;
+          },
+          "The ball feet as {frame: radius in m}: a point contact there holds the ball's centre "
+          "one radius above the contact point (docs/robots.md, Ball feet).")
       .def_prop_ro(
           "collision_links", [](const Robot& r) { return r.collision().links(); },
           "The links that carry collision geometry (the collision model's).")

@@ -320,3 +320,15 @@ def test_parameters_are_the_files_record(cli, problem, tmp_path):
     back = nspg.result_from_json(run.to_json())
     a, b = back.parameters.to_dict(), run.parameters.to_dict()
     assert a.keys() == b.keys() and all(np.array_equal(a[k], b[k]) for k in a)
+
+
+def test_ball_feet_found_and_overridden():
+    # Go1's foot frames are the centres of 2 cm spheres: ball feet, as `nspg robot info` says.
+    go1 = nspg.Robot("go1")
+    assert sorted(go1.ball_feet) == ["FL_foot", "FR_foot", "RL_foot", "RR_foot"]
+    assert all(abs(r - 0.02) < 1e-9 for r in go1.ball_feet.values())
+    points = nspg.Robot("go1", ball_feet={"FL_foot": 0.0})
+    assert "FL_foot" not in points.ball_feet and "FR_foot" in points.ball_feet
+    with pytest.raises(nspg.Error, match="ball_feet: 'nope' is not a frame"):
+        nspg.Robot("go1", ball_feet={"nope": 0.02})
+    assert nspg.Robot("talos").ball_feet == {}
