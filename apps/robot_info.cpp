@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdlib>
 #include <iomanip>
 #include <iostream>
 #include <limits>
@@ -22,6 +23,7 @@ struct RobotInfoOptions {
   bool json = false;
   bool no_cache = false;
   std::vector<std::string> collision;  ///< LINK=hull|decomposition|mesh
+  std::vector<std::string> ball_feet;  ///< FRAME=RADIUS
 };
 
 nlohmann::ordered_json volumeJson(double v) {
@@ -227,6 +229,8 @@ void addRobotCommand(CLI::App& app) {
                  "recompute the self-collision matrix, hulls and decompositions");
   info->add_option("--collision", opts->collision,
                    "LINK=hull|decomposition|mesh: a link's collision geometry (repeatable)");
+  info->add_option("--ball-foot", opts->ball_feet,
+                   "FRAME=RADIUS: a ball foot's radius in m, 0 for an ordinary point (repeatable)");
   info->callback([opts]() {
     RobotSource src;
     if (!opts->urdf.empty()) {
@@ -251,6 +255,14 @@ void addRobotCommand(CLI::App& app) {
       } catch (const std::exception& e) {
         throw CLI::ValidationError("--collision", e.what());
       }
+    }
+    for (const auto& b : opts->ball_feet) {
+      const auto eq = b.find('=');
+      char* end = nullptr;
+      const double r = eq == std::string::npos ? 0 : std::strtod(b.c_str() + eq + 1, &end);
+      if (eq == std::string::npos || eq == 0 || end == b.c_str() + eq + 1 || *end != '\0')
+        throw CLI::ValidationError("--ball-foot", "expected FRAME=RADIUS (m), got '" + b + "'");
+      src.ball_feet[b.substr(0, eq)] = r;
     }
     CollisionModelOptions mo;
     mo.self_collision.use_cache = !opts->no_cache;
