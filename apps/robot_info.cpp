@@ -39,7 +39,7 @@ struct Candidates {
 
 Candidates findCandidates(const Robot& m) {
   Candidates c;
-  c.posture = m.referencePostures().empty() ? "neutral" : m.referencePostures().front().name;
+  c.posture = m.defaultPostureName();
   c.list = contactCandidates(m, m.defaultPosture());
   c.warnings = contactCandidateWarnings(m, c.list, c.posture);
   return c;

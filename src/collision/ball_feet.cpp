@@ -5,8 +5,6 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <pinocchio/algorithm/frames.hpp>
-#include <pinocchio/algorithm/geometry.hpp>
 
 #include "collision/collision_model_impl.hpp"
 #include "collision/narrow_phase.hpp"
@@ -29,24 +27,15 @@ constexpr double kSurface = 0.005;
 
 }  // namespace
 
-std::vector<BallFoot> findBallFeet(const Robot& model) {
-  const Eigen::VectorXd q = model.defaultPosture();
+std::vector<BallFoot> findBallFeet(const Robot& model, PlacedGeometry& placed) {
   std::vector<std::string> feet;  // the links a leg touches the ground with
-  for (const auto& c : contactCandidates(model, q))
+  for (const auto& c : contactCandidates(model, model.defaultPosture()))
     if (c.kind == ContactCandidateKind::Foot) feet.push_back(c.link);
-  const CollisionModel& collision = model.collision();
-  const CollisionModel::Impl& rm = CollisionModelAccess::impl(collision);
-  RobotData data(model);
-  CollisionData cdata(collision);
-  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
+  const CollisionModel::Impl& rm = CollisionModelAccess::impl(model.collision());
   const pinocchio::Model& pm = rm.model();
-  auto& pd = pinocchioData(data);
-  forwardKinematics(model, data, q);
-  pinocchio::updateFramePlacements(pm, pd);
-  pinocchio::updateGeometryPlacements(pm, pd, rm.geom, gd);
-  RobotGeometry geometry(rm);
-  geometry.place(gd);
-  NarrowPhase narrow;
+  const auto& pd = pinocchioData(placed.data);
+  const RobotGeometry& geometry = placed.geometry;
+  NarrowPhase& narrow = placed.narrow;
 
   std::vector<BallFoot> out;
   std::vector<Eigen::Vector3d> dirs;
@@ -104,17 +93,11 @@ std::vector<BallFoot> findBallFeet(const Robot& model) {
   return out;
 }
 
-std::vector<double> frameDepths(const Robot& model) {
+std::vector<double> frameDepths(const Robot& model, PlacedGeometry& placed) {
   const CollisionModel::Impl& rm = CollisionModelAccess::impl(model.collision());
-  RobotData data(model);
-  CollisionData cdata(model.collision());
-  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
-  forwardKinematics(model, data, model.neutralConfiguration());
-  pinocchio::updateFramePlacements(rm.model(), pinocchioData(data));
-  pinocchio::updateGeometryPlacements(rm.model(), pinocchioData(data), rm.geom, gd);
-  RobotGeometry geometry(rm);
-  geometry.place(gd);
-  NarrowPhase narrow;
+  const auto& pd = pinocchioData(placed.data);
+  const RobotGeometry& geometry = placed.geometry;
+  NarrowPhase& narrow = placed.narrow;
   coal::Sphere point(1e-9);
   point.computeLocalAABB();
   std::vector<double> out(static_cast<std::size_t>(model.numFrames()), 0.0);
@@ -123,7 +106,7 @@ std::vector<double> frameDepths(const Robot& model) {
         std::find(rm.collision_links.begin(), rm.collision_links.end(), model.frameLink(f));
     if (it == rm.collision_links.end()) continue;
     const coal::Transform3s at(Eigen::Matrix3d::Identity(),
-                               pinocchioData(data).oMf[static_cast<std::size_t>(f)].translation());
+                               pd.oMf[static_cast<std::size_t>(f)].translation());
     Eigen::Vector3d pa, pb;
     for (int g : geometry.linkGeometries(static_cast<int>(it - rm.collision_links.begin()))) {
       const double d =

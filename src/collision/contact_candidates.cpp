@@ -135,15 +135,10 @@ std::vector<ContactCandidate> contactCandidates(const Robot& model, const Eigen:
                 model.name() + "' has nq = " + std::to_string(model.nq()));
   if (!q.allFinite()) throw Error("contact candidates: q has a non-finite entry");
   const CollisionModel::Impl& rm = CollisionModelAccess::impl(model.collision());
-  RobotData data(model);
-  CollisionData cdata(model.collision());
-  auto& gd = CollisionModelAccess::impl(cdata).geom_data;
-  forwardKinematics(model, data, q);
-  pinocchio::updateFramePlacements(rm.model(), pinocchioData(data));
-  pinocchio::updateGeometryPlacements(rm.model(), pinocchioData(data), rm.geom, gd);
-  RobotGeometry geometry(rm);
-  geometry.place(gd);
-  NarrowPhase narrow;
+  PlacedGeometry placed(model, q);
+  RobotData& data = placed.data;
+  const RobotGeometry& geometry = placed.geometry;
+  NarrowPhase& narrow = placed.narrow;
 
   // Each collision link's lowest points and lowest height.
   const std::size_t nlinks = rm.collision_links.size();

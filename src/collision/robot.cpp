@@ -8,13 +8,13 @@ namespace nspg {
 
 Robot::Robot(const RobotSource& source, const CollisionModelOptions& options)
     : RobotModel(source), collision_(*this, options) {
-  setBallFeet(findBallFeet(*this));
-  frame_depth_ = frameDepths(*this);
-  const auto candidates = contactCandidates(*this, defaultPosture());
-  const std::string posture =
-      referencePostures().empty() ? "neutral" : referencePostures().front().name;
-  for (const auto& c : candidates)
-    for (const auto& w : contactCandidateWarnings(*this, {c}, posture)) foot_warnings_[c.frame] = w;
+  PlacedGeometry placed(*this, defaultPosture());  // both analyses at one placement
+  setBallFeet(findBallFeet(*this, placed));
+  frame_depth_ = frameDepths(*this, placed);
+  // the candidates again, their ball feet known: the warnings robot info gives
+  for (const auto& c : contactCandidates(*this, defaultPosture()))
+    for (const auto& w : contactCandidateWarnings(*this, {c}, defaultPostureName()))
+      foot_warnings_[c.frame] = w;
   warnings_ = RobotModel::warnings();
   warnings_.insert(warnings_.end(), collision_.warnings().begin(), collision_.warnings().end());
 }

@@ -2,6 +2,11 @@
 
 #include "collision/robot_geometry.hpp"
 
+#include <pinocchio/algorithm/frames.hpp>
+#include <pinocchio/algorithm/geometry.hpp>
+
+#include "nspg/robot/pinocchio.hpp"
+
 namespace nspg {
 
 RobotGeometry::RobotGeometry(const CollisionModel::Impl& robot) : robot_(robot) {
@@ -29,6 +34,18 @@ void RobotGeometry::place(const pinocchio::GeometryData& data) {
     w.aabb_min = w.obb.c - e;
     w.aabb_max = w.obb.c + e;
   }
+}
+
+PlacedGeometry::PlacedGeometry(const Robot& robot, const Eigen::VectorXd& q)
+    : data(robot),
+      collision_data(robot.collision()),
+      geometry(CollisionModelAccess::impl(robot.collision())) {
+  const CollisionModel::Impl& rm = CollisionModelAccess::impl(robot.collision());
+  auto& gd = CollisionModelAccess::impl(collision_data).geom_data;
+  forwardKinematics(robot, data, q);
+  pinocchio::updateFramePlacements(rm.model(), pinocchioData(data));
+  pinocchio::updateGeometryPlacements(rm.model(), pinocchioData(data), rm.geom, gd);
+  geometry.place(gd);
 }
 
 }  // namespace nspg

@@ -11,7 +11,10 @@
 
 #include "collision/bounding_volumes.hpp"
 #include "collision/collision_model_impl.hpp"
+#include "collision/narrow_phase.hpp"
 #include "collision/prepared_geometry.hpp"
+#include "nspg/collision/robot.hpp"
+#include "nspg/robot/kinematics.hpp"
 
 namespace nspg {
 
@@ -48,6 +51,16 @@ class RobotGeometry {
   std::vector<GeometryWorld> world_;
   std::vector<Eigen::Vector3d> centres_;
   std::vector<std::vector<int>> link_geoms_;
+};
+
+/// A robot's geometry placed once at a posture, with workspaces of its own: what the one-off
+/// analyses read (contact candidates, ball feet, frames' depths), not the checks.
+struct PlacedGeometry {
+  PlacedGeometry(const Robot& robot, const Eigen::VectorXd& q);
+  RobotData data;  ///< the kinematics at q, frames placed
+  CollisionData collision_data;
+  RobotGeometry geometry;
+  NarrowPhase narrow;
 };
 
 }  // namespace nspg

@@ -14,9 +14,8 @@ std::string sinkingContact(const Robot& robot, const Environment& environment,
     const Contact& c = stance.contacts[k];
     if (!robot.hasFrame(c.frame)) continue;
     const int f = robot.frameId(c.frame);
-    const bool ball = c.type == ContactType::Point && !c.upright && robot.ballFoot(f) != nullptr;
     const double depth = robot.frameDepth(f);
-    if (ball || !(depth > options.sink_tolerance)) continue;
+    if (contactBall(robot, f, c) != nullptr || !(depth > options.sink_tolerance)) continue;
     for (const Obstacle& o : environment.obstacles()) {
       if (o.type != ObstacleType::HalfSpace) continue;
       const Eigen::Vector3d n = o.pose.linear().col(2);

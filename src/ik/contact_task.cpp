@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "nspg/stance/stance.hpp"
+
 namespace nspg {
 namespace {
 
@@ -17,18 +19,12 @@ double angleBetween(const Eigen::Vector3d& a, const Eigen::Vector3d& b) {
   return std::atan2(a.cross(b).norm(), a.dot(b));
 }
 
-/// The ball foot a contact on `frame` drives: a point contact's, not a wheel's.
-const BallFoot* ballOf(const RobotModel& model, int frame, const Contact& contact) {
-  if (contact.type != ContactType::Point || contact.upright) return nullptr;
-  return model.ballFoot(frame);
-}
-
 }  // namespace
 
 Eigen::Vector3d contactPoint(const RobotModel& model, const RobotData& data, int frame,
                              const Contact& contact) {
   const Eigen::Isometry3d T = framePlacement(model, data, frame);
-  const BallFoot* ball = ballOf(model, frame, contact);
+  const BallFoot* ball = contactBall(model, frame, contact);
   if (ball == nullptr) return T.translation();
   return T * ball->centre - ball->radius * contact.rotation().col(2);
 }
@@ -41,7 +37,7 @@ int ContactTask::rowsOf(const Contact& contact) {
 ContactTask::ContactTask(const RobotModel& model, const Contact& contact)
     : frame_(model.frameId(contact.frame)),
       rows_(rowsOf(contact)),
-      ball_(ballOf(model, frame_, contact)),
+      ball_(contactBall(model, frame_, contact)),
       p_d_(contact.position),
       R_d_(contact.rotation()),
       J6_(6, model.nv()) {}

@@ -441,6 +441,10 @@ Eigen::VectorXd RobotModel::defaultPosture() const {
   return impl_->postures.empty() ? neutralConfiguration() : impl_->postures.front().q;
 }
 
+std::string RobotModel::defaultPostureName() const {
+  return impl_->postures.empty() ? "neutral" : impl_->postures.front().name;
+}
+
 const std::vector<Chain>& RobotModel::chains() const { return impl_->chains; }
 bool RobotModel::chainsFromSrdf() const { return impl_->chains_from_srdf; }
 

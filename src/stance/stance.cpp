@@ -125,4 +125,9 @@ std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& 
   return out;
 }
 
+const BallFoot* contactBall(const RobotModel& robot, int frame_id, const Contact& contact) {
+  if (contact.type != ContactType::Point || contact.upright) return nullptr;
+  return robot.ballFoot(frame_id);
+}
+
 }  // namespace nspg

@@ -179,6 +179,8 @@ class RobotModel {
   const Eigen::VectorXd& referencePosture(const std::string& name) const;
   /// The default reference: the SRDF's first group state, or the neutral configuration.
   Eigen::VectorXd defaultPosture() const;
+  /// Its name: the group state's, or "neutral".
+  std::string defaultPostureName() const;
 
   const std::vector<Chain>& chains() const;
   bool chainsFromSrdf() const;

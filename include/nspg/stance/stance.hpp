@@ -35,4 +35,8 @@ std::vector<std::string> stanceWarnings(const Stance& stance, const RobotModel& 
 /// The same for one frame: why a contact at it can't work as meant, or empty.
 std::string contactFrameWarning(const RobotModel& robot, const std::string& frame);
 
+/// The ball foot a contact on frame `frame_id` drives (RobotModel::ballFoot), null for none: a
+/// point contact's, never a wheel's (upright) or a surface's (docs/robots.md, "Ball feet").
+const BallFoot* contactBall(const RobotModel& robot, int frame_id, const Contact& contact);
+
 }  // namespace nspg
