@@ -51,6 +51,8 @@ Runs runSeeds(const Loaded& l, const std::string& method, double timeout, int se
               RunOptions o = {}) {
   o.method = methodFromString(method);
   o.parameters.set("timeout", timeout);
+  if (o.method == Method::NSPG && !o.parameters.find("strategy"))
+    o.parameters.set("strategy", std::string("paper"));  // the paper's tables: Algorithm 1
   o.seed = 1;
   o.repetitions = seeds;
   const RunResult run = runScenario(l, o, [](const RunProgress& e) {

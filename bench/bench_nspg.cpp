@@ -47,6 +47,11 @@ nspg::Obstacle box(const std::string& name, const Eigen::Vector3d& c, const Eige
   return o;
 }
 
+/// Argument 0: the paper's strategy (Algorithm 1, the figure); 1: the hybrid default.
+nspg::SearchStrategy strategyOf(const benchmark::State& state) {
+  return state.range(0) == 0 ? nspg::SearchStrategy::Paper : nspg::SearchStrategy::Hybrid;
+}
+
 /// Whole NSPG calls in the corridor (seed varies per call): t̄ and iterations per second.
 void BM_NSPGCorridor(benchmark::State& state) {
   const nspg::ProblemFile problem =
@@ -56,6 +61,8 @@ void BM_NSPGCorridor(benchmark::State& state) {
   const Eigen::VectorXd q = nspg::problemConfiguration(problem, centauro());
   nspg::NSPGParameters p;
   p.timeout = 0.5;
+  p.strategy = strategyOf(state);
+  state.SetLabel(nspg::toString(p.strategy));
   nspg::PostureGenerator nspg(centauro(), &env, p);
   long iterations = 0, ok = 0, calls = 0;
   for (auto _ : state) {
@@ -78,6 +85,9 @@ void BM_NSPGIterationCaged(benchmark::State& state) {
   nspg::NSPGParameters p;
   p.timeout = 0;
   p.max_iterations = 200;
+  p.strategy = strategyOf(state);
+  p.stuck_after = 0;  // the hybrid's pushes from the start: the cost of a directed iteration
+  state.SetLabel(nspg::toString(p.strategy));
   nspg::PostureGenerator nspg(centauro(), &env, p);
   const Eigen::VectorXd q = onFloor();
   const auto s = wheels(q);
@@ -87,8 +97,8 @@ void BM_NSPGIterationCaged(benchmark::State& state) {
       benchmark::Counter(static_cast<double>(iterations), benchmark::Counter::kIsRate);
 }
 
-BENCHMARK(BM_NSPGCorridor)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_NSPGIterationCaged)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NSPGCorridor)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_NSPGIterationCaged)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -845,25 +845,92 @@ TEST(CollisionChecker, CloudDistanceIsTheDistanceToItsCells) {
 // ---------------------------------------------------------------------------------------
 // The narrow phase's boolean test and support points against Coal's distances and the hulls
 
-TEST(NarrowPhase, WithinMarginAgreesWithCoalDistance) {
+/// The exact hulls of a few of CENTAURO's links (pelvis, ankle, arm, wheel), then a box, a
+/// cylinder, a sphere and a capsule (with `cell`: a 2 cm box, an octree cell, after the box),
+/// their local boxes computed. `hulls`: how many of them are hulls.
+std::vector<std::shared_ptr<coal::ShapeBase>> testShapes(bool cell, std::size_t* hulls = nullptr) {
   const auto& r = CollisionModelAccess::impl(robot().collision());
-  // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a capsule, a point.
   std::vector<std::shared_ptr<coal::ShapeBase>> shapes;
   for (const char* link : {"pelvis", "ankle2_1", "arm1_4", "ball1"})
     for (std::size_t g = 0; g < r.geom.ngeoms; ++g)
       if (r.collision_links[static_cast<std::size_t>(r.geom_link[g])] == link) {
         const auto* c =
             dynamic_cast<const coal::ConvexBase*>(r.geom.geometryObjects[g].geometry.get());
-        ASSERT_NE(c, nullptr);
+        if (!c) throw Error(std::string("test: link ") + link + " is not a hull");
         auto pts = std::make_shared<std::vector<coal::Vec3s>>(*c->points);
         shapes.emplace_back(exactHullOf(pts, c->num_points));
       }
-  const std::size_t hulls = shapes.size();
+  if (hulls) *hulls = shapes.size();
   shapes.push_back(std::make_shared<coal::Box>(0.3, 0.05, 0.2));
+  if (cell) shapes.push_back(std::make_shared<coal::Box>(0.02, 0.02, 0.02));
   shapes.push_back(std::make_shared<coal::Cylinder>(0.124, 0.03));
   shapes.push_back(std::make_shared<coal::Sphere>(0.07));
   shapes.push_back(std::make_shared<coal::Capsule>(0.05, 0.2));
   for (auto& sh : shapes) sh->computeLocalAABB();
+  return shapes;
+}
+
+TEST(NarrowPhase, DistanceAgreesWithCoalsDistanceAndDoesNotAllocate) {
+  // NarrowPhase::distance runs Coal's GJK and EPA itself on two convex shapes (no per-call
+  // reset): the same signed distance and witness points as coal::distance, separated and
+  // penetrating, on CENTAURO's hulls, boxes, cylinders, spheres and capsules.
+  const auto shapes = testShapes(true);
+  NarrowPhase narrow;
+  std::mt19937 rng(11);
+  std::uniform_real_distribution<double> u(-1, 1);
+  int penetrating = 0, separated = 0;
+  auto pairOf = [&](int k, coal::Transform3s& Ta, coal::Transform3s& Tb) {
+    const Eigen::Matrix3d Ra = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const Eigen::Matrix3d Rb = Eigen::Quaterniond::UnitRandom().toRotationMatrix();
+    const double reach = k % 2 ? 0.1 : 0.3;
+    Ta = coal::Transform3s(Ra, Vec3(reach * u(rng), reach * u(rng), reach * u(rng)));
+    Tb = coal::Transform3s(Rb, Vec3::Zero());
+  };
+  for (int k = 0; k < 3000; ++k) {
+    const std::size_t a = static_cast<std::size_t>(rng() % shapes.size());
+    const std::size_t b = static_cast<std::size_t>(rng() % shapes.size());
+    coal::Transform3s Ta, Tb;
+    pairOf(k, Ta, Tb);
+    coal::DistanceRequest request(true, true);
+    request.gjk_initial_guess = coal::GJKInitialGuess::BoundingVolumeGuess;
+    coal::DistanceResult result;
+    const double want = coal::distance(shapes[a].get(), Ta, shapes[b].get(), Tb, request, result);
+    Vec3 pa, pb;
+    const double got = narrow.distance(shapes[a].get(), Ta, shapes[b].get(), Tb, pa, pb);
+    // EPA's and GJK's tolerances are 1e-6: the same algorithm to that precision.
+    EXPECT_NEAR(got, want, 1e-5) << "shapes " << a << ", " << b;
+    EXPECT_NEAR((pa - pb).norm(), std::abs(got), 1e-5);
+    if (want > 1e-4) {
+      EXPECT_LT((pa - result.nearest_points[0]).norm(), 1e-3) << "shapes " << a << ", " << b;
+      EXPECT_LT((pb - result.nearest_points[1]).norm(), 1e-3) << "shapes " << a << ", " << b;
+    }
+    (got < 0 ? penetrating : separated) += 1;
+  }
+  EXPECT_GT(penetrating, 300);
+  EXPECT_GT(separated, 300);
+  NSPG_REQUIRE_ALLOCATION_COUNTING();
+  std::vector<std::pair<coal::Transform3s, coal::Transform3s>> poses(200);
+  for (int k = 0; k < 200; ++k)
+    pairOf(k, poses[static_cast<std::size_t>(k)].first, poses[static_cast<std::size_t>(k)].second);
+  Vec3 pa, pb;
+  double sum = 0;
+  g_allocations = 0;
+  g_counting = true;
+  for (int k = 0; k < 200; ++k) {
+    const auto& [Ta, Tb] = poses[static_cast<std::size_t>(k)];
+    sum += narrow.distance(shapes[static_cast<std::size_t>(k) % shapes.size()].get(), Ta,
+                           shapes[static_cast<std::size_t>(k * 7 + 3) % shapes.size()].get(), Tb,
+                           pa, pb);
+  }
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_TRUE(std::isfinite(sum));
+}
+
+TEST(NarrowPhase, WithinMarginAgreesWithCoalDistance) {
+  // Shapes: the exact hulls of a few links, a box, a cylinder, a sphere, a capsule, a point.
+  std::size_t hulls = 0;
+  const auto shapes = testShapes(false, &hulls);
   coal::Sphere point(0.0);  // the point of the touch tests
   coal::Sphere tiny(1e-9);  // its stand-in for coal::distance
   NarrowPhase narrow;
@@ -1014,6 +1081,43 @@ TEST(CollisionChecker, PerStanceWorkIsCachedAndIsFreeDoesNotAllocate) {
   EXPECT_EQ(checker.stats().stance_updates, 2u);
   EXPECT_GT(checker.stats().self_narrow, 0u);
   EXPECT_GT(checker.stats().octree_nodes, 0u);
+}
+
+TEST(CollisionChecker, CollidingDistancesDoNotAllocate) {
+  // What the directed push reads on every candidate: the colliding links' distances to the
+  // boxes and to a cloud, after the search's report, allocate nothing once warm (Coal's
+  // distance queries included).
+  test::TempDir dir;
+  const Eigen::VectorXd q = balanced();
+  const Environment env = corridor(dir);
+  CollisionChecker checker(robot(), env);
+  const Stance stance = wheelStance(q);
+  Eigen::VectorXd left = q, right = q;
+  left[1] += 0.1;
+  right[1] -= 0.1;
+  RobotData at_left(robot()), at_right(robot());
+  computeKinematics(robot(), at_left, left);
+  computeKinematics(robot(), at_right, right);
+  CollisionReport chains;
+  chains.with_pairs = false;
+  std::size_t found = 0;
+  auto both = [&] {
+    for (const RobotData* d : {&at_left, &at_right}) {
+      checker.isFree(*d, stance, &chains);
+      found += checker.collidingDistances(stance, 1e-3).size();
+      found += checker.collidingSelfDistances(1e-3).size();
+    }
+  };
+  both();  // warm-up
+  ASSERT_GT(found, 0u);
+  NSPG_REQUIRE_ALLOCATION_COUNTING();
+  found = 0;
+  g_allocations = 0;
+  g_counting = true;
+  for (int i = 0; i < 20; ++i) both();
+  g_counting = false;
+  EXPECT_EQ(g_allocations.load(), 0);
+  EXPECT_GT(found, 0u);
 }
 
 TEST(CollisionChecker, BadInputThrows) {

@@ -1,6 +1,6 @@
-// The directed search strategy (parameters.strategy: directed): the hard problems of
-// examples/hard/ solved within an iteration budget and re-checked, their witnesses feasible,
-// determinism; the witness points it pushes apart (CollisionChecker::distances on a
+// The directed search strategy (parameters.strategy: directed) and the hybrid default: the hard
+// problems of examples/hard/ solved within an iteration budget and re-checked, their witnesses
+// feasible, determinism; the witness points it pushes apart (CollisionChecker::distances on a
 // RobotData, selfDistances).
 
 #include <gtest/gtest.h>
@@ -51,10 +51,12 @@ TEST_P(HardProblem, TheWitnessIsFeasibleAndTheStartIsNot) {
   EXPECT_FALSE(s.feasible) << "the start posture is already feasible: not a hard problem";
 }
 
-TEST_P(HardProblem, DirectedSolvesItWithinABudget) {
-  const LoadedProblem l = loadProblem(hardFile(GetParam()));
-  NSPGParameters p = budget(500);
-  p.strategy = SearchStrategy::Directed;
+/// The problem solved within `iterations` by `strategy`, re-checked, and again bit for bit.
+void expectSolvedDeterministically(const std::string& name, SearchStrategy strategy,
+                                   long iterations) {
+  const LoadedProblem l = loadProblem(hardFile(name));
+  NSPGParameters p = budget(iterations);
+  p.strategy = strategy;
   PostureGenerator gen(*l.robot, l.environment.get(), p);
   const PostureResult r = gen.generate(l.file.stance, l.q);
   expectFeasibleOnItsOwn(*l.robot, *l.environment, l.file.stance, r);
@@ -64,6 +66,16 @@ TEST_P(HardProblem, DirectedSolvesItWithinABudget) {
   EXPECT_EQ(again.q, r.q);
 }
 
+TEST_P(HardProblem, DirectedSolvesItWithinABudget) {
+  expectSolvedDeterministically(GetParam(), SearchStrategy::Directed, 500);
+}
+
+TEST_P(HardProblem, TheHybridDefaultSolvesItWithinABudget) {
+  // The default stuck_after (300 iterations of the paper's alone), then at most 700 more.
+  ASSERT_EQ(NSPGParameters{}.strategy, SearchStrategy::Hybrid);
+  expectSolvedDeterministically(GetParam(), SearchStrategy::Hybrid, 1000);
+}
+
 INSTANTIATE_TEST_SUITE_P(Examples, HardProblem, ::testing::ValuesIn(hardProblems()),
                          [](const auto& info) { return info.param; });
 
@@ -71,7 +83,9 @@ TEST(DirectedSearch, ThePaperStrategyStillFailsTheCeilingsWithinTheSameBudget) {
   // What the directed strategy adds: under a ceiling the paper's random base velocity does not
   // find the crouch in 500 iterations (the same budget the directed search needs 14 of).
   const LoadedProblem l = loadProblem(hardFile("go1_low_ceiling"));
-  PostureGenerator gen(*l.robot, l.environment.get(), budget(500));
+  NSPGParameters p = budget(500);
+  p.strategy = SearchStrategy::Paper;
+  PostureGenerator gen(*l.robot, l.environment.get(), p);
   const PostureResult r = gen.generate(l.file.stance, l.q);
   EXPECT_FALSE(r.success);
   EXPECT_EQ(r.iterations, 500);
@@ -87,10 +101,17 @@ stance:
   const ProblemFile p =
       readProblemFile(tmp.write("p.yaml", base + "parameters: {strategy: directed}\n"));
   EXPECT_EQ(p.parameters.strategy, SearchStrategy::Directed);
-  EXPECT_EQ(readProblemFile(tmp.write("q.yaml", base)).parameters.strategy, SearchStrategy::Paper);
+  EXPECT_EQ(readProblemFile(tmp.write("q.yaml", base)).parameters.strategy, SearchStrategy::Hybrid);
+  const ProblemFile h = readProblemFile(
+      tmp.write("h.yaml", base + "parameters: {strategy: hybrid, stuck_after: 50}\n"));
+  EXPECT_EQ(h.parameters.strategy, SearchStrategy::Hybrid);
+  EXPECT_EQ(h.parameters.stuck_after, 50);
+  const std::string negative = tmp.write("n.yaml", base + "parameters: {stuck_after: -1}\n");
+  expectError([&] { readProblemFile(negative); }, {negative + ":5", "stuck_after"});
   const std::string bad = tmp.write("bad.yaml", base + "parameters: {strategy: smart}\n");
-  expectError([&] { readProblemFile(bad); },
-              {bad + ":5", "strategy", "unknown search strategy 'smart'", "paper or directed"});
+  expectError(
+      [&] { readProblemFile(bad); },
+      {bad + ":5", "strategy", "unknown search strategy 'smart'", "paper, directed or hybrid"});
 }
 
 TEST(DirectedSearch, DistancesOnRobotDataAgreeWithDistancesAtQ) {

@@ -124,13 +124,12 @@ TEST(Run, EveryShippedScenarioRunsAndItsResultValidates) {
     // the arms folded offline into the scan, and 5 of its 53 postures are not found within
     // this budget (90.6 %; 100 % with --chains srdf; design.md, "Chains: the two readings"). A
     // regression guard, not evidence: the others are files the runs were made on.
-    // ANYmal's crouch under the ceiling that steps down: the paper's strategy finds 119 of its
-    // 145 postures (82.1 %: every right hind foot's lift from x = 0.17 m on fails, unstable),
-    // the directed one 143 (benchmarks.md, "Ball feet"): a measurement, kept failing.
+    // ANYmal's crouch (the paper's strategy: 82 % of it, benchmarks.md "Ball feet") and Talos
+    // walking from its SRDF posture between walls (the paper's: 23 %) are found whole by the
+    // hybrid default within this budget: regression guards, the evidence is in benchmarks.md
+    // ("One default search").
     const std::string name = e.path().filename().string();
-    const double floor = name == "talos_corridor_cloud.yaml" ? 90.0
-                         : name == "anymal_crouch.yaml"      ? 80.0
-                                                             : 100.0;
+    const double floor = name == "talos_corridor_cloud.yaml" ? 90.0 : 100.0;
     const bool known_failures = floor < 100.0;
     const test::CliRun r = runCli("run " + file + " --out " + out.path() + budget +
                                   (known_failures ? "" : " --strict"));

@@ -55,8 +55,13 @@ struct CollisionChecker::Impl {
   std::vector<LinkLinkDistance> self_distances;
   std::vector<int> self_best;  ///< per link pair: its entry in self_distances, -1 none
 
+  /// Links whose distances are wanted: all, or those of the last reported check.
+  bool links_reported = false;  ///< link_hit holds the last check's colliding links
   const std::vector<LinkObstacleDistance>& obstacleDistances(const Stance& stance,
-                                                             double max_distance);
+                                                             double max_distance,
+                                                             bool colliding_only = false);
+  const std::vector<LinkLinkDistance>& linkDistances(double max_distance,
+                                                     bool colliding_only = false);
 
   void checkConfiguration(const Eigen::VectorXd& q) const;
   void placeGeometries(const pinocchio::Data& kinematics);
@@ -243,6 +248,7 @@ bool CollisionChecker::Impl::check(const Stance& stance, CollisionReport* report
     std::fill(env_pair_hit.begin(), env_pair_hit.end(), 0);
     std::fill(link_hit.begin(), link_hit.end(), 0);
   }
+  links_reported = report != nullptr;
   exemption.beginCheck(stance);
   bool free = true;
   if (options.check_self) {
@@ -340,9 +346,31 @@ const std::vector<LinkLinkDistance>& CollisionChecker::selfDistances(const Robot
   Impl& s = *impl_;
   if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
   s.placeGeometries(data);
+  return s.linkDistances(max_distance);
+}
+
+const std::vector<LinkObstacleDistance>& CollisionChecker::collidingDistances(const Stance& stance,
+                                                                              double max_distance) {
+  Impl& s = *impl_;
+  if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
+  return s.obstacleDistances(stance, max_distance, s.links_reported);
+}
+
+const std::vector<LinkLinkDistance>& CollisionChecker::collidingSelfDistances(double max_distance) {
+  Impl& s = *impl_;
+  if (!(max_distance > 0)) throw Error("collision checker: max_distance must be positive");
+  return s.linkDistances(max_distance, s.links_reported);
+}
+
+const std::vector<LinkLinkDistance>& CollisionChecker::Impl::linkDistances(double max_distance,
+                                                                           bool colliding_only) {
+  Impl& s = *this;
   s.self_distances.clear();
   s.self_best.assign(s.rm.pairs.size(), -1);
   for (const auto& gp : s.rm.geom_pairs) {
+    if (colliding_only && !(s.link_hit[static_cast<std::size_t>(s.geometry.link(gp.first))] &&
+                            s.link_hit[static_cast<std::size_t>(s.geometry.link(gp.second))]))
+      continue;
     const GeometryWorld& wa = s.geometry.world(gp.first);
     const GeometryWorld& wb = s.geometry.world(gp.second);
     const PreparedGeometry& a = s.geometry.prepared(gp.first);
@@ -369,11 +397,12 @@ const std::vector<LinkLinkDistance>& CollisionChecker::selfDistances(const Robot
 }
 
 const std::vector<LinkObstacleDistance>& CollisionChecker::Impl::obstacleDistances(
-    const Stance& stance, double max_distance) {
+    const Stance& stance, double max_distance, bool colliding_only) {
   Impl& s = *this;
   s.exemption.beginCheck(stance);
   s.distances.clear();
   for (int l = 0; l < s.nlinks; ++l) {
+    if (colliding_only && !s.link_hit[static_cast<std::size_t>(l)]) continue;
     for (int o = 0; o < s.nobst; ++o) {
       const auto& og = s.em.geometry[static_cast<std::size_t>(o)];
       const bool cloud =

@@ -6,6 +6,8 @@
 #include <coal/collision_func_matrix.h>
 #include <coal/distance_func_matrix.h>
 
+#include <algorithm>
+#include <limits>
 #include <utility>
 
 #include "nspg/core/error.hpp"
@@ -41,7 +43,9 @@ const coal::DistanceFunctionMatrix& distanceTable() {
 
 }  // namespace
 
-NarrowPhase::NarrowPhase() : gjk_(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE) {
+NarrowPhase::NarrowPhase()
+    : gjk_(coal::GJK_DEFAULT_MAX_ITERATIONS, coal::GJK_DEFAULT_TOLERANCE),
+      epa_(coal::EPA_DEFAULT_MAX_ITERATIONS, coal::EPA_DEFAULT_TOLERANCE) {
   request_.enable_contact = false;
   request_.num_max_contacts = 1;
   request_.distance_upper_bound = 0;  // a boolean query: stop at a separating plane
@@ -109,9 +113,57 @@ bool NarrowPhase::collide(const coal::CollisionGeometry* a, const coal::Transfor
   return collideOrdered(a, ta, b, tb, margin);
 }
 
+bool NarrowPhase::convexDistance(const coal::ShapeBase& a, const coal::Transform3s& ta,
+                                 const coal::ShapeBase& b, const coal::Transform3s& tb, double& d,
+                                 Eigen::Vector3d& pa, Eigen::Vector3d& pb) {
+  using coal::details::GJK;
+  minkowski_.set<coal::details::SupportOptions::NoSweptSphere>(&a, &b, ta, tb);
+  gjk_.setDistanceEarlyBreak(std::numeric_limits<double>::max());
+  // Coal's bounding-volume guess: the boxes' centres, b's in a's frame.
+  coal::Vec3s guess =
+      a.aabb_local.center() - (minkowski_.oR1 * b.aabb_local.center() + minkowski_.ot1);
+  if (!(guess.squaredNorm() > 1e-24)) guess = coal::Vec3s::UnitX();
+  coal::Vec3s w0, w1, n;
+  switch (gjk_.evaluate(minkowski_, guess)) {
+    case GJK::NoCollision:
+    case GJK::Failed:
+    case GJK::CollisionWithPenetrationInformation:
+      d = gjk_.distance;
+      gjk_.getWitnessPointsAndNormal(minkowski_, w0, w1, n);
+      break;
+    case GJK::Collision:
+      epa_.reset(coal::EPA_DEFAULT_MAX_ITERATIONS, coal::EPA_DEFAULT_TOLERANCE);
+      epa_.evaluate(gjk_, -guess);
+      if (epa_.status == coal::details::EPA::DidNotRun ||
+          epa_.status == coal::details::EPA::FallBack)
+        return false;
+      d = std::min(0.0, -epa_.depth);
+      epa_.getWitnessPointsAndNormal(minkowski_, w0, w1, n);
+      break;
+    default:
+      return false;
+  }
+  // The witness points of Coal's extraction: about their midpoint, d apart along n (world).
+  const coal::Vec3s mid = ta.transform(0.5 * (w0 + w1));
+  n = ta.getRotation() * n;
+  pa = mid - 0.5 * d * n;
+  pb = mid + 0.5 * d * n;
+  return true;
+}
+
 double NarrowPhase::distance(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                              const coal::CollisionGeometry* b, const coal::Transform3s& tb,
                              Eigen::Vector3d& pa, Eigen::Vector3d& pb) {
+  // A sphere against a cylinder is Coal's closed form (its depth is not EPA's).
+  const auto na = a->getNodeType(), nb = b->getNodeType();
+  const bool closed_form = (na == coal::GEOM_SPHERE && nb == coal::GEOM_CYLINDER) ||
+                           (na == coal::GEOM_CYLINDER && nb == coal::GEOM_SPHERE);
+  if (boundedShape(a) && boundedShape(b) && !closed_form) {
+    double d = 0;
+    if (convexDistance(*static_cast<const coal::ShapeBase*>(a), ta,
+                       *static_cast<const coal::ShapeBase*>(b), tb, d, pa, pb))
+      return d;
+  }
   const bool swap = a->getObjectType() == coal::OT_GEOM && b->getObjectType() == coal::OT_BVH;
   const coal::CollisionGeometry* x = swap ? b : a;
   const coal::CollisionGeometry* y = swap ? a : b;

@@ -33,17 +33,27 @@ class NarrowPhase {
   bool collide(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                const coal::CollisionGeometry* b, const coal::Transform3s& tb, double margin);
 
-  /// Signed distance between a and b and the closest points (world frame).
+  /// Signed distance between a and b and the closest points (world frame). Two convex shapes
+  /// (boxes, spheres, capsules, cones, cylinders, hulls, ellipsoids; a sphere and a cylinder
+  /// excepted) go through Coal's GJK and EPA directly, as Coal's distance does (its steps and
+  /// witness points), without its per-call reset, which allocates (Coal 3.0.3's COAL_ASSERT
+  /// builds an exception object on every call); the rest through Coal's distance functions.
   double distance(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                   const coal::CollisionGeometry* b, const coal::Transform3s& tb,
                   Eigen::Vector3d& pa, Eigen::Vector3d& pb);
 
  private:
+  /// distance() of two convex shapes; false when GJK gave no answer (Coal's path then).
+  bool convexDistance(const coal::ShapeBase& a, const coal::Transform3s& ta,
+                      const coal::ShapeBase& b, const coal::Transform3s& tb, double& d,
+                      Eigen::Vector3d& pa, Eigen::Vector3d& pb);
+
   bool collideOrdered(const coal::CollisionGeometry* a, const coal::Transform3s& ta,
                       const coal::CollisionGeometry* b, const coal::Transform3s& tb, double margin);
 
   coal::details::MinkowskiDiff minkowski_;
   coal::details::GJK gjk_;
+  coal::details::EPA epa_;
   coal::details::ShapeSupportData support_data_;
   coal::CollisionRequest request_;
   coal::CollisionResult result_;

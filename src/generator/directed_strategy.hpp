@@ -4,6 +4,8 @@
 // colliding links pushed out along their witness points and the CoM toward the support
 // (DirectedVelocity); every kRandomPeriodEvery-th reset period the paper's alone; a period
 // lengthened while the search progresses; a new random share after an IK failure.
+// The hybrid strategy is the paper's search, unchanged, for its first `stuck_after`
+// iterations, then this one (docs/design.md, "Search strategies").
 
 #include <limits>
 
@@ -24,22 +26,37 @@ class DirectedStrategy : public PaperVelocity {
     reshape_allowed_ = false;
   }
 
-  /// generate()'s prologue: the step and the periods of a new call.
-  void begin() {
+  /// generate()'s prologue: the step and the periods of a new call; `paper_iterations`: the
+  /// iterations that run the paper's search alone before the directed pushes join (0: from
+  /// the start).
+  void begin(bool hybrid, long paper_iterations) {
+    hybrid_ = hybrid;
+    paper_iterations_ = hybrid ? paper_iterations : 0;
+    deep_periods_ = 0;
+    paper_period_ = true;
     directed_.setStep(s_.params.dt);
     periods_ = 0;
     last_iteration_ = 0;
+    ik_at_pose_ = true;
     period_start_ = 0;
     period_length_ = s_.params.reset_every;
     period_progress_ = std::numeric_limits<double>::infinity();
   }
 
   void initialVelocity(const CandidateState& st) {
-    draw(st, s_.nu);
-    ++periods_;
-    nu_random_ = s_.nu;
-    direct(st);
     period_start_ = last_iteration_;
+    ++periods_;
+    const bool pushed = decidePeriod(st);
+    // The hybrid's paper periods are the paper's search, reshape_constrained included.
+    reshape_allowed_ = hybrid_ && paper_period_;
+    draw(st, s_.nu);
+    nu_random_ = s_.nu;
+    if (paper_period_)
+      s_.nu = nu_random_;
+    else if (pushed)  // decidePeriod computed ν_dir at this candidate already
+      s_.nu = directed_.velocity() + kRandomShare * nu_random_;
+    else
+      direct(st);
     period_length_ = s_.params.reset_every;
     period_progress_ = directed_.progress();
   }
@@ -47,8 +64,10 @@ class DirectedStrategy : public PaperVelocity {
     adapt(was, now, nu_random_);
     direct(now);
   }
+  void solved(const IKResult&) { ik_at_pose_ = true; }
   /// After an IK failure, a new random share at once (the IK is deterministic).
   void ikFailed() {
+    ik_at_pose_ = false;  // q_pose stays the seed; the IK holds the failed solve's kinematics
     if (paperPeriod()) return;
     draw(s_.current, nu_random_);
     s_.nu = directed_.velocity() + kRandomShare * nu_random_;
@@ -73,23 +92,52 @@ class DirectedStrategy : public PaperVelocity {
   static constexpr long kRandomPeriodEvery = 4;  // every 4th reset period is the paper's alone
   static constexpr long kMaxPeriods = 8;         // N lengthens up to 8 N while progressing
 
-  /// The first reset period and every kRandomPeriodEvery-th are the paper's alone: what the
-  /// paper finds near the nominal posture it finds as fast, and the search stays complete.
-  bool paperPeriod() const { return periods_ == 1 || periods_ % kRandomPeriodEvery == 0; }
+  static constexpr double kDeep = 0.01;         // m: the hybrid pushes only when stuck deeper
+  static constexpr long kHybridPaperEvery = 2;  // every 2nd deep period is the paper's alone
+
+  bool paperPeriod() const { return paper_period_; }
+  /// Whether the period that starts at candidate `st` is the paper's alone. Directed: the
+  /// first and every kRandomPeriodEvery-th (what the paper finds near the nominal posture it
+  /// finds as fast, and the search stays complete). Hybrid: every period that starts before
+  /// paper_iterations_; after them, a period whose candidate is stuck less than kDeep deep
+  /// (progress(): its deepest penetration, plus its CoM's distance to the support when
+  /// unstable), and every kHybridPaperEvery-th of the deep ones. Returns whether it computed
+  /// ν_dir at `st` (it does to measure the depth).
+  bool decidePeriod(const CandidateState& st) {
+    if (!hybrid_) {
+      paper_period_ = periods_ == 1 || periods_ % kRandomPeriodEvery == 0;
+      return false;
+    }
+    if (period_start_ < paper_iterations_) {
+      paper_period_ = true;
+      return false;
+    }
+    computeDirected(st);
+    paper_period_ = directed_.progress() < kDeep || ++deep_periods_ % kHybridPaperEvery == 0;
+    return true;
+  }
+  void computeDirected(const CandidateState& st) {
+    directed_.compute(s_.q_pose, ik_at_pose_ ? &s_.ik.data() : nullptr, st.free, st.stable,
+                      s_.checker, *s_.stance, *s_.stab, constrained(), s_.params.chains);
+  }
   /// ν = ν_dir(q_pose) + ρ ν_random, or ν_random alone in a paper period.
   void direct(const CandidateState& st) {
     if (paperPeriod()) {
       s_.nu = nu_random_;
       return;
     }
-    directed_.compute(s_.q_pose, st.free, st.stable, s_.checker, *s_.stance, *s_.stab,
-                      constrained(), s_.params.chains);
+    computeDirected(st);
     s_.nu = directed_.velocity() + kRandomShare * nu_random_;
   }
 
   DirectedVelocity directed_;
   Eigen::VectorXd nu_random_;
   long periods_ = 0, period_start_ = 0, period_length_ = 0, last_iteration_ = 0;
+  bool hybrid_ = false;
+  bool paper_period_ = true;   ///< the current period is the paper's alone
+  long paper_iterations_ = 0;  ///< hybrid: the iterations of the paper's search alone
+  long deep_periods_ = 0;      ///< hybrid: periods begun stuck deeper than kDeep
+  bool ik_at_pose_ = true;     ///< the IK's kinematics are q_pose's (not after an IK failure)
   double period_progress_ = 0;
 };
 

@@ -52,9 +52,9 @@ void DirectedVelocity::push(int link, const Eigen::Vector3d& p, const Eigen::Vec
   // ṗ = J_p ν on the chain's joints: J_p = J_lin − [p − o_j]× J_ang (world-aligned).
   const auto j = static_cast<pinocchio::JointIndex>(link_joint_[static_cast<std::size_t>(link)]);
   joint_jacobian_.setZero();
-  pinocchio::getJointJacobian(pinocchioModel(robot_), pinocchioData(data_), j,
+  pinocchio::getJointJacobian(pinocchioModel(robot_), pinocchioData(*kin_), j,
                               pinocchio::LOCAL_WORLD_ALIGNED, joint_jacobian_);
-  const Eigen::Vector3d r = p - pinocchioData(data_).oMi[j].translation();
+  const Eigen::Vector3d r = p - pinocchioData(*kin_).oMi[j].translation();
   const auto& v = robot_.chains()[static_cast<std::size_t>(chain)].velocityIndices(reading_);
   double norm2 = 0;
   for (int k : v) {
@@ -77,8 +77,8 @@ void DirectedVelocity::push(int link, const Eigen::Vector3d& p, const Eigen::Vec
   for (int k : v) nu_[k] += scale * point_jacobian_.col(k).dot(n);
 }
 
-void DirectedVelocity::compute(const Eigen::VectorXd& q, bool free, bool stable,
-                               CollisionChecker& checker, const BoundStance& stance,
+void DirectedVelocity::compute(const Eigen::VectorXd& q, RobotData* kinematics, bool free,
+                               bool stable, CollisionChecker& checker, const BoundStance& stance,
                                const BoundStance& stability, const std::vector<char>& constrained,
                                ChainReading reading) {
   reading_ = reading;
@@ -86,9 +86,13 @@ void DirectedVelocity::compute(const Eigen::VectorXd& q, bool free, bool stable,
   progress_ = 0;
   base_sum_.setZero();
   base_weight_ = 0;
-  computeFrameJacobians(robot_, data_, q);
+  if (!kinematics) {
+    computeFrameJacobians(robot_, data_, q);
+    kinematics = &data_;
+  }
+  kin_ = kinematics;
   if (!free) {
-    for (const auto& d : checker.distances(data_, stance.stance(), kNear)) {
+    for (const auto& d : checker.collidingDistances(stance.stance(), kNear)) {
       Eigen::Vector3d n = d.distance < 0 ? Eigen::Vector3d(d.on_obstacle - d.on_link)
                                          : Eigen::Vector3d(d.on_link - d.on_obstacle);
       if (n.norm() < 1e-9) continue;
@@ -97,7 +101,7 @@ void DirectedVelocity::compute(const Eigen::VectorXd& q, bool free, bool stable,
       progress_ = std::max(progress_, depth);
       push(d.link, d.on_link, n, (depth + kClearance) / (kSteps * dt_), constrained);
     }
-    for (const auto& d : checker.selfDistances(data_, kNear)) {
+    for (const auto& d : checker.collidingSelfDistances(kNear)) {
       Eigen::Vector3d n = d.distance < 0 ? Eigen::Vector3d(d.on_second - d.on_first)
                                          : Eigen::Vector3d(d.on_first - d.on_second);
       if (n.norm() < 1e-9) continue;
@@ -116,7 +120,7 @@ void DirectedVelocity::compute(const Eigen::VectorXd& q, bool free, bool stable,
     Eigen::Vector3d centroid = Eigen::Vector3d::Zero();
     for (const auto& c : stability.stance().contacts) centroid += c.position;
     centroid /= static_cast<double>(stability.stance().size());
-    Eigen::Vector3d dc = centroid - updateCenterOfMass(robot_, data_);
+    Eigen::Vector3d dc = centroid - updateCenterOfMass(robot_, *kin_);
     dc.z() = 0;
     progress_ += dc.norm();
     nu_.head<3>() += dc / (kSteps * dt_);
@@ -134,7 +138,7 @@ void DirectedVelocity::projectOnContacts(const Eigen::VectorXd& q, const BoundSt
   contact_jacobian_.resize(rows, robot_.nv());
   int r = 0;
   for (int k = 0; k < stance.size(); ++k) {
-    frameJacobian(robot_, data_, stance.frameIds()[static_cast<std::size_t>(k)], frame_jacobian_);
+    frameJacobian(robot_, *kin_, stance.frameIds()[static_cast<std::size_t>(k)], frame_jacobian_);
     const int n =
         stance.stance().contacts[static_cast<std::size_t>(k)].type == ContactType::Surface ? 6 : 3;
     contact_jacobian_.middleRows(r, n) = frame_jacobian_.topRows(n);

@@ -29,11 +29,14 @@ class DirectedVelocity {
  public:
   DirectedVelocity(const Robot& robot, double dt);
 
-  /// ν_dir at candidate q (its collisions measured by `checker` against `stance`; stability
-  /// `stable` on `stability`), chains constrained by a contact flagged in `constrained`.
-  /// A free chain's push goes through its joints under `reading` (tip-to-base: the torso's too).
-  void compute(const Eigen::VectorXd& q, bool free, bool stable, CollisionChecker& checker,
-               const BoundStance& stance, const BoundStance& stability,
+  /// ν_dir at candidate q (its collisions as the last reported check of `checker` against
+  /// `stance` found them, on its placements; stability `stable` on `stability`), chains
+  /// constrained by a contact flagged in `constrained`. A free chain's push goes through its
+  /// joints under `reading` (tip-to-base: the torso's too). `kinematics`: the placements and
+  /// joint Jacobians at q when the caller holds them (the IK's at its candidate), else null
+  /// and they are computed here.
+  void compute(const Eigen::VectorXd& q, RobotData* kinematics, bool free, bool stable,
+               CollisionChecker& checker, const BoundStance& stance, const BoundStance& stability,
                const std::vector<char>& constrained, ChainReading reading);
 
   void setStep(double dt) { dt_ = dt; }
@@ -50,7 +53,8 @@ class DirectedVelocity {
 
   const Robot& robot_;
   double dt_;
-  RobotData data_;
+  RobotData data_;            ///< kinematics computed here when none are given
+  RobotData* kin_ = nullptr;  ///< the kinematics of the current compute()
   Eigen::VectorXd nu_;
   Eigen::Matrix<double, 6, Eigen::Dynamic> joint_jacobian_;
   Eigen::Matrix3Xd point_jacobian_;

@@ -5,13 +5,22 @@
 namespace nspg {
 
 const char* toString(SearchStrategy strategy) {
-  return strategy == SearchStrategy::Directed ? "directed" : "paper";
+  switch (strategy) {
+    case SearchStrategy::Paper:
+      return "paper";
+    case SearchStrategy::Directed:
+      return "directed";
+    case SearchStrategy::Hybrid:
+      return "hybrid";
+  }
+  return "unknown";
 }
 
 SearchStrategy searchStrategyFromString(const std::string& name) {
   if (name == "paper") return SearchStrategy::Paper;
   if (name == "directed") return SearchStrategy::Directed;
-  throw Error("unknown search strategy '" + name + "' (expected paper or directed)");
+  if (name == "hybrid") return SearchStrategy::Hybrid;
+  throw Error("unknown search strategy '" + name + "' (expected paper, directed or hybrid)");
 }
 
 const char* toString(Method method) {

@@ -32,7 +32,7 @@ PostureResult PostureGenerator::generate(const Stance& stance, const Eigen::Vect
   Impl& s = *impl_;
   s.begin(stance, stability_stance, q_prev, "NSPG seed q_{i-1}", s.params.ik, cancel);
   if (s.params.strategy == SearchStrategy::Paper) return search::run(s, s.paper, q_prev);
-  s.directed.begin();
+  s.directed.begin(s.params.strategy == SearchStrategy::Hybrid, s.params.stuck_after);
   return search::run(s, s.directed, q_prev);
 }
 

@@ -240,6 +240,8 @@ RunResult resultFromJson(const std::string& text, const std::string& source) {
   np.chains = ChainReading::Srdf;
   // Absent from results written before it existed: those moved a constrained chain by the base.
   np.reshape_constrained = false;
+  // Absent from results written before it existed: those ran the paper's search.
+  np.strategy = SearchStrategy::Paper;
   schema::readJson(in, p, "parameters", schema::parameters(), np);
   r.seed = in.integer<std::uint64_t>(j, "seed", "");
   np.seed = r.seed;

@@ -263,10 +263,18 @@ RecordSchema<NSPGParameters> makeParameters() {
                     "the statics also bound each joint's torque by the URDF's effort limit")
                    .added(),
                NSPG_ACCESS(check.statics.torque_limits)),
-      field<P>(Info("strategy", Type::Choice, "paper (Algorithm 1) or directed (docs/design.md)")
-                   .among({"paper", "directed"})
+      field<P>(Info("strategy", Type::Choice,
+                    "paper (Algorithm 1), directed, or hybrid: the paper's, and the directed "
+                    "pushes once stuck (docs/design.md)")
+                   .among({"hybrid", "paper", "directed"})
                    .added(),
                NSPG_ACCESS(strategy)),
+      field<P>(Info("stuck_after", Type::Integer,
+                    "hybrid strategy: iterations of the paper's search before the directed "
+                    "pushes join")
+                   .range(0, INT_MAX)
+                   .added(),
+               NSPG_ACCESS(stuck_after)),
       field<P>(Info("chains", Type::Choice,
                     "the joints a colliding chain's random velocity moves: tip_to_base (the "
                     "paper's, Section 5.2.1: the torso joints between the base and an arm "

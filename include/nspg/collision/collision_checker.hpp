@@ -133,6 +133,14 @@ class CollisionChecker {
   /// placements `data` holds, one entry per link pair (the smallest over their geometries).
   const std::vector<LinkLinkDistance>& selfDistances(const RobotData& data, double max_distance);
 
+  /// distances() and selfDistances() of only the links the last isFree(..., report) found
+  /// colliding (link × obstacle for each such link, link × link for the pairs of two such
+  /// links), on the placements that check used: nothing placed again, no search over the
+  /// links that were free. After a check without a report: every link, as distances().
+  const std::vector<LinkObstacleDistance>& collidingDistances(const Stance& stance,
+                                                              double max_distance);
+  const std::vector<LinkLinkDistance>& collidingSelfDistances(double max_distance);
+
   const CollisionOptions& options() const;
   const Robot& robot() const;
   const Environment& environment() const;

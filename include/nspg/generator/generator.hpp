@@ -17,14 +17,15 @@
 namespace nspg {
 
 /// How the search draws the null-space velocity ν: the paper's Algorithm 1 (random, adapted to
-/// the colliding chains and to stability, §5.2–5.4), or directed by what the checks report
-/// (each colliding link pushed out along its witness points, the CoM toward the support, a
-/// share of the paper's random ν kept, a reset period that lengthens while the search makes
-/// progress, a new ν after an IK failure). docs/design.md, "Search strategies".
-enum class SearchStrategy { Paper, Directed };
+/// the colliding chains and to stability, §5.2–5.4); directed by what the checks report (each
+/// colliding link pushed out along its witness points, the CoM toward the support, a share of
+/// the paper's random ν kept, a reset period that lengthens while the search makes progress, a
+/// new ν after an IK failure); or hybrid, the default: the paper's for the first
+/// `stuck_after` iterations, then directed. docs/design.md, "Search strategies".
+enum class SearchStrategy { Paper, Directed, Hybrid };
 
 const char* toString(SearchStrategy strategy);
-/// "paper" or "directed"; throws nspg::Error naming both.
+/// "paper", "directed" or "hybrid"; throws nspg::Error naming them.
 SearchStrategy searchStrategyFromString(const std::string& name);
 
 struct NSPGParameters {
@@ -35,7 +36,10 @@ struct NSPGParameters {
   /// Bounds of the random base linear velocity, world frame, m/s (the paper's ±50).
   Eigen::Vector3d base_velocity_bound = Eigen::Vector3d::Constant(50.0);
   std::uint64_t seed = 0;  ///< of the random generator
-  SearchStrategy strategy = SearchStrategy::Paper;
+  SearchStrategy strategy = SearchStrategy::Hybrid;
+  /// Hybrid strategy: the iterations of the paper's search after which a call counts as stuck
+  /// and the directed pushes join (docs/design.md, "Search strategies").
+  long stuck_after = 300;
   /// Which joints a colliding free chain's random velocity moves (Chain::velocityIndices):
   /// the paper's tip-to-base chains or the SRDF's (docs/design.md, "Chains: the two readings").
   /// A chain collides when one of its own links does, under either reading.
