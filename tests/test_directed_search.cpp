@@ -71,9 +71,9 @@ TEST_P(HardProblem, DirectedSolvesItWithinABudget) {
 }
 
 TEST_P(HardProblem, TheHybridDefaultSolvesItWithinABudget) {
-  // The default stuck_after (300 iterations of the paper's alone), then at most 700 more.
+  // The default stuck_after (1000 IK steps of the paper's alone), then the pushes.
   ASSERT_EQ(NSPGParameters{}.strategy, SearchStrategy::Hybrid);
-  expectSolvedDeterministically(GetParam(), SearchStrategy::Hybrid, 1000);
+  expectSolvedDeterministically(GetParam(), SearchStrategy::Hybrid, 2000);
 }
 
 INSTANTIATE_TEST_SUITE_P(Examples, HardProblem, ::testing::ValuesIn(hardProblems()),

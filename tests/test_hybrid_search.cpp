@@ -28,7 +28,7 @@ std::string source(const std::string& relative) {
   return std::string(NSPG_SOURCE_DIR) + "/" + relative;
 }
 
-NSPGParameters withStrategy(NSPGParameters p, SearchStrategy s, long stuck_after = 300) {
+NSPGParameters withStrategy(NSPGParameters p, SearchStrategy s, long stuck_after = 1000) {
   p.strategy = s;
   p.stuck_after = stuck_after;
   return p;
@@ -41,9 +41,8 @@ TEST(HybridSearch, IsTheDefault) {
 }
 
 TEST(HybridSearch, IsThePapersSearchUntilStuck) {
-  // COMAN+'s corridor walk, its first stances: each call either succeeds within stuck_after
-  // iterations, and then exactly as the paper's search does, or not, and then the paper's
-  // search runs the same first stuck_after iterations (a budget of stuck_after: same q).
+  // COMAN+'s corridor walk, its first stances, 60 iterations per call (~200 IK steps, under
+  // the default stuck_after): the hybrid search is the paper's, bit for bit.
   const LoadedScenario l = loadScenario(source("scenarios/coman_corridor.yaml"), [] {
     ScenarioReadOptions o;
     o.stance_limit = 8;
@@ -54,7 +53,7 @@ TEST(HybridSearch, IsThePapersSearchUntilStuck) {
   PostureGenerator paper(l.robot, &l.environment,
                          withStrategy(budget(stuck), SearchStrategy::Paper));
   PostureGenerator hybrid(l.robot, &l.environment,
-                          withStrategy(budget(stuck), SearchStrategy::Hybrid, stuck));
+                          withStrategy(budget(stuck), SearchStrategy::Hybrid));
   Eigen::VectorXd q = l.q_start;
   int compared = 0;
   for (std::size_t i = 0; i < stances.size(); ++i) {
@@ -93,24 +92,23 @@ TEST(HybridSearch, WalksTheCorridorDeterministically) {
   }
 }
 
-TEST(HybridSearch, DiffersFromThePaperOnlyAfterStuckAfter) {
-  // Under go1_low_ceiling's ceiling the paper's search never finds the crouch: the hybrid
-  // search with stuck_after = 40 and a budget of 40 is it, bit for bit; with more budget the
-  // directed pushes take over and find it.
+TEST(HybridSearch, DiffersFromThePaperOnlyOnceStuck) {
+  // Under go1_low_ceiling's ceiling the paper's search never finds the crouch: a hybrid search
+  // that is never stuck (stuck_after beyond the budget's IK steps) is it, bit for bit; with
+  // the default stuck_after the directed pushes take over and find it.
   const LoadedProblem l = loadProblem(source("examples/hard/go1_low_ceiling.yaml"));
   PostureGenerator paper(*l.robot, l.environment.get(),
                          withStrategy(budget(40), SearchStrategy::Paper));
-  PostureGenerator hybrid(*l.robot, l.environment.get(),
-                          withStrategy(budget(40), SearchStrategy::Hybrid, 40));
+  PostureGenerator never(*l.robot, l.environment.get(),
+                         withStrategy(budget(40), SearchStrategy::Hybrid, 1000000));
   const PostureResult a = paper.generate(l.file.stance, l.q);
-  const PostureResult b = hybrid.generate(l.file.stance, l.q);
+  const PostureResult b = never.generate(l.file.stance, l.q);
   ASSERT_FALSE(a.success);
   EXPECT_EQ(a.iterations, b.iterations);
   EXPECT_EQ(a.q, b.q);
-  hybrid.parameters().max_iterations = 540;
+  PostureGenerator hybrid(*l.robot, l.environment.get(), budget(1000));
   const PostureResult c = hybrid.generate(l.file.stance, l.q);
   expectFeasibleOnItsOwn(*l.robot, *l.environment, l.file.stance, c);
-  EXPECT_GT(c.iterations, 40);
 }
 
 TEST(CollidingDistances, AreTheFullQueriesOnTheCollidingLinks) {

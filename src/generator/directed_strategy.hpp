@@ -4,8 +4,8 @@
 // colliding links pushed out along their witness points and the CoM toward the support
 // (DirectedVelocity); every kRandomPeriodEvery-th reset period the paper's alone; a period
 // lengthened while the search progresses; a new random share after an IK failure.
-// The hybrid strategy is the paper's search, unchanged, for its first `stuck_after`
-// iterations, then this one (docs/design.md, "Search strategies").
+// The hybrid strategy is the paper's search, unchanged, until its IK has taken `stuck_after`
+// steps, then this one while stuck deep (docs/design.md, "Search strategies").
 
 #include <limits>
 
@@ -26,12 +26,12 @@ class DirectedStrategy : public PaperVelocity {
     reshape_allowed_ = false;
   }
 
-  /// generate()'s prologue: the step and the periods of a new call; `paper_iterations`: the
-  /// iterations that run the paper's search alone before the directed pushes join (0: from
-  /// the start).
-  void begin(bool hybrid, long paper_iterations) {
+  /// generate()'s prologue: the step and the periods of a new call; `hybrid`: the paper's
+  /// search alone until its IK has taken `paper_steps` steps, then the pushes when stuck deep.
+  void begin(bool hybrid, long paper_steps) {
     hybrid_ = hybrid;
-    paper_iterations_ = hybrid ? paper_iterations : 0;
+    paper_steps_ = hybrid ? paper_steps : 0;
+    ik_steps_ = 0;
     deep_periods_ = 0;
     paper_period_ = true;
     directed_.setStep(s_.params.dt);
@@ -64,7 +64,10 @@ class DirectedStrategy : public PaperVelocity {
     adapt(was, now, nu_random_);
     direct(now);
   }
-  void solved(const IKResult&) { ik_at_pose_ = true; }
+  void solved(const IKResult& r) {
+    ik_at_pose_ = true;
+    ik_steps_ += r.iterations;
+  }
   /// After an IK failure, a new random share at once (the IK is deterministic).
   void ikFailed() {
     ik_at_pose_ = false;  // q_pose stays the seed; the IK holds the failed solve's kinematics
@@ -99,16 +102,16 @@ class DirectedStrategy : public PaperVelocity {
   /// Whether the period that starts at candidate `st` is the paper's alone. Directed: the
   /// first and every kRandomPeriodEvery-th (what the paper finds near the nominal posture it
   /// finds as fast, and the search stays complete). Hybrid: every period that starts before
-  /// paper_iterations_; after them, a period whose candidate is stuck less than kDeep deep
-  /// (progress(): its deepest penetration, plus its CoM's distance to the support when
-  /// unstable), and every kHybridPaperEvery-th of the deep ones. Returns whether it computed
-  /// ν_dir at `st` (it does to measure the depth).
+  /// the call's IK has taken paper_steps_ steps; after them, a period whose candidate is stuck
+  /// less than kDeep deep (progress(): its deepest penetration, plus its CoM's distance to the
+  /// support when unstable), and every kHybridPaperEvery-th of the deep ones. Returns whether
+  /// it computed ν_dir at `st` (it does to measure the depth).
   bool decidePeriod(const CandidateState& st) {
     if (!hybrid_) {
       paper_period_ = periods_ == 1 || periods_ % kRandomPeriodEvery == 0;
       return false;
     }
-    if (period_start_ < paper_iterations_) {
+    if (ik_steps_ < paper_steps_) {
       paper_period_ = true;
       return false;
     }
@@ -134,10 +137,11 @@ class DirectedStrategy : public PaperVelocity {
   Eigen::VectorXd nu_random_;
   long periods_ = 0, period_start_ = 0, period_length_ = 0, last_iteration_ = 0;
   bool hybrid_ = false;
-  bool paper_period_ = true;   ///< the current period is the paper's alone
-  long paper_iterations_ = 0;  ///< hybrid: the iterations of the paper's search alone
-  long deep_periods_ = 0;      ///< hybrid: periods begun stuck deeper than kDeep
-  bool ik_at_pose_ = true;     ///< the IK's kinematics are q_pose's (not after an IK failure)
+  bool paper_period_ = true;  ///< the current period is the paper's alone
+  long paper_steps_ = 0;      ///< hybrid: IK steps of the paper's search alone
+  long ik_steps_ = 0;         ///< hybrid: IK steps of this call so far
+  long deep_periods_ = 0;     ///< hybrid: periods begun stuck deeper than kDeep
+  bool ik_at_pose_ = true;    ///< the IK's kinematics are q_pose's (not after an IK failure)
   double period_progress_ = 0;
 };
 

@@ -270,8 +270,8 @@ RecordSchema<NSPGParameters> makeParameters() {
                    .added(),
                NSPG_ACCESS(strategy)),
       field<P>(Info("stuck_after", Type::Integer,
-                    "hybrid strategy: iterations of the paper's search before the directed "
-                    "pushes join")
+                    "hybrid strategy: IK steps of the paper's search before the directed "
+                    "pushes may join (an iteration takes 2-4)")
                    .range(0, INT_MAX)
                    .added(),
                NSPG_ACCESS(stuck_after)),

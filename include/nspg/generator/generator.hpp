@@ -20,8 +20,8 @@ namespace nspg {
 /// the colliding chains and to stability, §5.2–5.4); directed by what the checks report (each
 /// colliding link pushed out along its witness points, the CoM toward the support, a share of
 /// the paper's random ν kept, a reset period that lengthens while the search makes progress, a
-/// new ν after an IK failure); or hybrid, the default: the paper's for the first
-/// `stuck_after` iterations, then directed. docs/design.md, "Search strategies".
+/// new ν after an IK failure); or hybrid, the default: the paper's until its IK has taken
+/// `stuck_after` steps, then directed while stuck deep. docs/design.md, "Search strategies".
 enum class SearchStrategy { Paper, Directed, Hybrid };
 
 const char* toString(SearchStrategy strategy);
@@ -37,9 +37,10 @@ struct NSPGParameters {
   Eigen::Vector3d base_velocity_bound = Eigen::Vector3d::Constant(50.0);
   std::uint64_t seed = 0;  ///< of the random generator
   SearchStrategy strategy = SearchStrategy::Hybrid;
-  /// Hybrid strategy: the iterations of the paper's search after which a call counts as stuck
-  /// and the directed pushes join (docs/design.md, "Search strategies").
-  long stuck_after = 300;
+  /// Hybrid strategy: the IK steps of the paper's search after which a call counts as stuck
+  /// and the directed pushes may join (an iteration takes 2–4, one whose IK fails up to
+  /// ik.max_iterations: the work of ~300 ordinary iterations; docs/design.md).
+  long stuck_after = 1000;
   /// Which joints a colliding free chain's random velocity moves (Chain::velocityIndices):
   /// the paper's tip-to-base chains or the SRDF's (docs/design.md, "Chains: the two readings").
   /// A chain collides when one of its own links does, under either reading.
