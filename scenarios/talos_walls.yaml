@@ -7,9 +7,10 @@ description: >-
   with the walk generator: feet 0.17 m apart, 0.2 m steps, the point between the feet from
   x = -1.5 (in front of the corridor) to x = 1.0; 29 stances. Its half_sitting shoulders are
   wider than the corridor, so the search must turn or fold the upper body at the entrance on
-  its own. Default parameters. Measured (benchmarks.md, "One default search"): the paper's
-  strategy finds 5 of 29 postures for seed 1 (it stalls at the entrance), the hybrid default
-  26 of 29, the directed one 24 of 29.
+  its own. Default parameters. Measured (benchmarks.md, "One default search", seeds 1-10,
+  T = 0.5 s, a loaded machine): the paper's strategy finds 68 of 290 postures (it stalls at the
+  entrance), the hybrid default 218, the directed one 226; with 20,000 iterations per call and
+  no T the hybrid finds 28 of 29 for seed 1.
 robot: talos
 start: {posture: half_sitting, base_position: [-1.5, 0.0, 1.02]}
 environment:
