@@ -142,7 +142,7 @@ int main(int argc, char** argv) {
       for (const auto& s : strategies) {
         const Tally& t = tally[{k, s}];
         std::cout << " " << cell(t) << " |";
-        (isProblemFile(files[k]) ? hard : scen)[s].add(t);
+        (loaded[k].place_start ? scen : hard)[s].add(t);  // a problem's q is not placed
       }
       std::cout << "\n";
     }

@@ -51,12 +51,7 @@ class DirectedStrategy : public PaperVelocity {
     reshape_allowed_ = hybrid_ && paper_period_;
     draw(st, s_.nu);
     nu_random_ = s_.nu;
-    if (paper_period_)
-      s_.nu = nu_random_;
-    else if (pushed)  // decidePeriod computed ν_dir at this candidate already
-      s_.nu = directed_.velocity() + kRandomShare * nu_random_;
-    else
-      direct(st);
+    direct(st, pushed);
     period_length_ = s_.params.reset_every;
     period_progress_ = directed_.progress();
   }
@@ -73,7 +68,7 @@ class DirectedStrategy : public PaperVelocity {
     ik_at_pose_ = false;  // q_pose stays the seed; the IK holds the failed solve's kinematics
     if (paperPeriod()) return;
     draw(s_.current, nu_random_);
-    s_.nu = directed_.velocity() + kRandomShare * nu_random_;
+    direct(s_.current, true);  // the same ν_dir: the candidate has not changed
   }
   /// The period lengthens by N while progress() decreases, up to kMaxPeriods N.
   bool resetDue(long iteration) {
@@ -123,13 +118,14 @@ class DirectedStrategy : public PaperVelocity {
     directed_.compute(s_.q_pose, ik_at_pose_ ? &s_.ik.data() : nullptr, st.free, st.stable,
                       s_.checker, *s_.stance, *s_.stab, constrained(), s_.params.chains);
   }
-  /// ν = ν_dir(q_pose) + ρ ν_random, or ν_random alone in a paper period.
-  void direct(const CandidateState& st) {
+  /// ν = ν_dir(q_pose) + ρ ν_random, or ν_random alone in a paper period; `computed`: ν_dir
+  /// is already this candidate's.
+  void direct(const CandidateState& st, bool computed = false) {
     if (paperPeriod()) {
       s_.nu = nu_random_;
       return;
     }
-    computeDirected(st);
+    if (!computed) computeDirected(st);
     s_.nu = directed_.velocity() + kRandomShare * nu_random_;
   }
 
